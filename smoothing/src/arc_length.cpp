@@ -183,27 +183,42 @@ std::vector<double> uniform_parameters(const BSplineCurve& curve, double max_spa
 struct ChordLimits {
   double max_spacing;
   double max_deviation;
+  double max_turn;  // [rad]; +infinity: no turn test (and no derivative evaluated)
 };
 
+// True if the tangent direction turns by more than limits.max_turn from u0 to
+// u1 (or vanishes at either end, where the direction is not defined).
+bool turns_too_much(const BSplineCurve& curve, double u0, double u1, const ChordLimits& limits) {
+  if (!std::isfinite(limits.max_turn)) return false;
+  const Vec2 d0 = curve.first_derivative(u0);
+  const Vec2 d1 = curve.first_derivative(u1);
+  if (d0.squaredNorm() == 0.0 || d1.squaredNorm() == 0.0) return true;
+  const double turn = std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1));
+  return std::abs(turn) > limits.max_turn;
+}
+
 // Appends the samples after u0 up to u1 (p0, p1 the curve there), splitting at
-// the mid-parameter while the chord is too long or strays too far from the curve.
+// the mid-parameter while the chord is too long, strays too far from the curve
+// or the tangent turns too much along it.
 void append_samples(const BSplineCurve& curve, double u0, const Vec2& p0, double u1, const Vec2& p1,
-                    const ChordLimits& limits, int depth, std::vector<Vec2>& out) {
+                    const ChordLimits& limits, int depth, CurveSamples& out) {
   const double um = 0.5 * (u0 + u1);
   if (depth < kMaxDepth && um > u0 && um < u1) {
     const Vec2 pm = curve.point(um);
-    if ((p1 - p0).norm() > limits.max_spacing || point_segment_distance(pm, p0, p1) > limits.max_deviation) {
+    if ((p1 - p0).norm() > limits.max_spacing || point_segment_distance(pm, p0, p1) > limits.max_deviation ||
+        turns_too_much(curve, u0, u1, limits)) {
       append_samples(curve, u0, p0, um, pm, limits, depth + 1, out);
       append_samples(curve, um, pm, u1, p1, limits, depth + 1, out);
       return;
     }
   }
-  out.push_back(p1);
+  out.points.push_back(p1);
+  out.parameters.push_back(u1);
 }
 }  // namespace
 
-std::vector<Vec2> resample_by_arc_length(const BSplineCurve& curve, double max_spacing,
-                                         double max_deviation) {
+CurveSamples sample_by_arc_length(const BSplineCurve& curve, double max_spacing, double max_deviation,
+                                  double max_turn) {
   if (!(max_spacing > 0.0) || !std::isfinite(max_spacing)) {
     std::ostringstream msg;
     msg << "resample_by_arc_length: max_spacing must be finite and > 0 (got " << max_spacing << ")";
@@ -214,16 +229,30 @@ std::vector<Vec2> resample_by_arc_length(const BSplineCurve& curve, double max_s
     msg << "resample_by_arc_length: max_deviation must be > 0 (got " << max_deviation << ")";
     throw std::invalid_argument(msg.str());
   }
+  if (!(max_turn > 0.0)) {
+    std::ostringstream msg;
+    msg << "resample_by_arc_length: max_turn must be > 0 (got " << max_turn << ")";
+    throw std::invalid_argument(msg.str());
+  }
   const std::vector<double> us = uniform_parameters(curve, max_spacing);
-  const ChordLimits limits{max_spacing, max_deviation};
+  const ChordLimits limits{max_spacing, max_deviation, max_turn};
   // point() gives the clamped ends exactly at u_min and u_max.
-  std::vector<Vec2> out{curve.point(us.front())};
-  out.reserve(us.size());
+  CurveSamples out;
+  out.points.reserve(us.size());
+  out.parameters.reserve(us.size());
+  out.points.push_back(curve.point(us.front()));
+  out.parameters.push_back(us.front());
   for (std::size_t i = 1; i < us.size(); ++i) {
-    const Vec2 prev = out.back();
+    const Vec2 prev = out.points.back();
     append_samples(curve, us[i - 1], prev, us[i], curve.point(us[i]), limits, 0, out);
   }
   return out;
+}
+
+std::vector<Vec2> resample_by_arc_length(const BSplineCurve& curve, double max_spacing,
+                                         double max_deviation) {
+  return sample_by_arc_length(curve, max_spacing, max_deviation, std::numeric_limits<double>::infinity())
+      .points;
 }
 
 }  // namespace cecbs

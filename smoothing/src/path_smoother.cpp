@@ -50,6 +50,27 @@ std::vector<Vec2> checked_distinct(const std::vector<Vec2>& raw) {
 BSplineCurve straight(const Vec2& a, const Vec2& b) {
   return BSplineCurve(1, {0.0, 0.0, 1.0, 1.0}, {a, b});
 }
+
+// The angle equal to `theta` modulo 2 pi that lies within pi of `previous`.
+double unwrapped(double theta, double previous) {
+  constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+  return previous + std::remainder(theta - previous, kTwoPi);
+}
+
+// SmoothedPath::headings for the samples (curve parameters `us`) of `points`.
+std::vector<double> tangent_headings(const BSplineCurve& c, const std::vector<double>& us,
+                                     const std::vector<Vec2>& points) {
+  std::vector<double> out(points.size(), 0.0);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    Vec2 d = c.first_derivative(us[k]);
+    if (d.squaredNorm() == 0.0 && points.size() > 1) {
+      d = k + 1 < points.size() ? Vec2(points[k + 1] - points[k]) : Vec2(points[k] - points[k - 1]);
+    }
+    const double theta = std::atan2(d.y(), d.x());
+    out[k] = k == 0 ? theta : unwrapped(theta, out[k - 1]);
+  }
+  return out;
+}
 }  // namespace
 
 PathSmoother::PathSmoother(SmoothingSettings settings) : settings_(std::move(settings)) {
@@ -80,10 +101,12 @@ BSplineCurve PathSmoother::curve(const std::vector<Vec2>& raw, std::size_t attem
   return control_point_curve(refine_control_polygon(pts, degree, hug), degree, settings_.knots);
 }
 
-SmoothedPath PathSmoother::smooth(const std::vector<Vec2>& raw, std::size_t attempt) const {
+SmoothedPath PathSmoother::smooth(const std::vector<Vec2>& raw, std::size_t attempt, double max_turn) const {
   const BSplineCurve c = curve(raw, attempt);
   const double spacing = 1.0 / settings_.samples_per_unit;
-  SmoothedPath out{resample_by_arc_length(c, spacing, kChordDeviationShare * spacing), c.to_data()};
+  CurveSamples samples = sample_by_arc_length(c, spacing, kChordDeviationShare * spacing, max_turn);
+  std::vector<double> headings = tangent_headings(c, samples.parameters, samples.points);
+  SmoothedPath out{std::move(samples.points), std::move(headings), c.to_data()};
   // The clamped curve starts and ends at the raw ends; assign them so no
   // rounding anywhere can move them.
   out.polyline.front() = raw.front();

@@ -92,6 +92,20 @@ TEST_CASE("resampling adds points in turns too tight for the spacing", "[arc_len
   CHECK(test::distance_to_polyline(raw[1], tight) <= 0.01 + 0.02);
   CHECK(test::max_chord(tight) <= 1.0);
   for (std::size_t i = 1; i < tight.size(); ++i) CHECK(test::distance_to_polyline(tight[i], raw) <= 0.011);
+
+  // Without a turn limit the samples with parameters are the same points; with
+  // one, the tangent turns by at most that much from sample to sample.
+  const CurveSamples same = sample_by_arc_length(c, 1.0, 0.02);
+  CHECK(same.points == tight);
+  REQUIRE(same.parameters.size() == tight.size());
+  for (std::size_t i = 0; i < tight.size(); ++i) CHECK(c.point(same.parameters[i]) == tight[i]);
+  const CurveSamples turned = sample_by_arc_length(c, 1.0, 0.02, 0.05);
+  CHECK(turned.points.size() > tight.size());
+  for (std::size_t i = 1; i < turned.points.size(); ++i) {
+    const Vec2 d0 = c.first_derivative(turned.parameters[i - 1]);
+    const Vec2 d1 = c.first_derivative(turned.parameters[i]);
+    CHECK(std::abs(std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1))) <= 0.05);
+  }
 }
 
 TEST_CASE("resampling refuses nonsense spacings", "[arc_length]") {
@@ -100,6 +114,8 @@ TEST_CASE("resampling refuses nonsense spacings", "[arc_length]") {
                     "resample_by_arc_length: max_spacing must be finite and > 0 (got 0)");
   CHECK_THROWS_WITH(resample_by_arc_length(seg, 1.0, -1.0),
                     "resample_by_arc_length: max_deviation must be > 0 (got -1)");
+  CHECK_THROWS_WITH(sample_by_arc_length(seg, 1.0, 1.0, 0.0),
+                    "resample_by_arc_length: max_turn must be > 0 (got 0)");
   CHECK_THROWS_WITH(
       resample_by_arc_length(seg, 1e-9),
       "resample_by_arc_length: a curve of length 10 at spacing 1e-09 needs more than 1e+08 samples");

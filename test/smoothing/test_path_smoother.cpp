@@ -125,3 +125,43 @@ TEST_CASE("smoother: bad raw paths are named", "[smoother]") {
                     "PathSmoother: the raw path needs at least 2 points (got 1)");
   CHECK_THROWS_WITH(smoother.smooth({{0, 0}, {1, NAN}}, 0), "PathSmoother: raw path point 1 is not finite");
 }
+
+TEST_CASE("smoother: headings are the unwrapped tangent directions", "[smoother]") {
+  // A straight raw path: every heading is the segment's direction.
+  const PathSmoother smoother(settings_with(SplineFit::Smoothing));
+  const SmoothedPath line = smoother.smooth({{1, 2}, {13, 7}}, 0);
+  REQUIRE(line.headings.size() == line.polyline.size());
+  for (double h : line.headings) CHECK(h == Approx(std::atan2(5.0, 12.0)).margin(1e-12));
+
+  // A path that winds round twice (a square spiral): the headings keep turning
+  // past +-pi instead of jumping back, turn by at most kHeadingTurnPerChord per
+  // chord, and each chord points along the headings of its ends.
+  //   +---------+
+  //   | +-----+ |
+  //   | |  s  | |
+  //   | +---  | |
+  //   +-------+ |
+  const std::vector<Vec2> spiral{{0, 0},  {4, 0}, {4, 4},  {-4, 4},  {-4, -4},
+                                 {8, -4}, {8, 8}, {-8, 8}, {-8, -8}, {12, -8}};
+  for (SplineFit fit : {SplineFit::ControlPoints, SplineFit::Smoothing}) {
+    const PathSmoother sm(settings_with(fit));
+    for (std::size_t a = 0; a < sm.attempts(); ++a) {
+      const SmoothedPath out = sm.smooth(spiral, a, kHeadingTurnPerChord);
+      REQUIRE(out.headings.size() == out.polyline.size());
+      CHECK(out.polyline.front() == spiral.front());
+      CHECK(out.polyline.back() == spiral.back());
+      for (std::size_t k = 1; k < out.polyline.size(); ++k) {
+        CHECK(std::abs(out.headings[k] - out.headings[k - 1]) < 3.14159265358979323846);
+        const Vec2 d = out.polyline[k] - out.polyline[k - 1];
+        if (d.norm() < 1e-9) continue;
+        const double mid = 0.5 * (out.headings[k] + out.headings[k - 1]);
+        const double off =
+            std::abs(std::remainder(std::atan2(d.y(), d.x()) - mid, 2.0 * 3.14159265358979323846));
+        CHECK(std::abs(out.headings[k] - out.headings[k - 1]) <= kHeadingTurnPerChord + 1e-12);
+        CHECK(off <= kHeadingTurnPerChord);
+      }
+      // Counter-clockwise twice round: the last heading is at least 3 pi above the first.
+      CHECK(out.headings.back() - out.headings.front() > 3.0 * 3.14159265358979323846);
+    }
+  }
+}

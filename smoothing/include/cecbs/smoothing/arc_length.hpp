@@ -64,4 +64,20 @@ class ArcLengthTable {
 std::vector<Vec2> resample_by_arc_length(const BSplineCurve& curve, double max_spacing,
                                          double max_deviation = std::numeric_limits<double>::infinity());
 
+// The samples of resample_by_arc_length with the curve parameter of each, for
+// callers that evaluate more at the samples (the tangent headings of shaped
+// agents). One more splitting rule: the mid-parameter point is also added while
+// the tangent direction turns by more than max_turn [rad] between consecutive
+// samples (or vanishes at one of them), so that the heading changes by at most
+// max_turn per chord wherever the recursion depth allows. With max_turn =
+// +infinity the points are those of resample_by_arc_length, bit for bit. Same
+// throws, and std::invalid_argument unless max_turn > 0.
+struct CurveSamples {
+  std::vector<Vec2> points;
+  std::vector<double> parameters;  // parameters[k]: curve.point(parameters[k]) == points[k]
+};
+CurveSamples sample_by_arc_length(const BSplineCurve& curve, double max_spacing,
+                                  double max_deviation = std::numeric_limits<double>::infinity(),
+                                  double max_turn = std::numeric_limits<double>::infinity());
+
 }  // namespace cecbs

@@ -29,6 +29,7 @@
 // chord error (about 1 / (20 samples_per_unit), see SmoothedPath) to these bounds.
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "cecbs/core/geometry.hpp"
@@ -38,6 +39,11 @@
 
 namespace cecbs {
 
+// The heading turn per chord used for bodies with a heading [rad] (~2.9 deg):
+// consecutive samples' headings differ by at most this much where the curve's
+// tangent is defined, so each chord's direction is close to its ends' headings.
+inline constexpr double kHeadingTurnPerChord = 0.05;
+
 struct SmoothedPath {
   // Samples of the curve equally spaced in arc length, consecutive points at
   // most h = 1 / samples_per_unit apart, with extra samples in turns so tight
@@ -46,6 +52,12 @@ struct SmoothedPath {
   // front() == raw.front() and back() == raw.back() exactly. A raw path of zero
   // length gives {raw.front(), raw.back()}.
   std::vector<Vec2> polyline;
+  // headings[k] [rad]: direction of the curve's tangent C'(u) at polyline[k]
+  // (a shaped agent's heading there), unwrapped: consecutive headings differ by
+  // less than pi, so linear interpolation between two of them turns the short
+  // way. Where C' vanishes (a cusp) the direction of the chord to the next
+  // sample is used (the previous one's at the end). Same size as polyline.
+  std::vector<double> headings;
   SplineData spline;  // the curve the polyline samples
 };
 
@@ -62,8 +74,11 @@ class PathSmoother {
   // dropped (keeping the exact end points). Throws std::invalid_argument for a
   // bad raw path, std::out_of_range if attempt >= attempts(). Deterministic.
   BSplineCurve curve(const std::vector<Vec2>& raw, std::size_t attempt) const;
-  // curve() resampled; same throws.
-  SmoothedPath smooth(const std::vector<Vec2>& raw, std::size_t attempt) const;
+  // curve() resampled; same throws. `max_turn` [rad, > 0] bounds the tangent's
+  // turn per chord (sample_by_arc_length; for bodies with a heading, whose
+  // heading follows the tangent); the default +infinity adds no samples.
+  SmoothedPath smooth(const std::vector<Vec2>& raw, std::size_t attempt,
+                      double max_turn = std::numeric_limits<double>::infinity()) const;
 
  private:
   SmoothingSettings settings_;
