@@ -21,6 +21,7 @@ option(CECBS_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(CECBS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(CecbsWarnings)
 
 # Never -march=native: libfcl.so is built for the baseline ISA, and mixing Eigen
@@ -43,6 +44,7 @@ add_subdirectory(smoothing)
 add_subdirectory(lowlevel)
 add_subdirectory(highlevel)
 add_subdirectory(tools)
+include(CecbsPackage)
 
 if(CECBS_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

@@ -1,6 +1,8 @@
 # cecbs_module(NAME SOURCES... DEPS ...): one library target per source folder.
 # Public headers live in <folder>/include/cecbs/<folder>/ so that an install puts
-# them under include/cecbs/.
+# them under include/cecbs/. Each library is installed and exported as
+# cecbs::<name>, the same name as its in-tree alias (CecbsPackage.cmake writes the
+# package config that imports them).
 # -Wno-restrict: GCC 12 reports false -Wrestrict positives inside libstdc++'s
 # std::string when it inlines assignments at -O2 (GCC bug 105329); they point
 # into char_traits.h, never at our code.
@@ -17,5 +19,15 @@ function(cecbs_module name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)
   target_link_libraries(cecbs_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  # Public headers need C++20 (std::span, defaulted operator==); consumers get it too.
+  target_compile_features(cecbs_${name} PUBLIC cxx_std_20)
+  set_target_properties(cecbs_${name} PROPERTIES EXPORT_NAME ${name})
   cecbs_warnings(cecbs_${name})
+  install(TARGETS cecbs_${name} EXPORT cecbsTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+    FILES_MATCHING PATTERN "*.hpp")
+  set_property(GLOBAL APPEND PROPERTY CECBS_MODULES cecbs_${name})
 endfunction()
