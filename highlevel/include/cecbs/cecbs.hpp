@@ -1,0 +1,57 @@
+#pragma once
+// cecbs as a library: the one header a program needs to plan with CE-CBS.
+// With the installed package: find_package(cecbs REQUIRED) and
+// target_link_libraries(app PRIVATE cecbs::cecbs) (README.md, "Use as a C++ library").
+//
+// What it gives, and where each part is documented:
+//  - a problem built in code (core/scenario.hpp): Scenario{map, agents}; Map{bounds,
+//    obstacles} of axis-aligned Rects; Agent{name, start, goal, body, speed} with
+//    body = Body::disk(radius) (core/body.hpp). check_scenario / find_scenario_problems
+//    (core/scenario_io.hpp) say what is wrong with it; load_scenario and
+//    scenario_to_yaml read and write the YAML form.
+//  - solving (highlevel/cecbs_solver.hpp): solve_cecbs(scenario, SolverSettings,
+//    TerminationCondition) -> SolveResult; the settings are plain structs with
+//    defaults (SolverSettings::high / low / smoothing), or settings_from_scenario for
+//    a `planner:` block (highlevel/settings_io.hpp). The stop condition
+//    (core/termination.hpp) is a time limit, a cancel flag, a predicate, or any_of them.
+//  - the plan (core/solution.hpp): Solution::status, and when Solved one AgentPlan per
+//    agent, in scenario order, whose Trajectory (core/trajectory.hpp) gives
+//    position_at(t) for any t >= 0 (before its start at the start, after its end
+//    parked at the goal). write_solution / read_solution (core/solution_io.hpp).
+//  - the yardstick (highlevel/lower_bound.hpp): lower_bound(scenario).sum, which no
+//    valid plan's sum_of_costs is below.
+//  - the independent check (collision/plan_validator.hpp): validate_plan(scenario,
+//    solution, settings.high.at_goal) re-checks a plan exactly, whoever made it;
+//    solve_cecbs's plans are meant to pass it, and a program should still check.
+//  - logging (core/logger.hpp): the library never prints; warnings and errors go to
+//    stderr unless set_log_sink / set_log_level say otherwise.
+//
+// Sketch (tools/examples/consumer/main.cpp is a complete program):
+//   cecbs::Scenario s;
+//   s.map.bounds = {cecbs::Vec2(0, 0), cecbs::Vec2(100, 100)};
+//   s.agents.push_back({.name = "a", .start = {10, 50}, .goal = {90, 50},
+//                       .body = cecbs::Body::disk(4), .speed = 1});
+//   cecbs::SolverSettings settings;
+//   const cecbs::SolveResult r =
+//       cecbs::solve_cecbs(s, settings, cecbs::TerminationCondition::time_limit(10));
+//   if (r.solution.status == cecbs::Status::Solved &&
+//       cecbs::validate_plan(s, r.solution, settings.high.at_goal).valid())
+//     use(r.solution.agents[0].trajectory.position_at(12.5));
+
+#include "cecbs/collision/conflict.hpp"
+#include "cecbs/collision/plan_validator.hpp"
+#include "cecbs/core/agent.hpp"
+#include "cecbs/core/body.hpp"
+#include "cecbs/core/errors.hpp"
+#include "cecbs/core/geometry.hpp"
+#include "cecbs/core/logger.hpp"
+#include "cecbs/core/scenario.hpp"
+#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/core/solution.hpp"
+#include "cecbs/core/solution_io.hpp"
+#include "cecbs/core/status.hpp"
+#include "cecbs/core/termination.hpp"
+#include "cecbs/core/trajectory.hpp"
+#include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/highlevel/settings_io.hpp"
