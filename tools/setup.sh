@@ -2,7 +2,9 @@
 # One-command set-up on a fresh Debian 12 machine (see README.md):
 #   bash tools/setup.sh demo   install, build, solve a bundled example (solution + SVG + HTML in out/)
 #   bash tools/setup.sh test   install, build, run the whole test suite
-# Other modes: deps (install only), build (install + build).
+# Other modes: deps (install only), build (install + build), example (install + build, then
+# `cmake --install` into a fresh temporary prefix, check the installed headers, and build and run
+# tools/examples/consumer against that prefix, as another project would use the library).
 # Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), JOBS (default nproc).
 set -euo pipefail
 mode=${1:-test}
@@ -32,6 +34,40 @@ build() {
   cmake --build "$build_dir" -j "$jobs"
 }
 
+# Every header under the installed include/ may include only installed cecbs headers, the
+# standard library, and the packages cecbsConfig.cmake finds (Eigen, FCL, yaml-cpp, CLI11,
+# nanoflann): a private src/ header or another package would break consumers.
+check_installed_headers() {
+  local inc=$1/include bad=0 file name
+  while IFS=$'\t' read -r file name; do
+    if [[ $name == \"*\" ]]; then
+      name=${name:1:-1}
+      [[ -f $inc/$name || -f $(dirname "$file")/$name ]] && continue
+    else
+      name=${name:1:-1}
+      [[ $name =~ ^[a-z_0-9]+$ || $name =~ ^(Eigen|fcl|yaml-cpp|CLI)/ || $name == nanoflann.hpp ]] && continue
+    fi
+    echo "installed header ${file#"$inc"/} includes $name, which the package does not provide" >&2
+    bad=1
+  done < <(find "$inc" -name '*.hpp' -exec awk '/^[ \t]*#[ \t]*include/ {
+             match($0, /[<"][^>"]*[>"]/); print FILENAME "\t" substr($0, RSTART, RLENGTH) }' {} +)
+  [ -f "$inc/cecbs/cecbs.hpp" ] || { echo "cecbs/cecbs.hpp is not installed" >&2; bad=1; }
+  return $bad
+}
+
+example() {
+  example_prefix=$(mktemp -d)
+  trap 'rm -rf "$example_prefix"' EXIT
+  local consumer_build="$build_dir/examples/consumer"
+  cmake --install "$build_dir" --prefix "$example_prefix"
+  check_installed_headers "$example_prefix"
+  rm -rf "$consumer_build"
+  cmake -S tools/examples/consumer -B "$consumer_build" -DCMAKE_BUILD_TYPE="$build_type" \
+        -DCMAKE_PREFIX_PATH="$example_prefix"
+  cmake --build "$consumer_build" -j "$jobs"
+  "$consumer_build/cecbs_consumer"
+}
+
 case "$mode" in
   deps) install_deps ;;
   build) install_deps; build ;;
@@ -47,5 +83,10 @@ case "$mode" in
     "$build_dir/bin/cecbs" solve data/star3.yaml -o out/star3_solution.yaml --svg out/star3.svg --html out/star3.html
     "$build_dir/bin/cecbs" validate data/star3.yaml out/star3_solution.yaml
     ;;
-  *) echo "usage: bash tools/setup.sh [demo|test|deps|build]" >&2; exit 2 ;;
+  example)
+    install_deps
+    build
+    example
+    ;;
+  *) echo "usage: bash tools/setup.sh [demo|test|deps|build|example]" >&2; exit 2 ;;
 esac

@@ -1,0 +1,74 @@
+// Uses cecbs from code, with no YAML: three disk robots cross a 100 x 100 room
+// around a square pillar. Solves under a time limit, prints where each robot is
+// at a few times, and re-checks the plan with the independent validator.
+// Exit status: 0 solved and valid, 1 not solved or not valid, 2 an error.
+//
+//   100 +------------------------+
+//       |           b1         c1|     a: (10, 50) -> (90, 50), r = 4, v = 1
+//       |                        |     b: (50, 10) -> (50, 90), r = 3, v = 1.5
+//       |        +------+        |     c: (12, 12) -> (88, 88), r = 5, v = 1
+//       | a0     |pillar|     a1 |     pillar: [40, 60] x [40, 60]
+//       |        +------+        |
+//       |                        |
+//       |c0         b0           |
+//     0 +------------------------+
+//       0                       100
+#include <cecbs/cecbs.hpp>
+#include <exception>
+#include <iostream>
+
+namespace {
+
+cecbs::Scenario crossing_scenario() {
+  using cecbs::Vec2;
+  cecbs::Scenario scenario;
+  scenario.map.bounds = {Vec2(0, 0), Vec2(100, 100)};
+  scenario.map.obstacles = {{Vec2(40, 40), Vec2(60, 60)}};
+  scenario.agents = {
+      {.name = "a", .start = {10, 50}, .goal = {90, 50}, .body = cecbs::Body::disk(4), .speed = 1.0},
+      {.name = "b", .start = {50, 10}, .goal = {50, 90}, .body = cecbs::Body::disk(3), .speed = 1.5},
+      {.name = "c", .start = {12, 12}, .goal = {88, 88}, .body = cecbs::Body::disk(5), .speed = 1.0},
+  };
+  return scenario;
+}
+
+}  // namespace
+
+int main() {
+  try {
+    const cecbs::Scenario scenario = crossing_scenario();
+    cecbs::check_scenario(scenario);  // throws, naming each problem, if the problem is malformed
+
+    cecbs::SolverSettings settings;  // every module's defaults
+    settings.high.seed = 7;          // same seed, same plan
+    const auto stop = cecbs::TerminationCondition::time_limit(30.0);
+    const cecbs::SolveResult result = cecbs::solve_cecbs(scenario, settings, stop);
+    const cecbs::Solution& plan = result.solution;
+    std::cout << "status: " << cecbs::to_string(plan.status) << '\n';
+    if (plan.status != cecbs::Status::Solved) {
+      std::cout << "not solved: " << plan.message << '\n';
+      return 1;
+    }
+
+    const cecbs::LowerBound bound = cecbs::lower_bound(scenario);
+    std::cout << "sum of costs " << plan.sum_of_costs << ", lower bound " << bound.sum << ", makespan "
+              << plan.makespan << ", high-level nodes " << result.stats.expanded << '\n';
+    for (const double frac : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      const double t = frac * plan.makespan;
+      std::cout << "t = " << t << ':';
+      for (const cecbs::AgentPlan& agent : plan.agents) {
+        const cecbs::Vec2 p = agent.trajectory.position_at(t);
+        std::cout << "  " << agent.name << " (" << p.x() << ", " << p.y() << ')';
+      }
+      std::cout << '\n';
+    }
+
+    const cecbs::ValidationReport report = cecbs::validate_plan(scenario, plan, settings.high.at_goal);
+    for (const cecbs::Violation& v : report.violations) std::cout << "violation: " << v.message << '\n';
+    std::cout << (report.valid() ? "valid" : "NOT VALID") << '\n';
+    return report.valid() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  }
+}
