@@ -6,7 +6,7 @@
 namespace cecbs {
 
 namespace {
-constexpr std::array<std::pair<Status, std::string_view>, 7> kNames{{
+constexpr std::array<std::pair<Status, std::string_view>, 8> kNames{{
     {Status::Solved, "solved"},
     {Status::Timeout, "timeout"},
     {Status::NodeLimit, "node_limit"},
@@ -14,6 +14,7 @@ constexpr std::array<std::pair<Status, std::string_view>, 7> kNames{{
     {Status::Cancelled, "cancelled"},
     {Status::InvalidInput, "invalid_input"},
     {Status::Error, "error"},
+    {Status::SolvedOnGrid, "solved_on_grid"},
 }};
 }  // namespace
 

@@ -157,3 +157,23 @@ TEST_CASE("batch: a killed batch resumes without duplicate or missing rows", "[b
   CHECK(keys.size() == 8);
   fs::remove_all(d);
 }
+
+TEST_CASE("batch: grid CBS rows name their algorithm - a CE-CBS batch will not resume into them", "[batch]") {
+  const fs::path d = fresh_dir("grid");
+  BatchSpec spec = small_batch(d, 1);
+  spec.inputs = {std::string(CECBS_SOURCE_DIR) + "/data/room4x4_2.yaml"};
+  spec.seeds = parse_seeds("1");
+  spec.overrides.algorithm = "grid-cbs";
+  const BatchSummary s = run_batch(spec, TerminationCondition());
+  CHECK(s.run == 1);
+  const auto rows = read_rows(d / "results.csv");
+  REQUIRE(rows.size() == 2);
+  REQUIRE(rows[0].back() == "algorithm");
+  CHECK(rows[1].back() == "grid-cbs");
+  CHECK((rows[1][2] == "solved" || rows[1][2] == "solved_on_grid"));
+  CHECK_FALSE(rows[1][3].empty());  // sum_of_costs is reported either way
+  spec.overrides.algorithm.reset();
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    Catch::Contains("holds grid-cbs runs; this batch runs cecbs: use another --csv"));
+  fs::remove_all(d);
+}

@@ -56,8 +56,10 @@ std::string fmt(double v) {
   return out.str();
 }
 
-std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std::string& file) {
-  const bool solved = sol.status == Status::Solved;
+std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std::string& file,
+                                 const std::string& algorithm) {
+  // A grid CBS plan with bodies in contact still has its costs (for comparison).
+  const bool solved = sol.status == Status::Solved || sol.status == Status::SolvedOnGrid;
   return {run.scenario,
           std::to_string(run.seed),
           std::string(to_string(sol.status)),
@@ -69,7 +71,8 @@ std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std:
           fmt(sol.counter("rrt_nodes").value_or(0.0)),
           fmt(sol.counter("lower_bound").value_or(0.0)),
           solved ? fmt(sol.counter("ratio").value_or(0.0)) : "",
-          file};
+          file,
+          algorithm};
 }
 
 // Appends whole lines to the CSV: one write(2) per line on an O_APPEND
@@ -105,7 +108,10 @@ class CsvAppender {
 
 // (scenario, seed) pairs already recorded in an existing CSV. A last line cut
 // short by a kill (no newline) is ignored, and the file is truncated before it.
-std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string& path) {
+// A CSV with other columns, or with rows of another algorithm, is refused:
+// resuming into it would mix runs that are not comparable.
+std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string& path,
+                                                              const std::string& algorithm) {
   std::set<std::pair<std::string, std::uint64_t>> done;
   if (!fs::exists(path)) return done;
   std::ifstream in(path, std::ios::binary);
@@ -119,12 +125,19 @@ std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string&
   std::istringstream lines(text);
   std::string line;
   bool header = true;
+  const std::size_t algorithm_col = batch_csv_columns().size() - 1;
   while (std::getline(lines, line)) {
+    const std::vector<std::string> fields = parse_csv_line(line);
     if (header) {
       header = false;
+      if (fields != batch_csv_columns())
+        throw std::invalid_argument("CSV '" + path + "' has other columns than this cecbs writes (header: " +
+                                    line + "); use a new --csv");
       continue;
     }
-    const std::vector<std::string> fields = parse_csv_line(line);
+    if (fields.size() > algorithm_col && fields[algorithm_col] != algorithm)
+      throw std::invalid_argument("CSV '" + path + "' holds " + fields[algorithm_col] +
+                                  " runs; this batch runs " + algorithm + ": use another --csv");
     if (fields.size() < 2) continue;
     try {
       done.insert({fields[0], std::stoull(fields[1])});
@@ -243,7 +256,8 @@ const std::vector<std::string>& batch_csv_columns() {
                                              "rrt_nodes",
                                              "lower_bound",
                                              "ratio",
-                                             "solution"};
+                                             "solution",
+                                             "algorithm"};
   return cols;
 }
 
@@ -265,7 +279,8 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
 
   BatchSummary summary;
   summary.total = mine.size();
-  const auto done = recorded_runs(csv_path);
+  const std::string algorithm = spec.overrides.algorithm.value_or("cecbs");
+  const auto done = recorded_runs(csv_path, algorithm);
   std::vector<Run> todo;
   for (const Run& r : mine) {
     if (done.count({r.scenario, r.seed}))
@@ -289,8 +304,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
       SettingOverrides o = spec.overrides;
       o.seed = run.seed;
       o.threads = 1;  // parallelism is across runs
-      const SolverSettings settings = resolve_settings(sc, o);
-      sol = solve_checked(sc, settings, stop).result.solution;
+      sol = solve_checked(sc, resolve_request(sc, o), stop).result.solution;
     } catch (const InputError& e) {
       sol.status = Status::InvalidInput;
       sol.message = e.what();
@@ -303,7 +317,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     if (sol.status == Status::Cancelled) return;  // in flight when interrupted: not recorded
     const std::string name = solution_name(run.scenario, run.seed);
     write_solution((fs::path(spec.out_dir) / name).string(), sol);
-    csv.append(csv_row(run, sol, name));
+    csv.append(csv_row(run, sol, name, algorithm));
     ++recorded;
     progress.done(sol.status == Status::Solved);
   };

@@ -1,6 +1,7 @@
 #include "cecbs/tools/checked_solve.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -23,6 +24,14 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o) {
   cmd.add_option("--at-goal", o.at_goal, "park | vanish")->check(CLI::IsMember({"park", "vanish"}));
   cmd.add_option("--threads", o.threads, "Threads for the two children of a node (1 or 2)")
       ->check(CLI::Range(1, 2));
+  cmd.add_option("--algorithm", o.algorithm, "cecbs (default) | grid-cbs (the discrete CBS baseline)")
+      ->check(CLI::IsMember({"cecbs", "grid-cbs"}));
+  cmd.add_option("--cell", o.cell, "grid-cbs: side of a grid cell (default 1)")->check(CLI::PositiveNumber);
+  cmd.add_flag("--inflate", o.inflate, "grid-cbs: inflate obstacles and bounds by each agent's radius");
+}
+
+std::string_view to_string(Algorithm a) {
+  return a == Algorithm::GridCbs ? "grid-cbs" : "cecbs";
 }
 
 SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides& o) {
@@ -44,28 +53,100 @@ SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides
   return s;
 }
 
+SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& o) {
+  SolveRequest request;
+  request.settings = resolve_settings(scenario, o);
+  request.algorithm = (o.algorithm && *o.algorithm == "grid-cbs") ? Algorithm::GridCbs : Algorithm::Cecbs;
+  if (request.algorithm == Algorithm::Cecbs) {
+    if (o.cell) throw std::invalid_argument("--cell applies only to --algorithm grid-cbs");
+    if (o.inflate) throw std::invalid_argument("--inflate applies only to --algorithm grid-cbs");
+    return request;
+  }
+  if (request.settings.high.at_goal == AtGoal::Vanish)
+    throw std::invalid_argument("grid-cbs plans park at their goals; --at-goal vanish is not supported");
+  if (o.cell) request.grid.cell = *o.cell;
+  request.grid.inflate = o.inflate;
+  request.grid.time_limit_s = request.settings.high.time_limit_s;
+  request.grid.node_limit = request.settings.high.node_limit;
+  request.grid.validate();
+  return request;
+}
+
+namespace {
+
+void add_lower_bound(const Scenario& scenario, Solution& sol) {
+  // The yardstick of every plan: the sum of each agent's shortest path around
+  // the inflated obstacles, other agents ignored (highlevel/lower_bound.hpp).
+  const double bound = lower_bound(scenario).sum;
+  sol.counters.emplace_back("lower_bound", bound);
+  const bool has_plan = sol.status == Status::Solved || sol.status == Status::SolvedOnGrid;
+  if (has_plan && bound > 0.0) sol.counters.emplace_back("ratio", sol.sum_of_costs / bound);
+}
+
+void mark_as_bug(CheckedSolve& out, const std::vector<Violation>& violations) {
+  Solution& sol = out.result.solution;
+  out.violations = violations;
+  std::ostringstream msg;
+  msg << "BUG: the planner's plan failed the independent validator (" << violations.size()
+      << " violation(s)); first: " << violations.front().message;
+  log(LogLevel::Error, msg.str());
+  for (const Violation& v : violations) log(LogLevel::Error, "  " + v.message);
+  sol.status = Status::Error;
+  sol.message = msg.str();
+}
+
+// True for the violations grid CBS does not rule out by construction.
+bool outside_grid_model(const Violation& v, bool inflate) {
+  if (v.kind == Violation::Kind::AgentOverlap) return true;
+  const bool obstacle = v.kind == Violation::Kind::ObstacleContact || v.kind == Violation::Kind::OutOfBounds;
+  return obstacle && !inflate;
+}
+
+void classify_grid_plan(CheckedSolve& out, const std::vector<Violation>& violations, bool inflate) {
+  for (const Violation& v : violations)
+    if (!outside_grid_model(v, inflate)) return mark_as_bug(out, violations);
+  Solution& sol = out.result.solution;
+  out.violations = violations;
+  const auto overlaps = std::count_if(violations.begin(), violations.end(), [](const Violation& v) {
+    return v.kind == Violation::Kind::AgentOverlap;
+  });
+  const auto contacts = static_cast<std::ptrdiff_t>(violations.size()) - overlaps;
+  sol.counters.emplace_back("body_overlaps", static_cast<double>(overlaps));
+  sol.counters.emplace_back("body_obstacle_contacts", static_cast<double>(contacts));
+  sol.status = Status::SolvedOnGrid;
+  std::ostringstream msg;
+  msg << "grid CBS plan is conflict-free on its grid, but not with the agents' bodies: the validator finds "
+      << overlaps << " overlap(s) of bodies and " << contacts
+      << " body contact(s) with obstacles or bounds; first: " << violations.front().message;
+  sol.message = msg.str();
+  log(LogLevel::Info, sol.message);
+}
+
+}  // namespace
+
+CheckedSolve solve_checked(const Scenario& scenario, const SolveRequest& request,
+                           const TerminationCondition& stop) {
+  if (request.algorithm == Algorithm::Cecbs) return solve_checked(scenario, request.settings, stop);
+  CheckedSolve out;
+  out.result = solve_grid_cbs(scenario, request.grid, stop);
+  Solution& sol = out.result.solution;
+  if (sol.status == Status::Solved) {
+    const ValidationReport report = validate_plan(scenario, sol, AtGoal::Park);
+    if (!report.valid()) classify_grid_plan(out, report.violations, request.grid.inflate);
+  }
+  add_lower_bound(scenario, sol);
+  return out;
+}
+
 CheckedSolve solve_checked(const Scenario& scenario, const SolverSettings& settings,
                            const TerminationCondition& stop) {
   CheckedSolve out;
   out.result = solve_cecbs(scenario, settings, stop);
   Solution& sol = out.result.solution;
-  // The yardstick of every plan: the sum of each agent's shortest path around
-  // the inflated obstacles, other agents ignored (highlevel/lower_bound.hpp).
-  const double bound = lower_bound(scenario).sum;
-  sol.counters.emplace_back("lower_bound", bound);
-  if (sol.status == Status::Solved && bound > 0.0)
-    sol.counters.emplace_back("ratio", sol.sum_of_costs / bound);
+  add_lower_bound(scenario, sol);
   if (sol.status != Status::Solved) return out;
   const ValidationReport report = validate_plan(scenario, sol, settings.high.at_goal);
-  if (report.valid()) return out;
-  out.violations = report.violations;
-  std::ostringstream msg;
-  msg << "BUG: the planner's plan failed the independent validator (" << report.violations.size()
-      << " violation(s)); first: " << report.violations.front().message;
-  log(LogLevel::Error, msg.str());
-  for (const Violation& v : report.violations) log(LogLevel::Error, "  " + v.message);
-  sol.status = Status::Error;
-  sol.message = msg.str();
+  if (!report.valid()) mark_as_bug(out, report.violations);
   return out;
 }
 

@@ -49,7 +49,7 @@ void write_pictures(const SolveOptions& opt, const Scenario& sc, const CheckedSo
 
 void print_summary(const Solution& sol, const HighLevelStats& st) {
   std::cerr << "status: " << to_string(sol.status);
-  if (sol.status == Status::Solved)
+  if (sol.status == Status::Solved || sol.status == Status::SolvedOnGrid)
     std::cerr << ", sum_of_costs " << sol.sum_of_costs << ", makespan " << sol.makespan;
   std::cerr << ", runtime " << sol.runtime_s << " s, high-level expanded " << st.expanded
             << ", low-level calls " << st.low_level_calls << '\n';
@@ -58,10 +58,10 @@ void print_summary(const Solution& sol, const HighLevelStats& st) {
 
 int run_solve(SolveOptions& opt) {
   Scenario scenario;
-  SolverSettings settings;
+  SolveRequest request;
   try {
     scenario = load_scenario(opt.scenario);
-    settings = resolve_settings(scenario, opt.overrides);
+    request = resolve_request(scenario, opt.overrides);
   } catch (const InputError& e) {
     write_invalid_input(opt, e.what());
     return 2;
@@ -70,7 +70,7 @@ int run_solve(SolveOptions& opt) {
     return 2;
   }
   const TerminationCondition stop = TerminationCondition::cancel_flag(install_interrupt_flag());
-  const CheckedSolve run = solve_checked(scenario, settings, stop);
+  const CheckedSolve run = solve_checked(scenario, request, stop);
   if (!opt.output.empty()) write_solution(opt.output, run.result.solution);
   write_pictures(opt, scenario, run);
   if (!opt.quiet) print_summary(run.result.solution, run.result.stats);
@@ -80,7 +80,7 @@ int run_solve(SolveOptions& opt) {
 
 Command add_solve_command(CLI::App& app) {
   auto opt = std::make_shared<SolveOptions>();
-  CLI::App* sub = app.add_subcommand("solve", "Solve a scenario with CE-CBS");
+  CLI::App* sub = app.add_subcommand("solve", "Solve a scenario with CE-CBS (or the grid CBS baseline)");
   sub->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   sub->add_option("-o,--output", opt->output, "Write the solution YAML here");
   sub->add_option("--svg", opt->svg, "Write a picture of the plan (SVG)");

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cecbs/collision/plan_validator.hpp"
@@ -13,6 +14,7 @@
 #include "cecbs/core/solution.hpp"
 #include "cecbs/core/termination.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/grid_cbs.hpp"
 
 namespace CLI {
 class App;
@@ -32,15 +34,34 @@ struct SettingOverrides {
   std::optional<std::string> at_goal;  // park | vanish
   std::optional<int> threads;
   bool keep_tree = false;
+  std::optional<std::string> algorithm;  // cecbs | grid-cbs
+  std::optional<double> cell;            // grid-cbs only
+  bool inflate = false;                  // grid-cbs only
+};
+
+enum class Algorithm { Cecbs, GridCbs };
+std::string_view to_string(Algorithm a);  // "cecbs", "grid-cbs"
+
+// What one run solves with: the algorithm and its settings. For grid CBS the
+// time and node limits come from the same planner settings as for CE-CBS
+// (planner.time_limit, planner.node_limit and their flags).
+struct SolveRequest {
+  Algorithm algorithm = Algorithm::Cecbs;
+  SolverSettings settings;  // CE-CBS settings (also the source of at_goal for validation)
+  GridCbsSettings grid;     // used when algorithm == GridCbs
 };
 
 // Registers --seed, --time-limit, --node-limit, --eta-max, --eta-min, --min-angle,
-// --fit, --at-goal, --threads on `cmd`.
+// --fit, --at-goal, --threads, --algorithm, --cell, --inflate on `cmd`.
 void add_setting_overrides(CLI::App& cmd, SettingOverrides& overrides);
 
 // The scenario's planner settings with the overrides applied. Throws InputError
 // for bad `planner:` entries and std::invalid_argument for bad values.
 SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides& overrides);
+// As resolve_settings, plus the algorithm. Throws std::invalid_argument for
+// --cell or --inflate without --algorithm grid-cbs (they would be ignored), and
+// for grid-cbs with AtGoal::Vanish (grid CBS plans park at goals).
+SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& overrides);
 
 struct CheckedSolve {
   SolveResult result;                 // result.solution.status is Error if validation failed
@@ -50,6 +71,15 @@ struct CheckedSolve {
 // Solves and, when the planner reports Solved, validates the plan exactly; a
 // plan that fails is logged as an error and its status becomes Error.
 CheckedSolve solve_checked(const Scenario& scenario, const SolverSettings& settings,
+                           const TerminationCondition& stop);
+// As above with either algorithm. A grid CBS plan that the validator finds
+// valid stays Solved. One whose only violations are those its model leaves out
+// (bodies overlapping each other; without `inflate` also bodies touching
+// obstacles or leaving the bounds) becomes SolvedOnGrid, with the counters
+// `body_overlaps` and `body_obstacle_contacts` and the first violation in the
+// message; any other violation (schedule, start, goal, speed, cost, or a
+// contact its model excludes) is a bug: Error, as for CE-CBS.
+CheckedSolve solve_checked(const Scenario& scenario, const SolveRequest& request,
                            const TerminationCondition& stop);
 
 }  // namespace cecbs::tools
