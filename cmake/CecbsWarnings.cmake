@@ -17,7 +17,7 @@ function(cecbs_module name)
   add_library(cecbs::${name} ALIAS cecbs_${name})
   target_include_directories(cecbs_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:include>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(cecbs_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   # Public headers need C++20 (std::span, defaulted operator==); consumers get it too.
   target_compile_features(cecbs_${name} PUBLIC cxx_std_20)
