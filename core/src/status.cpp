@@ -6,7 +6,7 @@
 namespace cecbs {
 
 namespace {
-constexpr std::array<std::pair<Status, std::string_view>, 8> kNames{{
+constexpr std::array<std::pair<Status, std::string_view>, 9> kNames{{
     {Status::Solved, "solved"},
     {Status::Timeout, "timeout"},
     {Status::NodeLimit, "node_limit"},
@@ -15,6 +15,7 @@ constexpr std::array<std::pair<Status, std::string_view>, 8> kNames{{
     {Status::InvalidInput, "invalid_input"},
     {Status::Error, "error"},
     {Status::SolvedOnGrid, "solved_on_grid"},
+    {Status::Failed, "failed"},
 }};
 }  // namespace
 

@@ -27,8 +27,9 @@ Status read_status(const YamlContext& ctx, const MapView& top) {
   const std::string text = yaml_io::read_text(ctx, node, "status");
   if (const auto status = status_from_string(text)) return *status;
   std::vector<std::string> names;
-  for (const Status s : {Status::Solved, Status::Timeout, Status::NodeLimit, Status::Infeasible,
-                         Status::Cancelled, Status::InvalidInput, Status::Error, Status::SolvedOnGrid})
+  for (const Status s :
+       {Status::Solved, Status::Timeout, Status::NodeLimit, Status::Infeasible, Status::Cancelled,
+        Status::InvalidInput, Status::Error, Status::SolvedOnGrid, Status::Failed})
     names.emplace_back(to_string(s));
   std::string message = "unknown status '" + text + "'";
   if (const auto near = suggest_nearest(text, names)) {

@@ -101,14 +101,15 @@ std::optional<HighLevelSearch::Open> HighLevelSearch::plan_root(SearchOutcome& f
   }
   batch_wall_s_ += seconds_since(t0);
   for (const Replan& r : results) account(r);
-  // A definitive failure of one agent alone outranks a stop: it will not change with more time.
+  // One agent failing alone outranks a stop: more time would not change it (the
+  // low level has used its replans down to eta_min). Not a proof: Failed.
   for (int k = 0; k < n; ++k) {
     if (results[static_cast<std::size_t>(k)].status != Status::Infeasible) continue;
     std::ostringstream msg;
     msg << "agent '" << scenario_->agents[static_cast<std::size_t>(k)].name
         << "' has no path on its own: the low level failed at eta_min = " << settings_->low.eta_min
         << " after " << settings_->low.max_replans << " replans";
-    failure = {Status::Infeasible, msg.str(), nullptr};
+    failure = {Status::Failed, msg.str(), nullptr};
     return std::nullopt;
   }
   for (const Replan& r : results) {
@@ -237,7 +238,7 @@ SearchOutcome HighLevelSearch::run() {
   // Not a proof: the low level gave up within its own limits on every branch.
   msg << "every branch of the constraint tree ended in a failed replan (" << stats_->dropped_children
       << " children dropped within the low level's limits)";
-  return {Status::Infeasible, msg.str(), nullptr};
+  return {Status::Failed, msg.str(), nullptr};
 }
 
 }  // namespace cecbs

@@ -236,7 +236,7 @@ TEST_CASE("rejected solutions: file, syntax, status, unknown keys", "[solution_i
   CHECK(
       read_error("status: done\n") ==
       "p.yaml:1:9: status: unknown status 'done' (expected one of: solved, timeout, node_limit, infeasible, "
-      "cancelled, invalid_input, error, solved_on_grid)");
+      "cancelled, invalid_input, error, solved_on_grid, failed)");
   CHECK(read_error("status: solved\nschedul: {}\n") ==
         "p.yaml:2:1: schedul: unknown key 'schedul' (did you mean 'schedule'?)");
   CHECK(read_error("status: solved\nschedule:\n  a0:\n    - {x: 1, y: 2, z: 3}\n") ==

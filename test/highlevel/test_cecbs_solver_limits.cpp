@@ -75,7 +75,7 @@ TEST_CASE("CE-CBS limits: an unreachable goal is infeasible before any search", 
 //      | S    ..    G |  gap y in [25.65, 35.55]
 //      |      ##      |
 //    0 +------##------+ 120
-TEST_CASE("CE-CBS limits: a root plan that fails definitively makes the scenario infeasible",
+TEST_CASE("CE-CBS limits: a root plan that fails within the low level's budgets is failed, not infeasible",
           "[solver][limits]") {
   Scenario s;
   s.map.bounds = {Vec2(0, 0), Vec2(120, 60)};
@@ -87,7 +87,7 @@ TEST_CASE("CE-CBS limits: a root plan that fails definitively makes the scenario
   settings.low.eta_min = 200;
   settings.low.max_replans = 2;
   const SolveResult r = solve_cecbs(s, settings);
-  CHECK(r.solution.status == Status::Infeasible);
+  CHECK(r.solution.status == Status::Failed);
   CHECK(r.solution.message ==
         "agent 'a0' has no path on its own: the low level failed at eta_min = 200 after 2 replans");
   CHECK(r.stats.low_level_calls == 1);

@@ -86,7 +86,7 @@ TEST_CASE("bundled 4 x 4 rooms under grid CBS: solved or solved on the grid, nev
       INFO(name << (inflate ? " inflated" : ""));
       const CheckedSolve run = solve_checked(sc, grid_request(sc, inflate), TerminationCondition());
       const Status s = run.result.solution.status;
-      CHECK((s == Status::Solved || s == Status::SolvedOnGrid || s == Status::Infeasible));
+      CHECK((s == Status::Solved || s == Status::SolvedOnGrid));
       if (s == Status::Solved) CHECK(validate_plan(sc, run.result.solution).valid());
       if (s == Status::SolvedOnGrid && inflate)
         for (const Violation& v : run.violations) CHECK(v.kind == Violation::Kind::AgentOverlap);

@@ -8,9 +8,9 @@
 //
 // Outcomes (Solution::status): Solved; Infeasible when an agent's goal is
 // certainly unreachable in the static map (reachability.hpp, before any
-// planning), when an agent alone has no path within the low level's limits, or
-// when every branch of the tree failed within those limits (the last two are
-// not proofs: the low level is a sampling planner); Timeout, NodeLimit and
+// planning: a proof); Failed when an agent alone has no path within the low
+// level's limits, or when every branch of the tree failed within those limits
+// (not proofs: the low level is a sampling planner); Timeout, NodeLimit and
 // Cancelled when the termination condition fired first. Solution::agents holds
 // the plans only when solved; message says why not.
 //
