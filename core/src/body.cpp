@@ -1,9 +1,100 @@
 #include "cecbs/core/body.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <sstream>
+#include <utility>
 
 namespace cecbs {
+
+namespace {
+
+// Relative collinearity threshold of Body::polygon (see body.hpp).
+constexpr double kCollinear = 1e-12;
+// Vertices of the disk outline (Body::outline).
+constexpr int kDiskOutlineSides = 32;
+
+[[noreturn]] void polygon_error(const std::string& what) {
+  throw std::invalid_argument("Body::polygon: " + what);
+}
+
+std::string show(const Vec2& p) {
+  std::ostringstream out;
+  out << "(" << p.x() << ", " << p.y() << ")";
+  return out.str();
+}
+
+// The checks of Body::polygon, in the order of its contract.
+void check_polygon(const std::vector<Vec2>& v) {
+  const std::size_t n = v.size();
+  if (n < 3) polygon_error("needs at least 3 vertices (got " + std::to_string(n) + ")");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!v[i].allFinite()) polygon_error("vertex " + std::to_string(i) + " " + show(v[i]) + " is not finite");
+  for (std::size_t i = 0; i < n; ++i)
+    if (v[i] == v[(i + 1) % n])
+      polygon_error("vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
+                    " coincide at " + show(v[i]));
+  // Turn at vertex i: from edge (i-1 -> i) to edge (i -> i+1).
+  int left = 0;
+  int right = 0;
+  double turning = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e_prev = v[i] - v[(i + n - 1) % n];
+    const Vec2 e_next = v[(i + 1) % n] - v[i];
+    const double c = cross(e_prev, e_next);
+    if (std::abs(c) <= kCollinear * e_prev.norm() * e_next.norm())
+      polygon_error("vertex " + std::to_string(i) + " " + show(v[i]) + " is collinear with its neighbours");
+    (c > 0.0 ? left : right) += 1;
+    turning += std::atan2(c, e_prev.dot(e_next));
+  }
+  if (left == 0) polygon_error("vertices are in clockwise order (expected counter-clockwise)");
+  if (right > 0) {
+    // Name the first vertex that turns against the majority.
+    for (std::size_t i = 0; i < n; ++i) {
+      const double c = cross(v[i] - v[(i + n - 1) % n], v[(i + 1) % n] - v[i]);
+      if ((c < 0.0) == (left >= right))
+        polygon_error("not convex at vertex " + std::to_string(i) + " " + show(v[i]));
+    }
+  }
+  // All turns left: a simple convex outline turns exactly 2 pi, a star that
+  // winds k times turns 2 pi k.
+  if (turning > 3.0 * std::numbers::pi)
+    polygon_error("the outline intersects itself (it winds " +
+                  std::to_string(static_cast<int>(std::lround(turning / (2.0 * std::numbers::pi)))) +
+                  " times around)");
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e = v[(i + 1) % n] - v[i];
+    if (cross(e, -v[i]) <= 0.0)
+      polygon_error(
+          "the reference point (0, 0) is not strictly inside: it is on or outside the edge from vertex " +
+          std::to_string(i) + " to vertex " + std::to_string((i + 1) % n));
+  }
+}
+
+double farthest_vertex(const std::vector<Vec2>& v) {
+  double r = 0.0;
+  for (const Vec2& p : v) r = std::max(r, p.norm());
+  return r;
+}
+
+// Distance from (0, 0) to the nearest edge line (0 is inside every edge).
+double nearest_edge_line(const std::vector<Vec2>& v) {
+  double r = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 e = v[(i + 1) % v.size()] - v[i];
+    r = std::min(r, cross(e, -v[i]) / e.norm());
+  }
+  return r;
+}
+
+Vec2 outward_normal(const Vec2& a, const Vec2& b) {
+  const Vec2 e = (b - a).normalized();
+  return Vec2(e.y(), -e.x());  // right of a counter-clockwise edge
+}
+
+}  // namespace
 
 Body Body::disk(double radius) {
   if (!std::isfinite(radius) || radius <= 0.0) {
@@ -11,12 +102,38 @@ Body Body::disk(double radius) {
     msg << "Body::disk: radius must be finite and > 0 (got " << radius << ")";
     throw std::invalid_argument(msg.str());
   }
-  return Body(Kind::Disk, radius);
+  return Body(Kind::Disk, radius, radius, {});
+}
+
+Body Body::box(double length, double width) {
+  for (const auto& [name, value] : {std::pair{"length", length}, std::pair{"width", width}}) {
+    if (!std::isfinite(value) || value <= 0.0) {
+      std::ostringstream msg;
+      msg << "Body::box: " << name << " must be finite and > 0 (got " << value << ")";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+  const double hl = 0.5 * length;
+  const double hw = 0.5 * width;
+  return polygon({Vec2(hl, -hw), Vec2(hl, hw), Vec2(-hl, hw), Vec2(-hl, -hw)});
+}
+
+Body Body::polygon(std::vector<Vec2> vertices) {
+  check_polygon(vertices);
+  const double r_bound = farthest_vertex(vertices);
+  const double r_in = nearest_edge_line(vertices);
+  return Body(Kind::Polygon, r_bound, r_in, std::move(vertices));
 }
 
 double Body::radius() const {
-  if (kind_ != Kind::Disk) throw std::logic_error("Body::radius: body is not a disk");
+  if (kind_ != Kind::Disk) throw std::logic_error("Body::radius: body is not a disk (" + describe() + ")");
   return bounding_radius_;
+}
+
+const std::vector<Vec2>& Body::vertices() const {
+  if (kind_ != Kind::Polygon)
+    throw std::logic_error("Body::vertices: body is not a polygon (" + describe() + ")");
+  return vertices_;
 }
 
 Body Body::inflated(double margin) const {
@@ -25,12 +142,51 @@ Body Body::inflated(double margin) const {
     msg << "Body::inflated: margin must be finite and >= 0 (got " << margin << ")";
     throw std::invalid_argument(msg.str());
   }
-  return Body(kind_, bounding_radius_ + margin);
+  if (margin == 0.0) return *this;
+  if (kind_ == Kind::Disk) return disk(bounding_radius_ + margin);
+  // Vertex i moves to the meeting point of the two offset edge lines through
+  // it: v + m (n_prev + n_next) / (1 + n_prev . n_next), which satisfies
+  // (x - v) . n = m for both normals. Convexity keeps 1 + n.n > 0.
+  const std::size_t n = vertices_.size();
+  std::vector<Vec2> grown(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 n_prev = outward_normal(vertices_[(i + n - 1) % n], vertices_[i]);
+    const Vec2 n_next = outward_normal(vertices_[i], vertices_[(i + 1) % n]);
+    grown[i] = vertices_[i] + margin * (n_prev + n_next) / (1.0 + n_prev.dot(n_next));
+  }
+  return polygon(std::move(grown));
+}
+
+std::vector<Vec2> Body::outline(const Vec2& p, double theta) const {
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
+  std::vector<Vec2> out;
+  if (kind_ == Kind::Polygon) {
+    out.reserve(vertices_.size());
+    for (const Vec2& v : vertices_)
+      out.emplace_back(p.x() + c * v.x() - s * v.y(), p.y() + s * v.x() + c * v.y());
+    return out;
+  }
+  // A regular polygon whose edge midpoints lie on the circle: its vertices sit
+  // at r / cos(pi / N).
+  const double step = 2.0 * std::numbers::pi / kDiskOutlineSides;
+  const double r = bounding_radius_ / std::cos(0.5 * step);
+  out.reserve(kDiskOutlineSides);
+  for (int k = 0; k < kDiskOutlineSides; ++k) {
+    const double a = theta + step * k;
+    out.emplace_back(p.x() + r * std::cos(a), p.y() + r * std::sin(a));
+  }
+  return out;
 }
 
 std::string Body::describe() const {
   std::ostringstream out;
-  out << "disk(r=" << bounding_radius_ << ")";
+  if (kind_ == Kind::Disk) {
+    out << "disk(r=" << bounding_radius_ << ")";
+  } else {
+    out << "polygon(" << vertices_.size() << " vertices, r_bound=" << bounding_radius_
+        << ", r_in=" << inscribed_radius_ << ")";
+  }
   return out.str();
 }
 

@@ -18,14 +18,10 @@ namespace {
 constexpr double kHalfPi = std::numbers::pi / 2.0;
 constexpr double kAngleTol = 1e-12;  // a tangent point this close to a free piece is on it
 
-double cross2(const Vec2& u, const Vec2& v) {
-  return u.x() * v.y() - u.y() * v.x();
-}
-
 }  // namespace
 
 int wrap_dir(const Vec2& d, const Vec2& c, const Vec2& p) {
-  return cross2(d, c - p) > 0.0 ? 1 : -1;
+  return cross(d, c - p) > 0.0 ? 1 : -1;
 }
 
 bool in_quarter(int q, const Vec2& u) {

@@ -19,10 +19,6 @@ double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
 }
 
 namespace {
-double cross(const Vec2& u, const Vec2& v) {
-  return u.x() * v.y() - u.y() * v.x();
-}
-
 bool segments_intersect(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
   const Vec2 r = a1 - a0;
   const Vec2 s = b1 - b0;

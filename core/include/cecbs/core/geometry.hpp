@@ -25,6 +25,12 @@ struct Rect {
   double distance(const Vec2& p) const { return (p - clamp(p)).norm(); }
 };
 
+// z component of the 3D cross product (u, 0) x (v, 0): > 0 when v lies
+// counter-clockwise of u.
+inline double cross(const Vec2& u, const Vec2& v) {
+  return u.x() * v.y() - u.y() * v.x();
+}
+
 // Closest point to p on segment [a, b] (a == b allowed).
 Vec2 closest_point_on_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 
