@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -39,17 +40,33 @@ std::size_t Trajectory::segment_at(double t) const {
   return hi - 1;
 }
 
+namespace {
+
+// One field of the trajectory at time t: the first point's value up to its
+// time, the last point's from its time on, linear on segment k in between (the
+// later point's value on a zero-duration segment).
+template <class T>
+T value_at(const std::vector<TimedPoint>& pts, std::size_t k, double t, T TimedPoint::*field) {
+  if (t <= pts.front().t) return pts.front().*field;
+  if (t >= pts.back().t) return pts.back().*field;
+  const TimedPoint& a = pts[k];
+  const TimedPoint& b = pts[k + 1];
+  const double dt = b.t - a.t;
+  if (dt <= 0.0) return b.*field;
+  const double u = std::clamp((t - a.t) / dt, 0.0, 1.0);
+  return T(a.*field + u * (b.*field - a.*field));
+}
+
+}  // namespace
+
 Vec2 Trajectory::position_at(double t) const {
   if (points_.empty()) throw std::logic_error("Trajectory::position_at: empty trajectory");
-  if (t <= points_.front().t) return points_.front().p;
-  if (t >= points_.back().t) return points_.back().p;
-  const std::size_t k = segment_at(t);
-  const TimedPoint& a = points_[k];
-  const TimedPoint& b = points_[k + 1];
-  const double dt = b.t - a.t;
-  if (dt <= 0.0) return b.p;
-  const double u = std::clamp((t - a.t) / dt, 0.0, 1.0);
-  return a.p + u * (b.p - a.p);
+  return value_at(points_, segment_at(t), t, &TimedPoint::p);
+}
+
+double Trajectory::heading_at(double t) const {
+  if (points_.empty()) throw std::logic_error("Trajectory::heading_at: empty trajectory");
+  return value_at(points_, segment_at(t), t, &TimedPoint::theta);
 }
 
 double Trajectory::length() const {
@@ -73,7 +90,8 @@ std::optional<std::string> Trajectory::check() const {
   // planner and the validator see.
   for (std::size_t k = 0; k < points_.size(); ++k) {
     const TimedPoint& q = points_[k];
-    if (!std::isfinite(q.p.x()) || !std::isfinite(q.p.y()) || !std::isfinite(q.t)) {
+    if (!std::isfinite(q.p.x()) || !std::isfinite(q.p.y()) || !std::isfinite(q.t) ||
+        !std::isfinite(q.theta)) {
       std::ostringstream msg;
       msg << "point " << k << " is not finite";
       return msg.str();
@@ -88,6 +106,12 @@ std::optional<std::string> Trajectory::check() const {
     if (q.t == prev.t && q.p != prev.p) {
       std::ostringstream msg;
       msg << "point " << k << " jumps " << (q.p - prev.p).norm() << " in zero time at t=" << q.t;
+      return msg.str();
+    }
+    if (!(std::abs(q.theta - prev.theta) < std::numbers::pi)) {
+      std::ostringstream msg;
+      msg << "heading turns by " << q.theta - prev.theta << " rad (not less than pi) at point " << k
+          << " (theta must be unwrapped)";
       return msg.str();
     }
   }

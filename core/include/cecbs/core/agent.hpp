@@ -7,6 +7,12 @@
 
 namespace cecbs {
 
+// How a non-disk body is oriented along its path. Tangent: the body x axis
+// follows the direction of motion (the trajectory's theta is that direction);
+// Fixed: the body never turns, every theta equals Agent::theta. Disks look the
+// same at every heading, so both are ignored for them.
+enum class HeadingMode { Tangent, Fixed };
+
 // One robot: it moves at constant `speed` (length units per time unit, > 0) from
 // `start` to `goal` along a curve, never waiting, and parks at the goal afterwards.
 struct Agent {
@@ -15,8 +21,13 @@ struct Agent {
   Vec2 goal{0.0, 0.0};
   Body body = Body::disk(1.0);
   double speed = 1.0;
+  HeadingMode heading = HeadingMode::Tangent;  // ignored for disks
+  double theta = 0.0;                          // [rad] body heading when heading == Fixed
 
+  // Radius of the body's bounding circle (the disk's radius for disks).
   double radius() const { return body.bounding_radius(); }
+  // Whether the orientation matters: only for non-disk bodies.
+  bool has_heading() const { return !body.is_disk(); }
 };
 
 }  // namespace cecbs

@@ -1,11 +1,18 @@
 #pragma once
-// A timed trajectory: a piecewise-linear polyline of (x, y, t) points with
-// non-decreasing t. Semantics at any time t:
+// A timed trajectory: a piecewise-linear polyline of (x, y, t, theta) points with
+// non-decreasing t. Semantics at any time t (for the position and the heading):
 //   t <= t_first            -> the first point (the agent waits at its start before it sets off)
 //   t_first < t < t_last    -> linear interpolation on the segment containing t
 //   t >= t_last             -> the last point (the agent parks there for ever)
 // Consecutive points with equal time are allowed only at equal positions
 // (a teleport is not a motion); `check()` reports the first problem.
+//
+// theta [rad] is the body's heading (its x axis, counter-clockwise from the world
+// x axis), meaningful only for agents with a heading (Agent::has_heading; disks
+// ignore it and leave it 0). It is unwrapped: consecutive thetas differ by less
+// than pi, and between two points the heading is the linear interpolation of
+// theirs, as the position is (so a segment turns the body by theta_b - theta_a,
+// the short way round).
 
 #include <optional>
 #include <string>
@@ -18,6 +25,7 @@ namespace cecbs {
 struct TimedPoint {
   Vec2 p{0.0, 0.0};
   double t = 0.0;
+  double theta = 0.0;  // [rad], see above
 };
 
 class Trajectory {
@@ -41,6 +49,8 @@ class Trajectory {
   double end_time() const { return points_.back().t; }
   // Position at time t under the rules above. Requires a non-empty trajectory.
   Vec2 position_at(double t) const;
+  // Heading at time t, the same rules (clamped at both ends, linear between).
+  double heading_at(double t) const;
   // Index k of the segment [k, k+1] that contains t (clamped to [0, size-2]);
   // 0 for trajectories of one point.
   std::size_t segment_at(double t) const;
@@ -50,7 +60,10 @@ class Trajectory {
   double length_until(double t) const;
 
   // Empty optional if the points are well formed (finite, t non-decreasing, no
-  // jump in zero time); otherwise a description of the first offending point.
+  // jump in zero time, consecutive thetas less than pi apart); otherwise a
+  // description of the first offending point. A turn in zero time (equal t,
+  // different theta) is allowed here: whether the body may turn in place is
+  // the validator's rule, not the format's.
   std::optional<std::string> check() const;
 
  private:
