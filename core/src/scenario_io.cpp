@@ -3,10 +3,13 @@
 // reader is yaml_scenario_reader.cpp.
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 
+#include "cecbs/core/convex_polygon.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "yaml_util_internal.hpp"
 
@@ -32,7 +35,47 @@ std::string agent_field(std::size_t i, const char* leaf = nullptr) {
 }
 
 std::string body_text(const Agent& a) {
-  return "body (r=" + format_number(a.radius()) + ")";
+  if (a.body.is_disk()) return "body (r=" + format_number(a.radius()) + ")";
+  return "body (" + a.body.describe() + ")";
+}
+
+// The region an agent's body may occupy at its start or goal: the outline at
+// the fixed heading, or, when the planner picks the heading (disks, tangent
+// headings), the bounding disk, so that every heading is free there.
+struct Footprint {
+  Vec2 centre;
+  double r = 0.0;             // the disk's radius, when `outline` is empty
+  std::vector<Vec2> outline;  // the body at its fixed heading
+};
+
+Footprint footprint(const Agent& a, const Vec2& p) {
+  if (a.has_heading() && a.heading == HeadingMode::Fixed) return {p, 0.0, a.body.outline(p, a.theta)};
+  return {p, a.radius(), {}};
+}
+
+// Whether the footprint leaves the bounds (touching a side from inside is in).
+bool leaves(const Footprint& f, const Rect& b) {
+  if (f.outline.empty())
+    return f.centre.x() - b.min.x() < f.r || b.max.x() - f.centre.x() < f.r ||
+           f.centre.y() - b.min.y() < f.r || b.max.y() - f.centre.y() < f.r;
+  for (const Vec2& v : f.outline)
+    if (v.x() < b.min.x() || v.x() > b.max.x() || v.y() < b.min.y() || v.y() > b.max.y()) return true;
+  return false;
+}
+
+// Obstacles are closed and touching counts.
+bool touches(const Footprint& f, const Rect& o) {
+  if (f.outline.empty()) return o.distance(f.centre) <= f.r;
+  return convex_distance(f.outline, rect_polygon(o)) == 0.0;
+}
+
+// The least distance between two footprints (0 when they touch or overlap);
+// negative when both are disks and overlap (centre distance - r_i - r_j).
+double gap(const Footprint& f, const Footprint& g) {
+  if (f.outline.empty() && g.outline.empty()) return (f.centre - g.centre).norm() - f.r - g.r;
+  if (f.outline.empty()) return std::max(0.0, convex_point_distance(g.outline, f.centre) - f.r);
+  if (g.outline.empty()) return std::max(0.0, convex_point_distance(f.outline, g.centre) - g.r);
+  return convex_distance(f.outline, g.outline);
 }
 
 void check_map(const Map& map, std::vector<ScenarioProblem>& out) {
@@ -70,17 +113,16 @@ void check_endpoint(const Scenario& s, std::size_t i, const Vec2& p, const char*
     return;
   }
   const Rect& b = s.map.bounds;
-  const double r = a.radius();
-  // The body must stay inside: a centre closer than r to a side is out
+  const Footprint f = footprint(a, p);
+  // The body must stay inside: a disk centre closer than r to a side is out
   // (exactly r, touching the boundary from inside, is allowed).
-  if (bounds_usable(b) &&
-      (p.x() - b.min.x() < r || b.max.x() - p.x() < r || p.y() - b.min.y() < r || b.max.y() - p.y() < r))
+  if (bounds_usable(b) && leaves(f, b))
     out.push_back(
         {field, body_text(a) + " at " + format_point(p) + " leaves the bounds " + format_rect(b), agent});
   for (std::size_t k = 0; k < s.map.obstacles.size(); ++k) {
     const Rect& o = s.map.obstacles[k];
     // Obstacles are closed: a body at distance exactly r touches it, which counts.
-    if (o.min.allFinite() && o.max.allFinite() && o.distance(p) <= r)
+    if (o.min.allFinite() && o.max.allFinite() && touches(f, o))
       out.push_back({field,
                      body_text(a) + " at " + format_point(p) + " touches or overlaps map.obstacles[" +
                          std::to_string(k) + "] " + format_rect(o),
@@ -99,20 +141,25 @@ void check_agent(const Scenario& s, std::size_t i, std::vector<ScenarioProblem>&
   check_endpoint(s, i, a.goal, "goal", out);
 }
 
-// Two starts (or two goals) overlap when their centres are closer than r_i + r_j.
+// Two disk starts (or goals) overlap when their centres are closer than
+// r_i + r_j (touching is allowed); a footprint with an outline may not touch.
 void check_pairs(const Scenario& s, Vec2 Agent::*end, const char* leaf, std::vector<ScenarioProblem>& out) {
   for (std::size_t j = 1; j < s.agents.size(); ++j)
     for (std::size_t i = 0; i < j; ++i) {
       const Agent& ai = s.agents[i];
       const Agent& aj = s.agents[j];
-      const double distance = (ai.*end - aj.*end).norm();
-      const double r_sum = ai.radius() + aj.radius();
-      if (distance < r_sum)
-        out.push_back({agent_field(j, leaf),
-                       body_text(aj) + " at " + format_point(aj.*end) + " overlaps the " + leaf + " of " +
-                           agent_field(i) + " '" + ai.name + "' at " + format_point(ai.*end) + ": distance " +
-                           format_number(distance) + " < r_i + r_j = " + format_number(r_sum),
-                       static_cast<int>(j)});
+      const Footprint fi = footprint(ai, ai.*end);
+      const Footprint fj = footprint(aj, aj.*end);
+      const bool disks = fi.outline.empty() && fj.outline.empty();
+      const double g = gap(fi, fj);
+      if (disks ? g >= 0.0 : g > 0.0) continue;
+      const std::string what = disks ? ": distance " + format_number((ai.*end - aj.*end).norm()) +
+                                           " < r_i + r_j = " + format_number(ai.radius() + aj.radius())
+                                     : ": the bodies touch or overlap";
+      out.push_back({agent_field(j, leaf),
+                     body_text(aj) + " at " + format_point(aj.*end) + " overlaps the " + leaf + " of " +
+                         agent_field(i) + " '" + ai.name + "' at " + format_point(ai.*end) + what,
+                     static_cast<int>(j)});
     }
 }
 
@@ -127,6 +174,37 @@ void check_names(const Scenario& s, std::vector<ScenarioProblem>& out) {
                      "duplicate agent name '" + name + "' (also " + agent_field(it->second) + ")",
                      static_cast<int>(j)});
   }
+}
+
+// theta [rad] as degrees that read back (deg * pi / 180) to the same double:
+// the nearest decimal first, then its neighbours an ulp at a time.
+std::string theta_degrees(double theta) {
+  const double deg = theta * 180.0 / std::numbers::pi;
+  double up = deg;
+  double down = deg;
+  for (int k = 0; k < 64; ++k) {
+    if (up * std::numbers::pi / 180.0 == theta) return format_number(up);
+    if (down * std::numbers::pi / 180.0 == theta) return format_number(down);
+    up = std::nextafter(up, std::numeric_limits<double>::infinity());
+    down = std::nextafter(down, -std::numeric_limits<double>::infinity());
+  }
+  return format_number(deg);  // no exact preimage nearby: the nearest degrees
+}
+
+// radius: R, or shape: {...}; then heading and theta when they differ from
+// the reader's defaults.
+std::string body_yaml(const Agent& a) {
+  std::string out;
+  if (a.body.is_disk()) {
+    out = "radius: " + format_number(a.body.radius());
+  } else {
+    out = "shape: {type: polygon, vertices: [";
+    const std::vector<Vec2>& v = a.body.vertices();
+    for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + format_point(v[k]);
+    out += "]}";
+  }
+  if (a.heading == HeadingMode::Fixed) out += ", heading: fixed, theta: " + theta_degrees(a.theta);
+  return out;
 }
 
 }  // namespace
@@ -160,8 +238,8 @@ std::string scenario_to_yaml(const Scenario& scenario) {
   out += scenario.agents.empty() ? "agents: []\n" : "agents:\n";
   for (const Agent& a : scenario.agents)
     out += "  - {name: " + yaml_io::format_string(a.name) + ", start: " + format_point(a.start) +
-           ", goal: " + format_point(a.goal) + ", radius: " + format_number(a.body.radius()) +
-           ", speed: " + format_number(a.speed) + "}\n";
+           ", goal: " + format_point(a.goal) + ", " + body_yaml(a) + ", speed: " + format_number(a.speed) +
+           "}\n";
   if (!scenario.planner.empty()) out += "planner:\n";
   for (const auto& [key, setting] : scenario.planner)
     out += "  " + yaml_io::format_string(key) + ": " + yaml_io::format_raw_value(setting.yaml) + "\n";

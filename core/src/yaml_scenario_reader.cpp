@@ -8,6 +8,7 @@
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
+#include "yaml_body_internal.hpp"
 #include "yaml_util_internal.hpp"
 
 namespace cecbs {
@@ -20,8 +21,9 @@ using yaml_io::YamlContext;
 const std::vector<std::string> kTopKeys{"map", "defaults", "agents", "planner"};
 const std::vector<std::string> kMapKeys{"bounds", "dimensions", "obstacles"};
 const std::vector<std::string> kObstacleKeys{"min", "max"};
-const std::vector<std::string> kDefaultsKeys{"radius", "speed"};
-const std::vector<std::string> kAgentKeys{"name", "start", "goal", "radius", "speed"};
+const std::vector<std::string> kDefaultsKeys{"radius", "speed", "shape", "heading", "theta"};
+const std::vector<std::string> kAgentKeys{"name",  "start", "goal",    "radius",
+                                          "speed", "shape", "heading", "theta"};
 
 // Where each field was written, so that a problem found on the built Scenario
 // ("agents[2].start") points at its text. A field without an entry falls back
@@ -46,7 +48,7 @@ class MarkTable {
 };
 
 struct Defaults {
-  std::optional<double> radius;
+  yaml_io::BodySpec body;
   std::optional<double> speed;
 };
 
@@ -107,23 +109,37 @@ Defaults read_defaults(const YamlContext& ctx, const MapView& top) {
   const YAML::Node* node = top.find("defaults");
   if (!node) return out;
   const MapView defaults(ctx, *node, "defaults", &kDefaultsKeys, true);
-  if (const YAML::Node* r = defaults.find("radius"))
-    out.radius = read_positive(ctx, *r, defaults.field("radius"), "radius");
+  out.body = yaml_io::read_body_spec(ctx, defaults, nullptr);
   if (const YAML::Node* v = defaults.find("speed"))
     out.speed = read_positive(ctx, *v, defaults.field("speed"), "speed");
   return out;
 }
 
-// radius or speed of one agent: its own value, else the default, else an error.
-double agent_value(const YamlContext& ctx, const MapView& agent, const char* key,
-                   const std::optional<double>& fallback, MarkTable& marks) {
-  if (const YAML::Node* node = agent.find(key)) {
-    marks.add(agent.field(key), ctx.mark(*node));
-    return read_positive(ctx, *node, agent.field(key), key);
+// speed of one agent: its own value, else the default, else an error.
+double agent_speed(const YamlContext& ctx, const MapView& agent, const std::optional<double>& fallback,
+                   MarkTable& marks) {
+  if (const YAML::Node* node = agent.find("speed")) {
+    marks.add(agent.field("speed"), ctx.mark(*node));
+    return read_positive(ctx, *node, agent.field("speed"), "speed");
   }
   if (fallback) return *fallback;
-  ctx.fail(agent.node(), agent.field(),
-           "missing key '" + std::string(key) + "' (and no defaults." + key + " is given)");
+  ctx.fail(agent.node(), agent.field(), "missing key 'speed' (and no defaults.speed is given)");
+}
+
+// Body, heading and theta of one agent: its own keys, else the defaults'. A
+// fixed heading without theta anywhere is theta = 0 (body x along world x).
+void agent_body(const YamlContext& ctx, const MapView& view, const Defaults& defaults, Agent& agent,
+                MarkTable& marks) {
+  const yaml_io::BodySpec own = yaml_io::read_body_spec(ctx, view, &defaults.body);
+  for (const char* key : yaml_io::kBodyKeys)
+    if (const YAML::Node* node = view.find(key)) marks.add(view.field(key), ctx.mark(*node));
+  if (!own.body && !defaults.body.body)
+    ctx.fail(view.node(), view.field(),
+             "missing key 'radius' or 'shape' (and no defaults.radius or defaults.shape is given)");
+  agent.body = own.body ? *own.body : *defaults.body.body;
+  agent.heading = own.heading.value_or(defaults.body.heading.value_or(HeadingMode::Tangent));
+  if (agent.heading == HeadingMode::Fixed)
+    agent.theta = own.theta.value_or(defaults.body.theta.value_or(0.0));
 }
 
 Agent read_agent(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
@@ -136,8 +152,8 @@ Agent read_agent(const YamlContext& ctx, const YAML::Node& node, const std::stri
   const YAML::Node& goal = view.require("goal");
   agent.start = yaml_io::read_point(ctx, start, view.field("start"));
   agent.goal = yaml_io::read_point(ctx, goal, view.field("goal"));
-  agent.body = Body::disk(agent_value(ctx, view, "radius", defaults.radius, marks));
-  agent.speed = agent_value(ctx, view, "speed", defaults.speed, marks);
+  agent_body(ctx, view, defaults, agent, marks);
+  agent.speed = agent_speed(ctx, view, defaults.speed, marks);
   marks.add(field, ctx.mark(node));
   marks.add(view.field("name"), ctx.mark(name));
   marks.add(view.field("start"), ctx.mark(start));

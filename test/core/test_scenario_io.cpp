@@ -9,20 +9,11 @@
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario_io.hpp"
 
+#include "../support/scenario_error.hpp"
+
 using namespace cecbs;
 
 namespace {
-
-// The what() of the InputError that parsing `text` (as "s.yaml") throws.
-std::string load_error(const std::string& text) {
-  try {
-    parse_scenario(text, "s.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  FAIL("parse_scenario accepted:\n" << text);
-  return "";
-}
 
 // A map and one agent, for the tests that break one agent field.
 std::string one_agent(const std::string& agent_fields) {
@@ -91,75 +82,81 @@ TEST_CASE("rejected: unreadable file", "[scenario_io][reject]") {
 }
 
 TEST_CASE("rejected: YAML syntax error, at its line and column", "[scenario_io][reject]") {
-  CHECK(load_error("map: {dimensions: [10, 10]}\nagents: [{name: a\n") ==
+  CHECK(test::scenario_error("map: {dimensions: [10, 10]}\nagents: [{name: a\n") ==
         "s.yaml:3:1: YAML syntax error: end of map flow not found");
-  CHECK(load_error("map:\n  bounds: [[0, 0], [1, 1]]\n bad indent: 1\n").rfind("s.yaml:3:", 0) == 0);
+  CHECK(test::scenario_error("map:\n  bounds: [[0, 0], [1, 1]]\n bad indent: 1\n").rfind("s.yaml:3:", 0) ==
+        0);
   // a second document would otherwise be dropped without a word
-  CHECK(load_error("map: {dimensions: [10, 10]}\n---\nagents: []\n") ==
+  CHECK(test::scenario_error("map: {dimensions: [10, 10]}\n---\nagents: []\n") ==
         "s.yaml:3:1: expected one YAML document, found 2");
 }
 
 TEST_CASE("rejected: empty document, missing map, missing agents, no agents", "[scenario_io][reject]") {
-  CHECK(load_error("") == "s.yaml: the document is empty (expected a map with 'map' and 'agents')");
-  CHECK(load_error("agents: []\n") == "s.yaml:1:1: missing key 'map'");
-  CHECK(load_error("map: {dimensions: [10, 10]}\n") == "s.yaml:1:1: missing key 'agents'");
-  CHECK(load_error("map: {dimensions: [10, 10]}\nagents: []\n") ==
+  CHECK(test::scenario_error("") == "s.yaml: the document is empty (expected a map with 'map' and 'agents')");
+  CHECK(test::scenario_error("agents: []\n") == "s.yaml:1:1: missing key 'map'");
+  CHECK(test::scenario_error("map: {dimensions: [10, 10]}\n") == "s.yaml:1:1: missing key 'agents'");
+  CHECK(test::scenario_error("map: {dimensions: [10, 10]}\nagents: []\n") ==
         "s.yaml:2:9: agents: no agents (the list is empty)");
-  CHECK(load_error("map: {}\nagents: []\n") == "s.yaml:1:6: map: missing key 'bounds' (or 'dimensions')");
+  CHECK(test::scenario_error("map: {}\nagents: []\n") ==
+        "s.yaml:1:6: map: missing key 'bounds' (or 'dimensions')");
 }
 
 TEST_CASE("rejected: non-numeric, NaN and infinite numbers", "[scenario_io][reject]") {
-  CHECK(load_error(one_agent("name: a, start: [10, ten], goal: [20, 20], radius: 1, speed: 1")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, ten], goal: [20, 20], radius: 1, speed: 1")) ==
         "s.yaml:3:27: agents[0].start[1]: expected a number, got 'ten'");
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: .nan, speed: 1")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: .nan, speed: 1")) ==
         "s.yaml:3:56: agents[0].radius: expected a finite number, got NaN ('.nan')");
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1, speed: .inf")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1, speed: .inf")) ==
         "s.yaml:3:66: agents[0].speed: expected a finite number, got infinity ('.inf')");
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [-.inf, 20], radius: 1, speed: 1")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [-.inf, 20], radius: 1, speed: 1")) ==
         "s.yaml:3:39: agents[0].goal[0]: expected a finite number, got infinity ('-.inf')");
   // "inf" and "nan" are strings in YAML, not numbers
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: inf, speed: 1")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: inf, speed: 1")) ==
         "s.yaml:3:56: agents[0].radius: expected a number, got 'inf'");
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1e999, speed: 1")) ==
-        "s.yaml:3:56: agents[0].radius: number '1e999' is out of the range of a double");
+  CHECK(
+      test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1e999, speed: 1")) ==
+      "s.yaml:3:56: agents[0].radius: number '1e999' is out of the range of a double");
 }
 
 TEST_CASE("rejected: a point that is not two numbers", "[scenario_io][reject]") {
-  CHECK(load_error(one_agent("name: a, start: [10, 10, 10], goal: [20, 20], radius: 1, speed: 1")) ==
-        "s.yaml:3:22: agents[0].start: expected a point [x, y] of two numbers, got a list of 3 items");
-  CHECK(load_error(one_agent("name: a, start: 10, goal: [20, 20], radius: 1, speed: 1")) ==
+  CHECK(
+      test::scenario_error(one_agent("name: a, start: [10, 10, 10], goal: [20, 20], radius: 1, speed: 1")) ==
+      "s.yaml:3:22: agents[0].start: expected a point [x, y] of two numbers, got a list of 3 items");
+  CHECK(test::scenario_error(one_agent("name: a, start: 10, goal: [20, 20], radius: 1, speed: 1")) ==
         "s.yaml:3:22: agents[0].start: expected a point [x, y] of two numbers, got '10'");
-  CHECK(load_error(one_agent("name: a, start: {x: 1, y: 2}, goal: [20, 20], radius: 1, speed: 1")) ==
-        "s.yaml:3:22: agents[0].start: expected a point [x, y] of two numbers, got a map");
-  CHECK(load_error("map: {bounds: [[0, 0]]}\nagents: []\n") ==
+  CHECK(
+      test::scenario_error(one_agent("name: a, start: {x: 1, y: 2}, goal: [20, 20], radius: 1, speed: 1")) ==
+      "s.yaml:3:22: agents[0].start: expected a point [x, y] of two numbers, got a map");
+  CHECK(test::scenario_error("map: {bounds: [[0, 0]]}\nagents: []\n") ==
         "s.yaml:1:15: map.bounds: expected [[x0, y0], [x1, y1]], got a list of 1 item");
 }
 
 TEST_CASE("rejected: radius <= 0, speed <= 0, no radius and no default", "[scenario_io][reject]") {
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 0, speed: 1")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 0, speed: 1")) ==
         "s.yaml:3:56: agents[0].radius: radius must be > 0 (got 0)");
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: -2.5, speed: 1")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: -2.5, speed: 1")) ==
         "s.yaml:3:56: agents[0].radius: radius must be > 0 (got -2.5)");
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1, speed: 0")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1, speed: 0")) ==
         "s.yaml:3:66: agents[0].speed: speed must be > 0 (got 0)");
-  CHECK(load_error("map: {dimensions: [9, 9]}\ndefaults: {speed: -1}\nagents: []\n") ==
+  CHECK(test::scenario_error("map: {dimensions: [9, 9]}\ndefaults: {speed: -1}\nagents: []\n") ==
         "s.yaml:2:19: defaults.speed: speed must be > 0 (got -1)");
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [20, 20], speed: 1")) ==
-        "s.yaml:3:5: agents[0]: missing key 'radius' (and no defaults.radius is given)");
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], speed: 1")) ==
+        "s.yaml:3:5: agents[0]: missing key 'radius' or 'shape' (and no defaults.radius or defaults.shape is "
+        "given)");
 }
 
 TEST_CASE("rejected: obstacle min > max, bounds min >= max, bad dimensions", "[scenario_io][reject]") {
   const std::string agents = "agents: [{name: a, start: [5, 5], goal: [8, 8], radius: 1, speed: 1}]\n";
-  CHECK(load_error(
+  CHECK(test::scenario_error(
             "map:\n  bounds: [[0, 0], [100, 100]]\n  obstacles:\n    - {min: [30, 10], max: [20, 40]}\n" +
             agents) ==
         "s.yaml:4:7: map.obstacles[0]: min [30, 10] exceeds max [20, 40] (an obstacle needs min <= max in x "
         "and y)");
-  CHECK(load_error("map: {bounds: [[0, 0], [100, 0]]}\n" + agents) ==
+  CHECK(test::scenario_error("map: {bounds: [[0, 0], [100, 0]]}\n" + agents) ==
         "s.yaml:1:15: map.bounds: bounds need min < max in x and y (got [[0, 0], [100, 0]])");
-  CHECK(load_error("map: {dimensions: [0, 10]}\n" + agents) ==
+  CHECK(test::scenario_error("map: {dimensions: [0, 10]}\n" + agents) ==
         "s.yaml:1:19: map.dimensions: width and height must be > 0 (got [0, 10])");
-  CHECK(load_error("map: {bounds: [[0, 0], [9, 9]], dimensions: [9, 9]}\n" + agents) ==
+  CHECK(test::scenario_error("map: {bounds: [[0, 0], [9, 9]], dimensions: [9, 9]}\n" + agents) ==
         "s.yaml:1:45: map.dimensions: give either 'bounds' or 'dimensions', not both");
 }
 
@@ -171,9 +168,9 @@ TEST_CASE("rejected: obstacle min > max, bounds min >= max, bad dimensions", "[s
 TEST_CASE("rejected: a start or goal whose body leaves the bounds", "[scenario_io][reject]") {
   CHECK_NOTHROW(
       parse_scenario(one_agent("name: a, start: [5, 50], goal: [95, 95], radius: 5, speed: 1"), ""));
-  CHECK(load_error(one_agent("name: a, start: [4.9, 50], goal: [20, 20], radius: 5, speed: 1")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [4.9, 50], goal: [20, 20], radius: 5, speed: 1")) ==
         "s.yaml:3:22: agents[0].start: body (r=5) at [4.9, 50] leaves the bounds [[0, 0], [100, 100]]");
-  CHECK(load_error(one_agent("name: a, start: [50, 50], goal: [50, 96], radius: 5, speed: 1")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [50, 50], goal: [50, 96], radius: 5, speed: 1")) ==
         "s.yaml:3:38: agents[0].goal: body (r=5) at [50, 96] leaves the bounds [[0, 0], [100, 100]]");
 }
 
@@ -187,10 +184,12 @@ TEST_CASE("rejected: a start or goal that touches or overlaps an obstacle", "[sc
       "map:\n  bounds: [[0, 0], [100, 100]]\n  obstacles: [{min: [40, 40], max: [60, 60]}]\n";
   CHECK_NOTHROW(parse_scenario(
       map + "agents:\n  - {name: a, start: [34, 50], goal: [90, 90], radius: 5, speed: 1}\n", ""));
-  CHECK(load_error(map + "agents:\n  - {name: a, start: [35, 50], goal: [90, 90], radius: 5, speed: 1}\n") ==
+  CHECK(test::scenario_error(
+            map + "agents:\n  - {name: a, start: [35, 50], goal: [90, 90], radius: 5, speed: 1}\n") ==
         "s.yaml:5:22: agents[0].start: body (r=5) at [35, 50] touches or overlaps map.obstacles[0] "
         "[[40, 40], [60, 60]]");
-  CHECK(load_error(map + "agents:\n  - {name: a, start: [10, 10], goal: [50, 50], radius: 5, speed: 1}\n") ==
+  CHECK(test::scenario_error(
+            map + "agents:\n  - {name: a, start: [10, 10], goal: [50, 50], radius: 5, speed: 1}\n") ==
         "s.yaml:5:38: agents[0].goal: body (r=5) at [50, 50] touches or overlaps map.obstacles[0] "
         "[[40, 40], [60, 60]]");
 }
@@ -201,56 +200,57 @@ TEST_CASE("rejected: two starts or two goals whose bodies overlap", "[scenario_i
   CHECK_NOTHROW(parse_scenario(head + "  - {name: a, start: [10, 10], goal: [90, 90]}\n" +
                                    "  - {name: b, start: [20, 10], goal: [80, 90]}\n",
                                ""));
-  CHECK(load_error(head + "  - {name: a, start: [10, 10], goal: [90, 90]}\n" +
-                   "  - {name: b, start: [19, 10], goal: [80, 90]}\n") ==
+  CHECK(test::scenario_error(head + "  - {name: a, start: [10, 10], goal: [90, 90]}\n" +
+                             "  - {name: b, start: [19, 10], goal: [80, 90]}\n") ==
         "s.yaml:5:22: agents[1].start: body (r=5) at [19, 10] overlaps the start of agents[0] 'a' at "
         "[10, 10]: distance 9 < r_i + r_j = 10");
-  CHECK(load_error(head + "  - {name: a, start: [10, 10], goal: [90, 90]}\n" +
-                   "  - {name: b, start: [50, 10], goal: [90, 85]}\n") ==
+  CHECK(test::scenario_error(head + "  - {name: a, start: [10, 10], goal: [90, 90]}\n" +
+                             "  - {name: b, start: [50, 10], goal: [90, 85]}\n") ==
         "s.yaml:5:38: agents[1].goal: body (r=5) at [90, 85] overlaps the goal of agents[0] 'a' at "
         "[90, 90]: distance 5 < r_i + r_j = 10");
 }
 
 TEST_CASE("rejected: duplicate agent names and repeated keys", "[scenario_io][reject]") {
   const std::string head = "map: {dimensions: [100, 100]}\ndefaults: {radius: 1, speed: 1}\nagents:\n";
-  CHECK(load_error(head + "  - {name: a, start: [10, 10], goal: [90, 90]}\n" +
-                   "  - {name: a, start: [50, 10], goal: [50, 90]}\n") ==
+  CHECK(test::scenario_error(head + "  - {name: a, start: [10, 10], goal: [90, 90]}\n" +
+                             "  - {name: a, start: [50, 10], goal: [50, 90]}\n") ==
         "s.yaml:5:12: agents[1].name: duplicate agent name 'a' (also agents[0])");
-  CHECK(load_error(head + "  - {name: a, start: [10, 10], goal: [90, 90], start: [1, 1]}\n") ==
+  CHECK(test::scenario_error(head + "  - {name: a, start: [10, 10], goal: [90, 90], start: [1, 1]}\n") ==
         "s.yaml:4:48: agents[0].start: duplicate key 'start' (first given at line 4)");
-  CHECK(load_error(head + "  - {name: '', start: [10, 10], goal: [90, 90]}\n") ==
+  CHECK(test::scenario_error(head + "  - {name: '', start: [10, 10], goal: [90, 90]}\n") ==
         "s.yaml:4:12: agents[0].name: expected a non-empty scalar, got ''");
-  CHECK(load_error(head + "  - {start: [10, 10], goal: [90, 90]}\n") ==
+  CHECK(test::scenario_error(head + "  - {start: [10, 10], goal: [90, 90]}\n") ==
         "s.yaml:4:5: agents[0]: missing key 'name'");
 }
 
 TEST_CASE("rejected: unknown keys at every level, with the nearest known key", "[scenario_io][reject]") {
   const std::string agents = "agents: [{name: a, start: [5, 5], goal: [8, 8], radius: 1, speed: 1}]\n";
-  CHECK(load_error(one_agent("name: a, start: [10, 10], goal: [20, 20], raduis: 1, speed: 1")) ==
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], raduis: 1, speed: 1")) ==
         "s.yaml:3:48: agents[0].raduis: unknown key 'raduis' (did you mean 'radius'?)");
-  CHECK(load_error("map: {dimensions: [9, 9]}\ndefaults: {raduis: 1}\n" + agents) ==
+  CHECK(test::scenario_error("map: {dimensions: [9, 9]}\ndefaults: {raduis: 1}\n" + agents) ==
         "s.yaml:2:12: defaults.raduis: unknown key 'raduis' (did you mean 'radius'?)");
-  CHECK(load_error("map: {dimensions: [9, 9], obstacle: []}\n" + agents) ==
+  CHECK(test::scenario_error("map: {dimensions: [9, 9], obstacle: []}\n" + agents) ==
         "s.yaml:1:27: map.obstacle: unknown key 'obstacle' (did you mean 'obstacles'?)");
-  CHECK(load_error("map: {dimensions: [9, 9], obstacles: [{min: [1, 1], mx: [2, 2]}]}\n" + agents) ==
-        "s.yaml:1:53: map.obstacles[0].mx: unknown key 'mx' (did you mean 'max'?)");
-  CHECK(load_error("map: {dimensions: [9, 9]}\nagnets: []\n") ==
+  CHECK(
+      test::scenario_error("map: {dimensions: [9, 9], obstacles: [{min: [1, 1], mx: [2, 2]}]}\n" + agents) ==
+      "s.yaml:1:53: map.obstacles[0].mx: unknown key 'mx' (did you mean 'max'?)");
+  CHECK(test::scenario_error("map: {dimensions: [9, 9]}\nagnets: []\n") ==
         "s.yaml:2:1: agnets: unknown key 'agnets' (did you mean 'agents'?)");
-  CHECK(load_error("map: {dimensions: [9, 9]}\ncolour: red\n") ==
+  CHECK(test::scenario_error("map: {dimensions: [9, 9]}\ncolour: red\n") ==
         "s.yaml:2:1: colour: unknown key 'colour' (expected one of: map, defaults, agents, planner)");
 }
 
 TEST_CASE("rejected: wrong node types", "[scenario_io][reject]") {
-  CHECK(load_error("- map\n- agents\n") == "s.yaml:1:1: expected a map, got a list of 2 items");
-  CHECK(load_error("map: [[0, 0], [9, 9]]\nagents: []\n") ==
+  CHECK(test::scenario_error("- map\n- agents\n") == "s.yaml:1:1: expected a map, got a list of 2 items");
+  CHECK(test::scenario_error("map: [[0, 0], [9, 9]]\nagents: []\n") ==
         "s.yaml:1:6: map: expected a map, got a list of 2 items");
-  CHECK(load_error("map: {dimensions: [9, 9]}\nagents: {a: 1}\n") ==
+  CHECK(test::scenario_error("map: {dimensions: [9, 9]}\nagents: {a: 1}\n") ==
         "s.yaml:2:9: agents: expected a list, got a map");
-  CHECK(load_error("map: {dimensions: [9, 9], obstacles: {min: [1, 1]}}\n") ==
+  CHECK(test::scenario_error("map: {dimensions: [9, 9], obstacles: {min: [1, 1]}}\n") ==
         "s.yaml:1:38: map.obstacles: expected a list, got a map");
-  CHECK(load_error("map: {dimensions: [9, 9]}\nagents:\n  - a0\n") ==
+  CHECK(test::scenario_error("map: {dimensions: [9, 9]}\nagents:\n  - a0\n") ==
         "s.yaml:3:5: agents[0]: expected a map, got 'a0'");
-  CHECK(load_error(
+  CHECK(test::scenario_error(
             "map: {dimensions: [9, 9]}\nplanner: [seed, 1]\nagents: [{name: a, start: [2, 2], goal: [3, 3], "
             "radius: 1, speed: 1}]\n") == "s.yaml:2:10: planner: expected a map, got a list of 2 items");
 }

@@ -11,8 +11,13 @@
 //   planner: {seed: 1}                 # optional; kept raw, never validated here
 //
 // Every agent needs a `name` (a non-empty scalar, unique), a `start` and a
-// `goal`; `radius` and `speed` may come from `defaults`. Bodies are disks
-// (Body::disk(radius)). Units: any consistent length unit; time = length / speed.
+// `goal`; the body and `speed` may come from `defaults`. The body is `radius: R`
+// (Body::disk(R)) or `shape: {type: disk, radius: R}` | `{type: box, size: [l, w]}`
+// | `{type: polygon, vertices: [[x, y], ...]}` (Body::disk / box / polygon);
+// `heading: tangent | fixed` and `theta: DEG` (degrees in YAML, radians in
+// Agent::theta; theta requires heading: fixed; fixed without theta is 0). An
+// agent's own keys beat the defaults' (its radius beats a default shape).
+// Units: any consistent length unit; time = length / speed.
 
 #include <string>
 #include <vector>
@@ -25,7 +30,10 @@ namespace cecbs {
 // (1-based) and field (e.g. "agents[2].radius") on: unreadable file or YAML
 // syntax error; missing `map` or `agents`; no agents; non-numeric, NaN or
 // infinite numbers; points that are not two numbers; radius <= 0; speed <= 0; a
-// missing radius or speed without a default; `bounds` and `dimensions` both
+// missing body or speed without a default; radius and shape in one map; a bad
+// shape (unknown type, a key of another type, size <= 0, a polygon that
+// Body::polygon rejects, with its message); an unknown heading; theta without
+// heading: fixed; `bounds` and `dimensions` both
 // given (or neither); bounds with min >= max; obstacle min > max; a start or
 // goal whose body leaves the bounds or touches/overlaps an obstacle; two starts
 // (or two goals) whose bodies overlap; duplicate names; repeated keys; wrong node
@@ -45,8 +53,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
 // goal finite; each start and goal body inside the bounds (a centre closer than
 // r to a side is out; exactly r is in); clear of every obstacle (a disk touches
 // a closed rectangle when distance(centre, rect) <= r, and touching counts); no
-// two starts and no two goals closer than r_i + r_j. Bodies are taken as disks
-// of their bounding radius. Problems come in that order.
+// two starts and no two goals closer than r_i + r_j. A body with a fixed
+// heading is checked with its outline at Agent::theta (touching an obstacle
+// or another body counts, touching the bounds from inside does not); any
+// other body (disks; tangent headings, whose start heading the planner picks)
+// as the disk of its bounding radius, so that it may turn freely at its start
+// and goal. Problems come in that order.
 struct ScenarioProblem {
   std::string field;    // e.g. "agents[2].start", "map.obstacles[0]"
   std::string message;  // e.g. "body (r=5) at [3, 20] leaves the bounds [[0, 0], [540, 540]]"
@@ -60,9 +72,12 @@ void check_scenario(const Scenario& scenario);
 
 // Writes a scenario as YAML in the documented format (used by generators and
 // converters): bounds (never dimensions), one obstacle and one agent per line
-// (flow style), radius and speed on every agent, numbers in their shortest exact
-// form, the planner entries in key order with their raw text (text that is not
-// one line of YAML is written as a quoted string). Does not check the scenario.
+// (flow style), the body (radius for disks, shape: {type: polygon, ...} for
+// every other body), heading: fixed and theta (degrees) where the heading is
+// fixed, speed on every agent, numbers in their shortest exact form (theta as
+// the degrees that read back to the same radians where such exist), the
+// planner entries in key order with their raw text (text that is not one line
+// of YAML is written as a quoted string). Does not check the scenario.
 // Round-trips through parse_scenario: the same numbers bit for bit.
 std::string scenario_to_yaml(const Scenario& scenario);
 
