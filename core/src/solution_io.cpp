@@ -117,7 +117,8 @@ std::string plans_yaml(const Solution& s) {
     out += "  " + format_string(plan.name) + (plan.trajectory.empty() ? ": []\n" : ":\n");
     for (const TimedPoint& q : plan.trajectory.points())
       out += "    - {x: " + format_number(q.p.x()) + ", y: " + format_number(q.p.y()) +
-             ", t: " + format_number(q.t) + "}\n";
+             ", t: " + format_number(q.t) +
+             (plan.has_heading ? ", theta: " + format_number(q.theta) : std::string()) + "}\n";
   }
   if (any_spline) out += "splines:\n";
   for (const AgentPlan& plan : s.agents) {

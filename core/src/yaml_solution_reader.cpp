@@ -19,7 +19,7 @@ using yaml_io::YamlContext;
 
 const std::vector<std::string> kTopKeys{"status",   "message", "statistics", "settings",
                                         "schedule", "splines", "raw_paths"};
-const std::vector<std::string> kPointKeys{"x", "y", "t"};
+const std::vector<std::string> kPointKeys{"x", "y", "t", "theta"};
 const std::vector<std::string> kSplineKeys{"degree", "knots", "control_points"};
 
 Status read_status(const YamlContext& ctx, const MapView& top) {
@@ -69,7 +69,9 @@ void read_settings(const YamlContext& ctx, const MapView& top, Solution& out) {
     out.settings.emplace_back(e.key, yaml_io::flow_text(e.value));
 }
 
-Trajectory read_schedule_entry(const YamlContext& ctx, const YAML::Node& list, const std::string& field) {
+// One agent's points; theta on all of them or on none (the first point decides).
+void read_schedule_entry(const YamlContext& ctx, const YAML::Node& list, const std::string& field,
+                         AgentPlan& plan) {
   yaml_io::expect_list(ctx, list, field);
   std::vector<TimedPoint> points;
   points.reserve(list.size());
@@ -79,9 +81,18 @@ Trajectory read_schedule_entry(const YamlContext& ctx, const YAML::Node& list, c
     q.p.x() = yaml_io::read_number(ctx, point.require("x"), point.field("x"));
     q.p.y() = yaml_io::read_number(ctx, point.require("y"), point.field("y"));
     q.t = yaml_io::read_number(ctx, point.require("t"), point.field("t"));
+    const YAML::Node* theta = point.find("theta");
+    if (k == 0) plan.has_heading = theta != nullptr;
+    if (theta) {
+      if (!plan.has_heading)
+        ctx.fail(*theta, point.field("theta"), "theta given here but not on point 0 (all points or none)");
+      q.theta = yaml_io::read_number(ctx, *theta, point.field("theta"));
+    } else if (plan.has_heading) {
+      ctx.fail(list[k], point.field(), "missing key 'theta' (point 0 has one: all points or none)");
+    }
     points.push_back(q);
   }
-  return Trajectory(std::move(points));
+  plan.trajectory = Trajectory(std::move(points));
 }
 
 void read_schedule(const YamlContext& ctx, const MapView& top, Solution& out) {
@@ -92,7 +103,7 @@ void read_schedule(const YamlContext& ctx, const MapView& top, Solution& out) {
     if (e.key.empty()) ctx.fail(e.key_node, "schedule", "agent name is empty");
     AgentPlan plan;
     plan.name = e.key;
-    plan.trajectory = read_schedule_entry(ctx, e.value, schedule.field(e.key));
+    read_schedule_entry(ctx, e.value, schedule.field(e.key), plan);
     out.agents.push_back(std::move(plan));
   }
 }

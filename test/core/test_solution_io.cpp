@@ -45,8 +45,13 @@ Solution random_solution(Rng& rng) {
     AgentPlan plan;
     plan.name = name;
     std::vector<TimedPoint> points;
-    for (std::uint64_t k = 0, n = uniform_index(rng, 6); k < n; ++k)
-      points.push_back({Vec2(any_finite(rng), uniform(rng, -1, 1)), any_finite(rng)});
+    // theta is written (and read back) only for plans with a heading, which
+    // an empty schedule cannot show.
+    const std::uint64_t n = uniform_index(rng, 6);
+    plan.has_heading = n > 0 && uniform01(rng) < 0.5;
+    for (std::uint64_t k = 0; k < n; ++k)
+      points.push_back({Vec2(any_finite(rng), uniform(rng, -1, 1)), any_finite(rng),
+                        plan.has_heading ? any_finite(rng) : 0.0});
     plan.trajectory = Trajectory(points);
     if (uniform01(rng) < 0.7) {
       SplineData spline;
@@ -89,7 +94,9 @@ void require_same(const Solution& a, const Solution& b) {
       CHECK(same_bits(p.trajectory[k].p.x(), q.trajectory[k].p.x()));
       CHECK(same_bits(p.trajectory[k].p.y(), q.trajectory[k].p.y()));
       CHECK(same_bits(p.trajectory[k].t, q.trajectory[k].t));
+      CHECK(same_bits(p.trajectory[k].theta, q.trajectory[k].theta));
     }
+    CHECK(p.has_heading == q.has_heading);
     REQUIRE(p.spline.has_value() == q.spline.has_value());
     if (p.spline) {
       CHECK(p.spline->degree == q.spline->degree);
@@ -170,6 +177,23 @@ TEST_CASE("the written text has the documented shape", "[solution_io]") {
   // ".0" so that YAML 1.1 readers see a float too
   CHECK(all[9].rfind("    - {x: 21, y: 20.5, t: 1.118033988749895}", 0) == 0);
   CHECK(all[10].rfind("    - {x: 0.1, y: 1.0e-05, t: ", 0) == 0);
+}
+
+TEST_CASE("theta is written for plans with a heading and required on all their points", "[solution_io]") {
+  Solution s;
+  s.status = Status::Solved;
+  AgentPlan plan;
+  plan.name = "box";
+  plan.has_heading = true;
+  plan.trajectory = Trajectory({{{0, 0}, 0.0, 0.5}, {{1, 0}, 1.0, 0.25}});
+  s.agents = {plan};
+  const std::string text = solution_to_yaml(s);
+  CHECK(text.find("    - {x: 0, y: 0, t: 0, theta: 0.5}\n    - {x: 1, y: 0, t: 1, theta: 0.25}\n") !=
+        std::string::npos);
+  CHECK(read_error("status: solved\nschedule:\n  a: [{x: 0, y: 0, t: 0, theta: 1}, {x: 1, y: 0, t: 1}]\n") ==
+        "p.yaml:3:37: schedule.a[1]: missing key 'theta' (point 0 has one: all points or none)");
+  CHECK(read_error("status: solved\nschedule:\n  a: [{x: 0, y: 0, t: 0}, {x: 1, y: 0, t: 1, theta: 1}]\n") ==
+        "p.yaml:3:53: schedule.a[1].theta: theta given here but not on point 0 (all points or none)");
 }
 
 TEST_CASE("write_solution replaces the file whole and leaves no temporary", "[solution_io]") {

@@ -27,6 +27,11 @@ struct AgentPlan {
   Trajectory trajectory;             // the dense timed polyline: the plan that is checked
   std::optional<SplineData> spline;  // the curve it was sampled from, if any
   std::vector<Vec2> raw_path;        // the low level's raw path, if kept (may be empty)
+  // Whether the points' theta is part of the plan (agents with a heading,
+  // Agent::has_heading): then every schedule point is written with its theta
+  // and the reader requires it on every point; else theta is neither written
+  // nor read (it stays 0).
+  bool has_heading = false;
 };
 
 struct Solution {

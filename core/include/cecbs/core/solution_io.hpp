@@ -13,7 +13,8 @@
 //     eta_max: 5000
 //   schedule:                      # every agent, in order; {} when there are none
 //     a0:
-//       - {x: 20, y: 20, t: 0}     # one point per line
+//       - {x: 20, y: 20, t: 0}     # one point per line; theta: RAD too when the
+//                                  # plan has a heading (AgentPlan::has_heading)
 //   splines:                       # only for agents that have one
 //     a0:
 //       degree: 3
@@ -53,12 +54,13 @@ void write_solution(const std::string& path, const Solution& solution);
 // suggestion; `statistics` and `settings` take any key); repeated keys or agent
 // names; non-numeric numbers; NaN or infinite coordinates, times, knots or
 // control points (statistics may be .nan/.inf); a schedule point without x, y or
-// t; a seed that is not a non-negative integer; an invalid spline (as above); a
-// spline or raw path for an agent that is not in `schedule`. Only `status` is
-// required; absent sections read as empty. The agents keep the order of
-// `schedule`; settings values are re-emitted as one line of flow YAML. Time
-// order and the plan's validity are not checked here (that is the validator's
-// job; Trajectory::check finds malformed points).
+// t; theta (radians) on some points of an agent's schedule but not on all (an
+// agent whose points carry theta reads with has_heading = true; whether the
+// agent needs one is the validator's check, which knows the scenario); a seed that is not a non-negative
+// integer; an invalid spline (as above); a spline or raw path for an agent that is not in `schedule`. Only
+// `status` is required; absent sections read as empty. The agents keep the order of `schedule`; settings
+// values are re-emitted as one line of flow YAML. Time order and the plan's validity are not checked here
+// (that is the validator's job; Trajectory::check finds malformed points).
 Solution read_solution(const std::string& path);
 Solution parse_solution(const std::string& yaml_text, const std::string& source_name);
 
