@@ -1,5 +1,6 @@
 // lower_bound and make_reachability_check: per-agent shortest disk paths
-// (core/disk_shortest_path.hpp), one tangent graph per distinct radius.
+// (core/disk_shortest_path.hpp), one tangent graph per distinct radius. A
+// body that is not a disk is bounded by its inscribed disk (lower_bound.hpp).
 
 #include "cecbs/highlevel/lower_bound.hpp"
 
@@ -48,7 +49,8 @@ LowerBound lower_bound(const Scenario& scenario) {
   GraphCache cache;
   LowerBound out;
   for (const Agent& a : scenario.agents) {
-    const ShortestPath p = cache.graph(scenario.map, a.body.radius()).shortest_path(a.start, a.goal);
+    const ShortestPath p =
+        cache.graph(scenario.map, a.body.inscribed_radius()).shortest_path(a.start, a.goal);
     out.agents.push_back({p.length, std::isfinite(p.length)});
     out.sum += p.length;
   }
@@ -59,7 +61,7 @@ ReachabilityCheck make_reachability_check() {
   auto cache = std::make_shared<GraphCache>();
   return [cache](const Map& map, const Agent& agent) {
     return std::isfinite(
-        cache->graph(map, agent.body.radius()).shortest_path(agent.start, agent.goal).length);
+        cache->graph(map, agent.body.inscribed_radius()).shortest_path(agent.start, agent.goal).length);
   };
 }
 

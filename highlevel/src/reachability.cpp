@@ -151,10 +151,11 @@ std::vector<int> unreachable_agents(const Scenario& scenario) {
   std::vector<int> out;
   for (std::size_t k = 0; k < scenario.agents.size(); ++k) {
     const Agent& agent = scenario.agents[k];
-    // Only a disk's free space is F above; a bounding disk of another body kind
-    // would shrink the free space, so "unreachable" would not be certain.
-    if (!agent.body.is_disk()) continue;
-    const double r = agent.body.radius();
+    // A disk's free space is F above. Any other body contains its inscribed
+    // disk at every heading, so the positions it can reach lie in that disk's F
+    // (an over-approximation): unreachable for the disk is unreachable for it.
+    // (A bounding disk would shrink F, and "unreachable" would not be certain.)
+    const double r = agent.body.inscribed_radius();
     auto it = grids.find(r);
     if (it == grids.end())
       it = grids.emplace(r, FreeSpaceGrid(scenario.map, r, default_reachability_cell(scenario.map, r))).first;

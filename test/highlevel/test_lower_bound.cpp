@@ -182,3 +182,18 @@ TEST_CASE("the bound refuses maps it cannot use", "[lower_bound][errors]") {
   s.agents.push_back(disk_agent("a", Vec2(20, 50), Vec2(80, 50), 5.0));
   CHECK_THROWS_WITH(lower_bound(s), "DiskShortestPaths: obstacle 1 must be finite with min <= max");
 }
+
+TEST_CASE("lower bound: a shaped body is bounded by its inscribed disk", "[lower_bound][shapes]") {
+  // A box whose inscribed radius is 5 has the bound of the disk of radius 5:
+  // every valid motion of the box is one of that disk (the box contains it at
+  // every heading).
+  Scenario s = wall_scene(60.0);
+  Agent a = disk_agent("box", Vec2(20, 20), Vec2(80, 20), 5.0);
+  a.body = Body::box(16.0, 10.0);
+  s.agents = {a};
+  const LowerBound b = lower_bound(s);
+  REQUIRE(b.agents.size() == 1);
+  CHECK(b.agents[0].reachable);
+  CHECK(b.agents[0].length == Approx(wall_answer()).epsilon(1e-9));
+  CHECK(make_reachability_check()(s.map, a));
+}

@@ -179,3 +179,19 @@ TEST_CASE("reachability: bad grid parameters are named", "[reachability]") {
   CHECK_THROWS_WITH(FreeSpaceGrid(map, 1.0, 0.01),
                     "FreeSpaceGrid: cell 0.01 gives 10000 x 10000 cells (at most 16000000)");
 }
+
+TEST_CASE("reachability: a shaped body is judged by its inscribed disk", "[reachability][shapes]") {
+  // Same wall, gap 12. A box 30 x 8 passes lengthwise (inscribed radius 4,
+  // 2 r = 8 < 12), although its bounding disk (radius 15.5) would not; a box
+  // 30 x 14 cannot pass at any heading (inscribed radius 7, 14 > 12).
+  Scenario s;
+  s.map.bounds = {Vec2(0, 0), Vec2(200, 100)};
+  s.map.obstacles.push_back({Vec2(95, 0), Vec2(105, 44)});
+  s.map.obstacles.push_back({Vec2(95, 56), Vec2(105, 100)});
+  Agent slim = disk_agent("slim", Vec2(30, 50), Vec2(170, 50), 5.0);
+  slim.body = Body::box(30.0, 8.0);
+  Agent wide = disk_agent("wide", Vec2(30, 20), Vec2(170, 80), 5.0);
+  wide.body = Body::box(30.0, 14.0);
+  s.agents = {slim, wide};
+  CHECK(unreachable_agents(s) == std::vector<int>{1});
+}

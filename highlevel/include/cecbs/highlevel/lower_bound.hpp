@@ -38,10 +38,13 @@ struct LowerBound {
   double sum = 0.0;                // sum of the lengths; +inf if any agent is unreachable
 };
 
-// The bound of every agent. Agents are disks (Body::radius(); other body kinds
-// throw std::logic_error). Throws std::invalid_argument when the map cannot be
-// used (non-finite numbers, bounds with min >= max, an obstacle with min > max).
-// An agent whose start or goal is not free is unreachable, not an error.
+// The bound of every agent. A disk agent's bound is its own disk's shortest
+// path; any other body's is that of its inscribed disk (Body::inscribed_radius()):
+// the body contains that disk at every heading, so every valid motion of the
+// body is one of the disk and the disk's shortest path is still a lower bound
+// (a weaker one: a long box in a narrow passage may need far more). Throws std::invalid_argument when the map
+// cannot be used (non-finite numbers, bounds with min >= max, an obstacle with min > max). An agent whose
+// start or goal is not free is unreachable, not an error.
 LowerBound lower_bound(const Scenario& scenario);
 
 // The lower bound's reachability for the generator and the importer (core's

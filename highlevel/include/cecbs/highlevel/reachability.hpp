@@ -66,7 +66,10 @@ double default_reachability_cell(const Map& map, double radius);
 
 // Indices (ascending) of the agents whose goal is certainly unreachable from
 // their start in the static map, with default_reachability_cell per radius.
-// A scenario with a solution never yields an index here.
+// A scenario with a solution never yields an index here. A body that is not a
+// disk is checked as its inscribed disk (Body::inscribed_radius()), which it
+// contains at every heading: the disk's free space over-approximates the
+// positions the body can reach, so "unreachable" stays certain.
 std::vector<int> unreachable_agents(const Scenario& scenario);
 
 }  // namespace cecbs
