@@ -18,6 +18,7 @@
 #include "cecbs/collision/disk_box.hpp"
 #include "cecbs/collision/fcl_settings.hpp"
 #include "rect_grid.hpp"
+#include "shaped_world.hpp"
 
 namespace cecbs {
 
@@ -117,6 +118,8 @@ struct CollisionWorld::Impl {
   Query make_query(const Vec2& a, const Vec2& b, double r, bool stop_at_first) const;
   int hit(const Vec2& a, const Vec2& b, double r, bool stop_at_first) const;
   double nearest(const Vec2& a, const Vec2& b, double r) const;
+  // Every obstacle whose rectangle meets the box [lo, hi] (closed), ascending.
+  std::vector<int> candidates(const Vec2& lo, const Vec2& hi) const;
   bool clear_of_bounds(const Vec2& p, double r) const;
 
   bool candidate_touches(const Query& q, int i) const;
@@ -234,6 +237,38 @@ fcl::AABBd CollisionWorld::Impl::query_aabb(const Query& q) const {
                     fcl::Vector3d(q.hi.x() + pad, q.hi.y() + pad, thickness));
 }
 
+std::vector<int> CollisionWorld::Impl::candidates(const Vec2& lo, const Vec2& hi) const {
+  std::vector<int> out;
+  const auto meets = [&](int i) {
+    const Rect& o = map.obstacles[static_cast<std::size_t>(i)];
+    return o.min.x() <= hi.x() && o.max.x() >= lo.x() && o.min.y() <= hi.y() && o.max.y() >= lo.y();
+  };
+  if (broadphase == Broadphase::BruteForce) {
+    for (int i = 0; i < static_cast<int>(map.obstacles.size()); ++i)
+      if (meets(i)) out.push_back(i);
+    return out;
+  }
+  if (broadphase == Broadphase::Grid) {
+    grid.visit(lo, hi, [&](int i) {
+      if (meets(i)) out.push_back(i);
+      return false;
+    });
+  } else if (!boxes.empty()) {
+    // The tree reports every leaf whose AABB overlaps the query box (padded
+    // as query_aabb pads); the exact box test above decides.
+    Query q = make_query(lo, hi, 0.0, false);
+    AabbQuery query(*query_tag, query_aabb(q));
+    manager.collide(&query, &out, [](fcl::CollisionObjectd* leaf, fcl::CollisionObjectd*, void* found) {
+      static_cast<std::vector<int>*>(found)->push_back(user_data_to_index(leaf));
+      return false;  // all of them
+    });
+    std::erase_if(out, [&](int i) { return !meets(i); });
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 bool CollisionWorld::Impl::collide_callback(fcl::CollisionObjectd* leaf, fcl::CollisionObjectd*, void* data) {
   Query& q = *static_cast<Query*>(data);
   const int i = user_data_to_index(leaf);
@@ -340,6 +375,24 @@ bool CollisionWorld::segment_clear(const Body& body, const Vec2& a, const Vec2& 
 double CollisionWorld::clearance(const Body& body, const Vec2& a, const Vec2& b) const {
   require_finite("clearance", a, b);
   return impl_->nearest(a, b, body.radius());
+}
+
+bool CollisionWorld::pose_clear(const Body& body, const Pose& q) const {
+  if (body.is_disk()) return point_clear(body, q.p);
+  Vec2 lo;
+  Vec2 hi;
+  detail::swept_box(body, q, q, lo, hi);
+  if (!lo.allFinite() || !hi.allFinite()) return false;
+  return detail::polygon_pose_clear(impl_->map, impl_->candidates(lo, hi), body, q);
+}
+
+bool CollisionWorld::motion_clear(const Body& body, const Pose& a, const Pose& b) const {
+  if (body.is_disk()) return segment_clear(body, a.p, b.p);
+  Vec2 lo;
+  Vec2 hi;
+  detail::swept_box(body, a, b, lo, hi);
+  if (!lo.allFinite() || !hi.allFinite()) return false;
+  return detail::polygon_motion_clear(impl_->map, impl_->candidates(lo, hi), body, a, b);
 }
 
 std::optional<int> CollisionWorld::first_obstacle_hit(const Body& body, const Vec2& a, const Vec2& b) const {

@@ -21,9 +21,27 @@
 //     kBruteForceMaxObstacles obstacles, where it measured about twice as fast
 //     as FCL's tree (bench_collision_world), and FCL's tree for every larger map.
 //
-// Bodies: the queries use body.radius(), which throws std::logic_error for a
-// non-disk body (none exists yet). Non-finite points are never clear;
-// clearance() and first_obstacle_hit() throw std::invalid_argument for them.
+// Bodies: the point and segment queries use body.radius(), which throws
+// std::logic_error for a polygon; pose_clear and motion_clear take any body.
+// Non-finite points (poses) are never clear; clearance() and
+// first_obstacle_hit() throw std::invalid_argument for them.
+//
+// Polygon bodies (pose_clear, motion_clear; the method in shaped_motion.hpp):
+//   - at a pose and on a translation (equal headings): exact. The outline (at
+//     both ends) lies in the closed bounds, and the outline (the convex hull
+//     of both end outlines, which a translating convex body sweeps) touches
+//     no obstacle;
+//   - turning: conservative advancement against the obstacles and four slabs
+//     that surround the bounds (a body that starts inside leaves only through
+//     them). "Clear" then means: the end outlines are inside the bounds and
+//     the body keeps a distance >= eps = kShapedClearance * bounding_radius
+//     from every obstacle and from outside the bounds throughout; a motion
+//     that comes within 2 eps of either is not clear (in between, either).
+//     So a turning body may not touch the boundary from inside, which a
+//     translating one (and a disk) may.
+//   The candidates are the obstacles that the box of the swept bounding
+//   circle reaches, found by the broadphase in use; options().narrowphase
+//   does not apply to polygons.
 //
 // Thread safety: all queries are const and may run concurrently. A moved-from
 // world may only be destroyed or assigned to.
@@ -31,6 +49,7 @@
 #include <memory>
 #include <optional>
 
+#include "cecbs/collision/shaped_motion.hpp"
 #include "cecbs/core/body.hpp"
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/scenario.hpp"
@@ -75,6 +94,14 @@ class CollisionWorld {
   // Index (into map().obstacles) of an obstacle the swept body touches, if any
   // (for diagnostics); the lowest such index, whatever the variant.
   std::optional<int> first_obstacle_hit(const Body& body, const Vec2& a, const Vec2& b) const;
+
+  // Any body at pose q: a disk as point_clear(body, q.p); a polygon as above.
+  bool pose_clear(const Body& body, const Pose& q) const;
+  // Any body moving from pose a to pose b, position and heading interpolated
+  // linearly (interpolate() in shaped_motion.hpp; b.theta - a.theta may be
+  // any value, a.p == b.p turns in place): a disk as segment_clear(body, a.p,
+  // b.p), exact; a polygon as above.
+  bool motion_clear(const Body& body, const Pose& a, const Pose& b) const;
 
  private:
   struct Impl;

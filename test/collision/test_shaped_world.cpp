@@ -1,0 +1,135 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "cecbs/collision/collision_world.hpp"
+#include "cecbs/core/convex_polygon.hpp"
+#include "cecbs/core/random.hpp"
+
+using namespace cecbs;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Map make_map(std::vector<Rect> obstacles, Rect bounds = Rect{{0, 0}, {100, 100}}) {
+  Map map;
+  map.bounds = bounds;
+  map.obstacles = std::move(obstacles);
+  return map;
+}
+
+std::vector<CollisionWorldOptions> broadphases() {
+  return {{Narrowphase::ClosedForm, Broadphase::FclTree},
+          {Narrowphase::ClosedForm, Broadphase::BruteForce},
+          {Narrowphase::ClosedForm, Broadphase::Grid}};
+}
+
+// The least distance of the body at q from the obstacles and from outside the
+// bounds (negative-free: 0 when touching or overlapping either).
+double clearance_at(const Map& map, const Body& body, const Pose& q) {
+  const std::vector<Vec2> o = body.outline(q.p, q.theta);
+  double d = std::numeric_limits<double>::infinity();
+  for (const Vec2& v : o) {
+    d = std::min({d, v.x() - map.bounds.min.x(), map.bounds.max.x() - v.x(), v.y() - map.bounds.min.y(),
+                  map.bounds.max.y() - v.y()});
+  }
+  d = std::max(d, 0.0);
+  for (const Rect& r : map.obstacles) d = std::min(d, convex_distance(o, rect_polygon(r)));
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("a box longer than a corridor is wide passes it only lengthwise", "[shaped_world]") {
+  // A corridor 4 wide (y in [48, 52]) between two walls; a 10 x 2 box.
+  //   ######################    y = 52 .. 100
+  //   ====>                     the box, lengthwise: fits
+  //   ######################    y = 0 .. 48
+  const Map map = make_map({Rect{{30, 52}, {70, 100}}, Rect{{30, 0}, {70, 48}}});
+  const Body box = Body::box(10, 2);
+  for (const CollisionWorldOptions& options : broadphases()) {
+    const CollisionWorld world(map, options);
+    CHECK(world.pose_clear(box, {{10, 50}, 0.0}));
+    CHECK(world.motion_clear(box, {{10, 50}, 0.0}, {{90, 50}, 0.0}));
+    // Crosswise it hits the walls.
+    CHECK_FALSE(world.motion_clear(box, {{10, 50}, kPi / 2}, {{90, 50}, kPi / 2}));
+    CHECK_FALSE(world.pose_clear(box, {{50, 50}, kPi / 2}));
+    // Turning in place outside the corridor is free; inside it is not.
+    CHECK(world.motion_clear(box, {{15, 50}, 0.0}, {{15, 50}, kPi / 2}));
+    CHECK_FALSE(world.motion_clear(box, {{50, 50}, 0.0}, {{50, 50}, 0.3}));
+    // A turn of one and a half turns checks every heading on the way.
+    CHECK(world.motion_clear(box, {{15, 50}, 0.0}, {{15, 50}, 3 * kPi}));
+    // Turning while moving into the corridor catches the corner.
+    CHECK_FALSE(world.motion_clear(box, {{20, 50}, kPi / 2}, {{40, 50}, 0.0}));
+  }
+}
+
+TEST_CASE("polygons stay inside the bounds: touching from inside only while translating", "[shaped_world]") {
+  const CollisionWorld world(make_map({}));
+  const Body box = Body::box(10, 2);
+  CHECK(world.pose_clear(box, {{5, 50}, 0.0}));  // touches x = 0
+  CHECK(world.motion_clear(box, {{5, 20}, 0.0}, {{5, 80}, 0.0}));
+  CHECK_FALSE(world.pose_clear(box, {{4.9, 50}, 0.0}));
+  CHECK_FALSE(world.motion_clear(box, {{50, 50}, 0.0}, {{4.9, 50}, 0.0}));
+  // Turning in place near the side: lying along x it reaches 5 from its
+  // centre, but a corner swings out to sqrt(26) = 5.099 on the way up.
+  CHECK_FALSE(world.motion_clear(box, {{5.05, 50}, 0.0}, {{5.05, 50}, kPi / 2}));
+  CHECK(world.motion_clear(box, {{5.1, 50}, 0.0}, {{5.1, 50}, kPi / 2}));
+  // Standing up (x extent +-1) a small turn keeps it well inside.
+  CHECK(world.motion_clear(box, {{5.2, 50}, kPi / 2}, {{5.2, 50}, kPi / 2 + 0.01}));
+  CHECK_FALSE(world.pose_clear(box, {{NAN, 50}, 0.0}));
+  CHECK_FALSE(world.motion_clear(box, {{50, 50}, 0.0}, {{50, 50}, INFINITY}));
+  // Disks keep their exact closed form.
+  CHECK(world.motion_clear(Body::disk(5), {{5, 20}, 1.0}, {{5, 80}, 2.0}));
+}
+
+TEST_CASE("motion_clear never reports clear where a dense sample touches", "[shaped_world]") {
+  Rng rng(61);
+  int clear = 0;
+  int blocked = 0;
+  for (int round = 0; round < 300; ++round) {
+    std::vector<Rect> obstacles;
+    for (int i = 0; i < 6; ++i) {
+      const Vec2 lo(uniform(rng, 0, 90), uniform(rng, 0, 90));
+      obstacles.push_back(Rect{lo, lo + Vec2(uniform(rng, 1, 15), uniform(rng, 1, 15))});
+    }
+    const Map map = make_map(obstacles);
+    const CollisionWorld world(map, broadphases()[uniform_index(rng, 3)]);
+    const Body body =
+        uniform01(rng) < 0.5
+            ? Body::box(uniform(rng, 2, 12), uniform(rng, 1, 4))
+            : Body::polygon({{uniform(rng, 2, 6), 0}, {-2, uniform(rng, 1, 4)}, {-2, -uniform(rng, 1, 4)}});
+    const Pose a{{uniform(rng, 5, 95), uniform(rng, 5, 95)}, uniform(rng, -kPi, kPi)};
+    const double pick = uniform01(rng);
+    const Pose b =
+        pick < 0.3 ? Pose{a.p, a.theta + uniform(rng, -7, 7)}  // turn in place
+        : pick < 0.6
+            ? Pose{a.p + Vec2(uniform(rng, -20, 20), uniform(rng, -20, 20)), a.theta}  // translate
+            : Pose{a.p + Vec2(uniform(rng, -20, 20), uniform(rng, -20, 20)), a.theta + uniform(rng, -3, 3)};
+    const bool ok = world.motion_clear(body, a, b);
+    // Dense samples: the motion bound L says consecutive samples differ by at
+    // most L / n in distance, so a touch anywhere shows as <= L / n somewhere.
+    const int n = 20000;
+    const double lipschitz = (b.p - a.p).norm() + std::abs(b.theta - a.theta) * body.bounding_radius();
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= n; ++k)
+      least = std::min(least, clearance_at(map, body, interpolate(a, b, double(k) / n)));
+    const double eps = kShapedClearance * body.bounding_radius();
+    INFO("round " << round << " least " << least);
+    if (ok) {
+      REQUIRE(least > 0.0);
+      if (a.theta != b.theta) REQUIRE(least >= eps * (1 - 1e-9));
+      ++clear;
+    } else {
+      // Not clear: some sample comes within the contact tolerance (plus the
+      // sampling gap), or an end pose is out.
+      REQUIRE(least <= 2 * eps + lipschitz / n + 1e-9);
+      ++blocked;
+    }
+  }
+  CHECK(clear > 50);
+  CHECK(blocked > 50);
+}
