@@ -78,8 +78,8 @@ std::vector<Conflict> all_pairs_first_conflicts(const std::vector<BatchAgent>& a
   }
   std::vector<PairWindow> windows(n * (n - 1) / 2);
   const auto check_of = [&](std::size_t i, std::size_t j) {
-    return PairCheck{agents[i].trajectory, agents[j].trajectory, agents[i].radius + agents[j].radius,
-                     at_goal};
+    return PairCheck{agents[i].trajectory, agents[j].trajectory, agents[i].radius + agents[j].radius, at_goal,
+                     agents[i].body,       agents[j].body};
   };
   const auto record = [&](std::size_t i, std::size_t j, std::optional<Conflict> c) {
     if (!c) return;

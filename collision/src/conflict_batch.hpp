@@ -14,6 +14,7 @@ struct BatchAgent {
   const Trajectory* trajectory;
   const AgentSlabs* slabs;  // built with `grid`
   double radius;
+  const Body* body = nullptr;  // when the detector has bodies (PairCheck)
 };
 
 // Each conflicting pair's first conflict, with agent_i < agent_j indexing

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 #include <utility>
 
+#include "cecbs/collision/shaped_motion.hpp"
 #include "conflict_batch.hpp"
 #include "conflict_slabs.hpp"
 #include "conflict_windows.hpp"
@@ -49,8 +51,10 @@ double automatic_width(const Trajectory& tr, double mean_radius) {
 bool plainly_well_formed(const Trajectory& tr) {
   for (std::size_t k = 0; k < tr.size(); ++k) {
     const TimedPoint& q = tr[k];
-    if (!std::isfinite(q.p.x()) || !std::isfinite(q.p.y()) || !std::isfinite(q.t)) return false;
+    if (!std::isfinite(q.p.x()) || !std::isfinite(q.p.y()) || !std::isfinite(q.t) || !std::isfinite(q.theta))
+      return false;
     if (k > 0 && (q.t < tr[k - 1].t || (q.t == tr[k - 1].t && q.p != tr[k - 1].p))) return false;
+    if (k > 0 && !(std::abs(q.theta - tr[k - 1].theta) < std::numbers::pi)) return false;
   }
   return !tr.empty();
 }
@@ -97,6 +101,7 @@ void ConflictDetectorSettings::validate() const {
 
 struct ConflictDetector::Impl {
   std::vector<double> radii;
+  std::vector<Body> bodies;  // empty when built from radii
   AtGoal at_goal = AtGoal::Park;
   detail::SlabGrid grid;
   bool width_fixed = false;
@@ -123,6 +128,7 @@ struct ConflictDetector::Impl {
     }
   }
 
+  const Body* body(std::size_t k) const { return bodies.empty() ? nullptr : &bodies[k]; }
   bool widen_for(const Trajectory& tr);
   void rebuild_slabs();
   std::shared_ptr<const Row> compute_row(int k) const;
@@ -161,8 +167,12 @@ std::shared_ptr<const Row> ConflictDetector::Impl::compute_row(int k) const {
     // Orient every pair as (lower, higher) index, as the brute-force search does.
     const std::size_t i_lo = std::min(uk, j);
     const std::size_t i_hi = std::max(uk, j);
-    const detail::PairCheck check{trajectories[i_lo].get(), trajectories[i_hi].get(),
-                                  radii[i_lo] + radii[i_hi], at_goal};
+    const detail::PairCheck check{trajectories[i_lo].get(),
+                                  trajectories[i_hi].get(),
+                                  radii[i_lo] + radii[i_hi],
+                                  at_goal,
+                                  body(i_lo),
+                                  body(i_hi)};
     auto c = pair_conflict(check, *slabs[i_lo], *slabs[i_hi], grid);
     if (!c) continue;
     c->agent_i = static_cast<int>(i_lo);
@@ -201,6 +211,26 @@ ConflictDetector::ConflictDetector(std::vector<double> radii, AtGoal at_goal,
   impl_->slabs.resize(n);
   impl_->rows.resize(n);
   impl_->stamps.assign(n, 0);
+}
+
+namespace {
+
+// The broadphase radius of a body: its bounding radius, grown for polygons so
+// that every pair's box overlap covers shaped_reach (a disk paired with a
+// polygon is grown too, as the pair's reach is).
+std::vector<double> broadphase_radii(const std::vector<Body>& bodies) {
+  std::vector<double> radii;
+  radii.reserve(bodies.size());
+  for (const Body& b : bodies) radii.push_back(b.bounding_radius() * (1.0 + 2.0 * kShapedClearance));
+  return radii;
+}
+
+}  // namespace
+
+ConflictDetector::ConflictDetector(std::vector<Body> bodies, AtGoal at_goal,
+                                   const ConflictDetectorSettings& settings)
+    : ConflictDetector(broadphase_radii(bodies), at_goal, settings) {
+  impl_->bodies = std::move(bodies);
 }
 
 ConflictDetector::~ConflictDetector() = default;
@@ -257,7 +287,7 @@ void ConflictDetector::set_trajectories(std::vector<std::shared_ptr<const Trajec
   im.rebuild_slabs();
   std::vector<detail::BatchAgent> agents;
   for (std::size_t k = 0; k < im.trajectories.size(); ++k)
-    agents.push_back({im.trajectories[k].get(), im.slabs[k].get(), im.radii[k]});
+    agents.push_back({im.trajectories[k].get(), im.slabs[k].get(), im.radii[k], im.body(k)});
   // Stamps rise with the index, so pair (i < j) lives in row j.
   std::vector<Row> rows(im.trajectories.size());
   for (const Conflict& c : detail::all_pairs_first_conflicts(agents, im.at_goal, im.grid))

@@ -22,4 +22,15 @@ namespace cecbs::detail {
 std::optional<Conflict> sweep_first_conflict(const Trajectory& a, const Trajectory& b, double r,
                                              AtGoal at_goal, double t_from, double t_until);
 
+// The bounding-circle distance within which two shaped bodies may be in
+// contact: (R_a + R_b) (1 + 2 kShapedClearance).
+double shaped_reach(const Body& body_a, const Body& body_b);
+
+// The same sweep for bodies of any shape (first_conflict's shaped overload):
+// the same pieces, the bounding circles within shaped_reach as the closed-form
+// reject, first_contact inside. Same window rules as sweep_first_conflict.
+std::optional<Conflict> sweep_first_contact(const Trajectory& a, const Body& body_a, const Trajectory& b,
+                                            const Body& body_b, AtGoal at_goal, double t_from,
+                                            double t_until);
+
 }  // namespace cecbs::detail

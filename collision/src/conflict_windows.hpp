@@ -18,6 +18,15 @@ struct PairCheck {
   const Trajectory* b;
   double r;  // r_a + r_b
   AtGoal at_goal;
+  // The bodies, when the detector has them: then a pair with a polygon is
+  // swept by sweep_first_contact; without (or two disks) by the radii.
+  const Body* body_a = nullptr;
+  const Body* body_b = nullptr;
+
+  bool shaped() const { return body_a && body_b && !(body_a->is_disk() && body_b->is_disk()); }
+  // r_a + r_b of a pair of disks: the bodies' own radii when given (r is
+  // then the broadphase's, grown by the shaped contact tolerance).
+  double disk_radii() const { return body_a && body_b ? body_a->radius() + body_b->radius() : r; }
 };
 
 struct PairWindow {
@@ -31,7 +40,10 @@ struct PairWindow {
 inline std::optional<Conflict> flush_window(PairWindow& w, const PairCheck& check) {
   if (!w.open || w.done) return std::nullopt;
   w.open = false;
-  auto c = sweep_first_conflict(*check.a, *check.b, check.r, check.at_goal, w.lo, w.hi);
+  auto c =
+      check.shaped()
+          ? sweep_first_contact(*check.a, *check.body_a, *check.b, *check.body_b, check.at_goal, w.lo, w.hi)
+          : sweep_first_conflict(*check.a, *check.b, check.disk_radii(), check.at_goal, w.lo, w.hi);
   w.done = c.has_value();
   return c;
 }

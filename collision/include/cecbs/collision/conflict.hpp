@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "cecbs/core/body.hpp"
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/trajectory.hpp"
 
@@ -40,5 +41,19 @@ struct Conflict {
 // trajectory or a radius that is negative or not finite.
 std::optional<Conflict> first_conflict(const Trajectory& a, double r_a, const Trajectory& b, double r_b,
                                        AtGoal at_goal = AtGoal::Park);
+
+// First conflict of two agents with bodies of any shape, their headings from
+// TimedPoint::theta (ignored for disks), under the same rules (before start,
+// parked or vanished at the goal). Two disks: exactly the overload above with
+// their radii. Otherwise, on each merged piece (both poses linear in time)
+// whose bounding circles come within reach of each other, first_contact
+// (shaped_motion.hpp) gives t_enter: the first time found with body distance
+// <= 2 eps (eps = kShapedClearance (R_a + R_b), R the bounding radii), the
+// distance staying >= eps before it. t_exit is conservative: the end of the
+// overlap of the two bounding circles (radii grown by 2 eps) that contains
+// t_enter, not the end of the bodies' contact. pos_i / pos_j as above.
+// Throws std::invalid_argument for an empty trajectory.
+std::optional<Conflict> first_conflict(const Trajectory& a, const Body& body_a, const Trajectory& b,
+                                       const Body& body_b, AtGoal at_goal = AtGoal::Park);
 
 }  // namespace cecbs

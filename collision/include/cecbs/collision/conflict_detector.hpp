@@ -43,6 +43,12 @@ class ConflictDetector {
   // trajectory; pairs with such an agent never conflict.
   explicit ConflictDetector(std::vector<double> radii, AtGoal at_goal = AtGoal::Park);
   ConflictDetector(std::vector<double> radii, AtGoal at_goal, const ConflictDetectorSettings& settings);
+  // Agents with bodies of any shape (headings from TimedPoint::theta): the
+  // broadphase uses each body's bounding circle (grown by the contact
+  // tolerance, see shaped_reach), the narrowphase first_conflict's shaped
+  // overload, whose results these equal; pairs of disks are exactly as above.
+  explicit ConflictDetector(std::vector<Body> bodies, AtGoal at_goal = AtGoal::Park,
+                            const ConflictDetectorSettings& settings = {});
   ~ConflictDetector();
   ConflictDetector(const ConflictDetector&);
   ConflictDetector& operator=(const ConflictDetector&);
