@@ -1,5 +1,6 @@
 #include "cecbs/collision/plan_validator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -8,6 +9,8 @@
 
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/collision/conflict_detector.hpp"
+#include "heading_rules.hpp"
+#include "shaped_world.hpp"
 
 namespace cecbs {
 
@@ -63,8 +66,9 @@ class Checker {
         all_well_formed = false;
         continue;
       }
-      const Trajectory& tr = sol_.agents[static_cast<std::size_t>(idx)].trajectory;
-      if (!check_agent(sc_.agents[k], tr)) {
+      const AgentPlan& plan = sol_.agents[static_cast<std::size_t>(idx)];
+      const Trajectory& tr = plan.trajectory;
+      if (!check_agent(sc_.agents[k], plan)) {
         all_well_formed = false;
         continue;
       }
@@ -100,7 +104,8 @@ class Checker {
   }
 
   // Returns false if the schedule is too malformed for the later checks.
-  bool check_agent(const Agent& ag, const Trajectory& tr) {
+  bool check_agent(const Agent& ag, const AgentPlan& plan) {
+    const Trajectory& tr = plan.trajectory;
     if (auto problem = tr.check()) {
       add(Violation::Kind::MalformedSchedule, ag.name, 0.0, ag.start,
           "agent '" + ag.name + "': malformed schedule: " + *problem);
@@ -120,14 +125,26 @@ class Checker {
         << ", not at its goal " << fmt_point(ag.goal);
       add(Violation::Kind::WrongGoal, ag.name, tr.back().t, tr.back().p, m.str());
     }
+    if (auto heading = detail::find_heading_problem(ag, plan, tol_))
+      add(Violation::Kind::WrongHeading, ag.name, heading->t, heading->p, heading->message);
     check_points(ag, tr);
-    check_segments(ag, tr);
+    if (ag.body.is_disk())
+      check_segments(ag, tr);
+    else
+      check_shaped_segments(ag, tr);
     return true;
+  }
+
+  bool inside_bounds(const Agent& ag, const TimedPoint& q) const {
+    if (ag.body.is_disk()) return world_.inside_bounds(ag.body, q.p);
+    const std::vector<Vec2> outline = ag.body.outline(q.p, q.theta);
+    return std::all_of(outline.begin(), outline.end(),
+                       [&](const Vec2& v) { return sc_.map.bounds.contains(v); });
   }
 
   void check_points(const Agent& ag, const Trajectory& tr) {
     for (std::size_t k = 0; k < tr.size(); ++k) {
-      if (world_.inside_bounds(ag.body, tr[k].p)) continue;
+      if (inside_bounds(ag, tr[k])) continue;
       std::ostringstream m;
       m.precision(10);
       m << "agent '" << ag.name << "': body (" << ag.body.describe() << ") leaves the bounds "
@@ -166,15 +183,41 @@ class Checker {
     }
   }
 
+  // A polygon's segment that is not motion_clear: the lowest obstacle it
+  // touches alone, else (turning too near the boundary) the bounds.
+  void check_shaped_segments(const Agent& ag, const Trajectory& tr) {
+    for (std::size_t k = 0; k + 1 < tr.size(); ++k) {
+      const TimedPoint& a = tr[k];
+      const TimedPoint& b = tr[k + 1];
+      const Pose pa{a.p, a.theta};
+      const Pose pb{b.p, b.theta};
+      if (world_.motion_clear(ag.body, pa, pb)) continue;
+      std::ostringstream m;
+      m.precision(10);
+      m << "agent '" << ag.name << "': body (" << ag.body.describe() << ") moving from " << fmt_point(a.p)
+        << " theta=" << a.theta << " t=" << a.t << " to " << fmt_point(b.p) << " theta=" << b.theta
+        << " t=" << b.t << " (segment " << k << ")";
+      for (int i = 0; i < static_cast<int>(sc_.map.obstacles.size()); ++i) {
+        if (detail::polygon_motion_clear(sc_.map, {i}, ag.body, pa, pb, false)) continue;
+        m << " touches obstacle " << i << " " << fmt_rect(sc_.map.obstacles[static_cast<std::size_t>(i)]);
+        report_.violations.push_back({Violation::Kind::ObstacleContact, ag.name, "", a.t, a.p, i, m.str()});
+        return;  // one report per agent is enough to act on
+      }
+      m << " comes within the contact tolerance of the bounds " << fmt_rect(sc_.map.bounds);
+      add(Violation::Kind::OutOfBounds, ag.name, a.t, a.p, m.str());
+      return;
+    }
+  }
+
   void check_overlaps(const std::vector<std::shared_ptr<const Trajectory>>& trajs) {
-    std::vector<double> radii;
+    std::vector<Body> bodies;
     std::vector<int> index;  // detector slot -> scenario agent
     for (std::size_t k = 0; k < sc_.agents.size(); ++k) {
       if (!trajs[k]) continue;
-      radii.push_back(sc_.agents[k].radius());
+      bodies.push_back(sc_.agents[k].body);
       index.push_back(static_cast<int>(k));
     }
-    ConflictDetector detector(radii, at_goal_);
+    ConflictDetector detector(std::move(bodies), at_goal_);
     std::vector<std::shared_ptr<const Trajectory>> present;
     for (int k : index) present.push_back(trajs[static_cast<std::size_t>(k)]);
     detector.set_trajectories(std::move(present));
@@ -188,8 +231,12 @@ class Checker {
       m.precision(10);
       m << "agents '" << ai.name << "' and '" << aj.name << "' overlap from t=" << c.t_enter
         << " to t=" << c.t_exit << ": at t=" << c.t_enter << " '" << ai.name << "' is at "
-        << fmt_point(c.pos_i) << ", '" << aj.name << "' at " << fmt_point(c.pos_j) << " (radii "
-        << ai.radius() << " + " << aj.radius() << ")";
+        << fmt_point(c.pos_i) << ", '" << aj.name << "' at " << fmt_point(c.pos_j);
+      if (ai.body.is_disk() && aj.body.is_disk())
+        m << " (radii " << ai.radius() << " + " << aj.radius() << ")";
+      else
+        m << " (bodies " << ai.body.describe() << " and " << aj.body.describe() << "; the end is where their "
+          << "bounding circles part)";
       Violation v{Violation::Kind::AgentOverlap, ai.name, aj.name, c.t_enter, c.pos_i, -1, m.str()};
       report_.violations.push_back(std::move(v));
     }

@@ -64,3 +64,108 @@ TEST_CASE("validator finds agent overlaps exactly, parked agents included", "[va
   // With agents vanishing at their goals, the parked "overlap" is not one.
   CHECK(check("parked_overlap.yaml", AtGoal::Vanish).valid());
 }
+
+// Plans with shaped bodies, written inline: the scenario and solution formats
+// with shapes and theta, end to end.
+namespace {
+
+ValidationReport check_text(const std::string& scenario, const std::string& plan) {
+  return validate_plan(parse_scenario(scenario, "s.yaml"), parse_solution(plan, "p.yaml"));
+}
+
+// Two 4 x 2 boxes at a fixed 45 degrees. a stays at (10, 10); b comes down
+// x = 11.41421 from y = 20 to `b_end`. Their corners, a's top (0.7071, 2.1213)
+// and b's bottom (-0.7071, -2.1213) from the centres, meet when b's centre is
+// at y = 10 + 4.2426: the boxes touch only corner to corner there.
+//        /\      b
+//        \/
+//        /\      a
+//        \/
+std::string corner_scenario() {
+  return R"(map: {bounds: [[0, 0], [30, 30]]}
+defaults: {shape: {type: box, size: [4, 2]}, heading: fixed, theta: 45, speed: 1}
+agents:
+  - {name: a, start: [10, 10], goal: [10, 10]}
+  - {name: b, start: [11.414213562373095, 20], goal: [11.414213562373095, 16]}
+)";
+}
+
+std::string corner_plan(double b_end) {
+  std::string out =
+      "status: solved\nstatistics: {sum_of_costs: " + std::to_string(20 - b_end) + "}\nschedule:\n";
+  out += "  a: [{x: 10, y: 10, t: 0, theta: 0.7853981633974483}]\n";
+  out +=
+      "  b: [{x: 11.414213562373095, y: 20, t: 0, theta: 0.7853981633974483}, {x: 11.414213562373095, y: " +
+      std::to_string(b_end) + ", t: " + std::to_string(20 - b_end) + ", theta: 0.7853981633974483}]\n";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("validator flags two rotated boxes that touch only at their corners", "[validator][shape]") {
+  const std::string scenario = corner_scenario();
+  // b stops with its corner exactly on a's: contact (shaped bodies may not touch).
+  std::string touching = corner_plan(14.242640687119286);
+  // Goal and scenario must agree: write the goal into the scenario too.
+  auto with_goal = [&](double y) {
+    std::string s = scenario;
+    s.replace(s.find("goal: [11.414213562373095, 16]"), 30,
+              "goal: [11.414213562373095, " + std::to_string(y) + "]");
+    return s;
+  };
+  const ValidationReport touch = check_text(with_goal(14.242640687119286), touching);
+  CHECK(has(touch, Violation::Kind::AgentOverlap, "agents 'a' and 'b' overlap"));
+  REQUIRE(touch.first_conflict);
+  CHECK(touch.first_conflict->t_enter == Approx(20 - 14.242640687119286).margin(1e-4));
+  // A thousandth higher they are apart (the bounding circles do overlap).
+  const ValidationReport apart = check_text(with_goal(14.2436), corner_plan(14.2436));
+  INFO((apart.valid() ? "" : apart.violations.front().message));
+  CHECK(apart.valid());
+}
+
+TEST_CASE("validator checks shaped bodies against obstacles at their headings", "[validator][shape]") {
+  // A corridor y in [4, 6] through a wall x in [8, 12]; a 6 x 1 box.
+  const std::string scenario =
+      R"(map: {bounds: [[0, 0], [20, 10]], obstacles: [{min: [8, 0], max: [12, 4]}, {min: [8, 6], max: [12, 10]}]}
+agents:
+  - {name: a, start: [4, 5], goal: [16, 5], speed: 1, shape: {type: box, size: [6, 1]}}
+)";
+  const std::string along =
+      "status: solved\nstatistics: {sum_of_costs: 12}\nschedule:\n  a: [{x: 4, y: 5, t: 0, theta: 0}, {x: "
+      "16, y: 5, t: 12, theta: 0}]\n";
+  CHECK(check_text(scenario, along).valid());
+  // Sliding sideways (heading 90 degrees across the motion) breaks the tangent
+  // rule and, 6 long across a corridor 2 wide, hits the walls.
+  const std::string across =
+      "status: solved\nstatistics: {sum_of_costs: 12}\nschedule:\n  a: [{x: 4, y: 5, t: 0, theta: "
+      "1.5707963267948966}, {x: 16, y: 5, t: 12, theta: 1.5707963267948966}]\n";
+  const ValidationReport r = check_text(scenario, across);
+  CHECK(has(r, Violation::Kind::WrongHeading, "tangent heading: off by 90 deg > 10 deg"));
+  CHECK(has(r, Violation::Kind::ObstacleContact, "touches obstacle 0 [[8, 0], [12, 4]]"));
+  // No theta at all for a body with a heading.
+  const std::string bare =
+      "status: solved\nstatistics: {sum_of_costs: 12}\nschedule:\n  a: [{x: 4, y: 5, t: 0}, {x: 16, y: 5, t: "
+      "12}]\n";
+  CHECK(has(check_text(scenario, bare), Violation::Kind::WrongHeading, "the schedule carries no theta"));
+  // A turn in zero time, in the open before the wall.
+  const std::string snap =
+      "status: solved\nstatistics: {sum_of_costs: 12}\nschedule:\n  a: [{x: 4, y: 5, t: 0, theta: 0.5}, {x: "
+      "4, y: 5, t: 0, theta: 0}, {x: 16, y: 5, t: 12, theta: 0}]\n";
+  CHECK(has(check_text(scenario, snap), Violation::Kind::WrongHeading, "turns by -28.6479 deg in zero time"));
+}
+
+TEST_CASE("validator keeps fixed headings fixed", "[validator][shape]") {
+  const std::string scenario = R"(map: {bounds: [[0, 0], [20, 10]]}
+agents:
+  - {name: a, start: [3, 5], goal: [17, 5], speed: 1, shape: {type: box, size: [2, 1]}, heading: fixed, theta: 90}
+)";
+  const std::string keeps =
+      "status: solved\nstatistics: {sum_of_costs: 14}\nschedule:\n  a: [{x: 3, y: 5, t: 0, theta: "
+      "1.5707963267948966}, {x: 17, y: 5, t: 14, theta: 1.5707963267948966}]\n";
+  CHECK(check_text(scenario, keeps).valid());
+  const std::string turns =
+      "status: solved\nstatistics: {sum_of_costs: 14}\nschedule:\n  a: [{x: 3, y: 5, t: 0, theta: "
+      "1.5707963267948966}, {x: 17, y: 5, t: 14, theta: 0}]\n";
+  CHECK(has(check_text(scenario, turns), Violation::Kind::WrongHeading,
+            "heading is fixed at 90 deg but theta is 0 deg"));
+}

@@ -10,8 +10,19 @@
 //  - no two bodies overlap at any instant (closer than r_i + r_j), parked agents included
 //    (or gone, with AtGoal::Vanish);
 //  - the reported sum_of_costs equals the measured path lengths.
+// Bodies with a heading (polygons) are checked as they are, at the schedule's
+// thetas: at every point the outline lies in the bounds; every segment is
+// CollisionWorld::motion_clear (position and heading linear along it); pairs
+// go through ConflictDetector with bodies (first_conflict's shaped overload);
+// and the heading rules hold (WrongHeading): the plan carries theta; a fixed
+// heading never changes (within tol.fixed_heading); a tangent heading turns
+// only over time (no change of theta in zero time) and on every segment
+// longer than 1e-9 the direction of motion is within tol.heading_deg of the
+// heading at both ends.
 // Tolerances (ValidationTolerances) apply only to equalities of reported numbers
-// (start/goal positions, speed, cost); obstacle and agent checks are exact.
+// (start/goal positions, speed, cost, headings); obstacle and agent checks are
+// exact for disks and translating polygons, and hold to the contact tolerance
+// of shaped_motion.hpp for turning polygons and pairs with a polygon.
 
 #include <optional>
 #include <string>
@@ -27,6 +38,13 @@ struct ValidationTolerances {
   double position = 1e-6;   // start/goal match [length units]
   double speed_rel = 1e-9;  // relative excess over the agent's speed per segment
   double cost_rel = 1e-6;   // relative difference of reported vs measured sum_of_costs
+  // Tangent headings: largest angle between a segment's direction of motion
+  // and the body's heading at its ends [degrees]. Smoothed plans sample the
+  // curve's tangent at every point, so a chord deviates from its end tangents
+  // by about half the turn between them; 10 degrees leaves room for the
+  // sampling while still catching a body that slides sideways or backwards.
+  double heading_deg = 10.0;
+  double fixed_heading = 1e-9;  // Fixed headings: |theta - Agent::theta| [rad]
 };
 
 struct Violation {
@@ -40,7 +58,8 @@ struct Violation {
     OutOfBounds,
     ObstacleContact,
     AgentOverlap,
-    CostMismatch
+    CostMismatch,
+    WrongHeading
   };
   Kind kind;
   std::string agent;    // the agent concerned ("" for plan-wide problems)
