@@ -40,7 +40,10 @@ bool try_remove(std::vector<Vec2>& path, std::size_t k, const MotionValidator& v
   const Vec2& c = path[k + 1];
   const double t_a = time_at_vertex(path, k - 1, validator.speed());
   if (!validator.segment_valid(a, c, t_a)) return false;
-  if (!retimed_tail_valid(validator, path, k + 1, t_a + (c - a).norm() / validator.speed())) return false;
+  if (!retimed_tail_valid(validator, path, k + 1, t_a + (c - a).norm() / validator.speed(), a)) return false;
+  // The turns at a and c change when vertex k goes.
+  if (k >= 2 && !validator.corner_clear(path[k - 2], a, c)) return false;
+  if (k + 2 < path.size() && !validator.corner_clear(a, c, path[k + 2])) return false;
   path.erase(path.begin() + static_cast<std::ptrdiff_t>(k));
   return true;
 }
@@ -77,7 +80,11 @@ bool try_move(std::vector<Vec2>& path, std::size_t k, double min_angle_deg,
     if (interior_angle_deg(a, p, c) < min_angle_deg) continue;
     const double t_p = t_a + (p - a).norm() / speed;
     if (!validator.segment_valid(a, p, t_a) || !validator.segment_valid(p, c, t_p)) continue;
-    if (!retimed_tail_valid(validator, path, k + 1, t_p + (c - p).norm() / speed)) continue;
+    if (!retimed_tail_valid(validator, path, k + 1, t_p + (c - p).norm() / speed, p)) continue;
+    // The turns at a, p and c change with the move.
+    if ((k >= 2 && !validator.corner_clear(path[k - 2], a, p)) || !validator.corner_clear(a, p, c) ||
+        (k + 2 < path.size() && !validator.corner_clear(p, c, path[k + 2])))
+      continue;
     path[k] = p;
     return true;
   }

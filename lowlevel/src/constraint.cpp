@@ -174,6 +174,10 @@ std::optional<TimeInterval> scan_motion(const std::vector<TimedPoint>& pts, cons
 
 }  // namespace
 
+bool is_shaped(const Constraint& c, const Body& self) {
+  return c.body && (!c.body->is_disk() || !self.is_disk());
+}
+
 std::optional<TimeInterval> constraint_overlap(const Constraint& c, const Vec2& p0, double t0, const Vec2& p1,
                                                double t1) {
   const char* where = "constraint_overlap";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -49,6 +50,22 @@ std::vector<Vec2> resampled(const std::vector<Vec2>& path, double samples_per_un
   return out;
 }
 
+// The dense polyline time-stamped at `speed`, with headings for an agent that
+// has one: the smoothed curve's tangent headings (HeadingMode::Tangent, when
+// given) or the agent's fixed theta. Disks keep theta = 0.
+Trajectory timed(const MotionValidator& v, const std::vector<Vec2>& polyline,
+                 const std::vector<double>* tangent_headings) {
+  Trajectory plain = Trajectory::from_polyline(polyline, v.speed());
+  if (!v.has_heading()) return plain;
+  std::vector<TimedPoint> pts = plain.points();
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    pts[k].theta = v.agent().heading == HeadingMode::Fixed ? v.agent().theta
+                   : tangent_headings                      ? (*tangent_headings)[k]
+                                                           : 0.0;
+  }
+  return Trajectory(std::move(pts));
+}
+
 // One accepted plan: the raw path, its dense trajectory and the spline (if smoothed).
 struct Candidate {
   std::vector<Vec2> raw;
@@ -90,8 +107,7 @@ std::optional<std::vector<Vec2>> repaired_path(const Call& call, const std::vect
 // valid with at least the safety margin; the check guards the time stamps'
 // rounding).
 std::optional<Candidate> raw_candidate(const Call& call, const std::vector<Vec2>& raw) {
-  Trajectory tr =
-      Trajectory::from_polyline(resampled(raw, call.smoothing.samples_per_unit), call.exact.speed());
+  Trajectory tr = timed(call.exact, resampled(raw, call.smoothing.samples_per_unit), nullptr);
   if (!call.exact.trajectory_valid(tr)) return std::nullopt;
   return Candidate{raw, std::move(tr), std::nullopt};
 }
@@ -104,12 +120,18 @@ std::optional<Candidate> smoothed(const Call& call, const std::vector<Vec2>& raw
   std::optional<Candidate> found;
   for (std::size_t a = 0; a < call.smoother.attempts() && !found && !call.stop.should_stop(); ++a) {
     ++call.stats.smoothing_tries;
-    SmoothedPath sm = call.smoother.smooth(raw, a);
-    Trajectory tr = Trajectory::from_polyline(sm.polyline, call.exact.speed());
+    // A heading that follows the tangent turns at most kHeadingTurnPerChord per chord.
+    const double max_turn =
+        call.exact.turns() ? kHeadingTurnPerChord : std::numeric_limits<double>::infinity();
+    SmoothedPath sm = call.smoother.smooth(raw, a, max_turn);
+    Trajectory tr = timed(call.exact, sm.polyline, &sm.headings);
     if (call.exact.trajectory_valid(tr)) found = Candidate{raw, std::move(tr), std::move(sm.spline)};
   }
+  // A raw path turns in place at its vertices (in zero time) when the agent
+  // turns: never a timed plan for it, so no fallback.
   const bool shorter = !call.fallback || path_length(raw) < path_length(call.fallback->raw);
-  if (!found && call.settings.accept_raw_fallback && shorter && !call.stop.should_stop()) {
+  const bool may_fall_back = call.settings.accept_raw_fallback && !call.exact.turns();
+  if (!found && may_fall_back && shorter && !call.stop.should_stop()) {
     if (std::optional<Candidate> c = raw_candidate(call, raw)) call.fallback = std::move(c);
   }
   call.stats.smoothing_time_s += seconds_since(t0);

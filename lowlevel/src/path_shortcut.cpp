@@ -37,14 +37,18 @@ double min_interior_angle(const std::vector<Vec2>& path) {
 }
 
 bool retimed_tail_valid(const MotionValidator& validator, const std::vector<Vec2>& path, std::size_t from,
-                        double t_from) {
+                        double t_from, const std::optional<Vec2>& entered_from) {
   if (validator.constraints().empty()) return true;
   double t = t_from;
   for (std::size_t k = from; k + 1 < path.size(); ++k) {
     if (!validator.segment_constraint_free(path[k], path[k + 1], t)) return false;
     t += (path[k + 1] - path[k]).norm() / validator.speed();
   }
-  return validator.arrival_valid(t);
+  if (!validator.has_heading()) return validator.arrival_valid(t);
+  const bool last = from + 1 >= path.size();
+  const double h = last && entered_from ? validator.edge_heading(*entered_from, path[from])
+                                        : validator.final_heading(path);
+  return validator.arrival_valid(t, h);
 }
 
 namespace {
@@ -56,7 +60,8 @@ bool rest_valid(const MotionValidator& validator, const Vec2& from, double t_fro
                 const std::vector<Vec2>& path, std::size_t next) {
   if (validator.constraints().empty()) return true;
   if (!validator.segment_constraint_free(from, path[next], t_from)) return false;
-  return retimed_tail_valid(validator, path, next, t_from + (path[next] - from).norm() / validator.speed());
+  return retimed_tail_valid(validator, path, next, t_from + (path[next] - from).norm() / validator.speed(),
+                            from);
 }
 
 // The angle rule of every change: a new angle is at least the minimum, or at
@@ -85,7 +90,10 @@ bool eliminate_pass(std::vector<Vec2>& path, const MotionValidator& validator, d
                          min_angle_deg);
     }
     ok = ok && validator.segment_valid(a, c, t_back) &&
-         retimed_tail_valid(validator, path, k + 1, t_back + (c - a).norm() / speed);
+         retimed_tail_valid(validator, path, k + 1, t_back + (c - a).norm() / speed, a);
+    // The turns at a and c change when path[k] goes.
+    ok = ok && (out.size() < 2 || validator.corner_clear(out[out.size() - 2], a, c)) &&
+         (k + 2 >= path.size() || validator.corner_clear(a, c, path[k + 2]));
     if (ok) {
       removed = true;
     } else {
@@ -132,6 +140,8 @@ bool try_shortcut(std::vector<Vec2>& path, const MotionValidator& validator, dou
   if (interior_angle_deg(p1, p2, path[i2 + 1]) < min_angle_deg) return false;
   const double t1 = u1 / validator.speed();
   if (!validator.segment_valid(p1, p2, t1)) return false;
+  if (!validator.corner_clear(path[i1], p1, p2) || !validator.corner_clear(p1, p2, path[i2 + 1]))
+    return false;
   if (!rest_valid(validator, p2, t1 + chord / validator.speed(), path, i2 + 1)) return false;
   std::vector<Vec2> out(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(i1 + 1));
   out.push_back(p1);
@@ -152,6 +162,7 @@ bool cut_valid(const std::vector<Vec2>& path, std::size_t k, double f, double t_
   const Vec2 p2 = b + f * (path[k + 1] - b);
   const double t1 = t_a + (p1 - a).norm() / validator.speed();
   if (!validator.segment_valid(p1, p2, t1)) return false;
+  if (!validator.corner_clear(a, p1, p2) || !validator.corner_clear(p1, p2, path[k + 1])) return false;
   return rest_valid(validator, p2, t1 + (p2 - p1).norm() / validator.speed(), path, k + 1);
 }
 

@@ -29,10 +29,14 @@ Search::Search(const MotionValidator& validator, const LowLevelSettings& setting
       speed_(validator.speed()),
       start_(validator.agent().start),
       goal_(validator.agent().goal),
+      turns_(validator.turns()),
       timing_on_(options.measure_timings),
       timing_(false) {
   const Rect& bounds = validator.world().map().bounds;
-  const double r = validator.body().bounding_radius();
+  // A body with a heading may reach as close to the bounds as its inscribed
+  // radius (aligned with them); the point and edge checks decide the rest.
+  const Body& body = validator.body();
+  const double r = validator.has_heading() ? body.inscribed_radius() : body.bounding_radius();
   sample_region_ = {bounds.min + Vec2(r, r), bounds.max - Vec2(r, r)};
 }
 
@@ -52,29 +56,32 @@ Vec2 Search::steer(const Vec2& from, const Vec2& to) const {
 
 bool Search::obstacle_free(std::size_t cand_index, const Vec2& x) {
   Candidate& c = cands_[cand_index];
-  if (c.free < 0) {
-    double t = 0.0;
-    {
-      Stopwatch w(timing_, t);
-      c.free = validator_.segment_obstacle_free(nodes_[c.id].p, x) ? 1 : 0;
-    }
-    timings_.collision_s += t;
-    wiring_collision_s_ += t;
-  }
+  if (c.free < 0)
+    c.free = timed_check([&] { return validator_.segment_obstacle_free(nodes_[c.id].p, x); }) ? 1 : 0;
   return c.free == 1;
 }
 
 bool Search::constraint_free(const Vec2& a, double cost_a, const Vec2& b) {
   if (!validator_.has_constraints()) return true;
-  double t = 0.0;
-  bool ok = false;
-  {
-    Stopwatch w(timing_, t);
-    ok = validator_.segment_constraint_free(a, b, cost_a / speed_);
-  }
-  timings_.collision_s += t;
-  wiring_collision_s_ += t;
-  return ok;
+  return timed_check([&] { return validator_.segment_constraint_free(a, b, cost_a / speed_); });
+}
+
+bool Search::reversed_free(std::uint32_t j, const Vec2& x) {
+  return timed_check([&] { return validator_.segment_obstacle_free(x, nodes_[j].p); });
+}
+
+bool Search::turn_free(std::uint32_t at, double heading) {
+  if (!turns_ || at == 0) return true;
+  return timed_check([&] { return validator_.turn_clear(nodes_[at].p, nodes_[at].heading, heading); });
+}
+
+bool Search::children_turns_free(std::uint32_t j, double heading) {
+  if (!turns_) return true;
+  return timed_check([&] {
+    for (std::uint32_t c = nodes_[j].first_child; c != kNone; c = nodes_[c].next_sibling)
+      if (!validator_.turn_clear(nodes_[j].p, heading, nodes_[c].heading)) return false;
+    return true;
+  });
 }
 
 void Search::gather(const Vec2& x, std::uint32_t nearest) {
@@ -99,8 +106,10 @@ void Search::gather(const Vec2& x, std::uint32_t nearest) {
 }
 
 bool Search::parent_valid(std::size_t cand_index, const Vec2& x) {
-  const Node& n = nodes_[cands_[cand_index].id];
-  return obstacle_free(cand_index, x) && constraint_free(n.p, n.cost, x);
+  const std::uint32_t id = cands_[cand_index].id;
+  const Node& n = nodes_[id];
+  return obstacle_free(cand_index, x) && constraint_free(n.p, n.cost, x) &&
+         (!turns_ || turn_free(id, validator_.edge_heading(n.p, x)));
 }
 
 std::optional<std::size_t> Search::choose_parent(const Vec2& x) {
@@ -128,6 +137,7 @@ std::uint32_t Search::add_node(const Vec2& x, std::size_t parent_cand) {
   n.cost = nodes_[c.id].cost + c.dist;
   n.edge = c.dist;
   n.parent = c.id;
+  if (turns_) n.heading = validator_.edge_heading(nodes_[c.id].p, x);
   n.next_sibling = nodes_[c.id].first_child;
   nodes_[c.id].first_child = id;
   nodes_.push_back(n);
@@ -188,9 +198,17 @@ void Search::rewire(std::uint32_t x, std::uint32_t parent) {
     if (j == parent) continue;
     const double new_cost = nodes_[x].cost + cands_[i].dist;
     if (!(new_cost < nodes_[j].cost)) continue;
-    // The segment x -> j is the segment j -> x already checked (or not) above.
-    if (!obstacle_free(i, px) || !constraint_free(px, nodes_[x].cost, nodes_[j].p)) continue;
+    // The segment x -> j is the segment j -> x already checked (or not) above;
+    // not for a body that turns with its path: it sweeps x -> j heading the
+    // other way, which differs unless the body is centrally symmetric.
+    if (!(turns_ ? reversed_free(j, px) : obstacle_free(i, px))) continue;
+    if (!constraint_free(px, nodes_[x].cost, nodes_[j].p)) continue;
     if (validator_.has_constraints() && !subtree_constraint_free(j, new_cost - nodes_[j].cost)) continue;
+    if (turns_) {
+      const double h = validator_.edge_heading(px, nodes_[j].p);
+      if (!turn_free(x, h) || !children_turns_free(j, h)) continue;
+      nodes_[j].heading = h;
+    }
     reparent(j, x, cands_[i].dist);
   }
 }
@@ -225,7 +243,9 @@ std::optional<std::uint32_t> Search::best_goal() {
     // Costs may have dropped by rewiring since the connection was recorded, so
     // the times are those of now.
     if (n.p != goal_ && !validator_.segment_constraint_free(n.p, goal_, n.cost / speed_)) continue;
-    if (!validator_.arrival_valid(o.total / speed_)) continue;
+    const double h_goal = n.p != goal_ ? validator_.edge_heading(n.p, goal_) : n.heading;
+    if (n.p != goal_ && !turn_free(o.id, h_goal)) continue;
+    if (!validator_.arrival_valid(o.total / speed_, h_goal)) continue;
     return o.id;
   }
   return std::nullopt;

@@ -20,6 +20,9 @@ struct Node {
   Vec2 p;
   double cost = 0.0;  // arc length from the start; arrival time = cost / speed
   double edge = 0.0;  // length of the edge from the parent
+  // Heading of the edge from the parent [rad], kept only for an agent that
+  // turns (MotionValidator::turns()); the root has none (the start heading is free).
+  double heading = 0.0;
   std::uint32_t parent = kNone;
   std::uint32_t first_child = kNone;
   std::uint32_t next_sibling = kNone;
@@ -81,8 +84,29 @@ class Search {
   void note_goal_connection(std::uint32_t id);
   std::optional<std::uint32_t> best_goal();
   bool obstacle_free(std::size_t cand_index, const Vec2& x);
+  // The segment from x to node j is obstacle-free (checked anew, not cached).
+  bool reversed_free(std::uint32_t j, const Vec2& x);
   bool constraint_free(const Vec2& a, double cost_a, const Vec2& b);
+  // For an agent that turns: the turn at node `at` from its incoming heading to
+  // `heading` is clear (always true at the root and for other agents).
+  bool turn_free(std::uint32_t at, double heading);
+  // For an agent that turns: node j, entered with heading `heading`, can turn
+  // into the edge of each of its children.
+  bool children_turns_free(std::uint32_t j, double heading);
   RrtResult finish(Status status);
+  // Runs one collision check, its time counted as collision time (of the wiring).
+  template <typename Check>
+  bool timed_check(const Check& check) {
+    double t = 0.0;
+    bool ok = false;
+    {
+      Stopwatch w(timing_, t);
+      ok = check();
+    }
+    timings_.collision_s += t;
+    wiring_collision_s_ += t;
+    return ok;
+  }
 
   const MotionValidator& validator_;
   const LowLevelSettings& settings_;
@@ -95,6 +119,7 @@ class Search {
   Vec2 start_;
   Vec2 goal_;
   Rect sample_region_;
+  bool turns_;      // validator.turns(): vertices are turns in place
   bool timing_on_;  // options.measure_timings
   bool timing_;     // timing this iteration (one in kTimedEvery)
 

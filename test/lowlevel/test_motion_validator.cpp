@@ -1,9 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
 
+#include "../support/shape_scenes.hpp"
 #include "cecbs/lowlevel/motion_validator.hpp"
 
 using namespace cecbs;
@@ -145,4 +148,92 @@ TEST_CASE("bad validator input is named in the error", "[motion_validator]") {
   broken.path = Trajectory();
   CHECK_THROWS_WITH(MotionValidator(world, test_agent(), {broken}, 0.0),
                     "ConstraintIndex: constraint path: trajectory has no points");
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The gap and the box of shape_scenes.hpp, the box from (50, 20) up to (50, 80).
+Map wall_map() {
+  return test::gap_wall_map();
+}
+
+Agent box_agent(HeadingMode mode, double theta = 0.0) {
+  return test::gap_box({50, 20}, {50, 80}, mode, theta);
+}
+
+}  // namespace
+
+TEST_CASE("shapes: raw segments translate along their heading and vertices turn in place",
+          "[motion_validator][shapes]") {
+  const CollisionWorld world(wall_map());
+  const MotionValidator mv(world, box_agent(HeadingMode::Tangent), {}, 1e-6);
+  REQUIRE(mv.turns());
+  REQUIRE(mv.has_heading());
+  CHECK(mv.edge_heading({0, 0}, {0, 5}) == Approx(kPi / 2.0));
+  CHECK(mv.final_heading({{0, 0}, {3, 0}, {3, 0}}) == Approx(0.0));
+  // Up through the gap, the box along the corridor: clear.
+  CHECK(mv.segment_obstacle_free({50, 20}, {50, 80}));
+  // Slanted by 0.6 rad the 16-long box does not fit the 10-wide gap (by 0.3 it does).
+  CHECK_FALSE(mv.segment_obstacle_free({50 - 30 * std::tan(0.6), 20}, {50 + 30 * std::tan(0.6), 80}));
+  CHECK(mv.segment_obstacle_free({50 - 30 * std::tan(0.3), 20}, {50 + 30 * std::tan(0.3), 80}));
+  // In the gap only the inscribed disk is known to fit without a heading...
+  CHECK(mv.point_clear({50, 50}));
+  // ...but across the gap (heading 0) the body hits the wall.
+  CHECK_FALSE(mv.pose_clear({{50, 50}, 0.0}));
+  CHECK(mv.pose_clear({{50, 50}, kPi / 2.0}));
+  // Turning in place: free 15 below the wall, not inside the gap.
+  CHECK(mv.turn_clear({50, 28}, 0.0, kPi / 2.0));
+  CHECK_FALSE(mv.turn_clear({50, 50}, kPi / 2.0, 0.0));
+  CHECK(mv.turn_clear({50, 50}, kPi / 2.0, kPi / 2.0 + 2.0 * kPi));  // no turn at all, modulo 2 pi
+  // The short way round: a turn of 0.1 rad, not of 2 pi - 0.1.
+  CHECK(mv.turn_clear({50, 50}, kPi / 2.0 - 0.05, kPi / 2.0 + 0.05 - 2.0 * kPi));
+  // A raw path that turns into the gap below it and out above it is valid;
+  // one that turns inside the gap is not.
+  CHECK(mv.polyline_valid({{20, 28}, {50, 28}, {50, 72}, {80, 72}}));
+  CHECK_FALSE(mv.polyline_valid({{50, 28}, {50, 50}, {60, 50}}));
+}
+
+TEST_CASE("shapes: a fixed heading never turns and is checked at its theta", "[motion_validator][shapes]") {
+  const CollisionWorld world(wall_map());
+  const MotionValidator across(world, box_agent(HeadingMode::Fixed, 0.0), {}, 1e-6);
+  CHECK_FALSE(across.turns());
+  CHECK(across.edge_heading({0, 0}, {0, 5}) == 0.0);
+  CHECK_FALSE(across.point_clear({50, 50}));  // exact at theta 0: across the gap
+  CHECK_FALSE(across.segment_obstacle_free({50, 20}, {50, 80}));
+  const MotionValidator along(world, box_agent(HeadingMode::Fixed, kPi / 2.0), {}, 1e-6);
+  CHECK(along.point_clear({50, 50}));
+  CHECK(along.segment_obstacle_free({50, 20}, {50, 80}));
+  CHECK(along.polyline_valid({{50, 20}, {50, 50}, {50, 80}}));
+}
+
+TEST_CASE("shapes: trajectories are checked at their own headings", "[motion_validator][shapes]") {
+  const CollisionWorld world(wall_map());
+  const MotionValidator mv(world, box_agent(HeadingMode::Tangent), {}, 1e-6);
+  std::vector<TimedPoint> up;
+  for (int k = 0; k <= 60; ++k) up.push_back({{50.0, 20.0 + k}, static_cast<double>(k), kPi / 2.0});
+  CHECK(mv.trajectory_valid(Trajectory(up)));
+  // The same points with the body turned across the corridor halfway.
+  std::vector<TimedPoint> turned = up;
+  for (TimedPoint& q : turned)
+    if (q.p.y() >= 35.0) q.theta = kPi / 2.0 - 1.0;
+  CHECK_FALSE(mv.trajectory_valid(Trajectory(turned)));
+  // Another box crossing the corridor's exit: a constraint with a body.
+  Constraint c;
+  c.agent = 0;
+  c.other = 1;
+  c.path = Trajectory({{{30, 75}, 0.0, 0.0}, {{70, 75}, 80.0, 0.0}});
+  c.t_from = 0.0;
+  c.t_to = kInf;
+  c.radius = 0.0;
+  c.body = Body::box(6.0, 2.0);
+  const MotionValidator constrained(world, box_agent(HeadingMode::Tangent), {c}, 1e-6);
+  CHECK(constrained.has_constraints());
+  CHECK_FALSE(constrained.trajectory_valid(Trajectory(up)));  // the bodies meet for t in [46, 50]
+  // A disk constraint (no body) on the same path only keeps the reference point away.
+  c.body.reset();
+  c.radius = 2.0;
+  const MotionValidator point_only(world, box_agent(HeadingMode::Tangent), {c}, 1e-6);
+  CHECK(point_only.trajectory_valid(Trajectory(up)));
 }

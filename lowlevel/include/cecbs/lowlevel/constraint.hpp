@@ -8,6 +8,14 @@
 // one point p. t_to may be +infinity (the other agent parks at its goal).
 // Checks are exact (collision/relative_motion.hpp): no sampling.
 //
+// Shapes (issue 6): `body` is the other agent's body. When it is set and the
+// constrained agent or the other is not a disk, the forbidden region is that
+// body itself, moving along `path` with the headings of its points
+// (TimedPoint::theta), and the constrained agent's own body must not touch it
+// (shaped_constraint.hpp; `radius` is then unused). Otherwise (two disks, or
+// no body: a relaxed constraint on the agent's own reference point) the disk
+// of `radius` above is the region, checked in closed form as below.
+//
 // "Overlap" is strict, as everywhere in cecbs: centres closer than the radius.
 // Touching (distance == radius) is allowed. A window with t_from > t_to is empty
 // (it forbids nothing). Between the merged breakpoints of the candidate motion
@@ -19,6 +27,7 @@
 #include <vector>
 
 #include "cecbs/collision/relative_motion.hpp"
+#include "cecbs/core/body.hpp"
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/trajectory.hpp"
 
@@ -31,7 +40,12 @@ struct Constraint {
   double t_from = 0.0;
   double t_to = 0.0;
   double radius = 0.0;
+  std::optional<Body> body;  // the other agent's body (see the header comment)
 };
+
+// True if c is checked with the bodies themselves (shaped_constraint.hpp) for
+// an agent of body `self`, false if with the disk of c.radius.
+bool is_shaped(const Constraint& c, const Body& self);
 
 // The time interval within [t0, t1] during which a disk centre moving linearly
 // from p0 (at t0) to p1 (at t1) is closer than c.radius to the constraint's

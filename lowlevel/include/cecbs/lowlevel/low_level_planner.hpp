@@ -37,6 +37,17 @@
 // start == goal (and staying is valid) the trajectory is that one point, with
 // spline = nullopt.
 // The same settings, inputs and rng state give the same result bit for bit.
+//
+// Shapes (issue 6; motion_validator.hpp). An agent with a heading is planned
+// with its real body: raw edges translate with their heading, a Tangent agent
+// turns in place at raw vertices (checked against obstacles). Its trajectory
+// carries headings (TimedPoint::theta): the smoothed curve's tangent
+// directions, unwrapped (HeadingMode::Tangent), or Agent::theta throughout
+// (HeadingMode::Fixed), and is validated with the body at those poses against
+// obstacles and constraints. Since a raw path with turns in place is no timed
+// plan, accept_raw_fallback does not apply to Tangent agents: their result is
+// always a smoothed curve (or a failure). A start == goal plan of one point has
+// heading 0 (Tangent) or Agent::theta (Fixed).
 
 #include <cstdint>
 #include <optional>

@@ -55,7 +55,9 @@ struct LowLevelSettings {
   // the smoothing's samples_per_unit, with LowLevelResult::spline = nullopt. It
   // satisfies the minimum angle and every constraint; it is only not smooth.
   // Default true: a valid piecewise-linear plan is better than a failure. With
-  // false such a call ends Infeasible, as in the paper.
+  // false such a call ends Infeasible, as in the paper. Not for agents that
+  // turn at their raw vertices (shaped, HeadingMode::Tangent): their raw path
+  // turns in zero time and is never a timed plan.
   bool accept_raw_fallback = true;
 
   void validate() const;

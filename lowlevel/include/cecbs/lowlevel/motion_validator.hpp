@@ -12,14 +12,33 @@
 // comparisons per constraint whose window or box is far from the motion.
 // "Is the goal" (polyline and trajectory tails) means within 1e-9 * max(1, |goal|)
 // of the agent's goal.
+//
+// Shapes (issue 6). A disk agent is checked exactly as above, with the disk
+// formulas. An agent with a heading (Agent::has_heading()) has poses (p, theta):
+//  - a raw segment [a, b] (segment_* and polyline_valid) translates with the
+//    heading edge_heading(a, b): the direction of b - a for HeadingMode::Tangent
+//    (0 when a == b), Agent::theta for HeadingMode::Fixed;
+//  - at a raw vertex a Tangent agent turns in place from the incoming to the
+//    outgoing heading, the short way (turn_clear, corner_clear: obstacles only,
+//    since the turn takes no time). A raw path is therefore a guide, never a
+//    timed plan: only trajectories with headings (trajectory_valid) are plans;
+//  - point_clear(p) of a Tangent agent is a necessary condition only (the disk
+//    of the body's inscribed radius at p is clear): the heading at p is not
+//    known there; the segments through p check the body at its real poses;
+//  - constraints with a body (is_shaped) are checked with this agent's body
+//    (inflated by the margin) against the other's (shaped_constraint.hpp);
+//    the others as disks, as above, on the reference point.
 
+#include <optional>
 #include <vector>
 
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/collision/conflict.hpp"
+#include "cecbs/collision/shaped_motion.hpp"
 #include "cecbs/core/agent.hpp"
 #include "cecbs/core/trajectory.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
+#include "cecbs/lowlevel/shaped_constraint.hpp"
 
 namespace cecbs {
 
@@ -39,7 +58,31 @@ class MotionValidator {
   double speed() const { return agent_.speed; }
   double margin() const { return margin_; }
   AtGoal at_goal() const { return at_goal_; }
-  bool has_constraints() const { return !index_.empty(); }
+  bool has_constraints() const { return !index_.empty() || !shaped_index_.empty(); }
+  // True for an agent with a heading that follows its path (HeadingMode::Tangent,
+  // not a disk): its raw vertices are turns in place.
+  bool turns() const { return turns_; }
+  // True for an agent with a heading (the pose checks below use it).
+  bool has_heading() const { return has_heading_; }
+  // The heading of a raw segment [a, b] (see the header comment) [rad].
+  double edge_heading(const Vec2& a, const Vec2& b) const;
+  // The heading of the last segment of non-zero length (edge_heading; 0 if none).
+  double final_heading(const std::vector<Vec2>& polyline) const;
+
+  // The body at pose q is in bounds and clear of obstacles (a disk: at q.p).
+  bool pose_clear(const Pose& q) const;
+  // The body moving linearly in position and heading from a to b is clear of
+  // obstacles and in bounds (static check only).
+  bool motion_obstacle_free(const Pose& a, const Pose& b) const;
+  // The turn in place at p from heading `from` to heading `to` (the short way,
+  // at most pi) is clear of obstacles; true when the agent does not turn().
+  bool turn_clear(const Vec2& p, double from, double to) const;
+  // The turn at vertex `at` of the raw path prev -> at -> next (turn_clear
+  // from edge_heading(prev, at) to edge_heading(at, next)).
+  bool corner_clear(const Vec2& prev, const Vec2& at, const Vec2& next) const;
+  // The body moving linearly in position and heading from a (at t_a) to b (at
+  // t_b >= t_a; +infinity only with a.p == b.p) violates no constraint.
+  bool motion_constraint_free(const Pose& a, double t_a, const Pose& b, double t_b) const;
 
   // The body at p is in bounds and clear of obstacles.
   bool point_clear(const Vec2& p) const;
@@ -49,18 +92,20 @@ class MotionValidator {
   // violates no constraint over [t_a, t_a + |b - a| / speed].
   bool segment_constraint_free(const Vec2& a, const Vec2& b, double t_a) const;
   // The agent moving linearly from a (at t_a) to b (at t_b >= t_a; +infinity only
-  // with a == b) violates no constraint.
+  // with a == b) violates no constraint (with heading edge_heading(a, b)).
   bool motion_constraint_free(const Vec2& a, double t_a, const Vec2& b, double t_b) const;
   // Both of the above.
   bool segment_valid(const Vec2& a, const Vec2& b, double t_a) const;
-  // Parking at the goal from t_arrive for ever violates no constraint
-  // (always true with AtGoal::Vanish).
-  bool arrival_valid(double t_arrive) const;
-  // Every segment of the polyline traversed from t0 at constant speed, and the
-  // parked tail at its last point (if it is the goal). A polyline of one point
-  // is checked as that point. Throws std::invalid_argument on an empty polyline.
+  // Parking at the goal from t_arrive for ever, with heading `heading` [rad]
+  // (ignored for disks), violates no constraint (always true with AtGoal::Vanish).
+  bool arrival_valid(double t_arrive, double heading = 0.0) const;
+  // Every segment of the polyline traversed from t0 at constant speed, every
+  // corner (corner_clear), and the parked tail at its last point (if it is the
+  // goal; heading final_heading). A polyline of one point is checked as that
+  // point. Throws std::invalid_argument on an empty polyline.
   bool polyline_valid(const std::vector<Vec2>& polyline, double t0 = 0.0) const;
-  // The same for a timed trajectory (its own time stamps are used), including
+  // The same for a timed trajectory (its own time stamps, and for an agent with
+  // a heading its points' headings, interpolated linearly between points), including
   // the wait at its first point from t = 0 to its start time when that is later.
   // Throws std::invalid_argument on an empty or malformed trajectory.
   bool trajectory_valid(const Trajectory& trajectory) const;
@@ -68,13 +113,20 @@ class MotionValidator {
   bool is_goal(const Vec2& p) const;
 
  private:
+  // The constraints checked as disks (index_) only.
+  bool disk_constraints_free(const Vec2& a, double t_a, const Vec2& b, double t_b) const;
+
   const CollisionWorld* world_;
   Agent agent_;
   Body body_;
   std::vector<Constraint> constraints_;
-  std::vector<ConstraintIndex> index_;  // sorted by t_from
-  double t_min_ = 0.0;                  // smallest t_from over index_
-  double t_max_ = 0.0;                  // largest t_to over index_
+  std::vector<ConstraintIndex> index_;               // disk constraints, sorted by t_from
+  std::vector<ShapedConstraintIndex> shaped_index_;  // is_shaped constraints, sorted by t_from
+  std::optional<Body> inscribed_;                    // Tangent agents: the point_clear disk
+  bool has_heading_ = false;
+  bool turns_ = false;
+  double t_min_ = 0.0;  // smallest t_from over index_
+  double t_max_ = 0.0;  // largest t_to over index_
   double margin_;
   AtGoal at_goal_;
 };

@@ -16,8 +16,12 @@
 // point, and is no longer than the input. Given `min_angle_deg`, no change
 // creates an interior angle below it, and no angle that was already below it
 // gets smaller (so shortcutting never undoes the minimum-angle rule).
+// For an agent that turns at its vertices (MotionValidator::turns()), every
+// corner a change creates or alters is checked too (corner_clear), so the
+// guarantee includes the turns of polyline_valid.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "cecbs/core/geometry.hpp"
@@ -48,9 +52,12 @@ double min_interior_angle(const std::vector<Vec2>& path);
 // The part of `path` from vertex `from` to the end, entered at time `t_from`
 // instead of its old time, still violates no constraint (segment by segment)
 // and its parked tail neither. Obstacles are not re-checked: the segments are
-// unchanged. Always true without constraints.
+// unchanged. Always true without constraints. `entered_from` is the new point
+// before path[from]: when from is the last vertex, the parked heading of an
+// agent with a heading is that of the segment entered_from -> path[from]
+// (otherwise the path's own last segment's).
 bool retimed_tail_valid(const MotionValidator& validator, const std::vector<Vec2>& path, std::size_t from,
-                        double t_from);
+                        double t_from, const std::optional<Vec2>& entered_from = std::nullopt);
 
 // Greedy vertex elimination (the CE-CBS paper's elimination, repeated until no
 // vertex can go): vertex k is removed when its predecessor sees its successor,
