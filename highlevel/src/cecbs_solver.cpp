@@ -50,6 +50,7 @@ void fill_plans(SolveResult& result, const Scenario& scenario, bool keep_tree) {
     out.trajectory = *plan.trajectory;
     out.spline = plan.spline;
     out.raw_path = plan.raw_path;
+    out.has_heading = scenario.agents[k].has_heading();
     result.solution.agents.push_back(std::move(out));
     if (keep_tree) result.trees.push_back(plan.tree_edges);
   }

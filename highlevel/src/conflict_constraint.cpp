@@ -21,15 +21,15 @@ Trajectory trajectory_piece(const Trajectory& trajectory, double t_from, double 
   if (lo >= hi) {
     // The window lies before the start, after the arrival, or is one instant:
     // the body stands at one point throughout it.
+    const double at = std::clamp(t_from, trajectory.start_time(), trajectory.end_time());
     return Trajectory(
-        {{trajectory.position_at(std::clamp(t_from, trajectory.start_time(), trajectory.end_time())),
-          std::max(t_from, trajectory.start_time())}});
+        {{trajectory.position_at(at), std::max(t_from, trajectory.start_time()), trajectory.heading_at(at)}});
   }
   std::vector<TimedPoint> pts;
-  pts.push_back({trajectory.position_at(lo), lo});
+  pts.push_back({trajectory.position_at(lo), lo, trajectory.heading_at(lo)});
   for (const TimedPoint& q : trajectory.points())
     if (q.t > lo && q.t < hi) pts.push_back(q);
-  pts.push_back({trajectory.position_at(hi), hi});
+  pts.push_back({trajectory.position_at(hi), hi, trajectory.heading_at(hi)});
   return Trajectory(std::move(pts));
 }
 
@@ -60,6 +60,15 @@ Constraint constraint_for(int agent, double r_agent, int other, double r_other, 
     c.t_from = std::min(c.t_from, c.t_to);
   }
   c.path = trajectory_piece(other_traj, c.t_from, c.t_to);
+  return c;
+}
+
+Constraint constraint_for(int agent, const Body& body_agent, int other, const Body& body_other,
+                          const Trajectory& other_traj, double t_enter, double t_exit, double unsafe_margin,
+                          AtGoal at_goal) {
+  Constraint c = constraint_for(agent, body_agent.bounding_radius(), other, body_other.bounding_radius(),
+                                other_traj, t_enter, t_exit, unsafe_margin, at_goal);
+  c.body = body_other;
   return c;
 }
 

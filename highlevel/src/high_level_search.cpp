@@ -40,6 +40,18 @@ HighLevelSearch::HighLevelSearch(const Scenario& scenario, const SolverSettings&
   for (const Agent& a : scenario.agents) radii_.push_back(a.radius());
 }
 
+std::shared_ptr<ConflictDetector> HighLevelSearch::make_detector() const {
+  // Disks only: the detector of radii, the one disk scenarios have always had.
+  bool all_disks = true;
+  std::vector<Body> bodies;
+  for (const Agent& a : scenario_->agents) {
+    all_disks = all_disks && a.body.is_disk();
+    bodies.push_back(a.body);
+  }
+  if (all_disks) return std::make_shared<ConflictDetector>(radii_, settings_->high.at_goal);
+  return std::make_shared<ConflictDetector>(std::move(bodies), settings_->high.at_goal);
+}
+
 bool HighLevelSearch::Worse::operator()(const Open& a, const Open& b) const {
   return std::make_tuple(a.node->cost(), a.node->conflicts(), a.node->id()) >
          std::make_tuple(b.node->cost(), b.node->conflicts(), b.node->id());
@@ -117,7 +129,7 @@ std::optional<HighLevelSearch::Open> HighLevelSearch::plan_root(SearchOutcome& f
     failure = stopped(nullptr);
     return std::nullopt;
   }
-  auto detector = std::make_shared<ConflictDetector>(radii_, settings_->high.at_goal);
+  auto detector = make_detector();
   std::vector<std::shared_ptr<const PlannedPath>> plans;
   std::vector<std::shared_ptr<const Trajectory>> trajectories;
   for (const Replan& r : results) {
@@ -135,6 +147,8 @@ HighLevelSearch::Replan HighLevelSearch::replan_side(const Open& parent, int sid
   const Conflict& c = *parent.conflict;
   const int agent = side == 0 ? c.agent_i : c.agent_j;
   const int other = side == 0 ? c.agent_j : c.agent_i;
+  const Body& body_agent = scenario_->agents[static_cast<std::size_t>(agent)].body;
+  const Body& body_other = scenario_->agents[static_cast<std::size_t>(other)].body;
   const double r_agent = radii_[static_cast<std::size_t>(agent)];
   const double r_other = radii_[static_cast<std::size_t>(other)];
   const Trajectory& own = *parent.node->plan(agent)->trajectory;
@@ -146,8 +160,8 @@ HighLevelSearch::Replan HighLevelSearch::replan_side(const Open& parent, int sid
       derive_seed(high.seed, parent.node->id() * 2 + static_cast<std::uint64_t>(side));
 
   std::vector<Constraint> constraints = parent.node->constraints(agent);
-  constraints.push_back(
-      constraint_for(agent, r_agent, other, r_other, theirs, c.t_enter, c.t_exit, margin, high.at_goal));
+  constraints.push_back(constraint_for(agent, body_agent, other, body_other, theirs, c.t_enter, c.t_exit,
+                                       margin, high.at_goal));
   Replan r = plan_agent(agent, constraints, stream_seed);
   if (r.status == Status::Infeasible && high.relax_on_failure) {
     constraints.back() =

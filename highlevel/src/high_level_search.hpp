@@ -89,7 +89,9 @@ class HighLevelSearch {
   const LowLevelPlanner* planner_;
   const SearchLimits* limits_;
   HighLevelStats* stats_;
-  std::vector<double> radii_;
+  std::vector<double> radii_;  // bounding radii
+  // The root's detector: with the agents' bodies (real shapes) when any is not a disk.
+  std::shared_ptr<ConflictDetector> make_detector() const;
   std::uint64_t next_id_ = 0;
   double batch_wall_s_ = 0.0;
 };

@@ -20,7 +20,7 @@
 namespace cecbs {
 
 // The part of `trajectory` over [t_from, t_to]: the points strictly inside plus
-// the interpolated end points (t_to = +infinity or beyond the end: up to the last
+// the interpolated end points (position and heading) (t_to = +infinity or beyond the end: up to the last
 // point). A window outside the trajectory's times gives the single point it is
 // at then (position_at). Throws std::invalid_argument on an empty trajectory, a
 // NaN bound or t_from > t_to.
@@ -32,6 +32,15 @@ Trajectory trajectory_piece(const Trajectory& trajectory, double t_from, double 
 // margin, t_exit < t_enter, or an empty trajectory.
 Constraint constraint_for(int agent, double r_agent, int other, double r_other, const Trajectory& other_traj,
                           double t_enter, double t_exit, double unsafe_margin, AtGoal at_goal);
+
+// The same with the agents' bodies (issue 6): radius = the sum of their bounding
+// radii, and Constraint::body = body_other, so that the constraint forbids the
+// other's moving body itself whenever either body is not a disk (two disks are
+// checked with the radius, exactly as above). For shaped agents t_exit is the
+// conflict's conservative end (the end of the bounding circles' overlap).
+Constraint constraint_for(int agent, const Body& body_agent, int other, const Body& body_other,
+                          const Trajectory& other_traj, double t_enter, double t_exit, double unsafe_margin,
+                          AtGoal at_goal);
 
 // Minimum distance between the centres of two trajectories over [t0, t1]
 // (exact: closed form between merged breakpoints; t1 may be +infinity). Throws
@@ -53,7 +62,9 @@ double min_distance(const Trajectory& a, const Trajectory& b, double t0, double 
 // r_agent + r_other from the other's centred path. The slack keeps successive
 // relaxed steps from shrinking geometrically.
 // Throws std::invalid_argument on a negative or NaN margin, t_exit < t_enter,
-// or an empty trajectory.
+// or an empty trajectory. The relaxed constraint has no body: for shaped
+// agents too it keeps the reference point away from its old path, with r_agent
+// and r_other their bounding radii.
 inline constexpr double kRelaxSlack = 0.05;
 Constraint relaxed_constraint_for(int agent, double r_agent, const Trajectory& own_traj, int other,
                                   double r_other, const Trajectory& other_traj, double t_enter, double t_exit,
