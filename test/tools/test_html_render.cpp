@@ -281,3 +281,30 @@ TEST_CASE("write_html writes the page whole", "[html]") {
   CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("html turns a shaped body with its heading", "[html][shapes]") {
+  Scenario sc = two_lanes();
+  sc.agents[1].body = Body::box(10.0, 4.0);
+  Solution sol = lanes_plan(sc);
+  // a1 turns from heading 0 to 1 rad while it moves.
+  sol.agents[1].trajectory = Trajectory({{{10, 10}, 0.0, 0.0}, {{40, 10}, 30.0, 1.0}});
+  sol.agents[1].has_heading = true;
+  const std::string html = render_html(sc, sol, RenderOptions{});
+  const Parsed p(html);
+  // The disk stays a circle; the box is a polygon in a rotated group, drawn
+  // at its first heading (0: no rotation).
+  const auto* shape = p.by_id("g", "shape-1");
+  REQUIRE(shape);
+  CHECK(std::string(shape->Attribute("transform")) == "rotate(-0.000)");
+  CHECK(shape->FirstChildElement("polygon"));
+  CHECK_FALSE(p.by_id("g", "shape-0"));
+  // The plan data: the box's vertices and a heading per point; the disk has neither.
+  std::string vertices = "\"shape\":[";
+  for (const Vec2& v : sc.agents[1].body.vertices())
+    vertices += (vertices.back() == '[' ? "[" : ",[") + std::to_string(static_cast<int>(v.x())) + ',' +
+                std::to_string(static_cast<int>(v.y())) + ']';
+  CHECK(html.find(vertices + "]") != std::string::npos);
+  CHECK(pts_numbers(html, 1) == std::vector<double>{10, 10, 0, 0, 40, 10, 30, 1});
+  CHECK(pts_numbers(html, 0).size() % 3 == 0);
+  CHECK(html.find("headingAt") != std::string::npos);
+}

@@ -292,3 +292,70 @@ TEST_CASE("write_svg writes the picture through a rename and names a path it can
   CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
   std::filesystem::remove_all(dir);
 }
+
+namespace {
+
+// The points="x,y x,y ..." of a <polygon>, in pixels.
+std::vector<Vec2> polygon_points(const tinyxml2::XMLElement* e) {
+  std::vector<Vec2> out;
+  std::istringstream in(e->Attribute("points"));
+  double x = 0.0, y = 0.0;
+  char comma = 0;
+  while (in >> x >> comma >> y) out.emplace_back(x, y);
+  return out;
+}
+
+// two_lanes with a1 a box (10 x 4) that turns from heading 0 to pi/2 along
+// its plan: out along y = 10, then up at x = 50.
+Scenario box_lanes() {
+  Scenario sc = two_lanes();
+  sc.agents[1].body = Body::box(10.0, 4.0);
+  sc.agents[1].goal = {50, 20};
+  return sc;
+}
+
+Solution box_plan(const Scenario& sc) {
+  Solution sol = lanes_plan(sc);
+  std::vector<TimedPoint> pts{
+      {{10, 10}, 0.0, 0.0}, {{40, 10}, 30.0, 0.0}, {{50, 20}, 44.142, 1.5707963267948966}};
+  sol.agents[1].trajectory = Trajectory(pts);
+  sol.agents[1].raw_path.clear();
+  sol.agents[1].has_heading = true;
+  sol.update_costs();
+  return sol;
+}
+
+}  // namespace
+
+TEST_CASE("svg draws a shaped body as its outline at the plan's poses", "[svg][shapes]") {
+  const Scenario sc = box_lanes();
+  RenderOptions opt;
+  opt.scale_px = 500;
+  const PixelFrame f = pixel_frame(sc, opt);
+  // The scenario alone: the box at heading 0 (Tangent, no plan yet).
+  {
+    const Parsed p(render_svg(sc, nullptr, opt));
+    CHECK(p.all("circle", "start").size() == 1);  // the disk a0
+    const auto starts = p.all("polygon", "start");
+    REQUIRE(starts.size() == 1);
+    CHECK(agents_of(starts) == std::set<std::string>{"a1"});
+    const std::vector<Vec2> corners = polygon_points(starts[0]);
+    REQUIRE(corners.size() == 4);
+    const std::vector<Vec2> world = sc.agents[1].body.outline(sc.agents[1].start, 0.0);
+    for (std::size_t k = 0; k < 4; ++k) CHECK((corners[k] - f.to_px(world[k])).norm() < 0.01);
+  }
+  // With the plan: the goal drawn upright (the plan's last heading), and the
+  // poses along the path.
+  const Solution sol = box_plan(sc);
+  const Parsed p(render_svg(sc, &sol, opt));
+  const auto goals = p.all("polygon", "goal");
+  REQUIRE(goals.size() == 1);
+  const std::vector<Vec2> corners = polygon_points(goals[0]);
+  const std::vector<Vec2> world = sc.agents[1].body.outline(sc.agents[1].goal, 1.5707963267948966);
+  REQUIRE(corners.size() == 4);
+  for (std::size_t k = 0; k < 4; ++k) CHECK((corners[k] - f.to_px(world[k])).norm() < 0.01);
+  const auto poses = p.all("polygon", "pose");
+  CHECK(poses.size() == static_cast<std::size_t>(kDrawnPoses));
+  CHECK(agents_of(poses) == std::set<std::string>{"a1"});
+  CHECK(p.all("g", "conflict").empty());
+}

@@ -23,15 +23,17 @@ constexpr const char* kPlayerScript = R"JS(
   var speed = document.getElementById('speed');
   var readout = document.getElementById('time');
   var bodies = data.agents.map(function (a, k) { return document.getElementById('body-' + k); });
+  var shapes = data.agents.map(function (a, k) { return document.getElementById('shape-' + k); });
   var t = 0, playing = false, last = null;
 
+  // Entry i of the points (0: x, 1: y, 3: theta) at time t, by the rules of
   // Trajectory::position_at: the first point up to the first time, the last point
   // from the last time on, else linear on the segment found as segment_at does
   // (upper_bound: the first point whose time is greater than t ends the segment).
-  function positionAt(pts, t) {
+  function valueAt(pts, t, i) {
     var n = pts.length;
-    if (t <= pts[0][2]) return [pts[0][0], pts[0][1]];
-    if (t >= pts[n - 1][2]) return [pts[n - 1][0], pts[n - 1][1]];
+    if (t <= pts[0][2]) return pts[0][i];
+    if (t >= pts[n - 1][2]) return pts[n - 1][i];
     var lo = 0, hi = n;
     while (lo < hi) {
       var mid = (lo + hi) >> 1;
@@ -40,30 +42,73 @@ constexpr const char* kPlayerScript = R"JS(
     var k = lo === 0 ? 0 : (lo >= n ? n - 2 : lo - 1);
     var a = pts[k], b = pts[k + 1];
     var dt = b[2] - a[2];
-    if (dt <= 0) return [b[0], b[1]];
+    if (dt <= 0) return b[i];
     var u = Math.min(Math.max((t - a[2]) / dt, 0), 1);
-    return [a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])];
+    return a[i] + u * (b[i] - a[i]);
+  }
+  function positionAt(pts, t) { return [valueAt(pts, t, 0), valueAt(pts, t, 1)]; }
+  // Trajectory::heading_at: theta, which only agents with a heading have.
+  function headingAt(pts, t) { return pts[0].length < 4 ? 0 : valueAt(pts, t, 3); }
+
+  // The world outline of a polygon body at pose (p, th): p + R(th) v.
+  function outline(shape, p, th) {
+    var c = Math.cos(th), s = Math.sin(th);
+    return shape.map(function (v) { return [p[0] + c * v[0] - s * v[1], p[1] + s * v[0] + c * v[1]]; });
+  }
+  // Some edge normal of P separates P from Q (touching counts as separated).
+  function separates(P, Q) {
+    for (var i = 0; i !== P.length; ++i) {
+      var a = P[i], b = P[(i + 1) % P.length];
+      var nx = b[1] - a[1], ny = a[0] - b[0];  // outward for counter-clockwise P
+      var min = Infinity;
+      Q.forEach(function (q) { min = Math.min(min, (q[0] - a[0]) * nx + (q[1] - a[1]) * ny); });
+      if (min >= 0) return true;
+    }
+    return false;
+  }
+  // Distance from point c to the convex polygon P (0 inside).
+  function pointPolygonDistance(c, P) {
+    var inside = true, best = Infinity;
+    for (var i = 0; i !== P.length; ++i) {
+      var a = P[i], b = P[(i + 1) % P.length];
+      var ex = b[0] - a[0], ey = b[1] - a[1];
+      if (ex * (c[1] - a[1]) - ey * (c[0] - a[0]) < 0) inside = false;
+      var u = Math.min(Math.max(((c[0] - a[0]) * ex + (c[1] - a[1]) * ey) / (ex * ex + ey * ey), 0), 1);
+      best = Math.min(best, Math.hypot(c[0] - a[0] - u * ex, c[1] - a[1] - u * ey));
+    }
+    return inside ? 0 : best;
+  }
+  // Strict overlap of two bodies at the shown time: disks by their centres'
+  // distance, polygons by separating axes (the validator's rule, touching allowed).
+  function overlap(a, pa, ha, b, pb, hb) {
+    if (!a.shape && !b.shape) return Math.hypot(pa[0] - pb[0], pa[1] - pb[1]) < a.r + b.r;
+    if (!a.shape) return pointPolygonDistance(pa, outline(b.shape, pb, hb)) < a.r;
+    if (!b.shape) return pointPolygonDistance(pb, outline(a.shape, pa, ha)) < b.r;
+    var P = outline(a.shape, pa, ha), Q = outline(b.shape, pb, hb);
+    return !separates(P, Q) && !separates(Q, P);
   }
 
   function draw() {
-    var n = data.agents.length, arrived = 0, pos = [];
+    var n = data.agents.length, arrived = 0, pos = [], head = [];
     data.agents.forEach(function (a, k) {
       var end = a.pts[a.pts.length - 1][2];
       var p = positionAt(a.pts, t);
+      var th = headingAt(a.pts, t);
       var gone = data.vanish && t > end;
       if (t >= end) arrived += 1;
       pos.push(gone ? null : p);
+      head.push(th);
       var x = f.ox + (p[0] - f.minx) * f.scale, y = f.oy + (f.maxy - p[1]) * f.scale;
       bodies[k].setAttribute('transform', 'translate(' + x.toFixed(2) + ' ' + y.toFixed(2) + ')');
       bodies[k].setAttribute('visibility', gone ? 'hidden' : 'visible');
+      // World y points up, SVG y down: a counter-clockwise heading is a negative SVG rotation.
+      if (shapes[k]) shapes[k].setAttribute('transform', 'rotate(' + (-th * 180 / Math.PI).toFixed(3) + ')');
     });
-    // Overlap at the shown time: centres closer than r_i + r_j.
     data.agents.forEach(function (a, i) {
       var hit = false;
       for (var j = 0; j !== n; ++j) {
         if (j === i || pos[i] === null || pos[j] === null) continue;
-        var d = Math.hypot(pos[i][0] - pos[j][0], pos[i][1] - pos[j][1]);
-        if (d < a.r + data.agents[j].r) hit = true;
+        if (overlap(a, pos[i], head[i], data.agents[j], pos[j], head[j])) hit = true;
       }
       bodies[i].setAttribute('class', hit ? 'body overlap' : 'body');
     });
@@ -110,7 +155,7 @@ body { font-family: sans-serif; margin: 16px; color: #222222; background: #f2f2e
 #slider { flex: 1; }
 #time { font-variant-numeric: tabular-nums; min-width: 17em; }
 svg { display: block; border: 1px solid #c8c8c8; }
-.body.overlap circle { stroke: #d62728; stroke-width: 3; }
+.body.overlap circle, .body.overlap polygon { stroke: #d62728; stroke-width: 3; }
 )CSS";
 
 // Shortest decimal text that reads back to the same double (JSON has no inf/nan;
@@ -146,6 +191,7 @@ struct Animated {
   std::size_t plan;    // index into solution.agents
   std::size_t colour;  // colour slot (scenario index, or past the scenario's agents)
   double radius;
+  const Body* body;  // the scenario agent's body; null for a plan of no scenario agent
 };
 
 std::vector<Animated> animated_agents(const Scenario& sc, const Solution& sol) {
@@ -158,7 +204,8 @@ std::vector<Animated> animated_agents(const Scenario& sc, const Solution& sol) {
                                   "': cannot animate its schedule: " + *problem);
     const int idx = sc.find_agent(plan.name);
     const std::size_t slot = idx >= 0 ? static_cast<std::size_t>(idx) : sc.agents.size() + k;
-    out.push_back({k, slot, idx >= 0 ? sc.agents[static_cast<std::size_t>(idx)].radius() : 0.0});
+    const Agent* agent = idx >= 0 ? &sc.agents[static_cast<std::size_t>(idx)] : nullptr;
+    out.push_back({k, slot, agent ? agent->radius() : 0.0, agent ? &agent->body : nullptr});
   }
   return out;
 }
@@ -174,17 +221,43 @@ std::string plan_json(const Solution& sol, const std::vector<Animated>& agents, 
     const AgentPlan& plan = sol.agents[agents[a].plan];
     out += a > 0 ? ",\n" : "\n";
     out += "{\"name\":" + json_string(plan.name) + ",\"colour\":\"" + agent_colour(agents[a].colour) +
-           "\",\"r\":" + json_number(agents[a].radius) + ",\"pts\":[";
+           "\",\"r\":" + json_number(agents[a].radius);
+    const Body* body = agents[a].body;
+    const bool polygon = body && body->is_polygon();
+    if (polygon) {
+      out += ",\"shape\":[";
+      for (std::size_t k = 0; k < body->vertices().size(); ++k) {
+        const Vec2& v = body->vertices()[k];
+        out += (k > 0 ? ",[" : "[") + json_number(v.x()) + ',' + json_number(v.y()) + ']';
+      }
+      out += ']';
+    }
+    out += ",\"pts\":[";
     const auto& pts = plan.trajectory.points();
     for (std::size_t k = 0; k < pts.size(); ++k) {
       if (k > 0) out += ',';
       out += '[';
       out += json_number(pts[k].p.x()) + ',' + json_number(pts[k].p.y()) + ',' + json_number(pts[k].t);
+      if (polygon) out += ',' + json_number(pts[k].theta);
       out += ']';
     }
     out += "]}";
   }
   return out + "\n]}";
+}
+
+// A polygon body in its own frame [px], in a group the script rotates by the
+// heading (SVG y points down: a counter-clockwise heading is a negative angle).
+std::string shape_group(std::size_t a, const Body& body, double theta, double scale,
+                        const std::string& paint) {
+  std::string out = "<g class=\"shape\" id=\"shape-" + std::to_string(a) + "\" transform=\"rotate(" +
+                    format_fixed(-theta * 180.0 / 3.14159265358979323846, 3) + ")\"><polygon points=\"";
+  for (std::size_t k = 0; k < body.vertices().size(); ++k) {
+    const Vec2& v = body.vertices()[k];
+    if (k > 0) out += ' ';
+    out += format_fixed(v.x() * scale, 2) + "," + format_fixed(-v.y() * scale, 2);
+  }
+  return out + "\" " + paint + "/></g>";
 }
 
 // The moving bodies, drawn at their first points (what the page shows before
@@ -198,9 +271,14 @@ std::string bodies_overlay(const Solution& sol, const std::vector<Animated>& age
     const double r_px = std::max(agents[a].radius * f.scale, 2.0);
     out += "<g class=\"body\" id=\"body-" + std::to_string(a) + "\" data-agent=\"" + xml_escape(plan.name) +
            "\" transform=\"translate(" + format_fixed(p.x(), 2) + ' ' + format_fixed(p.y(), 2) + ")\">";
-    out += "<circle cx=\"0\" cy=\"0\" r=\"" + format_fixed(r_px, 2) + "\" fill=\"" +
-           agent_colour(agents[a].colour) +
-           "\" fill-opacity=\"0.85\" stroke=\"#111111\" stroke-width=\"1\"/>";
+    const std::string paint = "fill=\"" + agent_colour(agents[a].colour) +
+                              "\" fill-opacity=\"0.85\" stroke=\"#111111\" stroke-width=\"1\"";
+    const Body* body = agents[a].body;
+    if (body && body->is_polygon()) {
+      out += shape_group(a, *body, plan.trajectory.front().theta, f.scale, paint);
+    } else {
+      out += "<circle cx=\"0\" cy=\"0\" r=\"" + format_fixed(r_px, 2) + "\" " + paint + "/>";
+    }
     out += "<text class=\"body-label\" x=\"" + format_fixed(r_px + 2.0, 2) + "\" y=\"" +
            format_fixed(r_px + 12.0, 2) +
            "\" font-size=\"12\" font-weight=\"bold\" fill=\"#111111\" paint-order=\"stroke\" "

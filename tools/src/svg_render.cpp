@@ -35,11 +35,6 @@ std::string attr_xy(const char* xname, const char* yname, const Vec2& p) {
   return std::string(" ") + xname + "=\"" + px(p.x()) + "\" " + yname + "=\"" + px(p.y()) + "\"";
 }
 
-std::string circle(const char* cls, const Vec2& c_px, double r_px, const std::string& style) {
-  return "<circle class=\"" + std::string(cls) + "\"" + attr_xy("cx", "cy", c_px) + " r=\"" + px(r_px) +
-         "\" " + style + "/>\n";
-}
-
 std::string text(const char* cls, const Vec2& at_px, std::string_view body, const std::string& style) {
   return "<text class=\"" + std::string(cls) + "\"" + attr_xy("x", "y", at_px) + " " + style + ">" +
          xml_escape(body) + "</text>\n";
@@ -61,6 +56,13 @@ std::string polyline(const char* cls, const std::vector<Vec2>& pts_px, const std
 std::size_t colour_slot(const Scenario& sc, const Solution& sol, std::size_t plan) {
   const int k = sc.find_agent(sol.agents[plan].name);
   return k >= 0 ? static_cast<std::size_t>(k) : sc.agents.size() + plan;
+}
+
+// The plan of scenario agent `agent`, if the solution has one.
+const AgentPlan* plan_of(const Solution* sol, const Agent& agent) {
+  if (!sol) return nullptr;
+  const int k = sol->find_agent(agent.name);
+  return k >= 0 ? &sol->agents[static_cast<std::size_t>(k)] : nullptr;
 }
 
 void require_finite_plans(const Solution& sol) {
@@ -131,6 +133,9 @@ bool draw_paths(std::string& out, const Scenario& sc, const Solution& sol, const
     if (pts.size() == 1) pts.push_back(pts.front());
     out +=
         polyline("path", pts, "stroke=\"" + colour + "\" stroke-width=\"2\" stroke-linejoin=\"round\"" + who);
+    const int idx = sc.find_agent(plan.name);
+    if (idx >= 0 && sc.agents[static_cast<std::size_t>(idx)].has_heading())
+      out += svg_poses(sc.agents[static_cast<std::size_t>(idx)].body, plan.trajectory, f, colour, who);
   }
   return any_raw;
 }
@@ -148,17 +153,20 @@ std::string agent_label(const char* cls, const PixelFrame& f, const Vec2& c_px, 
   return text(cls, at, name, anchor + style + kHalo);
 }
 
-void draw_agents(std::string& out, const Scenario& sc, const PixelFrame& f) {
+void draw_agents(std::string& out, const Scenario& sc, const Solution* sol, const PixelFrame& f) {
   auto body_style = [](const char* colour) {
     return std::string("fill=\"") + colour + "\" fill-opacity=\"0.3\" stroke=\"" + colour +
            "\" stroke-width=\"1.5\"";
   };
   for (std::size_t k = 0; k < sc.agents.size(); ++k) {
     const Agent& ag = sc.agents[k];
+    const AgentPlan* plan = plan_of(sol, ag);
     const double r_px = ag.radius() * f.scale;
     const std::string who = "data-agent=\"" + xml_escape(ag.name) + "\" ";
-    out += circle("start", f.to_px(ag.start), r_px, who + body_style(kStartColour));
-    out += circle("goal", f.to_px(ag.goal), r_px, who + body_style(kGoalColour));
+    out += svg_body("start", ag.body, ag.start, drawn_heading(ag, plan, false), f,
+                    who + body_style(kStartColour));
+    out +=
+        svg_body("goal", ag.body, ag.goal, drawn_heading(ag, plan, true), f, who + body_style(kGoalColour));
     out += agent_label("label", f, f.to_px(ag.start), r_px, ag.name,
                        "fill=\"" + agent_colour(k) + "\" font-size=\"12\" font-weight=\"bold\" ");
     out += agent_label("goal-label", f, f.to_px(ag.goal), r_px, ag.name,
@@ -166,14 +174,21 @@ void draw_agents(std::string& out, const Scenario& sc, const PixelFrame& f) {
   }
 }
 
-void draw_conflict(std::string& out, const Scenario& sc, const PixelFrame& f, const Conflict& c) {
+// The heading of scenario agent `agent` at time t in its plan (0 without one).
+double heading_at(const Solution& sol, const Agent& agent, double t) {
+  const AgentPlan* plan = plan_of(&sol, agent);
+  return plan && !plan->trajectory.empty() ? plan->trajectory.heading_at(t) : 0.0;
+}
+
+void draw_conflict(std::string& out, const Scenario& sc, const Solution& sol, const PixelFrame& f,
+                   const Conflict& c) {
   const Agent& ai = sc.agents.at(static_cast<std::size_t>(c.agent_i));
   const Agent& aj = sc.agents.at(static_cast<std::size_t>(c.agent_j));
   const std::string style = std::string("fill=\"") + kRedColour + "\" fill-opacity=\"0.45\" stroke=\"" +
                             kRedColour + "\" stroke-width=\"2\"";
   out += "<g class=\"conflict\">\n";
-  out += circle("conflict-body", f.to_px(c.pos_i), ai.radius() * f.scale, style);
-  out += circle("conflict-body", f.to_px(c.pos_j), aj.radius() * f.scale, style);
+  out += svg_body("conflict-body", ai.body, c.pos_i, heading_at(sol, ai, c.t_enter), f, style);
+  out += svg_body("conflict-body", aj.body, c.pos_j, heading_at(sol, aj, c.t_enter), f, style);
   const Vec2 mid = f.to_px(0.5 * (c.pos_i + c.pos_j));
   const double r_px = std::max(ai.radius(), aj.radius()) * f.scale;
   const std::string label =
@@ -219,8 +234,8 @@ void draw_legend(std::string& out, const PixelFrame& f, const LegendItems& items
     x += 18.0 + 7.0 * static_cast<double>(s.size()) + 16.0;
   };
   auto disk = [&](const char* colour, std::string_view s) {
-    out += circle("legend-mark", {x + 7.0, y}, 6.0,
-                  std::string("fill=\"") + colour + "\" fill-opacity=\"0.3\" stroke=\"" + colour + "\"");
+    out += svg_circle("legend-mark", {x + 7.0, y}, 6.0,
+                      std::string("fill=\"") + colour + "\" fill-opacity=\"0.3\" stroke=\"" + colour + "\"");
     label(s);
   };
   auto line = [&](const char* colour, const char* extra, std::string_view s) {
@@ -360,9 +375,9 @@ std::string render_svg_element(const Scenario& scenario, const Solution* solutio
     legend.path = !solution->agents.empty();
     legend.raw = draw_paths(out, scenario, *solution, f, options.show_raw);
   }
-  draw_agents(out, scenario, f);
+  draw_agents(out, scenario, solution, f);
   if (report && report->first_conflict) {
-    draw_conflict(out, scenario, f, *report->first_conflict);
+    draw_conflict(out, scenario, *solution, f, *report->first_conflict);
     legend.conflict = true;
   }
   draw_legend(out, f, legend);

@@ -12,7 +12,9 @@
 // an agent waits at its first point before its first time and, after its last
 // time, parks at its last point -- or, with AtGoal::Vanish (RenderOptions::at_goal,
 // else the solution's `at_goal` setting), disappears. Bodies that overlap at the
-// shown time are outlined in red. A URL fragment "#t=12.5" opens the page paused
+// shown time are outlined in red. A body that is not a disk is drawn as its
+// polygon and turned with its heading, interpolated as Trajectory::heading_at
+// does; its overlaps are tested with separating axes. A URL fragment "#t=12.5" opens the page paused
 // at that time; otherwise it starts playing from t = 0.
 //
 // The page is written as XHTML-compatible markup (every element closed, the
@@ -23,6 +25,8 @@
 //   {"frame": {"scale", "ox", "oy", "minx", "maxy"},   world -> pixel (PixelFrame)
 //    "vanish": bool, "end": latest schedule time,
 //    "agents": [{"name", "colour", "r", "pts": [[x, y, t], ...]}, ...]}
+// where a polygon agent also has "shape": [[x, y], ...] (its body-frame
+// vertices) and its points are [x, y, t, theta].
 // with every number written in the shortest form that reads back to the same double.
 
 #include <string>

@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "cecbs/collision/conflict.hpp"
+#include "cecbs/core/agent.hpp"
+#include "cecbs/core/body.hpp"
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/solution.hpp"
@@ -86,6 +88,29 @@ std::string xml_escape(std::string_view text);
 
 // `value` with `decimals` digits after the point, independent of the C locale.
 std::string format_fixed(double value, int decimals);
+
+// <circle class="cls" cx cy r style/> (pixel coordinates, 2 decimals).
+std::string svg_circle(const char* cls, const Vec2& c_px, double r_px, const std::string& style);
+
+// The body at pose (p, theta) [world units, rad]: a disk as svg_circle, any
+// other body as <polygon class="cls" points="..." style/> of its outline
+// (Body::outline) in pixels.
+std::string svg_body(const char* cls, const Body& body, const Vec2& p, double theta, const PixelFrame& f,
+                     const std::string& style);
+
+// A body with a heading is drawn along its path too, outlined (class "pose",
+// no fill, `colour`), at kDrawnPoses instants evenly spaced strictly inside its
+// motion, so the picture shows how it turns. `extra` is appended to each
+// element's attributes. Empty for a trajectory of zero duration.
+inline constexpr int kDrawnPoses = 8;
+std::string svg_poses(const Body& body, const Trajectory& trajectory, const PixelFrame& f,
+                      const std::string& colour, const std::string& extra);
+
+// The pose an agent is drawn in at the start (first) or the goal (last) of its
+// plan: the plan's first or last point's heading when a plan is given, else
+// Agent::theta for HeadingMode::Fixed and 0 for Tangent (the heading there is
+// only known from a plan).
+double drawn_heading(const Agent& agent, const AgentPlan* plan, bool at_goal);
 
 // options.at_goal if set, else the solution's `at_goal` setting, else Park.
 AtGoal resolve_at_goal(const Solution& solution, const RenderOptions& options);
