@@ -125,6 +125,12 @@ std::optional<Candidate> smoothed(const Call& call, const std::vector<Vec2>& raw
         call.exact.turns() ? kHeadingTurnPerChord : std::numeric_limits<double>::infinity();
     SmoothedPath sm = call.smoother.smooth(raw, a, max_turn);
     Trajectory tr = timed(call.exact, sm.polyline, &sm.headings);
+    // A dense sampling whose time stamps cannot separate two points (a jump in
+    // zero time) is no plan: it fails like an invalid one (the next attempt).
+    if (const std::optional<std::string> problem = tr.check()) {
+      log(LogLevel::Debug, "low level: smoothing attempt dropped: " + *problem);
+      continue;
+    }
     if (call.exact.trajectory_valid(tr)) found = Candidate{raw, std::move(tr), std::move(sm.spline)};
   }
   // A raw path turns in place at its vertices (in zero time) when the agent

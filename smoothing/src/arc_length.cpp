@@ -186,10 +186,19 @@ struct ChordLimits {
   double max_turn;  // [rad]; +infinity: no turn test (and no derivative evaluated)
 };
 
+// Chords no longer than this [length units] are not split for their turn:
+// near a cusp the tangent turns fast over ever shorter chords, and samples
+// closer than ~1e-13 could no longer be told apart by their time stamps (a
+// "jump in zero time"). It matches the plan validator's heading rule, which
+// applies to segments longer than 1e-9.
+constexpr double kMinTurnChord = 1e-9;
+
 // True if the tangent direction turns by more than limits.max_turn from u0 to
-// u1 (or vanishes at either end, where the direction is not defined).
-bool turns_too_much(const BSplineCurve& curve, double u0, double u1, const ChordLimits& limits) {
-  if (!std::isfinite(limits.max_turn)) return false;
+// u1 (or vanishes at either end, where the direction is not defined), on a
+// chord (p0, p1) longer than kMinTurnChord.
+bool turns_too_much(const BSplineCurve& curve, double u0, const Vec2& p0, double u1, const Vec2& p1,
+                    const ChordLimits& limits) {
+  if (!std::isfinite(limits.max_turn) || (p1 - p0).norm() <= kMinTurnChord) return false;
   const Vec2 d0 = curve.first_derivative(u0);
   const Vec2 d1 = curve.first_derivative(u1);
   if (d0.squaredNorm() == 0.0 || d1.squaredNorm() == 0.0) return true;
@@ -206,7 +215,7 @@ void append_samples(const BSplineCurve& curve, double u0, const Vec2& p0, double
   if (depth < kMaxDepth && um > u0 && um < u1) {
     const Vec2 pm = curve.point(um);
     if ((p1 - p0).norm() > limits.max_spacing || point_segment_distance(pm, p0, p1) > limits.max_deviation ||
-        turns_too_much(curve, u0, u1, limits)) {
+        turns_too_much(curve, u0, p0, u1, p1, limits)) {
       append_samples(curve, u0, p0, um, pm, limits, depth + 1, out);
       append_samples(curve, um, pm, u1, p1, limits, depth + 1, out);
       return;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cecbs/core/trajectory.hpp"
 #include "cecbs/smoothing/arc_length.hpp"
 #include "cecbs/smoothing/control_polygon.hpp"
 #include "smoothing_test_util.hpp"
@@ -106,6 +107,22 @@ TEST_CASE("resampling adds points in turns too tight for the spacing", "[arc_len
     const Vec2 d1 = c.first_derivative(turned.parameters[i]);
     CHECK(std::abs(std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1))) <= 0.05);
   }
+}
+
+TEST_CASE("turn-limited sampling stops at chords of 1e-9 near a cusp", "[arc_length]") {
+  // C(u) = (200 u (1 - u) + 50 u^2, 0) goes out to x = 66.7 and back: C' = 0 at
+  // u = 2/3, where the tangent flips. Split for its turn down to the recursion
+  // limit, samples there came 1.4e-14 apart, under the resolution of their time
+  // stamps at that arc length (a solve once failed on such a "jump in zero
+  // time"); chords of at most 1e-9 are no longer split for their turn.
+  const BSplineCurve cusp(2, {0, 0, 0, 1, 1, 1}, {{0, 0}, {100, 0}, {50, 0}});
+  const CurveSamples s = sample_by_arc_length(cusp, 1.0, 0.05, 0.05);
+  for (std::size_t i = 1; i < s.points.size(); ++i) {
+    const double chord = (s.points[i] - s.points[i - 1]).norm();
+    CHECK((chord == 0.0 || chord > 1e-10));
+  }
+  CHECK_FALSE(Trajectory::from_polyline(s.points, 1.0).check().has_value());
+  CHECK(s.points.back() == Vec2(50, 0));
 }
 
 TEST_CASE("resampling refuses nonsense spacings", "[arc_length]") {

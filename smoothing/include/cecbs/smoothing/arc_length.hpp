@@ -68,8 +68,9 @@ std::vector<Vec2> resample_by_arc_length(const BSplineCurve& curve, double max_s
 // callers that evaluate more at the samples (the tangent headings of shaped
 // agents). One more splitting rule: the mid-parameter point is also added while
 // the tangent direction turns by more than max_turn [rad] between consecutive
-// samples (or vanishes at one of them), so that the heading changes by at most
-// max_turn per chord wherever the recursion depth allows. With max_turn =
+// samples (or vanishes at one of them) and their chord is longer than 1e-9, so
+// that the heading changes by at most max_turn per chord wherever the
+// recursion depth allows (a chord of at most 1e-9, near a cusp, may turn more). With max_turn =
 // +infinity the points are those of resample_by_arc_length, bit for bit. Same
 // throws, and std::invalid_argument unless max_turn > 0.
 struct CurveSamples {
