@@ -1,8 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <numbers>
 #include <string>
 
 #include <sys/wait.h>
@@ -108,5 +112,32 @@ TEST_CASE("cecbs solve: exit status 0 solved, 1 not solved, 2 invalid input - th
   CHECK(read_solution(out).status == Status::InvalidInput);
   CHECK(run_cli("solve " + kSrc + "/data/swap_gap.yaml --eta-max 100 --eta-min 200") == 2);
   CHECK(run_cli("solve /nonexistent.yaml") == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("cecbs solve with box robots: headings in the schedule, real shapes drawn, valid",
+          "[solve][cli][shapes]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("cecbs_test_solve_shapes_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string scenario = kSrc + "/data/boxes_crossing.yaml";
+  const std::string out = (dir / "sol.yaml").string();
+  CHECK(run_cli("solve " + scenario + " -o " + out + " --svg " + (dir / "p.svg").string() + " --html " +
+                (dir / "p.html").string()) == 0);
+  const Solution sol = read_solution(out);
+  REQUIRE(sol.status == Status::Solved);
+  REQUIRE(sol.agents.size() == 3);
+  for (const AgentPlan& p : sol.agents) {
+    CHECK(p.has_heading);
+    // The boxes point where they drive: the first heading is the first chord's direction.
+    const Vec2 d = p.trajectory[1].p - p.trajectory[0].p;
+    CHECK(std::abs(std::remainder(std::atan2(d.y(), d.x()) - p.trajectory[0].theta, 2.0 * std::numbers::pi)) <
+          0.1);
+  }
+  CHECK(run_cli("validate " + scenario + " " + out) == 0);
+  std::ifstream svg(dir / "p.svg");
+  const std::string picture((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  CHECK(picture.find("<polygon class=\"start\"") != std::string::npos);
+  CHECK(picture.find("<polygon class=\"pose\"") != std::string::npos);
   fs::remove_all(dir);
 }
