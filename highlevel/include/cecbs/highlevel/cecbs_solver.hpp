@@ -18,6 +18,12 @@
 // r_i + r_j at any time, no body touching an obstacle or leaving the bounds, and
 // every agent moving at its speed from its start (t=0) to its goal. The caller
 // (the CLI) still re-checks it with the independent validator before writing it.
+// Bodies that are not disks (issue 6) are checked as their real shapes at the
+// schedule's headings (TimedPoint::theta, which the plans of agents with a
+// heading carry): no two touch and none touches an obstacle, to the contact
+// tolerance of collision/shaped_motion.hpp where a polygon turns or meets
+// another body; a Tangent agent's heading follows its direction of motion (the
+// smoothed curve's tangent), a Fixed one's is Agent::theta throughout.
 
 #include <cstdint>
 #include <memory>

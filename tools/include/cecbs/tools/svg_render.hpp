@@ -8,7 +8,9 @@
 // body, its name as a label, and -- when the plan has agents that overlap -- the
 // first conflict found by the independent validator (validate_plan): the two
 // bodies at t_enter in red with a label. A title gives the status, the sum of
-// costs and the makespan, a legend explains the marks.
+// costs and the makespan, a legend explains the marks. A body that is not a disk
+// is drawn as its outline, at the plan's first and last headings for its start
+// and goal, and outlined at kDrawnPoses instants along its path.
 //
 // Coordinates: world units are mapped to pixels with one scale on both axes and
 // the y axis flipped (world y up, SVG y down). All text (agent names, file names)
