@@ -17,6 +17,7 @@
 
 #include "cecbs/collision/disk_box.hpp"
 #include "cecbs/collision/fcl_settings.hpp"
+#include "fcl_shaped.hpp"
 #include "rect_grid.hpp"
 #include "shaped_world.hpp"
 
@@ -392,6 +393,9 @@ bool CollisionWorld::motion_clear(const Body& body, const Pose& a, const Pose& b
   Vec2 hi;
   detail::swept_box(body, a, b, lo, hi);
   if (!lo.allFinite() || !hi.allFinite()) return false;
+  if (impl_->options.narrowphase == Narrowphase::Fcl)
+    return detail::fcl_polygon_motion_clear(impl_->map, impl_->candidates(lo, hi), body, a, b,
+                                            impl_->thickness);
   return detail::polygon_motion_clear(impl_->map, impl_->candidates(lo, hi), body, a, b);
 }
 

@@ -68,6 +68,40 @@ fcl::ContinuousCollisionRequestd fcl_continuous_collision_request() {
   return request;
 }
 
+fcl::ContinuousCollisionRequestd fcl_shaped_ccd_request() {
+  fcl::ContinuousCollisionRequestd request;
+  // Conservative advancement over InterpMotion (CCDM_LINEAR): position and
+  // heading linear in time, the cecbs motion model, if each piece turns by
+  // less than pi (kFclMaxTurnPerPiece) and the motion is built with an
+  // explicit reference point (see fcl_shaped.cpp). CCDM_TRANS would ignore
+  // the turn altogether.
+  request.ccd_solver_type = fcl::CCDC_CONSERVATIVE_ADVANCEMENT;
+  request.ccd_motion_type = fcl::CCDM_LINEAR;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  // What FCL 0.7 does with this request (read in its source, measured in
+  // test_fcl_settings.cpp and test_shaped_world.cpp), and why cecbs's own
+  // advancement (shaped_motion.hpp) is the default:
+  //  - shape-shape advancement stops at a hard-coded time step of 1e-4 of the
+  //    motion (ShapeConservativeAdvancementTraversalNode::t_err) and reports
+  //    contact there; toc_err and num_max_iterations are never read. Its
+  //    clearance is therefore 1e-4 of the motion bound, not settable
+  //    (measured: a 4 x 2 box turning past a wall 1e-5 away is "contact");
+  //  - its GJK solver is default-constructed inside continuousCollide, so the
+  //    tolerances pinned above for distance queries do not reach it, and the
+  //    first check (already touching at the start?) runs with a default
+  //    CollisionRequest, i.e. libccd whatever gjk_solver_type says;
+  //  - InterpMotion(tf1, tf2) leaves its reference point uninitialized;
+  //  - a turn of pi or more is taken the short way (test_fcl_settings.cpp
+  //    shows a 3 pi / 2 turn reported clear where it sweeps a wall).
+  // On 3000 random box motions per motion type and on grazing translations
+  // and turns, the request as pinned here never reported clear where dense
+  // sampling overlapped; but none of the tolerances behind that can be
+  // pinned, so it stays the cross-check variant (Narrowphase::Fcl).
+  request.toc_err = 1e-4;  // not read by shape-shape advancement (see above); FCL's own value, stated
+  request.num_max_iterations = 10000;
+  return request;
+}
+
 double fcl_box_thickness(double map_extent) {
   // Any positive thickness is exact in theory (closest points lie in z = 0),
   // but GJK's conditioning is not: its capsule-box error was about the same for
@@ -86,6 +120,32 @@ fcl::Transform3d fcl_box_pose(const Rect& rect) {
   fcl::Transform3d pose = fcl::Transform3d::Identity();
   const Vec2 centre = 0.5 * (rect.min + rect.max);
   pose.translation() = fcl::Vector3d(centre.x(), centre.y(), 0.0);
+  return pose;
+}
+
+std::shared_ptr<fcl::Convexd> fcl_prism(const std::vector<Vec2>& vertices, double thickness) {
+  const int n = static_cast<int>(vertices.size());
+  auto points = std::make_shared<std::vector<fcl::Vector3d>>();
+  for (const Vec2& v : vertices) points->emplace_back(v.x(), v.y(), -0.5 * thickness);
+  for (const Vec2& v : vertices) points->emplace_back(v.x(), v.y(), 0.5 * thickness);
+  // Faces as FCL encodes them: a vertex count, then the indices,
+  // counter-clockwise seen from outside.
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->push_back(n);
+  for (int i = n - 1; i >= 0; --i) faces->push_back(i);  // bottom, normal -z
+  faces->push_back(n);
+  for (int i = 0; i < n; ++i) faces->push_back(n + i);  // top, normal +z
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    faces->insert(faces->end(), {4, i, j, n + j, n + i});
+  }
+  return std::make_shared<fcl::Convexd>(points, n + 2, faces);
+}
+
+fcl::Transform3d fcl_pose(const Vec2& p, double theta) {
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+  pose.linear() = fcl::AngleAxisd(theta, fcl::Vector3d::UnitZ()).toRotationMatrix();
+  pose.translation() = fcl::Vector3d(p.x(), p.y(), 0.0);
   return pose;
 }
 

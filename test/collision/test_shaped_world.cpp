@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -86,8 +88,12 @@ TEST_CASE("polygons stay inside the bounds: touching from inside only while tran
   CHECK(world.motion_clear(Body::disk(5), {{5, 20}, 1.0}, {{5, 80}, 2.0}));
 }
 
-TEST_CASE("motion_clear never reports clear where a dense sample touches", "[shaped_world]") {
-  Rng rng(61);
+// Random maps, bodies and motions (turns in place, translations, both):
+// motion_clear is never clear where a dense sample touches, and never blocked
+// unless some sample comes within `band(lipschitz)` (plus the sampling gap).
+template <class Band>
+void check_random_motions(Narrowphase narrowphase, std::uint64_t seed, const Band& band) {
+  Rng rng(seed);
   int clear = 0;
   int blocked = 0;
   for (int round = 0; round < 300; ++round) {
@@ -97,18 +103,19 @@ TEST_CASE("motion_clear never reports clear where a dense sample touches", "[sha
       obstacles.push_back(Rect{lo, lo + Vec2(uniform(rng, 1, 15), uniform(rng, 1, 15))});
     }
     const Map map = make_map(obstacles);
-    const CollisionWorld world(map, broadphases()[uniform_index(rng, 3)]);
+    CollisionWorldOptions options = broadphases()[uniform_index(rng, 3)];
+    options.narrowphase = narrowphase;
+    const CollisionWorld world(map, options);
     const Body body =
         uniform01(rng) < 0.5
             ? Body::box(uniform(rng, 2, 12), uniform(rng, 1, 4))
             : Body::polygon({{uniform(rng, 2, 6), 0}, {-2, uniform(rng, 1, 4)}, {-2, -uniform(rng, 1, 4)}});
     const Pose a{{uniform(rng, 5, 95), uniform(rng, 5, 95)}, uniform(rng, -kPi, kPi)};
     const double pick = uniform01(rng);
-    const Pose b =
-        pick < 0.3 ? Pose{a.p, a.theta + uniform(rng, -7, 7)}  // turn in place
-        : pick < 0.6
-            ? Pose{a.p + Vec2(uniform(rng, -20, 20), uniform(rng, -20, 20)), a.theta}  // translate
-            : Pose{a.p + Vec2(uniform(rng, -20, 20), uniform(rng, -20, 20)), a.theta + uniform(rng, -3, 3)};
+    const Vec2 step(uniform(rng, -20, 20), uniform(rng, -20, 20));
+    const Pose b = pick < 0.3   ? Pose{a.p, a.theta + uniform(rng, -7, 7)}  // turn in place
+                   : pick < 0.6 ? Pose{a.p + step, a.theta}                 // translate
+                                : Pose{a.p + step, a.theta + uniform(rng, -3, 3)};
     const bool ok = world.motion_clear(body, a, b);
     // Dense samples: the motion bound L says consecutive samples differ by at
     // most L / n in distance, so a touch anywhere shows as <= L / n somewhere.
@@ -117,19 +124,32 @@ TEST_CASE("motion_clear never reports clear where a dense sample touches", "[sha
     double least = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= n; ++k)
       least = std::min(least, clearance_at(map, body, interpolate(a, b, double(k) / n)));
-    const double eps = kShapedClearance * body.bounding_radius();
     INFO("round " << round << " least " << least);
     if (ok) {
       REQUIRE(least > 0.0);
-      if (a.theta != b.theta) REQUIRE(least >= eps * (1 - 1e-9));
+      if (a.theta != b.theta) REQUIRE(least >= kShapedClearance * body.bounding_radius() * (1 - 1e-9));
       ++clear;
     } else {
-      // Not clear: some sample comes within the contact tolerance (plus the
-      // sampling gap), or an end pose is out.
-      REQUIRE(least <= 2 * eps + lipschitz / n + 1e-9);
+      REQUIRE(least <= band(body, lipschitz) + lipschitz / n + 1e-9);
       ++blocked;
     }
   }
   CHECK(clear > 50);
   CHECK(blocked > 50);
+}
+
+TEST_CASE("motion_clear never reports clear where a dense sample touches", "[shaped_world]") {
+  // Blocked means a sample within 2 eps: the contract of shaped_motion.hpp.
+  check_random_motions(Narrowphase::ClosedForm, 61, [](const Body& body, double) {
+    return 2 * kShapedClearance * body.bounding_radius();
+  });
+}
+
+TEST_CASE("FCL's conservative advancement agrees with dense sampling, to 1e-4 of the motion",
+          "[shaped_world][fcl]") {
+  // FCL stops at a time step of 1e-4 (fcl_settings.cpp): a distance of at most
+  // 1e-4 of the motion bound counts as contact there.
+  check_random_motions(Narrowphase::Fcl, 61, [](const Body& body, double lipschitz) {
+    return 1e-4 * lipschitz + 2 * kShapedClearance * body.bounding_radius();
+  });
 }

@@ -40,8 +40,10 @@
 //     So a turning body may not touch the boundary from inside, which a
 //     translating one (and a disk) may.
 //   The candidates are the obstacles that the box of the swept bounding
-//   circle reaches, found by the broadphase in use; options().narrowphase
-//   does not apply to polygons.
+//   circle reaches, found by the broadphase in use. With Narrowphase::Fcl,
+//   motion_clear hands the obstacles to FCL's own conservative advancement
+//   instead (fcl_settings.cpp: its clearance is 1e-4 of the motion, set
+//   inside FCL), for cross-checks; pose_clear stays exact.
 //
 // Thread safety: all queries are const and may run concurrently. A moved-from
 // world may only be destroyed or assigned to.
