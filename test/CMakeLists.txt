@@ -8,6 +8,9 @@ function(cecbs_tests module)
     set(name ${module}_${stem})
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE cecbs_${module} ${ARGN} Catch2::Catch2WithMain)
+    # White-box tests may include their module's private headers (e.g. collision's
+    # FCL settings, which are not installed: only collision/ sees FCL).
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/${module}/src)
     target_compile_definitions(${name} PRIVATE
       CECBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       CECBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "cecbs/collision/disk_box.hpp"
-#include "cecbs/collision/fcl_settings.hpp"
+#include "fcl_settings.hpp"
 #include "fcl_shaped.hpp"
 #include "rect_grid.hpp"
 #include "shaped_world.hpp"

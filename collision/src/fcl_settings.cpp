@@ -1,4 +1,4 @@
-#include "cecbs/collision/fcl_settings.hpp"
+#include "fcl_settings.hpp"
 
 #include <cmath>
 

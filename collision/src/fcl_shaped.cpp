@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cecbs/collision/fcl_settings.hpp"
+#include "fcl_settings.hpp"
 #include "shaped_world.hpp"
 
 namespace cecbs::detail {

@@ -10,8 +10,8 @@
 #include <numbers>
 
 #include "cecbs/collision/disk_box.hpp"
-#include "cecbs/collision/fcl_settings.hpp"
 #include "cecbs/core/random.hpp"
+#include "fcl_settings.hpp"  // private to collision/ (test include path)
 
 using namespace cecbs;
 

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "cecbs/collision/collision_world.hpp"
-#include "cecbs/collision/fcl_settings.hpp"
+#include "fcl_settings.hpp"  // private to collision/ (test include path)
 
 using namespace cecbs;
 

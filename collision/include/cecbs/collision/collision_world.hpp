@@ -1,6 +1,6 @@
 #pragma once
 // The static world: the map's bounds and obstacles, with FCL's
-// DynamicAABBTreeCollisionManager as the broadphase (see fcl_settings.hpp for
+// DynamicAABBTreeCollisionManager as the broadphase (see collision/src/fcl_settings.hpp for
 // the pinned FCL settings). "Clear" means the body neither touches nor overlaps
 // any (closed) obstacle rectangle and stays inside the bounds; touching counts as
 // a collision. Disk and swept-disk (capsule) queries against boxes use an exact

@@ -2,7 +2,7 @@
 // Exact closed-form narrowphase in the plane: a disk, or a disk swept along a
 // segment (a capsule), against a closed axis-aligned rectangle. This is the fast
 // path of CollisionWorld; test/collision/test_disk_box.cpp checks it against FCL
-// (capsule/sphere vs box, settings of fcl_settings.hpp) on 100,000+ random cases
+// (capsule/sphere vs box, settings of collision/src/fcl_settings.hpp) on 100,000+ random cases
 // to 1e-9, distance and boolean answer alike.
 //
 // Definitions. For a segment [a, b] (a == b allowed: a point) and a rectangle R,

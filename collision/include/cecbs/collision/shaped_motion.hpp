@@ -25,7 +25,7 @@
 // 2 eps for a long way) and then answers "contact" at the current time: the
 // safe side, never "clear".
 //
-// FCL's own conservative advancement (fcl_settings.hpp) was measured against
+// FCL's own conservative advancement (collision/src/fcl_settings.hpp) was measured against
 // this and against dense sampling (test_shaped_motion.cpp); why it is not the
 // default is written in fcl_settings.cpp.
 
