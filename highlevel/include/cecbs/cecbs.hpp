@@ -5,8 +5,12 @@
 //
 // What it gives, and where each part is documented:
 //  - a problem built in code (core/scenario.hpp): Scenario{map, agents}; Map{bounds,
-//    obstacles} of axis-aligned Rects; Agent{name, start, goal, body, speed} with
-//    body = Body::disk(radius) (core/body.hpp). check_scenario / find_scenario_problems
+//    obstacles} of axis-aligned Rects; Agent{name, start, goal, body, speed, heading,
+//    theta} with body = Body::disk(radius), Body::box(length, width) or a custom convex
+//    robot Body::polygon({vertices, counter-clockwise, body frame}) (core/body.hpp),
+//    heading = HeadingMode::Tangent (turns with its path) or Fixed at theta
+//    (core/agent.hpp; the guarantee per shape: README "Robot shapes").
+//    check_scenario / find_scenario_problems
 //    (core/scenario_io.hpp) say what is wrong with it; load_scenario and
 //    scenario_to_yaml read and write the YAML form.
 //  - solving (highlevel/cecbs_solver.hpp): solve_cecbs(scenario, SolverSettings,
@@ -16,8 +20,8 @@
 //    (core/termination.hpp) is a time limit, a cancel flag, a predicate, or any_of them.
 //  - the plan (core/solution.hpp): Solution::status, and when Solved one AgentPlan per
 //    agent, in scenario order, whose Trajectory (core/trajectory.hpp) gives
-//    position_at(t) for any t >= 0 (before its start at the start, after its end
-//    parked at the goal). write_solution / read_solution (core/solution_io.hpp).
+//    position_at(t) and heading_at(t) [rad] for any t >= 0 (before its start at the
+//    start, after its end parked at the goal). write_solution / read_solution (core/solution_io.hpp).
 //  - the yardstick (highlevel/lower_bound.hpp): lower_bound(scenario).sum, which no
 //    valid plan's sum_of_costs is below.
 //  - the independent check (collision/plan_validator.hpp): validate_plan(scenario,

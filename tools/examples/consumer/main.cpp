@@ -1,6 +1,8 @@
-// Uses cecbs from code, with no YAML: three disk robots cross a 100 x 100 room
-// around a square pillar. Solves under a time limit, prints where each robot is
-// at a few times, and re-checks the plan with the independent validator.
+// Uses cecbs from code, with no YAML: two disk robots and one custom convex
+// robot (a pentagon with a pointed nose, turning with its path) cross a
+// 100 x 100 room around a square pillar. Solves under a time limit, prints
+// where each robot is (and where the pentagon points) at a few times, and
+// re-checks the plan, real shapes included, with the independent validator.
 // Exit status: 0 solved and valid, 1 not solved or not valid, 2 an error.
 //
 //   100 +------------------------+
@@ -13,11 +15,20 @@
 //       |c0         b0           |
 //     0 +------------------------+
 //       0                       100
+//   c is the pentagon (6, 0), (2, 4), (-4, 4), (-4, -4), (2, -4) in its own frame
+//   (x forward), counter-clockwise around its reference point.
 #include <cecbs/cecbs.hpp>
 #include <exception>
 #include <iostream>
+#include <numbers>
 
 namespace {
+
+// Body::polygon throws, naming the vertex, for a clockwise, non-convex or
+// self-intersecting outline, or one that leaves the reference point outside.
+cecbs::Body pentagon_robot() {
+  return cecbs::Body::polygon({{6, 0}, {2, 4}, {-4, 4}, {-4, -4}, {2, -4}});
+}
 
 cecbs::Scenario crossing_scenario() {
   using cecbs::Vec2;
@@ -27,7 +38,12 @@ cecbs::Scenario crossing_scenario() {
   scenario.agents = {
       {.name = "a", .start = {10, 50}, .goal = {90, 50}, .body = cecbs::Body::disk(4), .speed = 1.0},
       {.name = "b", .start = {50, 10}, .goal = {50, 90}, .body = cecbs::Body::disk(3), .speed = 1.5},
-      {.name = "c", .start = {12, 12}, .goal = {88, 88}, .body = cecbs::Body::disk(5), .speed = 1.0},
+      {.name = "c",
+       .start = {12, 12},
+       .goal = {88, 88},
+       .body = pentagon_robot(),
+       .speed = 1.0,
+       .heading = cecbs::HeadingMode::Tangent},
   };
   return scenario;
 }
@@ -59,6 +75,11 @@ int main() {
       for (const cecbs::AgentPlan& agent : plan.agents) {
         const cecbs::Vec2 p = agent.trajectory.position_at(t);
         std::cout << "  " << agent.name << " (" << p.x() << ", " << p.y() << ')';
+        // Headings (radians, unwrapped) matter for bodies that are not disks.
+        const cecbs::Agent& robot =
+            scenario.agents[static_cast<std::size_t>(scenario.find_agent(agent.name))];
+        if (robot.has_heading())
+          std::cout << " heading " << agent.trajectory.heading_at(t) * 180.0 / std::numbers::pi << " deg";
       }
       std::cout << '\n';
     }
