@@ -25,6 +25,10 @@ std::string_view to_string(Status s) {
   return "unknown";
 }
 
+bool has_plan(Status s) {
+  return s == Status::Solved || s == Status::SolvedOnGrid;
+}
+
 std::optional<Status> status_from_string(std::string_view s) {
   for (const auto& [status, name] : kNames)
     if (name == s) return status;

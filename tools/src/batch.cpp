@@ -59,7 +59,7 @@ std::string fmt(double v) {
 std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std::string& file,
                                  const std::string& algorithm) {
   // A grid CBS plan with bodies in contact still has its costs (for comparison).
-  const bool solved = sol.status == Status::Solved || sol.status == Status::SolvedOnGrid;
+  const bool solved = has_plan(sol.status);
   return {run.scenario,
           std::to_string(run.seed),
           std::string(to_string(sol.status)),

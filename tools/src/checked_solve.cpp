@@ -79,8 +79,7 @@ void add_lower_bound(const Scenario& scenario, Solution& sol) {
   // the inflated obstacles, other agents ignored (highlevel/lower_bound.hpp).
   const double bound = lower_bound(scenario).sum;
   sol.counters.emplace_back("lower_bound", bound);
-  const bool has_plan = sol.status == Status::Solved || sol.status == Status::SolvedOnGrid;
-  if (has_plan && bound > 0.0) sol.counters.emplace_back("ratio", sol.sum_of_costs / bound);
+  if (has_plan(sol.status) && bound > 0.0) sol.counters.emplace_back("ratio", sol.sum_of_costs / bound);
 }
 
 void mark_as_bug(CheckedSolve& out, const std::vector<Violation>& violations) {

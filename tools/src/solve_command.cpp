@@ -49,7 +49,7 @@ void write_pictures(const SolveOptions& opt, const Scenario& sc, const CheckedSo
 
 void print_summary(const Solution& sol, const HighLevelStats& st) {
   std::cerr << "status: " << to_string(sol.status);
-  if (sol.status == Status::Solved || sol.status == Status::SolvedOnGrid)
+  if (has_plan(sol.status))
     std::cerr << ", sum_of_costs " << sol.sum_of_costs << ", makespan " << sol.makespan;
   std::cerr << ", runtime " << sol.runtime_s << " s, high-level expanded " << st.expanded
             << ", low-level calls " << st.low_level_calls << '\n';

@@ -32,6 +32,9 @@ enum class Status {
 // "solved", "timeout", "node_limit", "infeasible", "cancelled", "invalid_input", "error",
 // "solved_on_grid", "failed".
 std::string_view to_string(Status s);
+// Solved or SolvedOnGrid: the solution holds a plan with its costs (valid for
+// execution only when Solved).
+bool has_plan(Status s);
 std::optional<Status> status_from_string(std::string_view s);
 
 }  // namespace cecbs
