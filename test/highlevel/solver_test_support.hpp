@@ -16,16 +16,12 @@
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
 
+#include "../support/disk_agent.hpp"
+
 namespace cecbs::test {
 
 inline Agent make_agent(const std::string& name, Vec2 start, Vec2 goal, double r = 5.0, double speed = 1.0) {
-  Agent a;
-  a.name = name;
-  a.start = start;
-  a.goal = goal;
-  a.body = Body::disk(r);
-  a.speed = speed;
-  return a;
+  return disk_agent(name, start, goal, r, speed);
 }
 
 // Two agents swap corners through a 30-wide gap in a wall (radius 5):

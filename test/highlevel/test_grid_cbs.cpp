@@ -13,18 +13,14 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/grid_cbs.hpp"
 
+#include "../support/disk_agent.hpp"
+
 using namespace cecbs;
 
 namespace {
 
 Agent agent(const std::string& name, Vec2 start, Vec2 goal, double r = 0.25, double speed = 1.0) {
-  Agent a;
-  a.name = name;
-  a.start = start;
-  a.goal = goal;
-  a.body = Body::disk(r);
-  a.speed = speed;
-  return a;
+  return test::disk_agent(name, start, goal, r, speed);
 }
 
 Scenario scene(double w, double h, std::vector<Rect> obstacles, std::vector<Agent> agents) {

@@ -10,18 +10,13 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 
+#include "../support/disk_agent.hpp"
+
 using namespace cecbs;
 
 namespace {
 
-Agent disk_agent(const std::string& name, Vec2 start, Vec2 goal, double r) {
-  Agent a;
-  a.name = name;
-  a.start = start;
-  a.goal = goal;
-  a.body = Body::disk(r);
-  return a;
-}
+using test::disk_agent;
 
 // 100 x 100 with one wall [45, 55] x [0, wall_top] standing on the bottom side.
 Scenario wall_scene(double wall_top) {

@@ -8,18 +8,13 @@
 #include "cecbs/core/random.hpp"
 #include "cecbs/highlevel/reachability.hpp"
 
+#include "../support/disk_agent.hpp"
+
 using namespace cecbs;
 
 namespace {
 
-Agent disk_agent(const std::string& name, Vec2 start, Vec2 goal, double r) {
-  Agent a;
-  a.name = name;
-  a.start = start;
-  a.goal = goal;
-  a.body = Body::disk(r);
-  return a;
-}
+using test::disk_agent;
 
 // Exact free-space test of this file (independent of the grid): the disk at p
 // stays inside the bounds (contact allowed) and touches no closed obstacle.

@@ -10,19 +10,14 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/tools/checked_solve.hpp"
 
+#include "../support/disk_agent.hpp"
+
 using namespace cecbs;
 using namespace cecbs::tools;
 
 namespace {
 
-Agent agent(const std::string& name, Vec2 start, Vec2 goal, double radius) {
-  Agent a;
-  a.name = name;
-  a.start = start;
-  a.goal = goal;
-  a.body = Body::disk(radius);
-  return a;
-}
+using test::disk_agent;
 
 SolveRequest grid_request(const Scenario& sc, bool inflate = false) {
   SettingOverrides o;
@@ -48,7 +43,7 @@ double counter(const Solution& sol, const std::string& name) {
 TEST_CASE("grid CBS plan with bodies in contact is solved on the grid only", "[solve][grid-cbs]") {
   Scenario sc;
   sc.map.bounds = {{0, 0}, {10, 10}};
-  sc.agents = {agent("a", {1.5, 5.5}, {8.5, 5.5}, 1.0), agent("b", {8.5, 5.5}, {1.5, 5.5}, 1.0)};
+  sc.agents = {disk_agent("a", {1.5, 5.5}, {8.5, 5.5}, 1.0), disk_agent("b", {8.5, 5.5}, {1.5, 5.5}, 1.0)};
   const CheckedSolve run = solve_checked(sc, grid_request(sc), TerminationCondition());
   const Solution& sol = run.result.solution;
   REQUIRE(sol.status == Status::SolvedOnGrid);
@@ -67,7 +62,7 @@ TEST_CASE("grid CBS plan that the validator passes stays solved", "[solve][grid-
   Scenario sc;
   sc.map.bounds = {{0, 0}, {10, 10}};
   sc.map.obstacles = {{{4, 0}, {6, 4}}};
-  sc.agents = {agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2), agent("b", {1.5, 8.5}, {8.5, 8.5}, 0.2)};
+  sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2), disk_agent("b", {1.5, 8.5}, {8.5, 8.5}, 0.2)};
   const CheckedSolve run = solve_checked(sc, grid_request(sc, true), TerminationCondition());
   const Solution& sol = run.result.solution;
   REQUIRE(sol.status == Status::Solved);
@@ -97,7 +92,7 @@ TEST_CASE("bundled 4 x 4 rooms under grid CBS: solved or solved on the grid, nev
 TEST_CASE("settings that grid CBS or CE-CBS would ignore are refused", "[solve][grid-cbs]") {
   Scenario sc;
   sc.map.bounds = {{0, 0}, {10, 10}};
-  sc.agents = {agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
+  sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
   SettingOverrides o;
   o.cell = 0.5;
   CHECK_THROWS_WITH(resolve_request(sc, o), "--cell applies only to --algorithm grid-cbs");
