@@ -59,7 +59,7 @@ class Checker {
     match_agents();
     std::vector<std::shared_ptr<const Trajectory>> trajs(sc_.agents.size());
     bool all_well_formed = true;
-    double measured_cost = 0.0;
+    Measured measured;
     for (std::size_t k = 0; k < sc_.agents.size(); ++k) {
       const int idx = plan_of_[k];
       if (idx < 0) {
@@ -72,11 +72,13 @@ class Checker {
         all_well_formed = false;
         continue;
       }
-      measured_cost += tr.length();
+      measured.lengths += tr.length();
+      measured.arrivals += tr.end_time();
+      measured.wait += standing_time(tr);
       trajs[k] = std::make_shared<const Trajectory>(tr);
     }
     check_overlaps(trajs);
-    if (all_well_formed) check_cost(measured_cost);
+    if (all_well_formed) check_cost(measured);
     return std::move(report_);
   }
 
@@ -242,13 +244,45 @@ class Checker {
     }
   }
 
-  void check_cost(double measured) {
-    const double reported = sol_.sum_of_costs;
-    if (std::abs(reported - measured) <= tol_.cost_rel * std::max(1.0, std::abs(measured))) return;
+  struct Measured {
+    double lengths = 0.0;
+    double arrivals = 0.0;
+    double wait = 0.0;
+  };
+
+  bool same(double reported, double measured) const {
+    return std::abs(reported - measured) <= tol_.cost_rel * std::max(1.0, std::abs(measured));
+  }
+
+  void mismatch(const std::string& key, double reported, const std::string& what, double measured) {
     std::ostringstream m;
     m.precision(12);
-    m << "reported sum_of_costs " << reported << " differs from the measured path lengths " << measured;
+    m << "reported " << key << " " << reported << " differs from the measured " << what << " " << measured;
     add(Violation::Kind::CostMismatch, "", 0.0, Vec2::Zero(), m.str());
+  }
+
+  // sum_of_costs is the objective of the plan's `waiting` setting: arrival
+  // times (allowed) or path lengths (never); without the setting, either.
+  void check_cost(const Measured& measured) {
+    std::optional<std::string> waiting;
+    for (const auto& [key, value] : sol_.settings)
+      if (key == "waiting") waiting = value;
+    const double reported = sol_.sum_of_costs;
+    if (waiting == "allowed") {
+      if (!same(reported, measured.arrivals))
+        mismatch("sum_of_costs", reported, "arrival times", measured.arrivals);
+    } else if (waiting == "never") {
+      if (!same(reported, measured.lengths))
+        mismatch("sum_of_costs", reported, "path lengths", measured.lengths);
+    } else if (!same(reported, measured.lengths) && !same(reported, measured.arrivals)) {
+      mismatch("sum_of_costs", reported, "path lengths (or arrival times)", measured.lengths);
+    }
+    if (sol_.flowtime && !same(*sol_.flowtime, measured.arrivals))
+      mismatch("flowtime", *sol_.flowtime, "arrival times", measured.arrivals);
+    if (sol_.sum_of_lengths && !same(*sol_.sum_of_lengths, measured.lengths))
+      mismatch("sum_of_lengths", *sol_.sum_of_lengths, "path lengths", measured.lengths);
+    if (sol_.total_wait && !same(*sol_.total_wait, measured.wait))
+      mismatch("total_wait", *sol_.total_wait, "time standing still", measured.wait);
   }
 
   const Scenario& sc_;

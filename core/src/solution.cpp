@@ -16,14 +16,29 @@ std::optional<double> Solution::counter(const std::string& name) const {
   return std::nullopt;
 }
 
-void Solution::update_costs() {
-  sum_of_costs = 0.0;
+double standing_time(const Trajectory& trajectory) {
+  double wait = 0.0;
+  for (std::size_t k = 0; k + 1 < trajectory.size(); ++k)
+    if (trajectory[k].p == trajectory[k + 1].p) wait += trajectory[k + 1].t - trajectory[k].t;
+  return wait;
+}
+
+void Solution::update_costs(Objective objective) {
+  double lengths = 0.0;
+  double arrivals = 0.0;
+  double wait = 0.0;
   makespan = 0.0;
   for (const AgentPlan& plan : agents) {
     if (plan.trajectory.empty()) continue;
-    sum_of_costs += plan.trajectory.length();
+    lengths += plan.trajectory.length();
+    arrivals += plan.trajectory.end_time();
+    wait += standing_time(plan.trajectory);
     makespan = std::max(makespan, plan.trajectory.end_time());
   }
+  sum_of_costs = objective == Objective::Flowtime ? arrivals : lengths;
+  flowtime = arrivals;
+  sum_of_lengths = lengths;
+  total_wait = wait;
 }
 
 }  // namespace cecbs

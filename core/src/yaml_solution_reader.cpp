@@ -54,6 +54,12 @@ void read_statistics(const YamlContext& ctx, const MapView& top, Solution& out) 
       out.sum_of_costs = yaml_io::read_any_number(ctx, e.value, field);
     else if (e.key == "makespan")
       out.makespan = yaml_io::read_any_number(ctx, e.value, field);
+    else if (e.key == "flowtime")
+      out.flowtime = yaml_io::read_any_number(ctx, e.value, field);
+    else if (e.key == "sum_of_lengths")
+      out.sum_of_lengths = yaml_io::read_any_number(ctx, e.value, field);
+    else if (e.key == "total_wait")
+      out.total_wait = yaml_io::read_any_number(ctx, e.value, field);
     else if (e.key == "runtime_s")
       out.runtime_s = yaml_io::read_any_number(ctx, e.value, field);
     else

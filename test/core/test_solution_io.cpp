@@ -165,18 +165,22 @@ TEST_CASE("the written text has the documented shape", "[solution_io]") {
   std::string line;
   std::vector<std::string> all;
   while (std::getline(lines, line)) all.push_back(line);
-  REQUIRE(all.size() == 11);
+  REQUIRE(all.size() == 14);
   CHECK(all[0] == "status: solved");
   CHECK(all[1] == "statistics:");
   CHECK(all[2].rfind("  sum_of_costs: ", 0) == 0);
-  CHECK(all[5] == "  seed: 1");
-  CHECK(all[6] == "schedule:");
-  CHECK(all[7] == "  a0:");
-  CHECK(all[8] == "    - {x: 20, y: 20, t: 0}");
+  CHECK(all[3].rfind("  makespan: ", 0) == 0);
+  CHECK(all[4].rfind("  flowtime: ", 0) == 0);
+  CHECK(all[5].rfind("  sum_of_lengths: ", 0) == 0);
+  CHECK(all[6] == "  total_wait: 0");
+  CHECK(all[8] == "  seed: 1");
+  CHECK(all[9] == "schedule:");
+  CHECK(all[10] == "  a0:");
+  CHECK(all[11] == "    - {x: 20, y: 20, t: 0}");
   // 0.1 and 1e-5 are written as their shortest exact forms, the exponent with a
   // ".0" so that YAML 1.1 readers see a float too
-  CHECK(all[9].rfind("    - {x: 21, y: 20.5, t: 1.118033988749895}", 0) == 0);
-  CHECK(all[10].rfind("    - {x: 0.1, y: 1.0e-05, t: ", 0) == 0);
+  CHECK(all[12].rfind("    - {x: 21, y: 20.5, t: 1.118033988749895}", 0) == 0);
+  CHECK(all[13].rfind("    - {x: 0.1, y: 1.0e-05, t: ", 0) == 0);
 }
 
 TEST_CASE("theta is written for plans with a heading and required on all their points", "[solution_io]") {

@@ -9,7 +9,12 @@
 //  - the body stays inside the bounds and touches no obstacle, along every segment;
 //  - no two bodies overlap at any instant (closer than r_i + r_j), parked agents included
 //    (or gone, with AtGoal::Vanish);
-//  - the reported sum_of_costs equals the measured path lengths.
+//  - the reported sum_of_costs equals the measured objective: the sum of the
+//    arrival times (each schedule's last time) when the plan's settings say
+//    `waiting: allowed`, of the path lengths for `waiting: never`, either one
+//    when the setting is absent (a plan from another planner); flowtime,
+//    sum_of_lengths and total_wait (time standing still), where reported,
+//    equal the measured ones.
 // Bodies with a heading (polygons) are checked as they are, at the schedule's
 // thetas: at every point the outline lies in the bounds; every segment is
 // CollisionWorld::motion_clear (position and heading linear along it); pairs

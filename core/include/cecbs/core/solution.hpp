@@ -34,11 +34,25 @@ struct AgentPlan {
   bool has_heading = false;
 };
 
+// What a plan's sum_of_costs sums over its agents.
+enum class Objective {
+  SumOfLengths,  // path lengths (agents never wait: the CE-CBS paper's model)
+  Flowtime       // arrival times, each agent's last schedule time (agents may wait, as in CCBS)
+};
+
+// Time a trajectory spends standing still: the durations of its segments whose
+// two points are at one position (turns in place included).
+double standing_time(const Trajectory& trajectory);
+
 struct Solution {
   Status status = Status::InvalidInput;
   std::string message;        // human-readable detail (why not solved), may be empty
-  double sum_of_costs = 0.0;  // sum of the agents' path lengths
+  double sum_of_costs = 0.0;  // the objective (Objective): sum of lengths or of arrival times
   double makespan = 0.0;      // latest arrival time
+  // The parts of the cost, when known (update_costs fills them; a file may omit them):
+  std::optional<double> flowtime;        // sum of arrival times
+  std::optional<double> sum_of_lengths;  // sum of path lengths
+  std::optional<double> total_wait;      // time spent standing still, summed over the agents
   double runtime_s = 0.0;
   std::optional<std::uint64_t> seed;
   // Further statistics in the order they are written (counters, timings, bounds).
@@ -51,8 +65,9 @@ struct Solution {
   int find_agent(const std::string& name) const;
   // The value of the named entry of `counters`, if there is one.
   std::optional<double> counter(const std::string& name) const;
-  // Recomputes sum_of_costs and makespan from the trajectories.
-  void update_costs();
+  // Recomputes sum_of_costs (for `objective`), makespan, flowtime,
+  // sum_of_lengths and total_wait from the trajectories.
+  void update_costs(Objective objective = Objective::SumOfLengths);
 };
 
 }  // namespace cecbs
