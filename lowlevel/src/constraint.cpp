@@ -285,4 +285,79 @@ bool ConstraintIndex::parked_violates(const Vec2& p, double t_arrive) const {
   return violated(p, t_arrive, p, std::numeric_limits<double>::infinity());
 }
 
+void ConstraintIndex::parked_overlaps(const Vec2& p, double t_lo, std::vector<TimeInterval>& out) const {
+  check_motion("ConstraintIndex::parked_overlaps", p, t_lo, p, t_lo);
+  // Each scan returns the first maximal overlap from t on; the next one starts
+  // strictly after it ends (at its end the distance is the radius: no overlap).
+  double t = t_lo;
+  for (std::size_t guard = 0; guard <= points_.size() + 2; ++guard) {
+    const std::optional<TimeInterval> ov = scan(p, t, p, kInfinity, false);
+    if (!ov) return;
+    if (!out.empty() && ov->lo <= out.back().hi)
+      out.back().hi = std::max(out.back().hi, ov->hi);
+    else
+      out.push_back(*ov);
+    if (!(ov->hi < kInfinity)) return;
+    t = std::nextafter(std::max(ov->hi, t), kInfinity);
+  }
+}
+
+void ConstraintIndex::blocked_departures(const Vec2& a, const Vec2& b, double duration, double y_lo,
+                                         double y_hi, std::vector<TimeInterval>& out) const {
+  if (!finite(a) || !finite(b) || !(duration > 0.0) || !std::isfinite(duration) || !std::isfinite(y_lo) ||
+      !(y_lo <= y_hi)) {
+    std::ostringstream msg;
+    msg << "ConstraintIndex::blocked_departures: needs finite points, a duration > 0 and y_lo <= y_hi (got "
+        << duration << ", [" << y_lo << ", " << y_hi << "])";
+    throw std::invalid_argument(msg.str());
+  }
+  // The motion's times, clipped to the window.
+  const double lo = std::max(y_lo, t_from_);
+  const double hi = std::min(y_hi + duration, t_to_);
+  if (!(lo <= hi)) return;
+  const Box cand = box_of(a, b, radius_);
+  if (apart(cand, window_box_)) return;
+  const Vec2 u = (b - a) / duration;
+  const std::size_t n = points_.size();
+  // Piece k as in piece_at: 0 waits at the first point, n parks at the last.
+  const auto first_after = std::upper_bound(points_.begin(), points_.end(), lo,
+                                            [](double t, const TimedPoint& tp) { return t < tp.t; });
+  for (auto k = static_cast<std::size_t>(first_after - points_.begin()); k <= n; ++k) {
+    const double s0 = std::max(lo, k == 0 ? -kInfinity : points_[k - 1].t);
+    if (s0 > hi) break;
+    double s1 = std::min(hi, k == n ? kInfinity : points_[k].t);
+    if (k > 0 && k < n) {
+      const std::size_t j = (k - 1) / kBlock;
+      if (apart(cand, blocks_[j])) {
+        k = std::min((j + 1) * kBlock, n - 1);  // the block's last piece; the loop moves past it
+        continue;
+      }
+    }
+    if (s1 < s0) continue;
+    Vec2 centre = points_[k == 0 ? 0 : k - 1].p;
+    Vec2 w = Vec2::Zero();
+    if (k > 0 && k < n) {
+      const TimedPoint& p0 = points_[k - 1];
+      const TimedPoint& p1 = points_[k];
+      if (p1.t > p0.t) w = (p1.p - p0.p) / (p1.t - p0.t);
+      centre = p0.p + w * (s0 - p0.t);
+    } else if (k == n) {
+      centre = points_[n - 1].p;
+    }
+    // A still disk for ever after s0: departures from s0 on either all meet it
+    // or none does, so the piece is cut at s0 + 2 T and an overlap reaching the
+    // last departure of the cut piece lasts for ever.
+    const bool unbounded = !(s1 < kInfinity);
+    if (unbounded) s1 = s0 + 2.0 * duration;
+    const std::optional<TimeInterval> y =
+        departure_overlap(a - centre, u, w, duration, 0.0, s1 - s0, radius_);
+    if (!y) continue;
+    TimeInterval abs{s0 + y->lo, s0 + y->hi};
+    if (unbounded && y->hi >= duration * (1.0 - 1e-12)) abs.hi = kInfinity;
+    abs.lo = std::max(abs.lo, y_lo);
+    abs.hi = std::min(abs.hi, y_hi);
+    if (abs.lo <= abs.hi) out.push_back(abs);
+  }
+}
+
 }  // namespace cecbs

@@ -25,4 +25,20 @@ std::optional<TimeInterval> linear_overlap(const Vec2& d0, const Vec2& v, double
 // Minimum of |d0 + v (t - t0)| over [t0, t1] (t1 finite).
 double linear_min_distance(const Vec2& d0, const Vec2& v, double t0, double t1);
 
+// The departure times that make a delayed straight motion meet a moving disk.
+// A centre leaves its start at an unknown time y and moves with velocity u for
+// `duration` T >= 0, so at time t in [y, y + T] it is at e + u (t - y) relative
+// to the other centre's position at time 0, which moves as w t over [a, b]
+// (a <= b, both finite). Returns the closure of the set of y for which the two
+// are strictly closer than r at some t in [y, y + T] ∩ [a, b], or nullopt if no
+// y does. That set is one interval: the points (t, y) where the distance is
+// below r form a convex set (|e + (u - w) t - u y| is convex in (t, y)), cut by
+// the convex polygon of the two time ranges, and its projection on y is an
+// interval. Its ends are found exactly among the polygon's corners, the
+// crossings of the distance r with the polygon's edges, and the points of the
+// circle |D| = r where D is orthogonal to u - w (no sampling). The closure
+// may add the touching ends; callers verify the times they pick.
+std::optional<TimeInterval> departure_overlap(const Vec2& e, const Vec2& u, const Vec2& w, double duration,
+                                              double a, double b, double r);
+
 }  // namespace cecbs

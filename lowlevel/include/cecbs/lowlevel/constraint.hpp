@@ -97,6 +97,20 @@ class ConstraintIndex {
   // True if a body parked at p from t_arrive for ever violates the constraint.
   bool parked_violates(const Vec2& p, double t_arrive) const;
 
+  // Appends to `out`, in time order, every maximal interval from t_lo on during
+  // which a body parked at p violates the constraint (an interval may end at
+  // +infinity). Throws std::invalid_argument on a non-finite p or t_lo.
+  void parked_overlaps(const Vec2& p, double t_lo, std::vector<TimeInterval>& out) const;
+  // Appends to `out` closed intervals covering every departure time y in
+  // [y_lo, y_hi] (y_hi may be +infinity) at which the straight motion from a
+  // (left at y) to b, taking `duration` > 0, overlaps the constraint's disk:
+  // one interval per piece of the path that can meet the motion, exact up to
+  // its touching ends (collision/relative_motion.hpp departure_overlap). They
+  // may overlap one another and are not sorted. Throws std::invalid_argument
+  // on non-finite points, a non-positive duration or y_lo > y_hi.
+  void blocked_departures(const Vec2& a, const Vec2& b, double duration, double y_lo, double y_hi,
+                          std::vector<TimeInterval>& out) const;
+
  private:
   std::optional<TimeInterval> scan(const Vec2& p0, double t0, const Vec2& p1, double t1,
                                    bool first_only) const;
