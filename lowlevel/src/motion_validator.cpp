@@ -170,6 +170,14 @@ bool MotionValidator::is_goal(const Vec2& p) const {
   return (p - agent_.goal).norm() <= 1e-9 * scale;
 }
 
+std::vector<const ConstraintIndex*> MotionValidator::constraint_disks() const {
+  std::vector<const ConstraintIndex*> out;
+  out.reserve(index_.size() + shaped_index_.size());
+  for (const ConstraintIndex& ci : index_) out.push_back(&ci);
+  for (const ShapedConstraintIndex& ci : shaped_index_) out.push_back(&ci.bounding());
+  return out;
+}
+
 bool MotionValidator::polyline_valid(const std::vector<Vec2>& polyline, double t0) const {
   if (polyline.empty()) throw std::invalid_argument("MotionValidator::polyline_valid: empty polyline");
   if (polyline.size() == 1 && !point_clear(polyline.front())) return false;

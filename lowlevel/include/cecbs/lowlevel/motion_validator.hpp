@@ -111,6 +111,12 @@ class MotionValidator {
   bool trajectory_valid(const Trajectory& trajectory) const;
   // True if p is the agent's goal (within the tolerance above).
   bool is_goal(const Vec2& p) const;
+  // Every constraint as a moving disk on the reference point: the disk ones
+  // exactly (radius + margin), the shaped ones by their bounding circles (a
+  // region that contains every pose at which the bodies could touch). For
+  // the timing of waits (wait_timing.hpp), whose choices are then checked with
+  // the exact checks above.
+  std::vector<const ConstraintIndex*> constraint_disks() const;
 
  private:
   // The constraints checked as disks (index_) only.

@@ -38,6 +38,9 @@ class ShapedConstraintIndex {
   double t_to() const { return bounding_.t_to(); }
   // The bounding circle's positions over the window (see ConstraintIndex).
   const ConstraintIndex::Box& window_box() const { return bounding_.window_box(); }
+  // The disk of both bounding circles (with slack) moving with the other body:
+  // it contains every pose at which the two bodies could touch.
+  const ConstraintIndex& bounding() const { return bounding_; }
 
   // True if the motion touches the other body within the window. t_b may be
   // +infinity only with a == b (a parked body). A motion of zero duration is

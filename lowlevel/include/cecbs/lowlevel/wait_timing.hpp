@@ -1,0 +1,74 @@
+#pragma once
+// Timing with waits (LowLevelSettings::waiting = Allowed): an agent moves at its
+// speed or stands still. Where it may stand, and when it may set off, follow
+// from its constraints (Phillips & Likhachev's safe intervals, in continuous
+// time and space as in SI-RRT*, Sim, Kim & Nam 2024):
+//  - a safe interval of a point p is a maximal closed time window during which
+//    the body parked at p violates no constraint; a point may have several;
+//  - a motion a -> b leaves a at a departure time y; the departures whose
+//    straight motion at the agent's speed overlaps a constraint are computed
+//    per constraint piece in closed form (ConstraintIndex::blocked_departures);
+//  - the earliest clear departure is then checked with the validator's exact
+//    checks (the wait at a up to y, and the motion), so nothing here relies on
+//    the interval arithmetic for correctness, only for finding the times.
+// Intervals and departures treat every constraint as a moving disk
+// (MotionValidator::constraint_disks): exact for disks, the bounding circles
+// for shaped bodies (a superset of the forbidden region, so shaped robots may
+// wait a little longer than they must; their times are still checked with
+// their real shapes).
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "cecbs/collision/relative_motion.hpp"
+#include "cecbs/collision/shaped_motion.hpp"
+#include "cecbs/core/trajectory.hpp"
+#include "cecbs/lowlevel/motion_validator.hpp"
+
+namespace cecbs {
+
+class WaitTiming {
+ public:
+  // Keeps a reference to `validator` (which must outlive this object).
+  explicit WaitTiming(const MotionValidator& validator);
+
+  const MotionValidator& validator() const { return *validator_; }
+  bool has_constraints() const { return !disks_.empty(); }
+
+  // The safe intervals of p from t = 0 on, in time order; the last one ends at
+  // +infinity unless a constraint blocks p for ever. Empty only if p is
+  // blocked for ever from t = 0. A window of a single instant between two
+  // overlaps is no interval (nothing can wait there).
+  std::vector<TimeInterval> safe_intervals(const Vec2& p) const;
+
+  // The earliest departure y from pose a (reached at t_ready, standing there
+  // until y) to pose b, with y <= y_latest and arrival y + |b - a| / speed in
+  // [arrive_lo, arrive_hi], for which the wait at a over [t_ready, y] and the
+  // straight motion a -> b over [y, y + duration] violate no constraint
+  // (MotionValidator::motion_constraint_free on the poses). nullopt if none
+  // was found. Obstacles are not checked here. a.p == b.p is a wait only
+  // (y = max(t_ready, arrive_lo)).
+  std::optional<double> earliest_departure(const Pose& a, const Pose& b, double t_ready, double y_latest,
+                                           double arrive_lo, double arrive_hi) const;
+
+ private:
+  const MotionValidator* validator_;
+  std::vector<const ConstraintIndex*> disks_;
+};
+
+// The fastest timing of a fixed path with waits allowed at its vertices: the
+// poses (positions, and headings for an agent with one) are visited in order at
+// the agent's speed, standing still at a vertex when that lets a later motion
+// pass (a search over (vertex, safe interval) states, optimal for the path:
+// every state keeps its earliest arrival, which dominates later ones in the same
+// interval). The first pose is left at t >= 0; the last is reached in a safe
+// interval that stays open (AtGoal::Park at the goal), or in any safe interval
+// otherwise. The trajectory repeats a point with a later time where the agent
+// waits. Every wait and motion is checked exactly (constraints only: the
+// caller has checked the path against obstacles). nullopt if no timing exists
+// (or the states exceed max_intervals per vertex, the later ones then unused).
+std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const WaitTiming& timing,
+                                         std::size_t max_intervals = 16);
+
+}  // namespace cecbs

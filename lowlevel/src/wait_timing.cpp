@@ -1,0 +1,143 @@
+#include "cecbs/lowlevel/wait_timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cecbs {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Nudges of a departure whose exact check fails at the edge of a blocked
+// window (the closed-form ends are exact up to rounding).
+constexpr int kNudges = 6;
+
+bool by_lo(const TimeInterval& a, const TimeInterval& b) {
+  return a.lo < b.lo || (a.lo == b.lo && a.hi < b.hi);
+}
+
+// The smallest y >= from that lies in no open interval (lo, hi) of `blocked`
+// (sorted by lo).
+double first_free(const std::vector<TimeInterval>& blocked, double from) {
+  double y = from;
+  for (const TimeInterval& b : blocked) {
+    if (b.lo >= y) break;
+    if (b.hi > y) y = b.hi;
+  }
+  return y;
+}
+
+}  // namespace
+
+WaitTiming::WaitTiming(const MotionValidator& validator)
+    : validator_(&validator), disks_(validator.constraint_disks()) {}
+
+std::vector<TimeInterval> WaitTiming::safe_intervals(const Vec2& p) const {
+  std::vector<TimeInterval> unsafe;
+  for (const ConstraintIndex* c : disks_) c->parked_overlaps(p, 0.0, unsafe);
+  std::sort(unsafe.begin(), unsafe.end(), by_lo);
+  std::vector<TimeInterval> safe;
+  double from = 0.0;
+  for (const TimeInterval& u : unsafe) {
+    if (u.lo > from) safe.push_back({from, u.lo});
+    from = std::max(from, u.hi);
+    if (!(from < kInf)) return safe;
+  }
+  safe.push_back({from, kInf});
+  return safe;
+}
+
+std::optional<double> WaitTiming::earliest_departure(const Pose& a, const Pose& b, double t_ready,
+                                                     double y_latest, double arrive_lo,
+                                                     double arrive_hi) const {
+  const MotionValidator& v = *validator_;
+  const double duration = (b.p - a.p).norm() / v.speed();
+  const double y_lo = std::max(t_ready, arrive_lo - duration);
+  const double y_hi = std::min(y_latest, arrive_hi - duration);
+  if (!(y_lo <= y_hi)) return std::nullopt;
+  if (!(duration > 0.0)) {
+    // A wait only: standing at a from t_ready to y_lo.
+    if (y_lo > t_ready && !v.motion_constraint_free(a, t_ready, a, y_lo)) return std::nullopt;
+    return y_lo;
+  }
+  std::vector<TimeInterval> blocked;
+  for (const ConstraintIndex* c : disks_) c->blocked_departures(a.p, b.p, duration, y_lo, y_hi, blocked);
+  std::sort(blocked.begin(), blocked.end(), by_lo);
+  double y = first_free(blocked, y_lo);
+  const double scale = std::max({1.0, std::abs(y_lo), duration});
+  double nudge = 1e-12 * scale;
+  for (int i = 0; i <= kNudges && y <= y_hi && y < kInf; ++i) {
+    const bool wait_ok = !(y > t_ready) || v.motion_constraint_free(a, t_ready, a, y);
+    if (!wait_ok) return std::nullopt;  // waiting longer cannot help: the wait only grows
+    if (v.motion_constraint_free(a, y, b, y + duration)) return y;
+    y = first_free(blocked, y + nudge);
+    nudge *= 10.0;
+  }
+  return std::nullopt;
+}
+
+std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const WaitTiming& timing,
+                                         std::size_t max_intervals) {
+  if (path.empty()) return std::nullopt;
+  const MotionValidator& v = timing.validator();
+  const bool park = v.at_goal() == AtGoal::Park && v.is_goal(path.back().p);
+  struct State {
+    TimeInterval window;
+    double arrive = kInf;
+    std::size_t from = 0;  // state index at the previous vertex
+    double depart = 0.0;   // departure from the previous vertex
+  };
+  std::vector<std::vector<State>> states(path.size());
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    std::vector<TimeInterval> w = timing.safe_intervals(path[k].p);
+    if (w.size() > max_intervals) w.resize(max_intervals);
+    for (const TimeInterval& i : w) states[k].push_back({i});
+  }
+  // The agent is at its first pose at t = 0: the interval that contains 0.
+  if (states[0].empty() || states[0][0].window.lo > 0.0) return std::nullopt;
+  states[0][0].arrive = 0.0;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    for (std::size_t j = 0; j < states[k].size(); ++j) {
+      const State& s = states[k][j];
+      if (!(s.arrive < kInf)) continue;
+      for (State& next : states[k + 1]) {
+        if (!(next.window.hi >= s.arrive)) continue;
+        const std::optional<double> y = timing.earliest_departure(path[k], path[k + 1], s.arrive, s.window.hi,
+                                                                  next.window.lo, next.window.hi);
+        if (!y) continue;
+        const double arrive = *y + (path[k + 1].p - path[k].p).norm() / v.speed();
+        if (arrive < next.arrive) next = {next.window, arrive, j, *y};
+      }
+    }
+  }
+  // The end state: the open interval when parking at the goal, else the earliest.
+  const std::vector<State>& last = states.back();
+  std::optional<std::size_t> end;
+  for (std::size_t j = 0; j < last.size(); ++j) {
+    if (!(last[j].arrive < kInf)) continue;
+    if (park && last[j].window.hi < kInf) continue;
+    if (!end || last[j].arrive < last[*end].arrive) end = j;
+  }
+  if (!end) return std::nullopt;
+  // The chosen state at each vertex, back from the end; then forward: each
+  // vertex's arrival, and a second point where the agent stands until it departs.
+  std::vector<std::size_t> chosen(path.size());
+  for (std::size_t k = path.size(), j = *end; k-- > 0;) {
+    chosen[k] = j;
+    j = states[k][j].from;
+  }
+  std::vector<TimedPoint> pts;
+  pts.reserve(path.size() + 8);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const State& s = states[k][chosen[k]];
+    pts.push_back({path[k].p, s.arrive, path[k].theta});
+    if (k + 1 < path.size()) {
+      const double depart = states[k + 1][chosen[k + 1]].depart;
+      if (depart > s.arrive) pts.push_back({path[k].p, depart, path[k].theta});
+    }
+  }
+  return Trajectory(std::move(pts));
+}
+
+}  // namespace cecbs

@@ -1,0 +1,234 @@
+// Timing with waits: safe intervals, blocked departures, the fastest timing of
+// a path, and the low level with waits allowed (safe-interval RRT*).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "../support/disk_agent.hpp"
+#include "cecbs/collision/collision_world.hpp"
+#include "cecbs/collision/relative_motion.hpp"
+#include "cecbs/core/random.hpp"
+#include "cecbs/lowlevel/constraint.hpp"
+#include "cecbs/lowlevel/low_level_planner.hpp"
+#include "cecbs/lowlevel/motion_validator.hpp"
+#include "cecbs/lowlevel/wait_timing.hpp"
+
+using namespace cecbs;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Map room(double w, double h) {
+  Map m;
+  m.bounds = Rect{{0.0, 0.0}, {w, h}};
+  return m;
+}
+
+Constraint moving_disk(std::vector<TimedPoint> pts, double t_from, double t_to, double radius) {
+  Constraint c;
+  c.agent = 0;
+  c.other = 1;
+  c.path = Trajectory(std::move(pts));
+  c.t_from = t_from;
+  c.t_to = t_to;
+  c.radius = radius;
+  return c;
+}
+
+// The exact check of the constraint language, independent of the planner.
+bool violates(const Trajectory& tr, const Constraint& c) {
+  if (tr.front().t > 0.0 && constraint_overlap(c, tr.front().p, 0.0, tr.front().p, tr.front().t)) return true;
+  for (std::size_t k = 0; k + 1 < tr.size(); ++k)
+    if (constraint_overlap(c, tr[k].p, tr[k].t, tr[k + 1].p, tr[k + 1].t)) return true;
+  return parked_violates(c, tr.back().p, tr.back().t);
+}
+
+// A plan with waits: from the start at t = 0 to the goal, never faster than
+// the agent's speed (standing still or moving at it), and no earlier than the
+// straight line allows.
+void check_waiting_plan(const LowLevelResult& res, const Agent& agent, const std::vector<Constraint>& cs) {
+  REQUIRE(res.status == Status::Solved);
+  const Trajectory& tr = res.trajectory;
+  REQUIRE_FALSE(tr.check().has_value());
+  CHECK(tr.front().p == agent.start);
+  CHECK(tr.front().t == 0.0);
+  CHECK(tr.back().p == agent.goal);
+  int too_fast = 0;
+  for (std::size_t k = 0; k + 1 < tr.size(); ++k) {
+    const double d = (tr[k + 1].p - tr[k].p).norm();
+    const double dt = tr[k + 1].t - tr[k].t;
+    too_fast += d > agent.speed * dt * (1.0 + 1e-9) + 1e-12 ? 1 : 0;
+  }
+  CHECK(too_fast == 0);
+  CHECK(tr.end_time() >= (agent.goal - agent.start).norm() / agent.speed * (1.0 - 1e-12));
+  for (const Constraint& c : cs) CHECK_FALSE(violates(tr, c));
+}
+
+}  // namespace
+
+// A disk parked on p from t = 5 to t = 10:
+//   wait at p over [0, 5]            -> meets it at the one instant t = 5: a conflict
+//   wait at p over [0, 5 - 1 ulp]    -> clear
+TEST_CASE("a wait is checked exactly, to the instant", "[wait_timing]") {
+  const CollisionWorld world(room(100, 100));
+  const Vec2 p(50, 50);
+  const Constraint c = moving_disk({{p, 0.0}}, 5.0, 10.0, 4.0);
+  const Agent a = test::disk_agent("a0", p, {90, 90}, 2.0);
+  const MotionValidator v(world, a, {c}, 0.0);
+  CHECK_FALSE(v.motion_constraint_free(p, 0.0, p, 5.0));
+  CHECK(v.motion_constraint_free(p, 0.0, p, std::nextafter(5.0, 0.0)));
+  CHECK(v.motion_constraint_free(p, std::nextafter(10.0, kInf), p, kInf));
+  const std::vector<TimeInterval> w = WaitTiming(v).safe_intervals(p);
+  REQUIRE(w.size() == 2);
+  CHECK(w[0].lo == 0.0);
+  CHECK(w[0].hi == 5.0);
+  CHECK(w[1].lo == 10.0);
+  CHECK(w[1].hi == kInf);
+}
+
+TEST_CASE("safe intervals: a disk passing by twice leaves three intervals", "[wait_timing]") {
+  // The disk (radius 3) passes p = (10, 0) going right (t in [7, 13]), then back left.
+  const CollisionWorld world(room(100, 100));
+  const Constraint c = moving_disk({{{0, 0}, 0.0}, {{20, 0}, 20.0}, {{0, 0}, 40.0}}, 0.0, kInf, 3.0);
+  const Agent a = test::disk_agent("a0", {10, 0}, {90, 90}, 1.0);
+  const MotionValidator v(world, a, {c}, 0.0);
+  const std::vector<TimeInterval> w = WaitTiming(v).safe_intervals({10, 0});
+  REQUIRE(w.size() == 3);
+  CHECK(w[0].hi == Approx(7.0));
+  CHECK(w[1].lo == Approx(13.0));
+  CHECK(w[1].hi == Approx(27.0));
+  CHECK(w[2].lo == Approx(33.0));
+  CHECK(w[2].hi == kInf);
+}
+
+// For any departure y strictly inside the interval the delayed motion overlaps
+// the disk (exact check for that y), and for any y outside it does not.
+TEST_CASE("departure_overlap agrees with the exact check of each departure", "[wait_timing][property]") {
+  Rng rng(7);
+  int inside = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec2 e(uniform(rng, -20, 20), uniform(rng, -20, 20));
+    const Vec2 u(uniform(rng, -2, 2), uniform(rng, -2, 2));
+    const Vec2 w(uniform(rng, -2, 2), uniform(rng, -2, 2));
+    const double T = uniform(rng, 0.1, 15);
+    const double a = uniform(rng, -5, 5);
+    const double b = a + uniform(rng, 0.0, 20);
+    const double r = uniform(rng, 0.5, 8);
+    const std::optional<TimeInterval> iv = departure_overlap(e, u, w, T, a, b, r);
+    for (int k = 0; k <= 60; ++k) {
+      const double y = a - T - 2.0 + (b - a + T + 4.0) * k / 60.0;
+      const double lo = std::max(y, a);
+      const double hi = std::min(y + T, b);
+      bool exact = false;
+      if (lo <= hi) {
+        // At time lo the centre is at e + u (lo - y), the other at w lo.
+        const Vec2 d0 = e + u * (lo - y) - w * lo;
+        exact = linear_overlap(d0, u - w, lo, hi, r).has_value();
+      }
+      const double tol = 1e-7 * (1.0 + std::abs(y));
+      if (iv && y > iv->lo + tol && y < iv->hi - tol) {
+        CHECK(exact);
+        ++inside;
+      }
+      if (!iv || y < iv->lo - tol || y > iv->hi + tol) CHECK_FALSE(exact);
+    }
+  }
+  CHECK(inside > 1000);
+}
+
+// A one-lane swap in time: the other disk drives through the agent's straight
+// line and parks past it. The fastest timing waits, then drives at full speed.
+//
+//   S ------------------ G      S = (10, 50), G = (90, 50)
+//            ^ other: (50, 10) -> (50, 90) over t in [0, 80]
+TEST_CASE("the fastest timing of a fixed path waits for a crossing disk", "[wait_timing]") {
+  const CollisionWorld world(room(100, 100));
+  const Constraint c = moving_disk({{{50, 10}, 0.0}, {{50, 90}, 80.0}}, 0.0, kInf, 10.0);
+  const Agent a = test::disk_agent("a0", {10, 50}, {90, 50}, 5.0);
+  const MotionValidator v(world, a, {c}, 1e-6);
+  const WaitTiming timing(v);
+  REQUIRE_FALSE(v.segment_constraint_free(a.start, a.goal, 0.0));
+  const std::optional<Trajectory> tr = fastest_timing({{a.start, 0.0}, {a.goal, 0.0}}, timing);
+  REQUIRE(tr);
+  CHECK(v.trajectory_valid(*tr));
+  REQUIRE(tr->size() == 3);  // start, the end of the wait there, goal
+  CHECK((*tr)[1].p == a.start);
+  CHECK((*tr)[1].t > 0.0);
+  CHECK(tr->end_time() == Approx((*tr)[1].t + 80.0));
+  // Leaving a moment earlier would meet the disk.
+  CHECK_FALSE(v.motion_constraint_free(a.start, (*tr)[1].t - 1e-3, a.goal, (*tr)[1].t - 1e-3 + 80.0));
+}
+
+TEST_CASE("no timing exists when the goal is blocked for ever", "[wait_timing]") {
+  const CollisionWorld world(room(100, 100));
+  const Constraint c = moving_disk({{{90, 50}, 0.0}}, 20.0, kInf, 10.0);
+  const Agent a = test::disk_agent("a0", {10, 50}, {90, 50}, 5.0);
+  const MotionValidator v(world, a, {c}, 1e-6);
+  CHECK_FALSE(fastest_timing({{a.start, 0.0}, {a.goal, 0.0}}, WaitTiming(v)));
+}
+
+TEST_CASE("with waits the low level stands aside instead of failing: goal covered until T", "[wait_timing]") {
+  const CollisionWorld world(room(540, 540));
+  const Agent agent = test::disk_agent("a0", {20, 20}, {520, 520}, 5.0);
+  const double straight = (agent.goal - agent.start).norm();
+  const Constraint c = moving_disk({{agent.goal, 0.0}}, 0.0, 1.5 * straight, 10.0);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const LowLevelPlanner planner(world, LowLevelSettings{}, SmoothingSettings{});
+    Rng rng(seed);
+    const LowLevelResult res = planner.plan(agent, {c}, rng, TerminationCondition());
+    check_waiting_plan(res, agent, {c});
+    CHECK(res.trajectory.end_time() >= c.t_to);
+    // Waiting, not a detour of half the way again: close to the earliest arrival.
+    CHECK(res.trajectory.end_time() < c.t_to + 0.1 * straight);
+  }
+}
+
+// Property: on random open maps with random moving-disk constraints, every plan
+// with waits is clear of every constraint (exact), never faster than the
+// agent's speed, and arrives no earlier than the straight line allows.
+TEST_CASE("every plan with waits keeps every constraint", "[wait_timing][property]") {
+  const CollisionWorld world(room(200, 200));
+  const Agent agent = test::disk_agent("a0", {20, 100}, {180, 100}, 4.0);
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    Rng scene(100 + seed);
+    std::vector<Constraint> cs;
+    for (int k = 0; k < 6; ++k) {
+      const Vec2 p0(uniform(scene, 40, 160), uniform(scene, 20, 180));
+      const Vec2 p1(uniform(scene, 40, 160), uniform(scene, 20, 180));
+      const double t0 = uniform(scene, 0, 100);
+      cs.push_back(moving_disk({{p0, t0}, {p1, t0 + (p1 - p0).norm()}}, t0, t0 + (p1 - p0).norm(), 8.0));
+    }
+    LowLevelSettings s;
+    s.eta_max = 2000;
+    const LowLevelPlanner planner(world, s, SmoothingSettings{});
+    Rng rng(seed);
+    const LowLevelResult res = planner.plan(agent, cs, rng, TerminationCondition());
+    if (res.status != Status::Solved) continue;
+    ++solved;
+    check_waiting_plan(res, agent, cs);
+  }
+  CHECK(solved >= 6);
+}
+
+TEST_CASE("with waits the same seed gives the same plan bit for bit", "[wait_timing][determinism]") {
+  const CollisionWorld world(room(200, 200));
+  const Agent agent = test::disk_agent("a0", {20, 100}, {180, 100}, 4.0);
+  const Constraint c = moving_disk({{{100, 20}, 0.0}, {{100, 180}, 160.0}}, 0.0, kInf, 8.0);
+  const auto run = [&] {
+    const LowLevelPlanner planner(world, LowLevelSettings{}, SmoothingSettings{});
+    Rng rng(4);
+    return planner.plan(agent, {c}, rng, TerminationCondition());
+  };
+  const LowLevelResult a = run();
+  const LowLevelResult b = run();
+  REQUIRE(a.status == Status::Solved);
+  REQUIRE(a.trajectory.size() == b.trajectory.size());
+  for (std::size_t k = 0; k < a.trajectory.size(); ++k) {
+    CHECK(a.trajectory[k].p == b.trajectory[k].p);
+    CHECK(a.trajectory[k].t == b.trajectory[k].t);
+  }
+}
