@@ -12,6 +12,8 @@
 #include "cecbs/lowlevel/motion_validator.hpp"
 #include "cecbs/lowlevel/path_shortcut.hpp"
 #include "cecbs/lowlevel/rrt_star.hpp"
+#include "cecbs/lowlevel/timed_shortcut.hpp"
+#include "cecbs/lowlevel/wait_timing.hpp"
 #include "cecbs/smoothing/path_smoother.hpp"
 
 namespace cecbs {
@@ -76,19 +78,67 @@ struct Candidate {
 // What one call of LowLevelPlanner::plan works with. `exact` validates with the
 // safety margin only (the guarantee); `roomy` adds the smoothing clearance and
 // is what the raw path is planned and repaired with while `use_roomy` holds.
+//
+// With waits (`waits`: waiting allowed and the agent has constraints), a path is
+// a geometric guide that fastest_timing (wait_timing.hpp) times: the raw path is
+// shortcut and angle-repaired against obstacles only (`free_exact` /
+// `free_roomy`) and kept only if it can still be timed, and each smoothed
+// curve is timed the same way before it is validated.
 struct Call {
   const LowLevelSettings& settings;
   const SmoothingSettings& smoothing;
   const MotionValidator& exact;
   const MotionValidator& roomy;
+  const MotionValidator& free_exact;
+  const MotionValidator& free_roomy;
+  const WaitTiming& exact_timing;
+  const WaitTiming& roomy_timing;
   const PathSmoother& smoother;
   const TerminationCondition& stop;
   LowLevelStats& stats;
   std::optional<Candidate>& fallback;  // shortest valid raw path whose smoothing failed
+  bool waits = false;
   bool use_roomy = true;
 
   const MotionValidator& raw_validator() const { return use_roomy ? roomy : exact; }
+  const MotionValidator& raw_free() const { return use_roomy ? free_roomy : free_exact; }
+  const WaitTiming& raw_timing() const { return use_roomy ? roomy_timing : exact_timing; }
 };
+
+// The poses of a polyline for timing with waits: each point with the heading
+// the body has there (none for disks, Agent::theta when fixed, the given
+// tangent headings or else the heading of the edge it leaves on).
+std::vector<Pose> poses_of(const MotionValidator& v, const std::vector<Vec2>& polyline,
+                           const std::vector<double>* tangent_headings) {
+  std::vector<Pose> out(polyline.size());
+  for (std::size_t k = 0; k < polyline.size(); ++k) {
+    out[k].p = polyline[k];
+    if (!v.has_heading()) continue;
+    if (v.agent().heading == HeadingMode::Fixed)
+      out[k].theta = v.agent().theta;
+    else if (tangent_headings)
+      out[k].theta = (*tangent_headings)[k];
+    else
+      out[k].theta =
+          k + 1 < polyline.size() ? v.edge_heading(polyline[k], polyline[k + 1]) : v.final_heading(polyline);
+  }
+  return out;
+}
+
+// The dense polyline as a plan for `v`: at the agent's speed throughout, or
+// with waits (fastest_timing) when call.waits; nullopt if it cannot be timed.
+std::optional<Trajectory> schedule(const Call& call, const MotionValidator& v, const WaitTiming& timing,
+                                   const std::vector<Vec2>& polyline, const std::vector<double>* headings) {
+  if (call.waits) return fastest_timing(poses_of(v, polyline, headings), timing);
+  Trajectory tr = timed(v, polyline, headings);
+  // A dense sampling whose time stamps cannot separate two points (a jump in
+  // zero time) is no plan.
+  if (const std::optional<std::string> problem = tr.check()) {
+    log(LogLevel::Debug, "low level: timing dropped: " + *problem);
+    return std::nullopt;
+  }
+  return tr;
+}
 
 // Steps 2-3: shortcutting and the minimum-angle repair; nullopt if the repair fails.
 std::optional<std::vector<Vec2>> repaired_path(const Call& call, const std::vector<Vec2>& rrt_path,
@@ -107,38 +157,81 @@ std::optional<std::vector<Vec2>> repaired_path(const Call& call, const std::vect
 // valid with at least the safety margin; the check guards the time stamps'
 // rounding).
 std::optional<Candidate> raw_candidate(const Call& call, const std::vector<Vec2>& raw) {
-  Trajectory tr = timed(call.exact, resampled(raw, call.smoothing.samples_per_unit), nullptr);
-  if (!call.exact.trajectory_valid(tr)) return std::nullopt;
-  return Candidate{raw, std::move(tr), std::nullopt};
+  std::optional<Trajectory> tr =
+      schedule(call, call.exact, call.exact_timing, resampled(raw, call.smoothing.samples_per_unit), nullptr);
+  if (!tr || !call.exact.trajectory_valid(*tr)) return std::nullopt;
+  return Candidate{raw, std::move(*tr), std::nullopt};
+}
+
+// Steps 2-3 with waits: the path shortcut against obstacles alone (often best:
+// the agent waits instead of detouring) and the path shortcut with timing
+// (timed_shortcut.hpp), each angle-repaired against obstacles and kept if it
+// can still be timed (with the raw path's validator); the earlier arrival wins.
+std::optional<std::vector<Vec2>> repaired_timed_path(const Call& call, const std::vector<Vec2>& rrt_path,
+                                                     Rng& rng) {
+  const Clock::time_point t0 = Clock::now();
+  const MotionValidator& free = call.raw_free();
+  std::optional<std::vector<Vec2>> best;
+  double best_arrival = std::numeric_limits<double>::infinity();
+  const auto consider = [&](const std::vector<Vec2>& path) {
+    AngleRepairResult rep = repair_angles(path, call.settings.min_angle_deg, free, call.stop);
+    call.stats.angle_repairs += rep.removed + rep.moved;
+    if (!rep.ok) return;
+    const std::optional<Trajectory> tr =
+        fastest_timing(poses_of(call.raw_validator(), rep.path, nullptr), call.raw_timing());
+    if (tr && tr->end_time() < best_arrival) {
+      best_arrival = tr->end_time();
+      best = std::move(rep.path);
+    }
+  };
+  consider(shortcut_path(rrt_path, free, call.settings, rng, call.stop));
+  consider(shortcut_timed_path(rrt_path, free, call.raw_timing(), call.settings, rng, call.stop));
+  call.stats.repair_time_s += seconds_since(t0);
+  return best;
 }
 
 // Step 4: the smoothing attempts in turn; the first valid dense trajectory wins.
+// With waits a valid curve may still arrive later than its raw path (a curve
+// that cuts a corner into a constraint's way is timed with a wait there): it
+// wins at once only if it arrives no later than the raw path would, else the
+// tighter attempts are tried and the earliest valid one wins.
 // A raw path of one point (start == goal) has no curve: its trajectory is itself.
 std::optional<Candidate> smoothed(const Call& call, const std::vector<Vec2>& raw) {
   if (raw.size() < 2) return raw_candidate(call, raw);
   const Clock::time_point t0 = Clock::now();
+  double good_enough = std::numeric_limits<double>::infinity();
+  if (call.waits) {
+    if (const std::optional<Trajectory> tr =
+            fastest_timing(poses_of(call.exact, raw, nullptr), call.exact_timing))
+      good_enough = tr->end_time() * (1.0 + 1e-9);
+  }
   std::optional<Candidate> found;
-  for (std::size_t a = 0; a < call.smoother.attempts() && !found && !call.stop.should_stop(); ++a) {
+  bool done = false;
+  for (std::size_t a = 0; a < call.smoother.attempts() && !done && !call.stop.should_stop(); ++a) {
     ++call.stats.smoothing_tries;
     // A heading that follows the tangent turns at most kHeadingTurnPerChord per chord.
     const double max_turn =
         call.exact.turns() ? kHeadingTurnPerChord : std::numeric_limits<double>::infinity();
     SmoothedPath sm = call.smoother.smooth(raw, a, max_turn);
-    Trajectory tr = timed(call.exact, sm.polyline, &sm.headings);
-    // A dense sampling whose time stamps cannot separate two points (a jump in
-    // zero time) is no plan: it fails like an invalid one (the next attempt).
-    if (const std::optional<std::string> problem = tr.check()) {
-      log(LogLevel::Debug, "low level: smoothing attempt dropped: " + *problem);
-      continue;
-    }
-    if (call.exact.trajectory_valid(tr)) found = Candidate{raw, std::move(tr), std::move(sm.spline)};
+    // A curve that cannot be timed fails like an invalid one (the next attempt).
+    std::optional<Trajectory> tr = schedule(call, call.exact, call.exact_timing, sm.polyline, &sm.headings);
+    if (!tr || !call.exact.trajectory_valid(*tr)) continue;
+    const double arrival = tr->end_time();
+    done = !call.waits || arrival <= good_enough;
+    if (!found || arrival < found->trajectory.end_time())
+      found = Candidate{raw, std::move(*tr), std::move(sm.spline)};
   }
   // A raw path turns in place at its vertices (in zero time) when the agent
   // turns: never a timed plan for it, so no fallback.
-  const bool shorter = !call.fallback || path_length(raw) < path_length(call.fallback->raw);
+  // The best fallback is the shortest raw path, or with waits the earliest arrival.
   const bool may_fall_back = call.settings.accept_raw_fallback && !call.exact.turns();
+  const bool shorter = !call.fallback || call.waits || path_length(raw) < path_length(call.fallback->raw);
   if (!found && may_fall_back && shorter && !call.stop.should_stop()) {
-    if (std::optional<Candidate> c = raw_candidate(call, raw)) call.fallback = std::move(c);
+    std::optional<Candidate> c = raw_candidate(call, raw);
+    if (c && call.waits && call.fallback &&
+        !(c->trajectory.end_time() < call.fallback->trajectory.end_time()))
+      c.reset();
+    if (c) call.fallback = std::move(c);
   }
   call.stats.smoothing_time_s += seconds_since(t0);
   return found;
@@ -182,12 +275,19 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
     throw std::invalid_argument(msg.str());
   }
   const double margin = settings_.safety_margin;
+  const double roomy_margin = margin + settings_.smoothing_clearance;
   const MotionValidator exact(*world_, agent, constraints, margin, at_goal_);
-  const MotionValidator roomy(*world_, agent, constraints, margin + settings_.smoothing_clearance, at_goal_);
+  const MotionValidator roomy(*world_, agent, constraints, roomy_margin, at_goal_);
+  const MotionValidator free_exact(*world_, agent, {}, margin, at_goal_);
+  const MotionValidator free_roomy(*world_, agent, {}, roomy_margin, at_goal_);
+  const WaitTiming exact_timing(exact);
+  const WaitTiming roomy_timing(roomy);
   const PathSmoother smoother(smoothing_);
   LowLevelStats stats;
   std::optional<Candidate> fallback;
-  Call call{settings_, smoothing_, exact, roomy, smoother, stop, stats, fallback};
+  Call call{settings_,    smoothing_,   exact,    roomy, free_exact, free_roomy,
+            exact_timing, roomy_timing, smoother, stop,  stats,      fallback};
+  call.waits = settings_.waiting == Waiting::Allowed && exact.has_constraints();
   call.use_roomy =
       settings_.smoothing_clearance > 0.0 && roomy.point_clear(agent.start) && roomy.point_clear(agent.goal);
   std::optional<RrtStar> rrt;  // built for the validator in use (it derives gamma from the free area)
@@ -207,7 +307,9 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
     stats.nodes_sampled += r.nodes;
     tree = std::move(r.tree_edges);
     if (r.status == Status::Solved) {
-      if (std::optional<std::vector<Vec2>> raw = repaired_path(call, r.path, rng)) {
+      std::optional<std::vector<Vec2>> raw =
+          call.waits ? repaired_timed_path(call, r.path, rng) : repaired_path(call, r.path, rng);
+      if (raw) {
         if (std::optional<Candidate> done = smoothed(call, *raw))
           return finish(Status::Solved, std::move(done), stats, std::move(tree));
       }

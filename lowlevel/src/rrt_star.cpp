@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "rrt_star_search.hpp"
+#include "si_rrt_star_search.hpp"
 
 namespace cecbs {
 
@@ -72,8 +73,14 @@ RrtResult RrtStar::plan(std::size_t eta_max, Rng& rng, const TerminationConditio
     msg << "RrtStar::plan: eta_max must be at least 2 (got " << eta_max << ")";
     throw std::invalid_argument(msg.str());
   }
+  if (settings_.waiting == Waiting::Allowed && validator_->has_constraints()) {
+    rrt_detail::SiSearch search(*validator_, settings_, options_, gamma_, eta_max, rng, stop);
+    return search.run();
+  }
   rrt_detail::Search search(*validator_, settings_, options_, gamma_, eta_max, rng, stop);
-  return search.run();
+  RrtResult r = search.run();
+  r.arrival = r.cost / validator_->speed();
+  return r;
 }
 
 }  // namespace cecbs

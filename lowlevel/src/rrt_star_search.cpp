@@ -12,10 +12,28 @@ namespace cecbs::rrt_detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::uint64_t kStopCheckEvery = 64;  // iterations between two looks at `stop`
-constexpr std::uint64_t kIterationsPerNode = 20;
 
 }  // namespace
+
+Rect sample_region(const MotionValidator& validator) {
+  const Rect& bounds = validator.world().map().bounds;
+  const Body& body = validator.body();
+  const double r = validator.has_heading() ? body.inscribed_radius() : body.bounding_radius();
+  return {bounds.min + Vec2(r, r), bounds.max - Vec2(r, r)};
+}
+
+Vec2 sample_point(Rng& rng, const Rect& region, const Vec2& goal, double goal_bias) {
+  if (uniform01(rng) < goal_bias) return goal;
+  const double x = uniform(rng, region.min.x(), region.max.x());
+  const double y = uniform(rng, region.min.y(), region.max.y());
+  return {x, y};
+}
+
+Vec2 steer_towards(const Vec2& from, const Vec2& to, double step) {
+  const double d = (to - from).norm();
+  if (d <= step) return to;
+  return from + (to - from) * (step / d);
+}
 
 Search::Search(const MotionValidator& validator, const LowLevelSettings& settings, const RrtOptions& options,
                double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop)
@@ -29,29 +47,17 @@ Search::Search(const MotionValidator& validator, const LowLevelSettings& setting
       speed_(validator.speed()),
       start_(validator.agent().start),
       goal_(validator.agent().goal),
+      sample_region_(sample_region(validator)),
       turns_(validator.turns()),
       timing_on_(options.measure_timings),
-      timing_(false) {
-  const Rect& bounds = validator.world().map().bounds;
-  // A body with a heading may reach as close to the bounds as its inscribed
-  // radius (aligned with them); the point and edge checks decide the rest.
-  const Body& body = validator.body();
-  const double r = validator.has_heading() ? body.inscribed_radius() : body.bounding_radius();
-  sample_region_ = {bounds.min + Vec2(r, r), bounds.max - Vec2(r, r)};
-}
+      timing_(false) {}
 
 Vec2 Search::sample() {
-  // One draw decides goal or not, then x before y: the sequence is fixed.
-  if (uniform01(rng_) < settings_.goal_bias) return goal_;
-  const double x = uniform(rng_, sample_region_.min.x(), sample_region_.max.x());
-  const double y = uniform(rng_, sample_region_.min.y(), sample_region_.max.y());
-  return {x, y};
+  return sample_point(rng_, sample_region_, goal_, settings_.goal_bias);
 }
 
 Vec2 Search::steer(const Vec2& from, const Vec2& to) const {
-  const double d = (to - from).norm();
-  if (d <= settings_.step) return to;
-  return from + (to - from) * (settings_.step / d);
+  return steer_towards(from, to, settings_.step);
 }
 
 bool Search::obstacle_free(std::size_t cand_index, const Vec2& x) {

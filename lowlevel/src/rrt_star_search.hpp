@@ -15,6 +15,20 @@ namespace cecbs::rrt_detail {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 constexpr std::uint64_t kTimedEvery = 16;
+constexpr std::uint64_t kStopCheckEvery = 64;  // iterations between two looks at `stop`
+constexpr std::uint64_t kIterationsPerNode = 20;
+
+// What both searches (no waits, and safe intervals) sample and steer with.
+// The region where the reference point is sampled: the bounds shrunk by the
+// inflated body's radius (its inscribed radius for a body with a heading, which
+// may reach that close to the bounds when aligned with them; the point and edge
+// checks decide the rest).
+Rect sample_region(const MotionValidator& validator);
+// The goal with probability goal_bias, else a uniform point of the region: one
+// draw decides goal or not, then x before y, so the sequence is fixed.
+Vec2 sample_point(Rng& rng, const Rect& region, const Vec2& goal, double goal_bias);
+// `to`, or the point at distance `step` from `from` towards it.
+Vec2 steer_towards(const Vec2& from, const Vec2& to, double step);
 
 struct Node {
   Vec2 p;

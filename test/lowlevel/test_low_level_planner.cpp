@@ -144,7 +144,10 @@ TEST_CASE("one wall: within 5% of the shortest path around the inflated wall", "
 //  390 |          v        disk centre (270, 150) at t = 130 -> (270, 390) at t = 370
 //  270 |  s ------X------ g
 //  150 |          v
+// Without waits (the paper's model): a detour. With waits see test_wait_timing.
 TEST_CASE("a moving-disk constraint across the straight line forces a detour", "[planner][constraint]") {
+  LowLevelSettings never;
+  never.waiting = Waiting::Never;
   const CollisionWorld world(square_map(540.0));
   const Agent agent = disk_agent({20, 270}, {520, 270});
   Constraint c;
@@ -156,7 +159,7 @@ TEST_CASE("a moving-disk constraint across the straight line forces a detour", "
   c.radius = 10.0;
   REQUIRE(violates(Trajectory::from_polyline({agent.start, agent.goal}, agent.speed), c));
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const LowLevelResult res = plan_once(world, agent, {c}, LowLevelSettings{}, seed);
+    const LowLevelResult res = plan_once(world, agent, {c}, never, seed);
     check_plan(res, world, agent);
     CHECK_FALSE(violates(res.trajectory, c));
     CHECK(res.length > 500.0 + 1e-6);
@@ -175,7 +178,9 @@ TEST_CASE("a constraint covering the goal until T makes the agent arrive after T
   c.t_from = 0.0;
   c.t_to = 1.1 * straight_time;
   c.radius = 10.0;
-  const LowLevelResult res = plan_once(world, agent, {c}, LowLevelSettings{}, 5);
+  LowLevelSettings never;
+  never.waiting = Waiting::Never;
+  const LowLevelResult res = plan_once(world, agent, {c}, never, 5);
   check_plan(res, world, agent);
   CHECK(res.trajectory.end_time() >= c.t_to);
   CHECK_FALSE(violates(res.trajectory, c));

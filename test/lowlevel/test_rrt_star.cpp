@@ -125,7 +125,9 @@ TEST_CASE("RRT* detours around a moving disk and never violates it", "[rrt_star]
   c.radius = 10.0;
   const MotionValidator mv(world, make_agent({20, 270}, {520, 270}), {c}, kMargin);
   CHECK_FALSE(mv.segment_constraint_free({20, 270}, {520, 270}, 0.0));
-  const RrtStar rrt(mv, LowLevelSettings{});
+  LowLevelSettings never;  // the agent never waits (the safe-interval search is tested in test_wait_timing)
+  never.waiting = Waiting::Never;
+  const RrtStar rrt(mv, never);
   Rng rng(3);
   const RrtResult r = rrt.plan(5000, rng, TerminationCondition());
   check_path(r, mv);
@@ -146,7 +148,9 @@ TEST_CASE("RRT* arrives after a constraint covering the goal has lifted", "[rrt_
   c.radius = 10.0;
   const MotionValidator mv(world, make_agent({20, 270}, {520, 270}), {c}, kMargin);
   CHECK_FALSE(mv.arrival_valid(500.0));
-  const RrtStar rrt(mv, LowLevelSettings{});
+  LowLevelSettings never;
+  never.waiting = Waiting::Never;
+  const RrtStar rrt(mv, never);
   Rng rng(5);
   const RrtResult r = rrt.plan(5000, rng, TerminationCondition());
   check_path(r, mv);

@@ -6,9 +6,28 @@
 
 #include <cstddef>
 
+#include "cecbs/core/solution.hpp"
+
 namespace cecbs {
 
+// Whether an agent may stand still on its way.
+enum class Waiting {
+  Allowed,  // it moves at its speed or stands still; a plan's cost is its arrival time
+  Never     // it always moves at its speed (the CE-CBS paper's model); the cost is its length
+};
+
+// The objective each model minimises: arrival times with waits, lengths without.
+inline Objective objective_of(Waiting waiting) {
+  return waiting == Waiting::Allowed ? Objective::Flowtime : Objective::SumOfLengths;
+}
+
 struct LowLevelSettings {
+  // `waiting`: `allowed` (default: every robot can stop, and a one-lane
+  // corridor needs it) or `never` (the CE-CBS paper's model). With waits an
+  // agent that has constraints is planned over safe intervals (wait_timing.hpp);
+  // one without constraints never gains by waiting and is planned as with
+  // `never`.
+  Waiting waiting = Waiting::Allowed;
   // `eta_max`: RRT* node budget (the paper's eta_max), >= 2.
   std::size_t eta_max = 5000;
   // `eta_min`: the floor the budget steps down to, in [2, eta_max].

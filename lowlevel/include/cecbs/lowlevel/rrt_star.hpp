@@ -65,6 +65,7 @@ struct RrtResult {
   Status status = Status::Infeasible;
   std::vector<Vec2> path;
   double cost = 0.0;      // path length
+  double arrival = 0.0;   // arrival time at the goal (cost / speed when the agent never waits)
   std::size_t nodes = 0;  // nodes in the tree when the search ended
   std::uint64_t iterations = 0;
   RrtTimings timings;

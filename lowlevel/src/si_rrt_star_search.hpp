@@ -1,0 +1,103 @@
+#pragma once
+// Private to rrt_star*.cpp: RRT* over safe intervals (waiting allowed, SI-RRT*
+// of Sim, Kim & Nam 2024, with exact timing). A vertex is a position with one
+// of its safe intervals (wait_timing.hpp); a position carries one vertex per
+// interval it was reached in. An edge leaves its parent at the earliest time
+// within the parent's interval from which the motion is clear (the agent waits
+// at the parent until then), and the child's arrival time is its cost.
+//  - choose-parent: for each safe interval of the new point, the neighbour
+//    giving the earliest arrival in it (neighbours in order of the bound
+//    arrival + distance / speed, stopping once the bound cannot win);
+//  - rewire: a neighbour reached earlier through the new vertex, in its own
+//    interval, is re-parented. Its children stay valid as they are: they may
+//    leave at their old departure times, only waiting longer, inside the same
+//    interval. Their arrivals are then lowered where an earlier departure is
+//    clear (propagated down the subtree);
+//  - goal: reached in its last safe interval, which must stay open
+//    (AtGoal::Park); any interval with AtGoal::Vanish.
+// The iteration count, node budget and stop checks are those of the search
+// without waits (rrt_star.hpp).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "cecbs/lowlevel/rrt_star.hpp"
+#include "cecbs/lowlevel/wait_timing.hpp"
+#include "rrt_star_search.hpp"
+
+namespace cecbs::rrt_detail {
+
+struct SiNode {
+  Vec2 p;
+  TimeInterval window;   // the safe interval of p this vertex stands in
+  double arrive = 0.0;   // arrival time (the cost), inside window
+  double depart = 0.0;   // departure from the parent
+  double edge = 0.0;     // length of the edge from the parent
+  double heading = 0.0;  // heading of the edge from the parent (agents that turn)
+  std::uint32_t parent = kNone;
+  std::uint32_t first_child = kNone;
+  std::uint32_t next_sibling = kNone;
+};
+
+class SiSearch {
+ public:
+  SiSearch(const MotionValidator& validator, const LowLevelSettings& settings, const RrtOptions& options,
+           double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop);
+  RrtResult run();
+
+ private:
+  struct Near {
+    std::uint32_t id;
+    double dist;
+    double bound;      // arrival through it if it never waited
+    std::int8_t free;  // segment to the new point: -1 unknown, 0 blocked, 1 clear
+  };
+  struct Arrival {
+    double arrive;
+    double depart;
+  };
+
+  bool iterate();
+  void gather(const Vec2& x, std::uint32_t nearest);
+  // The earliest arrival at x inside `window` leaving node `from` (nullopt if none).
+  std::optional<Arrival> arrival_from(std::uint32_t from, const Vec2& x, const TimeInterval& window);
+  bool edge_free(Near& c, const Vec2& x);
+  std::uint32_t add_node(const Vec2& x, const TimeInterval& window, std::uint32_t parent, const Arrival& a,
+                         double edge);
+  void rewire(std::uint32_t x);
+  void relink(std::uint32_t x, std::uint32_t parent);
+  void propagate(std::uint32_t x);
+  bool turn_free(std::uint32_t at, double heading) const;
+  bool children_turns_free(std::uint32_t j, double heading) const;
+  void note_goal_connection(std::uint32_t id);
+  std::optional<std::pair<std::uint32_t, double>> best_goal();
+  RrtResult finish(Status status);
+
+  const MotionValidator& validator_;
+  WaitTiming timing_;
+  const LowLevelSettings& settings_;
+  const RrtOptions& options_;
+  double gamma_;
+  std::size_t eta_max_;
+  Rng& rng_;
+  const TerminationCondition& stop_;
+  double speed_;
+  Vec2 start_;
+  Vec2 goal_;
+  Rect sample_region_;
+  bool turns_;
+  bool park_;
+
+  std::vector<SiNode> nodes_;
+  std::unique_ptr<NearestNeighbors> nn_;
+  std::vector<Neighbor> near_;
+  std::vector<Near> cands_;
+  std::vector<std::uint32_t> stack_;
+  std::vector<std::uint32_t> goal_nodes_;
+  std::vector<TimeInterval> goal_windows_;
+  std::uint64_t iterations_ = 0;
+};
+
+}  // namespace cecbs::rrt_detail
