@@ -41,7 +41,8 @@ void fill_counters(Solution& solution, const HighLevelStats& s) {
                        {"low_level_time_s", s.low_level_time_s}};
 }
 
-void fill_plans(SolveResult& result, const Scenario& scenario, bool keep_tree) {
+void fill_plans(SolveResult& result, const Scenario& scenario, const SolverSettings& settings) {
+  const bool keep_tree = settings.low.keep_tree;
   const CtNode& node = *result.final_node;
   for (std::size_t k = 0; k < scenario.agents.size(); ++k) {
     const PlannedPath& plan = *node.plan(static_cast<int>(k));
@@ -54,7 +55,7 @@ void fill_plans(SolveResult& result, const Scenario& scenario, bool keep_tree) {
     result.solution.agents.push_back(std::move(out));
     if (keep_tree) result.trees.push_back(plan.tree_edges);
   }
-  result.solution.update_costs();
+  result.solution.update_costs(objective_of(settings.low.waiting));
 }
 
 }  // namespace
@@ -86,7 +87,7 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
     result.solution.status = outcome.status;
     result.solution.message = std::move(outcome.message);
     result.final_node = std::move(outcome.node);
-    if (outcome.status == Status::Solved) fill_plans(result, scenario, used.low.keep_tree);
+    if (outcome.status == Status::Solved) fill_plans(result, scenario, used);
   }
   const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.stats.high_level_time_s = std::max(0.0, runtime - low_wall_s);

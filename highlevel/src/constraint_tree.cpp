@@ -15,7 +15,7 @@ std::shared_ptr<const CtNode> CtNode::root(std::uint64_t id,
   for (std::size_t k = 0; k < plans.size(); ++k) {
     if (!plans[k] || !plans[k]->trajectory)
       throw std::invalid_argument("CtNode::root: agent " + std::to_string(k) + " has no plan");
-    node->cost_ += plans[k]->length;
+    node->cost_ += plans[k]->cost;
   }
   node->plans_ = std::move(plans);
   node->conflicts_ = conflicts;
@@ -32,8 +32,8 @@ std::shared_ptr<const CtNode> CtNode::child(std::shared_ptr<const CtNode> parent
   node->id_ = id;
   node->agent_count_ = parent->agent_count_;
   node->changed_agent_ = constraint.agent;
-  // Sum of costs (CE-CBS: the sum of the agents' path lengths) with one term swapped.
-  node->cost_ = parent->cost_ - parent->plan(constraint.agent)->length + plan->length;
+  // Sum of costs with one term swapped.
+  node->cost_ = parent->cost_ - parent->plan(constraint.agent)->cost + plan->cost;
   node->depth_ = parent->depth_ + 1;
   node->parent_ = std::move(parent);
   node->constraint_ = std::move(constraint);

@@ -77,8 +77,9 @@ HighLevelSearch::Replan HighLevelSearch::plan_agent(int agent, const std::vector
     plan->trajectory = std::make_shared<const Trajectory>(std::move(res.trajectory));
     plan->raw_path = std::move(res.raw_path);
     plan->spline = std::move(res.spline);
-    // The length of the trajectory itself, so node costs equal Solution::update_costs.
-    plan->length = plan->trajectory->length();
+    // From the trajectory itself, so node costs equal Solution::update_costs.
+    plan->cost = settings_->low.waiting == Waiting::Allowed ? plan->trajectory->end_time()
+                                                            : plan->trajectory->length();
     plan->tree_edges = std::move(res.tree_edges);
     r.plan = std::move(plan);
   }

@@ -65,4 +65,12 @@ ReachabilityCheck make_reachability_check() {
   };
 }
 
+double objective_bound(const Scenario& scenario, const LowerBound& bound, Objective objective) {
+  if (objective == Objective::SumOfLengths) return bound.sum;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < bound.agents.size() && k < scenario.agents.size(); ++k)
+    sum += bound.agents[k].length / scenario.agents[k].speed;
+  return sum;
+}
+
 }  // namespace cecbs

@@ -125,6 +125,8 @@ std::vector<double> read_list(const YAML::Node& node) {
 
 constexpr std::array<std::pair<std::string_view, AtGoal>, 2> kAtGoal{
     {{"park", AtGoal::Park}, {"vanish", AtGoal::Vanish}}};
+constexpr std::array<std::pair<std::string_view, Waiting>, 2> kWaiting{
+    {{"allowed", Waiting::Allowed}, {"never", Waiting::Never}}};
 constexpr std::array<std::pair<std::string_view, SplineFit>, 2> kFit{
     {{"control_points", SplineFit::ControlPoints}, {"smoothing", SplineFit::Smoothing}}};
 constexpr std::array<std::pair<std::string_view, KnotPlacement>, 2> kKnots{
@@ -185,6 +187,8 @@ const std::vector<KeySpec>& key_specs() {
       // One key for the two flags: the high level asks the low level for the trees it keeps.
       {"keep_tree", [](S& s, const N& n) { s.high.keep_tree = s.low.keep_tree = read_bool(n); },
        [](const S& s) { return bool_text(s.high.keep_tree || s.low.keep_tree); }},
+      {"waiting", [](S& s, const N& n) { s.low.waiting = read_choice(n, kWaiting); },
+       [](const S& s) { return choice_name(s.low.waiting, kWaiting); }},
       {"eta_max", [](S& s, const N& n) { s.low.eta_max = read_count(n); },
        [=](const S& s) { return count(s.low.eta_max); }},
       {"eta_min", [](S& s, const N& n) { s.low.eta_min = read_count(n); },

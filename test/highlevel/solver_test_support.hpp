@@ -4,6 +4,7 @@
 // clearance, pairwise first conflicts) and the constraint overlap kernel, never
 // the planner's own validation.
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -125,10 +126,14 @@ inline std::vector<std::string> plan_problems(const Scenario& scenario, const So
       if (first_conflict(solution.agents[i].trajectory, scenario.agents[i].radius(),
                          solution.agents[j].trajectory, scenario.agents[j].radius(), at_goal))
         say(scenario.agents[i].name, "overlaps " + scenario.agents[j].name);
+  // The objective of the plan's model: arrival times with waits, lengths without.
+  const bool never = std::any_of(solution.settings.begin(), solution.settings.end(), [](const auto& kv) {
+    return kv.first == "waiting" && kv.second == "never";
+  });
   Solution measured = solution;
-  measured.update_costs();
+  measured.update_costs(never ? Objective::SumOfLengths : Objective::Flowtime);
   if (std::abs(measured.sum_of_costs - solution.sum_of_costs) > 1e-6 * (1.0 + measured.sum_of_costs))
-    say("plan", "sum_of_costs differs from the path lengths");
+    say("plan", "sum_of_costs differs from the objective measured on the schedules");
   // And the product's own validator agrees.
   for (const Violation& v : validate_plan(scenario, solution, at_goal).violations)
     say("validator", v.message);

@@ -42,7 +42,7 @@ TEST_CASE("cecbs.hpp: a scenario built in code is solved, read at any time and v
   const ValidationReport report = validate_plan(scenario, plan, settings.high.at_goal);
   for (const Violation& v : report.violations) UNSCOPED_INFO(v.message);
   CHECK(report.valid());
-  CHECK(plan.sum_of_costs >= lower_bound(scenario).sum);
+  CHECK(plan.sum_of_costs >= objective_bound(scenario, lower_bound(scenario), Objective::Flowtime));
 
   for (std::size_t k = 0; k < plan.agents.size(); ++k) {
     const Agent& agent = scenario.agents[k];

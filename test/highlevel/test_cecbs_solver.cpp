@@ -91,11 +91,14 @@ TEST_CASE("CE-CBS: the same seed gives the same plan, with one thread or two", "
 TEST_CASE("CE-CBS: a corridor meeting needs both agents to step aside (relaxed constraints)", "[solver]") {
   // Neither agent can keep 2r from the other's centred path inside the corridor
   // (the free band for centres is 12.5 wide), so the body constraints fail and
-  // the relaxed ones let each agent step half the way.
+  // the relaxed ones let each agent step half the way. (With waits one agent
+  // simply waits: this is the paper's model, where nobody waits.)
   const Scenario s = corridor();
   std::uint64_t relaxed = 0;
   for (std::uint64_t seed = 4; seed <= 6; ++seed) {
-    const SolveResult r = solve_cecbs(s, quick_settings(seed));
+    SolverSettings settings = quick_settings(seed);
+    settings.low.waiting = Waiting::Never;
+    const SolveResult r = solve_cecbs(s, settings);
     INFO("seed " << seed);
     require_valid(s, r, AtGoal::Park);
     relaxed += r.stats.relaxed_children;

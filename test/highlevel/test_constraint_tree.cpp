@@ -13,7 +13,7 @@ std::shared_ptr<const PlannedPath> straight(Vec2 a, Vec2 b) {
   auto p = std::make_shared<PlannedPath>();
   p->trajectory = std::make_shared<const Trajectory>(Trajectory::from_polyline({a, b}, 1.0));
   p->raw_path = {a, b};
-  p->length = p->trajectory->length();
+  p->cost = p->trajectory->length();
   return p;
 }
 

@@ -46,6 +46,7 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
                                    {"relax_on_failure", "false"},
                                    {"threads", "2"},
                                    {"keep_tree", "true"},
+                                   {"waiting", "never"},
                                    {"eta_max", "8000"},
                                    {"eta_min", "400"},
                                    {"eta_step", "0.25"},
@@ -78,6 +79,8 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
   CHECK(p.high.keep_tree);
   CHECK(p.low.keep_tree);
   CHECK_FALSE(p.low.accept_raw_fallback);
+  CHECK(p.low.waiting == Waiting::Never);
+  CHECK(SolverSettings{}.low.waiting == Waiting::Allowed);
   CHECK(p.low.eta_max == 8000);
   CHECK(p.low.eta_min == 400);
   CHECK(p.low.eta_step == 0.25);

@@ -22,6 +22,9 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o) {
   cmd.add_option("--fit", o.fit, "Spline fit: control_points | smoothing")
       ->check(CLI::IsMember({"control_points", "smoothing"}));
   cmd.add_option("--at-goal", o.at_goal, "park | vanish")->check(CLI::IsMember({"park", "vanish"}));
+  cmd.add_option("--waiting", o.waiting,
+                 "allowed (default: agents may stand still) | never (the paper's model)")
+      ->check(CLI::IsMember({"allowed", "never"}));
   cmd.add_option("--threads", o.threads, "Threads for the two children of a node (1 or 2)")
       ->check(CLI::Range(1, 2));
   cmd.add_option("--algorithm", o.algorithm, "cecbs (default) | grid-cbs (the discrete CBS baseline)")
@@ -44,6 +47,7 @@ SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides
   if (o.min_angle_deg) s.low.min_angle_deg = *o.min_angle_deg;
   if (o.fit) s.smoothing.fit = (*o.fit == "smoothing") ? SplineFit::Smoothing : SplineFit::ControlPoints;
   if (o.at_goal) s.high.at_goal = (*o.at_goal == "vanish") ? AtGoal::Vanish : AtGoal::Park;
+  if (o.waiting) s.low.waiting = (*o.waiting == "never") ? Waiting::Never : Waiting::Allowed;
   if (o.threads) s.high.threads = *o.threads;
   if (o.keep_tree) {
     s.high.keep_tree = true;
@@ -74,10 +78,11 @@ SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& o
 
 namespace {
 
-void add_lower_bound(const Scenario& scenario, Solution& sol) {
+void add_lower_bound(const Scenario& scenario, Solution& sol, Objective objective) {
   // The yardstick of every plan: the sum of each agent's shortest path around
-  // the inflated obstacles, other agents ignored (highlevel/lower_bound.hpp).
-  const double bound = lower_bound(scenario).sum;
+  // the inflated obstacles, other agents ignored (highlevel/lower_bound.hpp),
+  // in the objective's terms (lengths, or the times to drive them).
+  const double bound = objective_bound(scenario, lower_bound(scenario), objective);
   sol.counters.emplace_back("lower_bound", bound);
   if (has_plan(sol.status) && bound > 0.0) sol.counters.emplace_back("ratio", sol.sum_of_costs / bound);
 }
@@ -133,7 +138,7 @@ CheckedSolve solve_checked(const Scenario& scenario, const SolveRequest& request
     const ValidationReport report = validate_plan(scenario, sol, AtGoal::Park);
     if (!report.valid()) classify_grid_plan(out, report.violations, request.grid.inflate);
   }
-  add_lower_bound(scenario, sol);
+  add_lower_bound(scenario, sol, Objective::SumOfLengths);  // grid CBS sums path lengths
   return out;
 }
 
@@ -142,7 +147,7 @@ CheckedSolve solve_checked(const Scenario& scenario, const SolverSettings& setti
   CheckedSolve out;
   out.result = solve_cecbs(scenario, settings, stop);
   Solution& sol = out.result.solution;
-  add_lower_bound(scenario, sol);
+  add_lower_bound(scenario, sol, objective_of(settings.low.waiting));
   if (sol.status != Status::Solved) return out;
   const ValidationReport report = validate_plan(scenario, sol, settings.high.at_goal);
   if (!report.valid()) mark_as_bug(out, report.violations);

@@ -28,7 +28,9 @@ struct PlannedPath {
   std::shared_ptr<const Trajectory> trajectory;  // dense, timed from t = 0, never null
   std::vector<Vec2> raw_path;
   std::optional<SplineData> spline;
-  double length = 0.0;                            // trajectory->length()
+  // The agent's term of the objective: trajectory->length(), or with waits
+  // allowed trajectory->end_time() (its arrival).
+  double cost = 0.0;
   std::vector<std::pair<Vec2, Vec2>> tree_edges;  // RRT* tree (only when kept)
 };
 
@@ -39,7 +41,7 @@ class CtNode {
                                             std::vector<std::shared_ptr<const PlannedPath>> plans,
                                             std::size_t conflicts);
   // A child of `parent` that adds `constraint` to agent constraint.agent and
-  // replaces that agent's plan. Its cost is the parent's with the agent's length
+  // replaces that agent's plan. Its cost is the parent's with the agent's cost
   // swapped. Throws std::invalid_argument on a null parent or plan, or an agent
   // index out of range.
   static std::shared_ptr<const CtNode> child(std::shared_ptr<const CtNode> parent, std::uint64_t id,
@@ -58,7 +60,7 @@ class CtNode {
   int changed_agent() const { return changed_agent_; }
   // The constraint this node added (nullopt for the root).
   const std::optional<Constraint>& added_constraint() const { return constraint_; }
-  double cost() const { return cost_; }                 // sum of costs: sum of the agents' trajectory lengths
+  double cost() const { return cost_; }                 // sum of costs: sum of the agents' PlannedPath::cost
   std::size_t conflicts() const { return conflicts_; }  // conflicting pairs of this node's plans
   std::size_t depth() const { return depth_; }
 

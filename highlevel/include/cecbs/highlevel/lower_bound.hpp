@@ -25,6 +25,7 @@
 
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/scenario_generator.hpp"
+#include "cecbs/core/solution.hpp"
 
 namespace cecbs {
 
@@ -46,6 +47,11 @@ struct LowerBound {
 // cannot be used (non-finite numbers, bounds with min >= max, an obstacle with min > max). An agent whose
 // start or goal is not free is unreachable, not an error.
 LowerBound lower_bound(const Scenario& scenario);
+
+// The bound on a plan's sum_of_costs under `objective`: bound.sum for the sum
+// of lengths; for flowtime the sum of each agent's length over its speed (no
+// agent arrives before it has driven its shortest path at full speed).
+double objective_bound(const Scenario& scenario, const LowerBound& bound, Objective objective);
 
 // The lower bound's reachability for the generator and the importer (core's
 // ReachabilityCheck): true iff the agent's bound is finite. Keeps the tangent

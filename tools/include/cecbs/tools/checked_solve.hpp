@@ -32,6 +32,7 @@ struct SettingOverrides {
   std::optional<double> min_angle_deg;
   std::optional<std::string> fit;      // control_points | smoothing
   std::optional<std::string> at_goal;  // park | vanish
+  std::optional<std::string> waiting;  // allowed | never
   std::optional<int> threads;
   bool keep_tree = false;
   std::optional<std::string> algorithm;  // cecbs | grid-cbs
