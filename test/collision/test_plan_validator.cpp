@@ -169,3 +169,40 @@ agents:
   CHECK(has(check_text(scenario, turns), Violation::Kind::WrongHeading,
             "heading is fixed at 90 deg but theta is 0 deg"));
 }
+
+// Plans with waits on the fixture scene: a stands at (5, 1) from t = 4 to 7.
+namespace {
+std::string waiting_plan(const std::string& statistics, const std::string& settings, const std::string& a) {
+  return "status: solved\nstatistics: {" + statistics + "}\n" + settings +
+         "schedule:\n  a: " + a + "\n  b: [{x: 1, y: 9, t: 0}, {x: 9, y: 9, t: 8}]\n";
+}
+ValidationReport check_plan_text(const std::string& plan) {
+  return validate_plan(load_scenario(kDir + "scene.yaml"), parse_solution(plan, "p.yaml"));
+}
+const std::string kWaitA = "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 9, y: 1, t: 11}]";
+}  // namespace
+
+TEST_CASE("validator accepts waits and checks the objective of the plan's waiting setting", "[validator][wait]") {
+  using K = Violation::Kind;
+  // Arrival times 11 + 8 = 19, lengths 8 + 8 = 16, standing 3.
+  const std::string parts = "flowtime: 19, sum_of_lengths: 16, total_wait: 3";
+  CHECK(check_plan_text(waiting_plan("sum_of_costs: 19, " + parts, "settings: {waiting: allowed}\n", kWaitA))
+            .valid());
+  CHECK(check_plan_text(waiting_plan("sum_of_costs: 16, " + parts, "settings: {waiting: never}\n", kWaitA))
+            .valid());
+  // Without the setting (another planner's plan) either objective is accepted.
+  CHECK(check_plan_text(waiting_plan("sum_of_costs: 19", "", kWaitA)).valid());
+  CHECK(check_plan_text(waiting_plan("sum_of_costs: 16", "", kWaitA)).valid());
+  CHECK(has(check_plan_text(waiting_plan("sum_of_costs: 16", "settings: {waiting: allowed}\n", kWaitA)),
+            K::CostMismatch, "reported sum_of_costs 16 differs from the measured arrival times 19"));
+  CHECK(has(check_plan_text(waiting_plan("sum_of_costs: 19, total_wait: 2", "", kWaitA)), K::CostMismatch,
+            "reported total_wait 2 differs from the measured time standing still 3"));
+  CHECK(has(check_plan_text(waiting_plan("sum_of_costs: 19, flowtime: 18", "", kWaitA)), K::CostMismatch,
+            "reported flowtime 18"));
+  // A wait does not excuse a teleport or a sprint after it.
+  const std::string teleport = "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 7, y: 1, t: 7}, "
+                               "{x: 9, y: 1, t: 9}]";
+  CHECK(has(check_plan_text(waiting_plan("sum_of_costs: 17", "", teleport)), K::MalformedSchedule, ""));
+  const std::string sprint = "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 9, y: 1, t: 9}]";
+  CHECK(has(check_plan_text(waiting_plan("sum_of_costs: 17", "", sprint)), K::TooFast, "speed 2 exceeds 1"));
+}

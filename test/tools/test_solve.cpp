@@ -141,3 +141,64 @@ TEST_CASE("cecbs solve with box robots: headings in the schedule, real shapes dr
   CHECK(picture.find("<polygon class=\"pose\"") != std::string::npos);
   fs::remove_all(dir);
 }
+
+namespace {
+bool same_plans(const Solution& a, const Solution& b) {
+  if (a.agents.size() != b.agents.size()) return false;
+  for (std::size_t k = 0; k < a.agents.size(); ++k) {
+    const auto& pa = a.agents[k].trajectory.points();
+    const auto& pb = b.agents[k].trajectory.points();
+    if (pa.size() != pb.size()) return false;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+      if (pa[i].p != pb[i].p || pa[i].t != pb[i].t) return false;
+  }
+  return true;
+}
+}  // namespace
+
+// Scenes where an agent must yield (data/waiting): a one-lane corridor swap, a
+// T junction, a door, a rotation through a one-lane ring. With waits every
+// seed gives a valid plan in which somebody waits (or, in the ring, follows).
+TEST_CASE("one-lane scenes are solved with waits on 10 seeds, every plan valid", "[solve][waiting][slow]") {
+  for (const char* name : {"corridor_swap", "t_junction", "door_crossing", "ring_rotation"}) {
+    const std::string path = kSrc + "/data/waiting/" + name + ".yaml";
+    const Scenario sc = load_scenario(path);
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      INFO(name << " seed " << seed);
+      const CheckedSolve run = solve_file(path, seed, 30.0);
+      const Solution& sol = run.result.solution;
+      REQUIRE(sol.status == Status::Solved);
+      CHECK(run.violations.empty());
+      CHECK(validate_plan(sc, sol).valid());
+      REQUIRE(sol.flowtime);
+      CHECK(sol.sum_of_costs == *sol.flowtime);
+      CHECK(sol.sum_of_costs >= sol.counter("lower_bound").value_or(-1.0) * (1.0 - 1e-9));
+    }
+  }
+}
+
+TEST_CASE("the corridor swap needs waits: with waiting never no branch succeeds", "[solve][waiting]") {
+  const std::string path = kSrc + "/data/waiting/corridor_swap.yaml";
+  const Scenario sc = load_scenario(path);
+  SettingOverrides o;
+  o.seed = 1;
+  o.time_limit_s = 30.0;
+  o.waiting = "never";
+  const CheckedSolve run = solve_checked(sc, resolve_settings(sc, o), TerminationCondition());
+  CHECK(run.result.solution.status != Status::Solved);
+}
+
+TEST_CASE("with waits the same seed gives the same plan on 1 and 2 threads", "[solve][waiting][determinism]") {
+  const std::string path = kSrc + "/data/waiting/corridor_swap.yaml";
+  const Scenario sc = load_scenario(path);
+  SettingOverrides o;
+  o.seed = 3;
+  o.threads = 1;
+  const Solution one = solve_checked(sc, resolve_settings(sc, o), TerminationCondition()).result.solution;
+  o.threads = 2;
+  const Solution two = solve_checked(sc, resolve_settings(sc, o), TerminationCondition()).result.solution;
+  REQUIRE(one.status == Status::Solved);
+  CHECK(*one.total_wait > 0.0);
+  CHECK(same_plans(one, two));
+  CHECK(one.sum_of_costs == two.sum_of_costs);
+}
