@@ -37,14 +37,17 @@ out_dir() {
 }
 
 # batch CSV SCENARIO... -- FLAGS...: one `cecbs batch` into CSV's folder (resumable).
+# CE-CBS runs use the paper's model, in which agents never wait (--waiting never).
 batch() {
   local csv=$1
   shift
   local inputs=()
   while [ $# -gt 0 ] && [ "$1" != "--" ]; do inputs+=("$1"); shift; done
   [ $# -gt 0 ] && shift
+  local model=(--waiting never)
+  [[ " $* " == *" grid-cbs "* ]] && model=()
   "$cecbs" batch "${inputs[@]}" --seeds "$seeds" --jobs "$jobs" -o "$(dirname "$csv")/$(basename "$csv" .csv)" \
-    --csv "$csv" "$@"
+    --csv "$csv" "${model[@]}" "$@"
 }
 
 # plot_points SVG TITLE XLABEL YLABEL PREFIX COLUMN [logx]: every run as a point

@@ -13,8 +13,9 @@ namespace cecbs {
 // same at every heading, so both are ignored for them.
 enum class HeadingMode { Tangent, Fixed };
 
-// One robot: it moves at constant `speed` (length units per time unit, > 0) from
-// `start` to `goal` along a curve, never waiting, and parks at the goal afterwards.
+// One robot: it moves at its `speed` (length units per time unit, > 0) from
+// `start` to `goal` along a curve, standing still on the way where the planner's
+// `waiting` setting allows it, and parks at the goal afterwards.
 struct Agent {
   std::string name;
   Vec2 start{0.0, 0.0};
