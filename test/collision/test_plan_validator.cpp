@@ -173,16 +173,18 @@ agents:
 // Plans with waits on the fixture scene: a stands at (5, 1) from t = 4 to 7.
 namespace {
 std::string waiting_plan(const std::string& statistics, const std::string& settings, const std::string& a) {
-  return "status: solved\nstatistics: {" + statistics + "}\n" + settings +
-         "schedule:\n  a: " + a + "\n  b: [{x: 1, y: 9, t: 0}, {x: 9, y: 9, t: 8}]\n";
+  return "status: solved\nstatistics: {" + statistics + "}\n" + settings + "schedule:\n  a: " + a +
+         "\n  b: [{x: 1, y: 9, t: 0}, {x: 9, y: 9, t: 8}]\n";
 }
 ValidationReport check_plan_text(const std::string& plan) {
   return validate_plan(load_scenario(kDir + "scene.yaml"), parse_solution(plan, "p.yaml"));
 }
-const std::string kWaitA = "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 9, y: 1, t: 11}]";
+const std::string kWaitA =
+    "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 9, y: 1, t: 11}]";
 }  // namespace
 
-TEST_CASE("validator accepts waits and checks the objective of the plan's waiting setting", "[validator][wait]") {
+TEST_CASE("validator accepts waits and checks the objective of the plan's waiting setting",
+          "[validator][wait]") {
   using K = Violation::Kind;
   // Arrival times 11 + 8 = 19, lengths 8 + 8 = 16, standing 3.
   const std::string parts = "flowtime: 19, sum_of_lengths: 16, total_wait: 3";
@@ -200,9 +202,11 @@ TEST_CASE("validator accepts waits and checks the objective of the plan's waitin
   CHECK(has(check_plan_text(waiting_plan("sum_of_costs: 19, flowtime: 18", "", kWaitA)), K::CostMismatch,
             "reported flowtime 18"));
   // A wait does not excuse a teleport or a sprint after it.
-  const std::string teleport = "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 7, y: 1, t: 7}, "
-                               "{x: 9, y: 1, t: 9}]";
+  const std::string teleport =
+      "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 7, y: 1, t: 7}, "
+      "{x: 9, y: 1, t: 9}]";
   CHECK(has(check_plan_text(waiting_plan("sum_of_costs: 17", "", teleport)), K::MalformedSchedule, ""));
-  const std::string sprint = "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 9, y: 1, t: 9}]";
+  const std::string sprint =
+      "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 9, y: 1, t: 9}]";
   CHECK(has(check_plan_text(waiting_plan("sum_of_costs: 17", "", sprint)), K::TooFast, "speed 2 exceeds 1"));
 }

@@ -188,7 +188,8 @@ TEST_CASE("the corridor swap needs waits: with waiting never no branch succeeds"
   CHECK(run.result.solution.status != Status::Solved);
 }
 
-TEST_CASE("with waits the same seed gives the same plan on 1 and 2 threads", "[solve][waiting][determinism]") {
+TEST_CASE("with waits the same seed gives the same plan on 1 and 2 threads",
+          "[solve][waiting][determinism]") {
   const std::string path = kSrc + "/data/waiting/corridor_swap.yaml";
   const Scenario sc = load_scenario(path);
   SettingOverrides o;

@@ -1,5 +1,6 @@
 #pragma once
-// CE-CBS (Janovska & Surynek): a CBS constraint tree over sum of costs. The root
+// CE-CBS (Janovska & Surynek): a CBS constraint tree over sum of costs (the
+// sum of arrival times with waiting allowed, of path lengths without). The root
 // plans every agent alone; a node is expanded by finding its earliest conflict
 // exactly and making two children, each adding one space-time constraint to one
 // of the two agents and replanning only that agent with the low level
@@ -16,7 +17,8 @@
 //
 // Guarantee: a Solution with status Solved has no two bodies closer than
 // r_i + r_j at any time, no body touching an obstacle or leaving the bounds, and
-// every agent moving at its speed from its start (t=0) to its goal. The caller
+// every agent moving at its speed (or, with waiting allowed, standing still)
+// from its start (t=0) to its goal. The caller
 // (the CLI) still re-checks it with the independent validator before writing it.
 // Bodies that are not disks (issue 6) are checked as their real shapes at the
 // schedule's headings (TimedPoint::theta, which the plans of agents with a

@@ -28,8 +28,17 @@
 // `stop` is checked inside every loop; when it fires the call ends with its
 // reason (Timeout, Cancelled, ...) and an empty trajectory.
 //
+// With waits (settings.waiting = Allowed) and constraints to keep, step 1 is
+// safe-interval RRT*, steps 2-3 shortcut and repair the raw path as a
+// geometric guide that is kept only if fastest_timing (wait_timing.hpp) can
+// time it (timed_shortcut.hpp), and step 4 times each smoothed curve the same
+// way, with waits at its points where the motion ahead is blocked; the first
+// valid curve that arrives no later than its raw path wins, else the earliest
+// valid one. An agent without constraints is planned as without waits.
+//
 // Guarantee: a result with status Solved has a dense trajectory that starts at
-// the agent's start at t=0, ends at its goal, moves at exactly the agent's speed,
+// the agent's start at t=0, ends at its goal, moves at exactly the agent's speed
+// (or, with waits, stands still between two points at one position),
 // keeps the body (inflated by the safety margin) clear of obstacles and inside
 // the bounds, violates none of the given constraints, and (AtGoal::Park) its
 // parked tail violates none either. Its raw_path satisfies the minimum angle.

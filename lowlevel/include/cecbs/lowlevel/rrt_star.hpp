@@ -1,7 +1,11 @@
 #pragma once
 // RRT* (Karaman & Frazzoli 2011) in the plane under CE-CBS constraints.
-// Time is arc length / speed: a node's arrival time is its cost / speed, and the
-// agent never waits. Every edge put in the tree (new node or rewire) is
+// With LowLevelSettings::waiting = Allowed and constraints to keep, the search
+// is over safe intervals (src/si_rrt_star_search.hpp: a vertex per safe
+// interval of its position, edges that leave at the earliest clear time, cost =
+// arrival time; RrtResult::arrival). Otherwise, as described here, time is arc
+// length / speed: a node's arrival time is its cost / speed, and the agent never
+// waits. Every edge put in the tree (new node or rewire) is
 // obstacle-free and constraint-free over its own time interval; a rewire is
 // accepted only if the whole subtree under it stays constraint-free with its new
 // arrival times. A goal connection is accepted only if the parked body violates

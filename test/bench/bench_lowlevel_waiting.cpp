@@ -1,0 +1,120 @@
+// Benchmark of the low level with waits against the low level without them, on
+// the same queries: one agent on a 540 x 540 map with 20 random rectangles
+// (core's generator), among N moving disks of radius 5 (constraints: straight
+// drives between random free points over random windows in [0, 600], each
+// ending parked or gone before t = 800, so every goal is eventually free).
+// Bodies: a disk of radius 5 and a 16 x 8 box turning with its path (the
+// constraints then carry the other body, checked shape against shape).
+// Reports per (N, body, waiting) the queries solved, the median wall time of
+// LowLevelPlanner::plan and the median arrival time over the straight line's.
+//
+// Usage: bench_lowlevel_waiting [maps=5] [seeds=2] [eta_max=5000]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "cecbs/collision/collision_world.hpp"
+#include "cecbs/core/random.hpp"
+#include "cecbs/core/scenario_generator.hpp"
+#include "cecbs/lowlevel/low_level_planner.hpp"
+
+using namespace cecbs;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// N moving disks that keep clear of the agent's start at t = 0.
+std::vector<Constraint> moving_disks(int n, const Agent& agent, const CollisionWorld& world, Rng& rng,
+                                     bool shaped) {
+  std::vector<Constraint> out;
+  const Rect& b = world.map().bounds;
+  const Body other = Body::disk(5.0);
+  while (static_cast<int>(out.size()) < n) {
+    const Vec2 p0(uniform(rng, b.min.x() + 5, b.max.x() - 5), uniform(rng, b.min.y() + 5, b.max.y() - 5));
+    const Vec2 p1(uniform(rng, b.min.x() + 5, b.max.x() - 5), uniform(rng, b.min.y() + 5, b.max.y() - 5));
+    if (!world.point_clear(other, p0) || !world.point_clear(other, p1)) continue;
+    const double t0 = uniform(rng, 0.0, 600.0);
+    const double t1 = t0 + (p1 - p0).norm();
+    if (t1 > 800.0) continue;
+    Constraint c;
+    c.agent = 0;
+    c.other = static_cast<int>(out.size()) + 1;
+    c.path = Trajectory({{p0, t0}, {p1, t1}});
+    c.t_from = t0;
+    c.t_to = t1;
+    c.radius = agent.radius() + 5.0;
+    if (shaped) c.body = other;
+    if (constraint_overlap(c, agent.start, 0.0, agent.start, 0.0)) continue;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+struct Row {
+  std::vector<double> ms, ratio;
+  int solved = 0;
+  int runs = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int maps = argc > 1 ? std::atoi(argv[1]) : 5;
+  const int seeds = argc > 2 ? std::atoi(argv[2]) : 2;
+  LowLevelSettings base;
+  base.eta_max = argc > 3 ? static_cast<std::size_t>(std::atol(argv[3])) : 5000;
+  base.eta_min = std::min(base.eta_min, base.eta_max);
+  GeneratorSettings gen;
+  gen.obstacles = 20;
+  gen.agents = 1;
+  gen.radius_min = gen.radius_max = 9.0;  // room for the box's bounding circle
+  std::printf("%d maps x %d seeds, eta_max %zu\n", maps, seeds, base.eta_max);
+  std::printf("%5s %-14s %-8s %7s %12s %16s\n", "N", "body", "waiting", "solved", "median ms",
+              "arrival/straight");
+  for (const int n : {10, 100}) {
+    for (const bool box : {false, true}) {
+      Row rows[2];
+      for (int m = 0; m < maps; ++m) {
+        Rng map_rng(static_cast<std::uint64_t>(2000 + m));
+        const Scenario sc = generate_scenario(gen, map_rng, [](const Map&, const Agent&) { return true; });
+        const CollisionWorld world(sc.map);
+        Agent agent = sc.agents.front();
+        agent.body = box ? Body::box(16.0, 8.0) : Body::disk(5.0);
+        Rng c_rng(static_cast<std::uint64_t>(3000 + m));
+        const std::vector<Constraint> cs = moving_disks(n, agent, world, c_rng, box);
+        const double straight = (agent.goal - agent.start).norm() / agent.speed;
+        for (int w = 0; w < 2; ++w) {
+          LowLevelSettings settings = base;
+          settings.waiting = w == 0 ? Waiting::Allowed : Waiting::Never;
+          const LowLevelPlanner planner(world, settings, SmoothingSettings{});
+          for (int s = 1; s <= seeds; ++s) {
+            Rng rng(static_cast<std::uint64_t>(s));
+            const auto t0 = Clock::now();
+            const LowLevelResult res = planner.plan(agent, cs, rng, TerminationCondition::time_limit(60.0));
+            rows[w].ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+            ++rows[w].runs;
+            if (res.status != Status::Solved) continue;
+            ++rows[w].solved;
+            rows[w].ratio.push_back(res.trajectory.end_time() / straight);
+          }
+        }
+      }
+      for (int w = 0; w < 2; ++w)
+        std::printf("%5d %-14s %-8s %3d/%-3d %12.1f %16.4f\n", n, box ? "box 16x8" : "disk r=5",
+                    w == 0 ? "allowed" : "never", rows[w].solved, rows[w].runs, median(rows[w].ms),
+                    median(rows[w].ratio));
+    }
+  }
+  return 0;
+}
