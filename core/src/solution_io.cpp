@@ -1,17 +1,10 @@
 // solution_to_yaml / write_solution and the spline rule shared with the reader
 // (yaml_solution_reader.cpp).
 
-#include <atomic>
-#include <cerrno>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <functional>
 #include <stdexcept>
-#include <system_error>
-#include <thread>
 
+#include "cecbs/core/atomic_write.hpp"
 #include "cecbs/core/solution_io.hpp"
 #include "solution_format_internal.hpp"
 #include "yaml_util_internal.hpp"
@@ -138,26 +131,6 @@ std::string plans_yaml(const Solution& s) {
   return out;
 }
 
-// A temporary file beside `target` that did not exist before ("x": exclusive
-// creation, C11 fopen), so two writers never share one.
-std::FILE* create_temporary(const std::filesystem::path& target, std::filesystem::path& tmp) {
-  static std::atomic<unsigned long long> counter{0};
-  const auto salt = static_cast<unsigned long long>(
-      std::hash<std::thread::id>{}(std::this_thread::get_id()) ^
-      static_cast<std::size_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    tmp = target;
-    tmp += ".tmp-" + std::to_string(salt % 1000000007ULL) + "-" + std::to_string(counter++);
-    if (std::FILE* f = std::fopen(tmp.c_str(), "wx")) return f;
-    if (errno != EEXIST) return nullptr;
-  }
-  return nullptr;
-}
-
-[[noreturn]] void write_failed(const std::string& path, const std::string& reason) {
-  throw std::runtime_error("write_solution: cannot write '" + path + "': " + reason);
-}
-
 }  // namespace
 
 std::string solution_to_yaml(const Solution& solution) {
@@ -168,26 +141,7 @@ std::string solution_to_yaml(const Solution& solution) {
 }
 
 void write_solution(const std::string& path, const Solution& solution) {
-  const std::string text = solution_to_yaml(solution);
-  const std::filesystem::path target(path);
-  std::filesystem::path tmp;
-  std::FILE* f = create_temporary(target, tmp);
-  if (!f)
-    write_failed(path, "cannot create a temporary file beside it: " + std::generic_category().message(errno));
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
-  const int write_errno = errno;
-  const bool closed = std::fclose(f) == 0;
-  std::error_code ec;
-  if (!written || !closed) {
-    std::filesystem::remove(tmp, ec);
-    write_failed(path, "writing the temporary file failed: " + std::generic_category().message(write_errno));
-  }
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    write_failed(path, "cannot rename the temporary file over it: " + ec.message());
-  }
+  write_file_atomically(path, solution_to_yaml(solution));
 }
 
 }  // namespace cecbs

@@ -220,15 +220,13 @@ TEST_CASE("write_solution failures name the path and leave nothing behind", "[so
   const Solution s;
   const std::string missing = (dir / "no" / "such" / "plan.yaml").string();
   CHECK_THROWS_AS(write_solution(missing, s), std::runtime_error);
-  CHECK_THROWS_WITH(write_solution(missing, s),
-                    "write_solution: cannot write '" + missing +
-                        "': cannot create a temporary file beside it: No such file or directory");
-  // A folder in the way: the rename fails, the folder and its content stay.
+  CHECK_THROWS_WITH(write_solution(missing, s), "cannot write '" + missing + "': its folder '" +
+                                                    (dir / "no" / "such").string() + "' does not exist");
+  // A folder in the way is refused (core/atomic_write.hpp); the folder and its content stay.
   const fs::path folder = dir / "plan.yaml";
   fs::create_directories(folder / "inside");
   CHECK_THROWS_WITH(write_solution(folder.string(), s),
-                    Catch::StartsWith("write_solution: cannot write '" + folder.string() +
-                                      "': cannot rename the temporary file over it: "));
+                    "cannot write '" + folder.string() + "': it is a directory");
   CHECK(fs::is_directory(folder / "inside"));
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++files;

@@ -41,11 +41,12 @@ namespace cecbs {
 // non-decreasing, all finite).
 std::string solution_to_yaml(const Solution& solution);
 
-// Writes solution_to_yaml(solution) to `path`: first to a new temporary file
-// beside it (same folder), then renamed over it, so a crash never leaves half a
-// file and a failed write leaves an existing file untouched. Throws
+// Writes solution_to_yaml(solution) to `path` with write_file_atomically
+// (cecbs/core/atomic_write.hpp: a new temporary file beside it renamed over
+// it, or straight into a character device or FIFO), so a crash never leaves
+// half a file and a failed write leaves an existing file untouched. Throws
 // std::runtime_error naming the path (and the reason) if it cannot be written,
-// std::invalid_argument as solution_to_yaml.
+// std::invalid_argument as solution_to_yaml (before anything is written).
 void write_solution(const std::string& path, const Solution& solution);
 
 // Reads a solution. Throws InputError (file, 1-based line and column, field such
