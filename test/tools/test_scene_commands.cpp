@@ -1,51 +1,21 @@
 // The `bound`, `generate` and `import` subcommands run as the `cecbs` program
 // runs them (CLI11 parse, then the command), with their output captured.
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 #include <catch2/catch.hpp>
+
 #include <filesystem>
 #include <fstream>
-#include <iostream>
-#include <sstream>
 #include <string>
-#include <vector>
 
+#include "../support/cecbs_run.hpp"
 #include "cecbs/core/scenario_io.hpp"
-#include "cecbs/tools/commands.hpp"
 
 using namespace cecbs;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-// `cecbs <command_line>` with stdout and stderr captured.
-Run cecbs_run(const std::string& command_line) {
-  CLI::App app{"cecbs"};
-  app.require_subcommand(1);
-  std::vector<tools::Command> commands{tools::add_bound_command(app), tools::add_generate_command(app),
-                                       tools::add_import_command(app)};
-  std::ostringstream out, err;
-  std::streambuf* old_out = std::cout.rdbuf(out.rdbuf());
-  std::streambuf* old_err = std::cerr.rdbuf(err.rdbuf());
-  Run run;
-  try {
-    app.parse(command_line, false);
-    for (auto& c : commands)
-      if ((run.status = c()) >= 0) break;
-  } catch (const CLI::ParseError& e) {
-    run.status = 2;
-    err << e.what();
-  }
-  std::cout.rdbuf(old_out);
-  std::cerr.rdbuf(old_err);
-  run.out = out.str();
-  run.err = err.str();
-  return run;
-}
+using Run = test::CommandRun;
+using test::cecbs_run;
 
 std::string scratch_dir() {
   const std::filesystem::path dir = std::filesystem::path(CECBS_BINARY_DIR) / "test_scene_commands";
@@ -139,4 +109,21 @@ TEST_CASE("cecbs import: .scen agents, random agents, and bad maps", "[commands]
   r = cecbs_run("import " + kMaps + "empty-16-16.map");
   CHECK(r.status == 2);
   CHECK(r.err == "error: import: agents must be >= 1 for random agents (got 0)\n");
+}
+
+TEST_CASE("cecbs generate never follows a link planted beside its output", "[commands][generate]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(scratch_dir()) / "planted";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path victim = dir / "victim.txt";
+  { std::ofstream(victim) << "precious\n"; }
+  // The names earlier versions used for their temporary files (<out>.tmp.<pid>, <out>.tmp<pid>).
+  const std::string out = (dir / "g.yaml").string();
+  fs::create_symlink(victim, out + ".tmp." + std::to_string(::getpid()));
+  fs::create_symlink(victim, out + ".tmp" + std::to_string(::getpid()));
+  REQUIRE(cecbs_run("generate -q -o " + out).status == 0);
+  CHECK(read_file(victim.string()) == "precious\n");
+  CHECK(load_scenario(out).agents.size() == 3);
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 4);
 }

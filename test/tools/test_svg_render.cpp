@@ -288,7 +288,9 @@ TEST_CASE("write_svg writes the picture through a rename and names a path it can
   CHECK(written == render_svg(sc, &sol, RenderOptions{}));
   CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
   const std::string bad = (dir / "no_such_dir" / "plan.svg").string();
-  CHECK_THROWS_WITH(write_svg(bad, sc, &sol, RenderOptions{}), "cannot write '" + bad + "'");
+  CHECK_THROWS_WITH(
+      write_svg(bad, sc, &sol, RenderOptions{}),
+      "cannot write '" + bad + "': its folder '" + (dir / "no_such_dir").string() + "' does not exist");
   CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
   std::filesystem::remove_all(dir);
 }

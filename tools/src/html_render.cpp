@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cecbs/core/atomic_write.hpp"
+
 namespace cecbs::tools {
 
 namespace {

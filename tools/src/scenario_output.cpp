@@ -1,14 +1,11 @@
 #include "scenario_output.hpp"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
-#include <system_error>
+
+#include "cecbs/core/atomic_write.hpp"
 
 namespace cecbs::tools {
 
@@ -23,26 +20,10 @@ std::string shortest_number(double value, bool yaml) {
 void write_text_file(const std::string& path, const std::string& text) {
   if (path == "-") {
     std::cout << text << std::flush;
+    if (!std::cout) throw std::runtime_error("cannot write to stdout");
     return;
   }
-  const std::filesystem::path target(path);
-  std::filesystem::path tmp = target;
-  tmp += ".tmp." + std::to_string(::getpid());
-  auto fail = [&](const std::string& why) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot write '" + path + "': " + why);
-  };
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail("cannot create a temporary file beside it");
-    out << text;
-    out.flush();
-    if (!out) fail("writing the temporary file failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) fail("cannot rename the temporary file over it: " + ec.message());
+  write_file_atomically(path, text);
 }
 
 }  // namespace cecbs::tools

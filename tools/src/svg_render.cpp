@@ -1,16 +1,14 @@
 #include "cecbs/tools/svg_render.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include "cecbs/collision/plan_validator.hpp"
+#include "cecbs/core/atomic_write.hpp"
 
 namespace cecbs::tools {
 
@@ -394,28 +392,6 @@ std::string render_svg(const Scenario& scenario, const Solution* solution, const
 void write_svg(const std::string& path, const Scenario& scenario, const Solution* solution,
                const RenderOptions& options, const TreeEdges* tree_edges) {
   write_file_atomically(path, render_svg(scenario, solution, options, tree_edges));
-}
-
-void write_file_atomically(const std::string& path, std::string_view text) {
-  // The process id keeps two writers of the same path from sharing a temporary.
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (f) f.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (f) f.close();
-    if (!f) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error("cannot write '" + path + "'");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-  }
 }
 
 }  // namespace cecbs::tools

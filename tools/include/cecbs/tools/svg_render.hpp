@@ -56,9 +56,10 @@ using TreeEdges = std::vector<std::vector<std::pair<Vec2, Vec2>>>;
 std::string render_svg(const Scenario& scenario, const Solution* solution, const RenderOptions& options,
                        const TreeEdges* tree_edges = nullptr);
 
-// render_svg written to `path` through a temporary file beside it and a rename,
-// so a crash never leaves half a picture. Throws std::runtime_error naming the
-// path if it cannot be written, and what render_svg throws.
+// render_svg written to `path` with write_file_atomically
+// (cecbs/core/atomic_write.hpp), so a crash never leaves half a picture. Throws
+// std::runtime_error naming the path if it cannot be written, and what
+// render_svg throws.
 void write_svg(const std::string& path, const Scenario& scenario, const Solution* solution,
                const RenderOptions& options, const TreeEdges* tree_edges = nullptr);
 
@@ -123,10 +124,5 @@ AtGoal resolve_at_goal(const Solution& solution, const RenderOptions& options);
 std::string render_svg_element(const Scenario& scenario, const Solution* solution,
                                const RenderOptions& options, const TreeEdges* tree_edges, bool standalone,
                                std::string_view overlay);
-
-// Writes `text` to `path` via a temporary file beside it ("<path>.tmp<pid>") and
-// a rename. Throws std::runtime_error
-// naming the path on failure (and removes the temporary file).
-void write_file_atomically(const std::string& path, std::string_view text);
 
 }  // namespace cecbs::tools
