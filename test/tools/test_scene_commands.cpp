@@ -111,6 +111,31 @@ TEST_CASE("cecbs import: .scen agents, random agents, and bad maps", "[commands]
   CHECK(r.err == "error: import: agents must be >= 1 for random agents (got 0)\n");
 }
 
+TEST_CASE("cecbs generate and import: bad outputs are errors, not silent", "[commands][errors]") {
+  const std::string dir = scratch_dir();
+  const std::string map = dir + "/empty.map";
+  std::filesystem::copy_file(kMaps + "empty-16-16.map", map,
+                             std::filesystem::copy_options::overwrite_existing);
+  for (const std::string& command : {std::string("generate"), "import " + map + " --agents 1"}) {
+    INFO(command);
+    Run r = cecbs_run(command + " -o ''");
+    CHECK(r.status == 2);
+    CHECK(r.err == "--output: the path is empty");
+    r = cecbs_run(command + " -o " + dir);
+    CHECK(r.status == 2);
+    CHECK(r.err == "error: -o: cannot write '" + dir + "': it is a directory\n");
+    r = cecbs_run(command + " -q -o /dev/null");
+    CHECK(r.status == 0);
+    CHECK(std::filesystem::is_character_file("/dev/null"));
+  }
+  const std::string before = read_file(map);
+  const Run r = cecbs_run("import " + map + " --agents 1 -o " + map);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: -o '" + map + "' is the same file as the map '" + map +
+                     "': refusing to overwrite an input\n");
+  CHECK(read_file(map) == before);
+}
+
 TEST_CASE("cecbs generate never follows a link planted beside its output", "[commands][generate]") {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(scratch_dir()) / "planted";

@@ -12,6 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "../support/cecbs_run.hpp"
+#include "../support/scratch_files.hpp"
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution_io.hpp"
@@ -202,4 +204,71 @@ TEST_CASE("with waits the same seed gives the same plan on 1 and 2 threads",
   CHECK(*one.total_wait > 0.0);
   CHECK(same_plans(one, two));
   CHECK(one.sum_of_costs == two.sum_of_costs);
+
+std::filesystem::path scratch_dir(const std::string& name) {
+  return test::scratch_dir("test_solve", name);
+}
+}  // namespace
+
+TEST_CASE("cecbs solve refuses an output that is its scenario and writes nothing", "[solve][cli][errors]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = scratch_dir("self");
+  // A scenario with a typo: were it overwritten, it would become an invalid_input solution.
+  const std::string scenario = (dir / "s.yaml").string();
+  fs::copy_file(kSrc + "/test/data/scenarios/typo_speed.yaml", scenario);
+  const std::string original = test::file_text(scenario);
+  fs::create_hard_link(scenario, dir / "hard.yaml");
+  for (const std::string option : {"-o", "--svg", "--html"}) {
+    for (const std::string& out : {scenario, (dir / "hard.yaml").string()}) {
+      const test::CommandRun r = test::cecbs_run("solve " + scenario + " " + option + " " + out);
+      CHECK(r.status == 2);
+      CHECK(r.err == "error: solve: " + option + " '" + out + "' is the same file as the scenario '" +
+                         scenario + "': refusing to overwrite an input\n");
+      CHECK(test::file_text(scenario) == original);
+    }
+  }
+  const test::CommandRun twice = test::cecbs_run("solve " + scenario + " --svg " + (dir / "p").string() +
+                                                 " --html " + (dir / "p").string());
+  CHECK(twice.status == 2);
+  CHECK(twice.err == "error: solve: --html '" + (dir / "p").string() + "' and --svg '" +
+                         (dir / "p").string() + "' are the same file: give each output its own\n");
+  CHECK(test::entries(dir) == 2);
+}
+
+TEST_CASE("cecbs solve checks its outputs before it reads the scenario or searches", "[solve][cli][errors]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = scratch_dir("outputs");
+  // The scenario has a typo too: the output's error comes first, so nothing was read or searched.
+  const std::string typo = kSrc + "/test/data/scenarios/typo_speed.yaml";
+  const std::string missing = (dir / "missing" / "sol.yaml").string();
+  test::CommandRun r = test::cecbs_run("solve " + typo + " -o " + missing);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: solve: -o: cannot write '" + missing + "': its folder '" +
+                     (dir / "missing").string() + "' does not exist\n");
+  r = test::cecbs_run("solve " + typo + " --html " + dir.string());
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: solve: --html: cannot write '" + dir.string() + "': it is a directory\n");
+  CHECK(fs::is_empty(dir));
+  // The empty path is an error for every output, not "write nothing".
+  for (const std::string option : {"-o", "--svg", "--html"}) {
+    r = test::cecbs_run("solve " + kSrc + "/data/swap_gap.yaml " + option + " ''");
+    CHECK(r.status == 2);
+    CHECK(r.err == std::string(option == "-o" ? "--output" : option) + ": the path is empty");
+  }
+}
+
+TEST_CASE("cecbs solve writes into devices and through links, never replacing them", "[solve][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = scratch_dir("special");
+  const std::string scenario = kSrc + "/data/swap_gap.yaml";
+  fs::create_directories(dir / "real");
+  { std::ofstream(dir / "real" / "sol.yaml") << "old\n"; }
+  fs::create_symlink(fs::path("real") / "sol.yaml", dir / "sol.yaml");
+  test::CommandRun r = test::cecbs_run("solve " + scenario + " -q -o " + (dir / "sol.yaml").string() +
+                                       " --svg /dev/null --html /dev/null");
+  CHECK(r.status == 0);
+  CHECK(fs::is_character_file("/dev/null"));
+  CHECK(fs::is_symlink(dir / "sol.yaml"));
+  CHECK(read_solution((dir / "real" / "sol.yaml").string()).status == Status::Solved);
+  CHECK(test::entries(dir / "real") == 1);
 }

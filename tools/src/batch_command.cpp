@@ -7,6 +7,7 @@
 #include "cecbs/tools/batch.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/interrupt.hpp"
+#include "option_checks.hpp"
 
 namespace cecbs::tools {
 
@@ -55,10 +56,12 @@ Command add_batch_command(CLI::App& app) {
   sub->add_option("inputs", opt->inputs, "Scenario files, folders (their *.yaml) or glob patterns")
       ->required();
   sub->add_option("--seeds", opt->seeds, "Seeds: 1..10, 3, 1,2,7 (default 1)");
-  sub->add_option("-o,--out", opt->out_dir, "Output folder for solutions (default batch_out)");
+  sub->add_option("-o,--out", opt->out_dir, "Output folder for solutions (default batch_out)")
+      ->check(output_path_check());
   sub->add_option("--csv", opt->csv,
                   "CSV file (default OUT/results.csv); rows already in it are "
-                  "not run again");
+                  "not run again")
+      ->check(output_path_check());
   sub->add_option("-j,--jobs", opt->jobs, "Worker threads (default: every core)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--shard", opt->shard, "Run the K-th of N deterministic slices: K/N (default 1/1)");

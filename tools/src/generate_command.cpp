@@ -15,6 +15,8 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/tools/commands.hpp"
+#include "option_checks.hpp"
+#include "output_check.hpp"
 #include "scenario_output.hpp"
 
 namespace cecbs::tools {
@@ -53,6 +55,7 @@ int run_generate(GenerateOptions& opt) {
   s.radius_min = opt.radius_range.empty() ? opt.radius : opt.radius_range[0];
   s.radius_max = opt.radius_range.empty() ? opt.radius : opt.radius_range[1];
   try {
+    check_outputs({{"-o", opt.output}}, {});
     Rng rng(opt.seed);
     const Scenario scenario = generate_scenario(s, rng, make_reachability_check());
     write_text_file(opt.output, "# " + command_line(opt) + "\n" + scenario_to_yaml(scenario));
@@ -96,7 +99,8 @@ Command add_generate_command(CLI::App& app) {
   sub->add_option("--max-attempts", s.max_attempts, "Draws per agent before giving up")
       ->capture_default_str();
   sub->add_option("-o,--output", opt->output, "Scenario YAML file to write ('-' = stdout)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(output_path_check());
   sub->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
   return [sub, opt]() -> int { return sub->parsed() ? run_generate(*opt) : -1; };
 }

@@ -10,11 +10,14 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cecbs/core/movingai.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/tools/commands.hpp"
+#include "option_checks.hpp"
+#include "output_check.hpp"
 #include "scenario_output.hpp"
 
 namespace cecbs::tools {
@@ -45,6 +48,9 @@ std::string command_line(const ImportOptions& o) {
 
 int run_import(const ImportOptions& opt) {
   try {
+    std::vector<NamedPath> inputs{{"the map", opt.map}};
+    if (!opt.scen.empty()) inputs.push_back({"the .scen file", opt.scen});
+    check_outputs({{"-o", opt.output}}, inputs);
     const GridMap grid = load_movingai_map(opt.map);
     Scenario scenario;
     if (!opt.scen.empty()) {
@@ -87,7 +93,8 @@ Command add_import_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--sw-passable", s.sw_passable, "Treat swamp 'S' and water 'W' as free");
   sub->add_option("-o,--output", opt->output, "Scenario YAML file to write ('-' = stdout)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(output_path_check());
   sub->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
   return [sub, opt]() -> int { return sub->parsed() ? run_import(*opt) : -1; };
 }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
@@ -15,6 +16,8 @@
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/html_render.hpp"
 #include "cecbs/tools/svg_render.hpp"
+#include "option_checks.hpp"
+#include "output_check.hpp"
 
 namespace cecbs::tools {
 
@@ -36,6 +39,17 @@ int run_render(RenderCommandOptions& opt) {
   }
   if (!opt.html.empty() && opt.solution.empty()) {
     std::cerr << "error: render: --html needs a SOLUTION to animate\n";
+    return 2;
+  }
+  try {
+    std::vector<NamedPath> outputs;
+    if (!opt.svg.empty()) outputs.push_back({"-o", opt.svg});
+    if (!opt.html.empty()) outputs.push_back({"--html", opt.html});
+    std::vector<NamedPath> inputs{{"the scenario", opt.scenario}};
+    if (!opt.solution.empty()) inputs.push_back({"the solution", opt.solution});
+    check_outputs(outputs, inputs);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: render: " << e.what() << '\n';
     return 2;
   }
   if (!opt.at_goal.empty()) opt.render.at_goal = opt.at_goal == "vanish" ? AtGoal::Vanish : AtGoal::Park;
@@ -70,8 +84,9 @@ Command add_render_command(CLI::App& app) {
       app.add_subcommand("render", "Draw a scenario and its plan as SVG, or animate the plan as HTML");
   sub->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   sub->add_option("solution", opt->solution, "Solution YAML file (optional for the SVG)");
-  sub->add_option("-o,--output", opt->svg, "SVG file to write");
-  sub->add_option("--html", opt->html, "Self-contained animated HTML page to write (needs SOLUTION)");
+  sub->add_option("-o,--output", opt->svg, "SVG file to write")->check(output_path_check());
+  sub->add_option("--html", opt->html, "Self-contained animated HTML page to write (needs SOLUTION)")
+      ->check(output_path_check());
   sub->add_flag("--raw", opt->render.show_raw, "Also draw each agent's raw RRT* path (dashed)");
   sub->add_option("--scale", opt->render.scale_px, "Pixels along the map's longer side")
       ->capture_default_str()

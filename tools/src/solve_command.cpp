@@ -1,7 +1,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
@@ -11,6 +13,8 @@
 #include "cecbs/tools/html_render.hpp"
 #include "cecbs/tools/interrupt.hpp"
 #include "cecbs/tools/svg_render.hpp"
+#include "option_checks.hpp"
+#include "output_check.hpp"
 
 namespace cecbs::tools {
 
@@ -56,7 +60,22 @@ void print_summary(const Solution& sol, const HighLevelStats& st) {
   if (!sol.message.empty()) std::cerr << "message: " << sol.message << '\n';
 }
 
+// The outputs that were given, for check_outputs.
+std::vector<NamedPath> outputs(const SolveOptions& opt) {
+  std::vector<NamedPath> out;
+  if (!opt.output.empty()) out.push_back({"-o", opt.output});
+  if (!opt.svg.empty()) out.push_back({"--svg", opt.svg});
+  if (!opt.html.empty()) out.push_back({"--html", opt.html});
+  return out;
+}
+
 int run_solve(SolveOptions& opt) {
+  try {
+    check_outputs(outputs(opt), {{"the scenario", opt.scenario}});
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: solve: " << e.what() << '\n';  // nothing written: the output may be the input
+    return 2;
+  }
   Scenario scenario;
   SolveRequest request;
   try {
@@ -82,9 +101,10 @@ Command add_solve_command(CLI::App& app) {
   auto opt = std::make_shared<SolveOptions>();
   CLI::App* sub = app.add_subcommand("solve", "Solve a scenario with CE-CBS (or the grid CBS baseline)");
   sub->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
-  sub->add_option("-o,--output", opt->output, "Write the solution YAML here");
-  sub->add_option("--svg", opt->svg, "Write a picture of the plan (SVG)");
-  sub->add_option("--html", opt->html, "Write an animation of the plan (self-contained HTML)");
+  sub->add_option("-o,--output", opt->output, "Write the solution YAML here")->check(output_path_check());
+  sub->add_option("--svg", opt->svg, "Write a picture of the plan (SVG)")->check(output_path_check());
+  sub->add_option("--html", opt->html, "Write an animation of the plan (self-contained HTML)")
+      ->check(output_path_check());
   sub->add_flag("--raw", opt->raw, "Draw the raw RRT* paths in the SVG");
   sub->add_flag("--tree", opt->overrides.keep_tree, "Keep and draw the final RRT* trees in the SVG");
   sub->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");

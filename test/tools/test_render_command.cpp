@@ -1,0 +1,55 @@
+// `cecbs render` run as the program runs it, for what it refuses to write.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <string>
+
+#include "../support/cecbs_run.hpp"
+#include "../support/scratch_files.hpp"
+
+using cecbs::test::cecbs_run;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch_dir(const std::string& name) {
+  return cecbs::test::scratch_dir("test_render_command", name);
+}
+
+}  // namespace
+
+TEST_CASE("cecbs render refuses to draw over its scenario or its solution", "[render][cli][errors]") {
+  const fs::path dir = scratch_dir("self");
+  const std::string scenario = (dir / "s.yaml").string();
+  fs::copy_file(std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml", scenario);
+  const std::string original = cecbs::test::file_text(scenario);
+  auto r = cecbs_run("render " + scenario + " -o " + scenario);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: render: -o '" + scenario + "' is the same file as the scenario '" + scenario +
+                     "': refusing to overwrite an input\n");
+  const std::string solution = (dir / "sol.yaml").string();
+  REQUIRE(cecbs_run("solve " + scenario + " -q -o " + solution).status == 0);
+  const std::string plan = cecbs::test::file_text(solution);
+  fs::create_symlink("sol.yaml", dir / "link.yaml");
+  r = cecbs_run("render " + scenario + " " + solution + " --html " + (dir / "link.yaml").string());
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: render: --html '" + (dir / "link.yaml").string() +
+                     "' is the same file as the solution '" + solution +
+                     "': refusing to overwrite an input\n");
+  CHECK(cecbs::test::file_text(scenario) == original);
+  CHECK(cecbs::test::file_text(solution) == plan);
+}
+
+TEST_CASE("cecbs render: empty paths and folders are refused, devices are written", "[render][cli][errors]") {
+  const fs::path dir = scratch_dir("outputs");
+  const std::string scenario = std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml";
+  auto r = cecbs_run("render " + scenario + " -o ''");
+  CHECK(r.status == 2);
+  CHECK(r.err == "--output: the path is empty");
+  r = cecbs_run("render " + scenario + " -o " + dir.string());
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: render: -o: cannot write '" + dir.string() + "': it is a directory\n");
+  r = cecbs_run("render " + scenario + " -q -o /dev/null");
+  CHECK(r.status == 0);
+  CHECK(fs::is_character_file("/dev/null"));
+  CHECK(fs::is_empty(dir));
+}
