@@ -69,6 +69,10 @@ TEST_CASE("seed lists and shards parse, bad ones are named", "[batch]") {
   CHECK(parse_seeds("5") == std::vector<std::uint64_t>{5});
   CHECK_THROWS_WITH(parse_seeds("1..x"), Catch::Contains("'x' is not a non-negative integer"));
   CHECK_THROWS_WITH(parse_seeds("5..2"), Catch::Contains("range 5..2 is empty"));
+  CHECK_THROWS_WITH(parse_seeds("-1"), "bad seed list '-1': '-1' is not a non-negative integer");
+  CHECK_THROWS_WITH(parse_seeds("1,18446744073709551616"),
+                    "bad seed list '1,18446744073709551616': '18446744073709551616' is more than "
+                    "18446744073709551615");
   CHECK(parse_shard("2/4") == std::pair<int, int>{2, 4});
   CHECK_THROWS_WITH(parse_shard("5/4"), Catch::Contains("expected K/N with 1 <= K <= N"));
   CHECK_THROWS_WITH(expand_inputs({"/nonexistent/*.yaml"}), Catch::Contains("matches nothing"));

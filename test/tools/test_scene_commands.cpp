@@ -111,7 +111,7 @@ TEST_CASE("cecbs import: .scen agents, random agents, and bad maps", "[commands]
   CHECK(r.err == "error: import: agents must be >= 1 for random agents (got 0)\n");
 }
 
-TEST_CASE("cecbs generate and import: bad outputs are errors, not silent", "[commands][errors]") {
+TEST_CASE("cecbs generate and import: bad outputs and seeds are errors, not silent", "[commands][errors]") {
   const std::string dir = scratch_dir();
   const std::string map = dir + "/empty.map";
   std::filesystem::copy_file(kMaps + "empty-16-16.map", map,
@@ -121,6 +121,9 @@ TEST_CASE("cecbs generate and import: bad outputs are errors, not silent", "[com
     Run r = cecbs_run(command + " -o ''");
     CHECK(r.status == 2);
     CHECK(r.err == "--output: the path is empty");
+    r = cecbs_run(command + " --seed -1");
+    CHECK(r.status == 2);
+    CHECK(r.err == "--seed: '-1' is not a whole number from 0 to 18446744073709551615");
     r = cecbs_run(command + " -o " + dir);
     CHECK(r.status == 2);
     CHECK(r.err == "error: -o: cannot write '" + dir + "': it is a directory\n");

@@ -257,6 +257,18 @@ TEST_CASE("cecbs solve checks its outputs before it reads the scenario or search
   }
 }
 
+TEST_CASE("cecbs solve: unsigned options refuse negative and too large values", "[solve][cli][errors]") {
+  const std::string scenario = kSrc + "/data/swap_gap.yaml";
+  for (const std::string option : {"--seed", "--node-limit", "--eta-max", "--eta-min"}) {
+    test::CommandRun r = test::cecbs_run("solve " + scenario + " " + option + " -1");
+    CHECK(r.status == 2);
+    CHECK(r.err == option + ": '-1' is not a whole number from 0 to 18446744073709551615");
+    r = test::cecbs_run("solve " + scenario + " " + option + " 18446744073709551616");
+    CHECK(r.status == 2);
+    CHECK(r.err == option + ": '18446744073709551616' is more than 18446744073709551615");
+  }
+}
+
 TEST_CASE("cecbs solve writes into devices and through links, never replacing them", "[solve][cli]") {
   namespace fs = std::filesystem;
   const fs::path dir = scratch_dir("special");

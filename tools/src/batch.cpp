@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -33,7 +35,11 @@ namespace {
 std::uint64_t parse_u64(const std::string& s, const std::string& whole) {
   if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
     throw std::invalid_argument("bad seed list '" + whole + "': '" + s + "' is not a non-negative integer");
-  return std::stoull(s);
+  std::uint64_t value = 0;
+  if (std::from_chars(s.data(), s.data() + s.size(), value).ec != std::errc())
+    throw std::invalid_argument("bad seed list '" + whole + "': '" + s + "' is more than " +
+                                std::to_string(std::numeric_limits<std::uint64_t>::max()));
+  return value;
 }
 
 struct Run {

@@ -8,16 +8,21 @@
 #include "cecbs/core/logger.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/highlevel/settings_io.hpp"
+#include "option_checks.hpp"
 
 namespace cecbs::tools {
 
 void add_setting_overrides(CLI::App& cmd, SettingOverrides& o) {
-  cmd.add_option("--seed", o.seed, "Random seed (overrides planner.seed)");
+  cmd.add_option("--seed", o.seed, "Random seed (overrides planner.seed)")
+      ->transform(unsigned_check<std::uint64_t>());
   cmd.add_option("--time-limit", o.time_limit_s, "Time limit in seconds (overrides planner.time_limit)")
       ->check(CLI::PositiveNumber);
-  cmd.add_option("--node-limit", o.node_limit, "High-level node limit (overrides planner.node_limit)");
-  cmd.add_option("--eta-max", o.eta_max, "RRT* node budget (overrides planner.eta_max)");
-  cmd.add_option("--eta-min", o.eta_min, "Smallest RRT* node budget on replanning (planner.eta_min)");
+  cmd.add_option("--node-limit", o.node_limit, "High-level node limit (overrides planner.node_limit)")
+      ->transform(unsigned_check<std::uint64_t>());
+  cmd.add_option("--eta-max", o.eta_max, "RRT* node budget (overrides planner.eta_max)")
+      ->transform(unsigned_check<std::size_t>());
+  cmd.add_option("--eta-min", o.eta_min, "Smallest RRT* node budget on replanning (planner.eta_min)")
+      ->transform(unsigned_check<std::size_t>());
   cmd.add_option("--min-angle", o.min_angle_deg, "Minimum angle between raw path segments, degrees");
   cmd.add_option("--fit", o.fit, "Spline fit: control_points | smoothing")
       ->check(CLI::IsMember({"control_points", "smoothing"}));

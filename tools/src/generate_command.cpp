@@ -78,7 +78,8 @@ Command add_generate_command(CLI::App& app) {
       "generate",
       "Random scenario from a seed: rectangles, agents clear of them and of each other, reachable goals");
   sub->add_option("--seed", opt->seed, "Random seed (the same seed and options give the same file)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(unsigned_check<std::uint64_t>());
   sub->add_option("--size", opt->size, "Map width and height: bounds [0, W] x [0, H]")
       ->expected(2)
       ->capture_default_str();

@@ -87,7 +87,9 @@ Command add_import_command(CLI::App& app) {
   sub->add_option("--radius", s.radius, "Agent radius (default sqrt(2)/4 x cell, as CCBS)");
   sub->add_option("--agents", s.agents, "Agents: the first N .scen entries (0 = all), or N random ones")
       ->capture_default_str();
-  sub->add_option("--seed", opt->seed, "Seed of the random agents")->capture_default_str();
+  sub->add_option("--seed", opt->seed, "Seed of the random agents")
+      ->capture_default_str()
+      ->transform(unsigned_check<std::uint64_t>());
   sub->add_option("--speed", s.speed, "Speed of every agent")->capture_default_str();
   sub->add_option("--max-attempts", s.max_attempts, "Random cell pairs tried per agent")
       ->capture_default_str();
