@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/scratch_files.hpp"
+#include "cecbs/core/scenario_io.hpp"
 #include "cecbs/tools/batch.hpp"
 #include "cecbs/tools/csv.hpp"
 
@@ -49,6 +51,14 @@ std::multiset<std::string> stable_rows(const fs::path& csv) {
     out.insert(csv_line(r));
   }
   return out;
+}
+
+// A path as batch names solution files after it: '/' and ' ' become '_', with no '_' in front.
+std::string encoded(const fs::path& path) {
+  std::string out = path.lexically_normal().string();
+  for (char& c : out)
+    if (c == '/' || c == ' ') c = '_';
+  return out.substr(out.find_first_not_of('_'));
 }
 
 BatchSpec small_batch(const fs::path& out, int jobs) {
@@ -179,5 +189,73 @@ TEST_CASE("batch: grid CBS rows name their algorithm - a CE-CBS batch will not r
   spec.overrides.algorithm.reset();
   CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
                     Catch::Contains("holds grid-cbs runs; this batch runs cecbs: use another --csv"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("batch: scenarios whose solutions would share a name are refused, naming both, before any run",
+          "[batch][errors]") {
+  const fs::path d = fresh_dir("collide");
+  const std::string scenario = std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml";
+  fs::create_directories(d / "x");
+  fs::copy_file(scenario, d / "x" / "a.yaml");
+  fs::copy_file(scenario, d / "x_a.yaml");
+  fs::copy_file(scenario, d / "x a.yaml");
+  BatchSpec spec = small_batch(d / "out", 1);
+  spec.inputs = {(d / "x_a.yaml").string(), (d / "x" / "a.yaml").string()};
+  const std::string stem = encoded(d);
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    "batch: scenarios '" + (d / "x" / "a.yaml").string() + "' and '" +
+                        (d / "x_a.yaml").string() + "' would write their solutions to the same files (" +
+                        stem + "_x_a_seed<N>.yaml): rename one, or run them in separate batches");
+  spec.inputs = {(d / "x_a.yaml").string(), (d / "x a.yaml").string()};
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    Catch::StartsWith("batch: scenarios '" + (d / "x a.yaml").string() + "' and '" +
+                                      (d / "x_a.yaml").string() + "' would write"));
+  CHECK(!fs::exists(d / "out"));
+  // Apart, each runs.
+  spec.inputs = {(d / "x_a.yaml").string()};
+  spec.seeds = parse_seeds("1");
+  CHECK(run_batch(spec, TerminationCondition()).run == 1);
+  fs::remove_all(d);
+}
+
+TEST_CASE("batch: outputs that are inputs or cannot be written are refused before any run",
+          "[batch][errors]") {
+  const fs::path d = fresh_dir("outputs");
+  const std::string scenario = (d / "s.yaml").string();
+  fs::copy_file(std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml", scenario);
+  BatchSpec spec = small_batch(d / "out", 1);
+  spec.inputs = {scenario};
+  spec.seeds = parse_seeds("1");
+  spec.csv = scenario;
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    "batch: --csv '" + scenario + "' is the same file as the scenario '" + scenario +
+                        "': refusing to overwrite an input");
+  fs::create_directories(d / "out");
+  spec.csv = (d / "out").string();
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    "batch: --csv: cannot write '" + spec.csv + "': it is a directory");
+  spec.csv.clear();
+  spec.out_dir = scenario;
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    "batch: -o '" + scenario + "' exists and is not a folder");
+  // A second scenario lying where the first one's solution would go.
+  spec.out_dir = (d / "out").string();
+  const std::string in_the_way = (d / "out" / (encoded(d) + "_s_seed1.yaml")).string();
+  fs::copy_file(scenario, in_the_way);
+  spec.inputs = {scenario, in_the_way};
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    "batch: the solution of '" + scenario + "' seed 1 '" + in_the_way +
+                        "' is the same file as the scenario '" + in_the_way +
+                        "': refusing to overwrite an input");
+  CHECK(load_scenario(in_the_way).agents.size() == load_scenario(scenario).agents.size());
+  CHECK(test::entries(d / "out") == 1);  // nothing was written: no CSV, no solution
+  // The CSV may be a character device: appended to, never read back or renamed over.
+  fs::remove(in_the_way);
+  spec.inputs = {scenario};
+  spec.csv = "/dev/null";
+  CHECK(run_batch(spec, TerminationCondition()).run == 1);
+  CHECK(fs::is_character_file("/dev/null"));
+  CHECK(fs::exists(in_the_way));  // now the solution
   fs::remove_all(d);
 }

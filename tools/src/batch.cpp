@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -19,12 +20,14 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution_io.hpp"
 #include "cecbs/tools/csv.hpp"
+#include "output_check.hpp"
 
 namespace fs = std::filesystem;
 
@@ -47,12 +50,49 @@ struct Run {
   std::uint64_t seed = 0;
 };
 
-std::string solution_name(const std::string& scenario, std::uint64_t seed) {
+// A run's solution file is "<stem>_seed<N>.yaml"; different scenarios may share
+// a stem (x/a.yaml, x_a.yaml, "x a.yaml"), which check_distinct_stems refuses.
+std::string solution_stem(const std::string& scenario) {
   std::string stem = fs::path(scenario).lexically_normal().replace_extension().string();
   for (char& c : stem)
     if (c == '/' || c == '\\' || c == ':' || c == ' ') c = '_';
   while (!stem.empty() && (stem.front() == '_' || stem.front() == '.')) stem.erase(stem.begin());
-  return stem + "_seed" + std::to_string(seed) + ".yaml";
+  return stem;
+}
+
+std::string solution_name(const std::string& scenario, std::uint64_t seed) {
+  return solution_stem(scenario) + "_seed" + std::to_string(seed) + ".yaml";
+}
+
+// The seed is the digits after the last "_seed", so two names are equal
+// exactly when their stems and seeds are: scenarios with one stem would
+// overwrite each other's solutions for every seed.
+void check_distinct_stems(const std::vector<std::string>& files) {
+  std::map<std::string, const std::string*> owner;
+  for (const std::string& f : files) {
+    const auto [it, fresh] = owner.emplace(solution_stem(f), &f);
+    if (!fresh)
+      throw std::invalid_argument("batch: scenarios '" + *it->second + "' and '" + f +
+                                  "' would write their solutions to the same files (" + it->first +
+                                  "_seed<N>.yaml): rename one, or run them in separate batches");
+  }
+}
+
+// A character device or a FIFO (/dev/null, a pipe): appended to, never read back.
+bool is_stream(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  return fs::is_character_file(st) || fs::is_fifo(st);
+}
+
+void make_out_dir(const std::string& dir) {
+  if (dir.empty()) throw std::invalid_argument("batch: the output folder (-o) is empty");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw std::invalid_argument("batch: -o '" + dir + "' exists and is not a folder");
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw std::invalid_argument("batch: cannot create the output folder '" + dir + "': " + ec.message());
 }
 
 std::string fmt(double v) {
@@ -86,9 +126,11 @@ std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std:
 class CsvAppender {
  public:
   explicit CsvAppender(const std::string& path) : path_(path) {
-    const bool fresh = !fs::exists(path) || fs::file_size(path) == 0;
-    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
-    if (fd_ < 0) throw std::runtime_error("cannot open CSV '" + path + "' for appending");
+    const bool fresh = is_stream(path) || !fs::exists(path) || fs::file_size(path) == 0;
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOCTTY | O_CLOEXEC, 0644);
+    if (fd_ < 0)
+      throw std::runtime_error("cannot open CSV '" + path +
+                               "' for appending: " + std::generic_category().message(errno));
     if (fresh) append(batch_csv_columns());
   }
   ~CsvAppender() {
@@ -119,7 +161,7 @@ class CsvAppender {
 std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string& path,
                                                               const std::string& algorithm) {
   std::set<std::pair<std::string, std::uint64_t>> done;
-  if (!fs::exists(path)) return done;
+  if (!fs::exists(path) || is_stream(path)) return done;
   std::ifstream in(path, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t last_nl = text.rfind('\n');
@@ -152,6 +194,23 @@ std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string&
     }
   }
   return done;
+}
+
+// Before any run: the CSV and every solution file can be written, and none of
+// them is one of the scenarios.
+void check_outputs_of(const std::vector<Run>& runs, const std::string& out_dir, const std::string& csv,
+                      const std::vector<std::string>& files) {
+  std::vector<NamedPath> outputs{{"--csv", csv}};
+  for (const Run& r : runs)
+    outputs.push_back({"the solution of '" + r.scenario + "' seed " + std::to_string(r.seed),
+                       (fs::path(out_dir) / solution_name(r.scenario, r.seed)).string()});
+  std::vector<NamedPath> inputs;
+  for (const std::string& f : files) inputs.push_back({"the scenario", f});
+  try {
+    check_outputs(outputs, inputs);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("batch: ") + e.what());
+  }
 }
 
 class Progress {
@@ -271,7 +330,8 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   if (spec.seeds.empty()) throw std::invalid_argument("batch: no seeds");
   if (spec.jobs < 1) throw std::invalid_argument("batch: --jobs must be >= 1");
   const std::vector<std::string> files = expand_inputs(spec.inputs);
-  fs::create_directories(spec.out_dir);
+  check_distinct_stems(files);
+  make_out_dir(spec.out_dir);
   const std::string csv_path =
       spec.csv.empty() ? (fs::path(spec.out_dir) / "results.csv").string() : spec.csv;
 
@@ -282,6 +342,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   for (std::size_t k = 0; k < all.size(); ++k)
     if (static_cast<int>(k % static_cast<std::size_t>(spec.shard_count)) + 1 == spec.shard_index)
       mine.push_back(all[k]);
+  check_outputs_of(mine, spec.out_dir, csv_path, files);
 
   BatchSummary summary;
   summary.total = mine.size();
