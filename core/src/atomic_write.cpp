@@ -42,12 +42,16 @@ std::string folder_of(const std::string& file) {
 
 void check_folder(const std::string& path, const std::string& folder) {
   struct stat st {};
-  if (::stat(folder.c_str(), &st) != 0)
-    fail(path, errno == ENOENT ? "its folder '" + folder + "' does not exist"
-                               : "its folder '" + folder + "': " + errno_text(errno));
+  if (::stat(folder.c_str(), &st) != 0) {
+    const int error = errno;
+    fail(path, error == ENOENT ? "its folder '" + folder + "' does not exist"
+                               : "its folder '" + folder + "': " + errno_text(error));
+  }
   if (!S_ISDIR(st.st_mode)) fail(path, "'" + folder + "' is not a folder");
-  if (::access(folder.c_str(), W_OK | X_OK) != 0)
-    fail(path, "its folder '" + folder + "' is not writable: " + errno_text(errno));
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    const int error = errno;
+    fail(path, "its folder '" + folder + "' is not writable: " + errno_text(error));
+  }
 }
 
 Target classify(const std::string& path) {
@@ -66,7 +70,10 @@ Target classify(const std::string& path) {
     return target;
   }
   if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
-    if (::access(path.c_str(), W_OK) != 0) fail(path, errno_text(errno));
+    if (::access(path.c_str(), W_OK) != 0) {
+      const int error = errno;
+      fail(path, errno_text(error));
+    }
     target.kind = Target::Kind::Stream;
     return target;
   }
@@ -115,7 +122,8 @@ int create_temporary(const std::string& path, const Target& target, std::uint64_
     tmp = atomic_write::temporary_path(target.file, salt, k);
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
     if (fd >= 0) return fd;
-    if (errno != EEXIST) fail(path, "cannot create the temporary file '" + tmp + "': " + errno_text(errno));
+    const int error = errno;
+    if (error != EEXIST) fail(path, "cannot create the temporary file '" + tmp + "': " + errno_text(error));
   }
   fail(path, "all " + std::to_string(atomic_write::kTemporaryAttempts) +
                  " temporary names beside it are taken (the first is '" +
