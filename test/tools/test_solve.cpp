@@ -204,7 +204,9 @@ TEST_CASE("with waits the same seed gives the same plan on 1 and 2 threads",
   CHECK(*one.total_wait > 0.0);
   CHECK(same_plans(one, two));
   CHECK(one.sum_of_costs == two.sum_of_costs);
+}
 
+namespace {
 std::filesystem::path scratch_dir(const std::string& name) {
   return test::scratch_dir("test_solve", name);
 }
