@@ -354,9 +354,7 @@ void ConstraintIndex::blocked_departures(const Vec2& a, const Vec2& b, double du
     if (!y) continue;
     TimeInterval abs{s0 + y->lo, s0 + y->hi};
     if (unbounded && y->hi >= duration * (1.0 - 1e-12)) abs.hi = kInfinity;
-    abs.lo = std::max(abs.lo, y_lo);
-    abs.hi = std::min(abs.hi, y_hi);
-    if (abs.lo <= abs.hi) out.push_back(abs);
+    if (abs.hi >= y_lo && abs.lo <= y_hi) out.push_back(abs);
   }
 }
 

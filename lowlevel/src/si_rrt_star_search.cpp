@@ -43,6 +43,7 @@ SiSearch::SiSearch(const MotionValidator& validator, const LowLevelSettings& set
       goal_(validator.agent().goal),
       sample_region_(sample_region(validator)),
       turns_(validator.turns()),
+      has_heading_(validator.has_heading()),
       park_(validator.at_goal() == AtGoal::Park) {}
 
 bool SiSearch::turn_free(std::uint32_t at, double heading) const {
@@ -79,7 +80,8 @@ void SiSearch::gather(const Vec2& x, std::uint32_t nearest) {
 bool SiSearch::edge_free(Near& c, const Vec2& x) {
   if (c.free < 0) {
     const Vec2& p = nodes_[c.id].p;
-    const bool ok = validator_.segment_obstacle_free(p, x) && turn_free(c.id, validator_.edge_heading(p, x));
+    const bool ok =
+        validator_.segment_obstacle_free(p, x) && (!turns_ || turn_free(c.id, validator_.edge_heading(p, x)));
     c.free = ok ? 1 : 0;
   }
   return c.free == 1;
@@ -88,7 +90,7 @@ bool SiSearch::edge_free(Near& c, const Vec2& x) {
 std::optional<SiSearch::Arrival> SiSearch::arrival_from(std::uint32_t from, const Vec2& x,
                                                         const TimeInterval& window) {
   const SiNode& n = nodes_[from];
-  const double h = validator_.edge_heading(n.p, x);
+  const double h = has_heading_ ? validator_.edge_heading(n.p, x) : 0.0;
   const std::optional<double> y =
       timing_.earliest_departure({n.p, h}, {x, h}, n.arrive, n.window.hi, window.lo, window.hi);
   if (!y) return std::nullopt;
@@ -152,7 +154,7 @@ void SiSearch::rewire(std::uint32_t x) {
     // The segment j -> x was checked (or not) above; a body that turns with its
     // path sweeps x -> j heading the other way, so it is checked anew.
     if (turns_ ? !validator_.segment_obstacle_free(px, nodes_[j].p) : !edge_free(c, px)) continue;
-    const double h = validator_.edge_heading(px, nodes_[j].p);
+    const double h = turns_ ? validator_.edge_heading(px, nodes_[j].p) : 0.0;
     if (turns_ && (!turn_free(x, h) || !children_turns_free(j, h))) continue;
     const std::optional<Arrival> a = arrival_from(x, nodes_[j].p, nodes_[j].window);
     if (!a || !(a->arrive < nodes_[j].arrive)) continue;

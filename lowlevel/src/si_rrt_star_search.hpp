@@ -88,6 +88,7 @@ class SiSearch {
   Vec2 goal_;
   Rect sample_region_;
   bool turns_;
+  bool has_heading_;
   bool park_;
 
   std::vector<SiNode> nodes_;

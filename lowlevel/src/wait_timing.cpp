@@ -61,17 +61,35 @@ std::optional<double> WaitTiming::earliest_departure(const Pose& a, const Pose& 
     if (y_lo > t_ready && !v.motion_constraint_free(a, t_ready, a, y_lo)) return std::nullopt;
     return y_lo;
   }
-  std::vector<TimeInterval> blocked;
-  for (const ConstraintIndex* c : disks_) c->blocked_departures(a.p, b.p, duration, y_lo, y_hi, blocked);
-  std::sort(blocked.begin(), blocked.end(), by_lo);
-  double y = first_free(blocked, y_lo);
+  // The blocked departures are gathered up to a horizon that doubles while
+  // everything before it is blocked: the earliest free time is usually near
+  // y_lo, and a long open window would otherwise scan every later piece.
+  std::vector<TimeInterval>& blocked = blocked_;
+  double horizon = std::min(y_hi, y_lo + 4.0 * duration);
+  const auto collect = [&] {
+    blocked.clear();
+    for (const ConstraintIndex* c : disks_) c->blocked_departures(a.p, b.p, duration, y_lo, horizon, blocked);
+    std::sort(blocked.begin(), blocked.end(), by_lo);
+  };
+  // The first free time from `from`, exact when below the horizon.
+  const auto free_from = [&](double from) {
+    double y = first_free(blocked, from);
+    while (y >= horizon && horizon < y_hi) {
+      horizon = std::min(y_hi, y_lo + 2.0 * (horizon - y_lo) + duration);
+      collect();
+      y = first_free(blocked, from);
+    }
+    return y;
+  };
+  collect();
+  double y = free_from(y_lo);
   const double scale = std::max({1.0, std::abs(y_lo), duration});
   double nudge = 1e-12 * scale;
   for (int i = 0; i <= kNudges && y <= y_hi && y < kInf; ++i) {
     const bool wait_ok = !(y > t_ready) || v.motion_constraint_free(a, t_ready, a, y);
     if (!wait_ok) return std::nullopt;  // waiting longer cannot help: the wait only grows
     if (v.motion_constraint_free(a, y, b, y + duration)) return y;
-    y = first_free(blocked, y + nudge);
+    y = free_from(y + nudge);
     nudge *= 10.0;
   }
   return std::nullopt;

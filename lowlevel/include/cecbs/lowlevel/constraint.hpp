@@ -105,8 +105,9 @@ class ConstraintIndex {
   // [y_lo, y_hi] (y_hi may be +infinity) at which the straight motion from a
   // (left at y) to b, taking `duration` > 0, overlaps the constraint's disk:
   // one interval per piece of the path that can meet the motion, exact up to
-  // its touching ends (collision/relative_motion.hpp departure_overlap). They
-  // may overlap one another and are not sorted. Throws std::invalid_argument
+  // its touching ends (collision/relative_motion.hpp departure_overlap), each
+  // whole (not clipped to [y_lo, y_hi]: an interval that starts before y_lo
+  // keeps its start). They may overlap one another and are not sorted. Throws std::invalid_argument
   // on non-finite points, a non-positive duration or y_lo > y_hi.
   void blocked_departures(const Vec2& a, const Vec2& b, double duration, double y_lo, double y_hi,
                           std::vector<TimeInterval>& out) const;

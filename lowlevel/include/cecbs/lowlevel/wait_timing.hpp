@@ -30,7 +30,8 @@ namespace cecbs {
 
 class WaitTiming {
  public:
-  // Keeps a reference to `validator` (which must outlive this object).
+  // Keeps a reference to `validator` (which must outlive this object). Not
+  // for several threads at once (it reuses scratch space).
   explicit WaitTiming(const MotionValidator& validator);
 
   const MotionValidator& validator() const { return *validator_; }
@@ -55,6 +56,8 @@ class WaitTiming {
  private:
   const MotionValidator* validator_;
   std::vector<const ConstraintIndex*> disks_;
+  // Scratch space of earliest_departure (so one WaitTiming is for one thread).
+  mutable std::vector<TimeInterval> blocked_;
 };
 
 // The fastest timing of a fixed path with waits allowed at its vertices: the
