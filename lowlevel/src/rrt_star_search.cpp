@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
 #include "cecbs/core/logger.hpp"
 
@@ -27,6 +28,14 @@ Vec2 sample_point(Rng& rng, const Rect& region, const Vec2& goal, double goal_bi
   const double x = uniform(rng, region.min.x(), region.max.x());
   const double y = uniform(rng, region.min.y(), region.max.y());
   return {x, y};
+}
+
+const char* unplannable(const MotionValidator& validator, const Rect& region) {
+  if (!(region.min.x() <= region.max.x() && region.min.y() <= region.max.y()))
+    return "the bounds are too small for the body";
+  if (!validator.point_clear(validator.agent().start) || !validator.point_clear(validator.agent().goal))
+    return "start or goal is not clear of obstacles and bounds";
+  return nullptr;
 }
 
 Vec2 steer_towards(const Vec2& from, const Vec2& to, double step) {
@@ -290,13 +299,8 @@ RrtResult Search::run() {
     r.timings.total_s = std::chrono::duration<double>(Stopwatch::Clock::now() - t_begin).count();
     return r;
   };
-  if (!(sample_region_.min.x() <= sample_region_.max.x() &&
-        sample_region_.min.y() <= sample_region_.max.y())) {
-    log(LogLevel::Debug, "RRT*: the bounds are too small for the body");
-    return done(Status::Infeasible);
-  }
-  if (!validator_.point_clear(start_) || !validator_.point_clear(goal_)) {
-    log(LogLevel::Debug, "RRT*: start or goal is not clear of obstacles and bounds");
+  if (const char* why = unplannable(validator_, sample_region_)) {
+    log(LogLevel::Debug, std::string("RRT*: ") + why);
     return done(Status::Infeasible);
   }
   const double cell = options_.grid_cell > 0.0 ? options_.grid_cell : 0.5 * settings_.radius_cap;

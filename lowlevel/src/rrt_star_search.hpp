@@ -27,6 +27,10 @@ Rect sample_region(const MotionValidator& validator);
 // The goal with probability goal_bias, else a uniform point of the region: one
 // draw decides goal or not, then x before y, so the sequence is fixed.
 Vec2 sample_point(Rng& rng, const Rect& region, const Vec2& goal, double goal_bias);
+// Why no tree can grow for the validator's agent (the bounds are too small for
+// the body, or its start or goal is not clear), or nullptr; logged at Debug by
+// the caller with its name.
+const char* unplannable(const MotionValidator& validator, const Rect& region);
 // `to`, or the point at distance `step` from `from` towards it.
 Vec2 steer_towards(const Vec2& from, const Vec2& to, double step);
 

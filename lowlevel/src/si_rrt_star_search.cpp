@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
 #include "cecbs/core/logger.hpp"
 
@@ -249,13 +250,8 @@ RrtResult SiSearch::run() {
     r.timings.total_s = std::chrono::duration<double>(Stopwatch::Clock::now() - t_begin).count();
     return r;
   };
-  if (!(sample_region_.min.x() <= sample_region_.max.x() &&
-        sample_region_.min.y() <= sample_region_.max.y())) {
-    log(LogLevel::Debug, "SI-RRT*: the bounds are too small for the body");
-    return done(Status::Infeasible);
-  }
-  if (!validator_.point_clear(start_) || !validator_.point_clear(goal_)) {
-    log(LogLevel::Debug, "SI-RRT*: start or goal is not clear of obstacles and bounds");
+  if (const char* why = unplannable(validator_, sample_region_)) {
+    log(LogLevel::Debug, std::string("SI-RRT*: ") + why);
     return done(Status::Infeasible);
   }
   const std::vector<TimeInterval> start_windows = timing_.safe_intervals(start_);

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/same_plans.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/settings_io.hpp"
 #include "solver_test_support.hpp"
@@ -23,17 +24,7 @@ void require_valid(const Scenario& s, const SolveResult& r, AtGoal at_goal) {
   CHECK(r.solution.sum_of_costs == Approx(r.final_node->cost()).epsilon(1e-12));
 }
 
-bool same_plans(const Solution& a, const Solution& b) {
-  if (a.agents.size() != b.agents.size()) return false;
-  for (std::size_t k = 0; k < a.agents.size(); ++k) {
-    const auto& pa = a.agents[k].trajectory.points();
-    const auto& pb = b.agents[k].trajectory.points();
-    if (pa.size() != pb.size()) return false;
-    for (std::size_t i = 0; i < pa.size(); ++i)
-      if (pa[i].p != pb[i].p || pa[i].t != pb[i].t) return false;
-  }
-  return true;
-}
+using test::same_plans;
 
 double counter(const Solution& s, const std::string& name) {
   const std::optional<double> value = s.counter(name);

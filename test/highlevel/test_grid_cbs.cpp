@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/same_plans.hpp"
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/scenario_generator.hpp"
 #include "cecbs/core/scenario_io.hpp"
@@ -93,17 +94,7 @@ void check_grid_timeline(const Solution& s) {
       }
 }
 
-bool same_plans(const Solution& a, const Solution& b) {
-  if (a.agents.size() != b.agents.size()) return false;
-  for (std::size_t k = 0; k < a.agents.size(); ++k) {
-    const auto& pa = a.agents[k].trajectory.points();
-    const auto& pb = b.agents[k].trajectory.points();
-    if (pa.size() != pb.size()) return false;
-    for (std::size_t i = 0; i < pa.size(); ++i)
-      if (pa[i].p != pb[i].p || pa[i].t != pb[i].t) return false;
-  }
-  return true;
-}
+using test::same_plans;
 
 }  // namespace
 

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "../support/cecbs_run.hpp"
+#include "../support/same_plans.hpp"
 #include "../support/scratch_files.hpp"
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/scenario_io.hpp"
@@ -144,19 +145,7 @@ TEST_CASE("cecbs solve with box robots: headings in the schedule, real shapes dr
   fs::remove_all(dir);
 }
 
-namespace {
-bool same_plans(const Solution& a, const Solution& b) {
-  if (a.agents.size() != b.agents.size()) return false;
-  for (std::size_t k = 0; k < a.agents.size(); ++k) {
-    const auto& pa = a.agents[k].trajectory.points();
-    const auto& pb = b.agents[k].trajectory.points();
-    if (pa.size() != pb.size()) return false;
-    for (std::size_t i = 0; i < pa.size(); ++i)
-      if (pa[i].p != pb[i].p || pa[i].t != pb[i].t) return false;
-  }
-  return true;
-}
-}  // namespace
+using cecbs::test::same_plans;
 
 // Scenes where an agent must yield (data/waiting): a one-lane corridor swap, a
 // T junction, a door, a rotation through a one-lane ring. With waits every
