@@ -98,7 +98,11 @@ std::string flow_text(const YAML::Node& node) {
     case YAML::NodeType::Scalar:
       // Tag "?" marks a plain scalar, whose meaning (number, bool, string) the
       // reader resolves; a quoted one ("!") stays a string, so keep its quotes.
+      // Any other tag is kept in its verbatim form, so the setting's reader can
+      // refuse "!meters 2" where it wants a number instead of reading 2.
       if (node.Tag() == "?" && plain_fits_flow(node.Scalar())) return node.Scalar();
+      if (node.Tag() != "?" && node.Tag() != "!" && node.Tag().find_first_of("> \t") == std::string::npos)
+        return "!<" + node.Tag() + "> " + double_quoted(node.Scalar());
       return double_quoted(node.Scalar());
     case YAML::NodeType::Sequence: {
       std::string out = "[";

@@ -124,8 +124,22 @@ ParsedNumber parse_number(std::string_view s) {
   return {NumberKind::Finite, sign * value};
 }
 
+// A number must be a plain scalar: a quoted "5" is a string, and a tagged
+// !meters 2 is whatever its tag says, neither of which the reader may guess at.
+void expect_plain(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                  const std::string& expected) {
+  if (!node.IsScalar()) ctx.fail(node, field, "expected " + expected + ", got " + describe(node));
+  if (node.Tag() == "?") return;
+  if (node.Tag() == "!")
+    ctx.fail(node, field,
+             "expected " + expected + ", got the string \"" + node.Scalar() + "\" (numbers are not quoted)");
+  ctx.fail(node, field,
+           "expected " + expected + ", got " + describe(node) + " tagged '" + node.Tag() +
+               "' (numbers carry no tag)");
+}
+
 ParsedNumber scalar_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
-  if (!node.IsScalar()) ctx.fail(node, field, "expected a number, got " + describe(node));
+  expect_plain(ctx, node, field, "a number");
   const ParsedNumber parsed = parse_number(node.Scalar());
   if (parsed.kind == NumberKind::Invalid) ctx.fail(node, field, "expected a number, got " + describe(node));
   if (parsed.kind == NumberKind::OutOfRange)
@@ -149,7 +163,8 @@ double read_any_number(const YamlContext& ctx, const YAML::Node& node, const std
 }
 
 std::uint64_t read_unsigned(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
-  const std::string text = node.IsScalar() ? node.Scalar() : std::string();
+  expect_plain(ctx, node, field, "a non-negative integer below 2^64");
+  const std::string text = node.Scalar();
   std::uint64_t value = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())

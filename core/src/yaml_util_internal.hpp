@@ -53,6 +53,8 @@ std::string describe(const YAML::Node& node);
 void expect_map(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
 void expect_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
 
+// Numbers are plain scalars: a quoted ("5") or tagged (!meters 2) one is refused
+// with "expected a number, got the string \"5\"" or "... tagged '!meters'".
 // A finite number (YAML 1.2 core forms: 12, -3.5, 1e-3, 1.0e+300). NaN
 // (".nan") and infinities (".inf", "-.inf") are rejected with their own messages.
 double read_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
@@ -104,7 +106,7 @@ class MapView {
 };
 
 // Re-emits a node as one line of flow-style YAML: plain scalars as written,
-// quoted scalars double-quoted, [a, b] and {k: v} for collections.
+// quoted scalars double-quoted, tagged ones as !<tag> "text", [a, b] and {k: v} for collections.
 std::string flow_text(const YAML::Node& node);
 
 // Writing. Numbers: the shortest decimal form that reads back to the same

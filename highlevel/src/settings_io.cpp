@@ -37,6 +37,18 @@ const std::string& scalar(const YAML::Node& node, const char* expected) {
   return node.Scalar();
 }
 
+// A number or a boolean is a plain scalar: a quoted "5" is a string and a tagged
+// !meters 2 is what its tag says, neither of which is read as the number.
+const std::string& plain_scalar(const YAML::Node& node, const char* expected) {
+  const std::string& text = scalar(node, expected);
+  if (node.Tag() == "?") return text;
+  if (node.Tag() == "!")
+    throw ValueError{std::string("expected ") + expected + ", got the string \"" + text +
+                     "\" (numbers and booleans are not quoted)"};
+  throw ValueError{std::string("expected ") + expected + ", got '" + text + "' tagged '" + node.Tag() +
+                   "' (numbers and booleans carry no tag)"};
+}
+
 // YAML 1.2 core schema floats (.inf, .nan in their three spellings) and decimals.
 std::optional<double> to_double(std::string_view text) {
   static constexpr std::array<std::string_view, 3> kInf{".inf", ".Inf", ".INF"};
@@ -60,7 +72,7 @@ std::optional<double> to_double(std::string_view text) {
 }
 
 double read_double(const YAML::Node& node) {
-  const std::string& text = scalar(node, "a number");
+  const std::string& text = plain_scalar(node, "a number");
   const auto value = to_double(text);
   if (!value) throw ValueError{"expected a number, got '" + text + "'"};
   return *value;
@@ -70,13 +82,14 @@ double read_double(const YAML::Node& node) {
 std::optional<double> read_auto_or_double(const YAML::Node& node) {
   const std::string& text = scalar(node, "auto or a number");
   if (text == "auto") return std::nullopt;
+  plain_scalar(node, "auto or a number");
   const auto value = to_double(text);
   if (!value) throw ValueError{"expected auto or a number, got '" + text + "'"};
   return value;
 }
 
 std::uint64_t read_count(const YAML::Node& node) {
-  const std::string& text = scalar(node, "a non-negative integer");
+  const std::string& text = plain_scalar(node, "a non-negative integer");
   std::uint64_t value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || end != text.data() + text.size())
@@ -85,7 +98,7 @@ std::uint64_t read_count(const YAML::Node& node) {
 }
 
 int read_int(const YAML::Node& node) {
-  const std::string& text = scalar(node, "an integer");
+  const std::string& text = plain_scalar(node, "an integer");
   int value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || end != text.data() + text.size())
@@ -94,7 +107,7 @@ int read_int(const YAML::Node& node) {
 }
 
 bool read_bool(const YAML::Node& node) {
-  const std::string& text = scalar(node, "true or false");
+  const std::string& text = plain_scalar(node, "true or false");
   if (text == "true" || text == "True" || text == "TRUE") return true;
   if (text == "false" || text == "False" || text == "FALSE") return false;
   throw ValueError{"expected true or false, got '" + text + "'"};
@@ -116,7 +129,7 @@ std::vector<double> read_list(const YAML::Node& node) {
   for (const YAML::Node& item : node) {
     if (!item.IsScalar())
       throw ValueError{"expected a list of numbers, got " + describe_node(item) + " in it"};
-    const auto value = to_double(item.Scalar());
+    const auto value = to_double(plain_scalar(item, "a number in the list"));
     if (!value) throw ValueError{"expected a list of numbers, got '" + item.Scalar() + "' in it"};
     out.push_back(*value);
   }

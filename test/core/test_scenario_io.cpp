@@ -118,6 +118,26 @@ TEST_CASE("rejected: non-numeric, NaN and infinite numbers", "[scenario_io][reje
       "s.yaml:3:56: agents[0].radius: number '1e999' is out of the range of a double");
 }
 
+TEST_CASE("rejected: quoted and tagged numbers, which are strings or of another type",
+          "[scenario_io][reject]") {
+  CHECK(
+      test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1, speed: \"5\"")) ==
+      "s.yaml:3:66: agents[0].speed: expected a number, got the string \"5\" (numbers are not quoted)");
+  CHECK(test::scenario_error(
+            one_agent("name: a, start: [10, 10], goal: [20, 20], radius: !meters 2, speed: 1")) ==
+        "s.yaml:3:56: agents[0].radius: expected a number, got '2' tagged '!meters' (numbers carry no tag)");
+  CHECK(test::scenario_error(one_agent("name: a, start: ['10', 10], goal: [20, 20], radius: 1, speed: 1")) ==
+        "s.yaml:3:23: agents[0].start[0]: expected a number, got the string \"10\" (numbers are not quoted)");
+  CHECK(test::scenario_error("map: {bounds: [[0, 0], [100, !!str 100]]}\nagents: [{name: a, start: [1, 1], "
+                             "goal: [2, 2], radius: 0.5, speed: 1}]\n") ==
+        "s.yaml:1:30: map.bounds[1][1]: expected a number, got '100' tagged 'tag:yaml.org,2002:str' (numbers "
+        "carry no tag)");
+  // a quoted name stays a name
+  CHECK(parse_scenario(one_agent("name: \"7\", start: [10, 10], goal: [20, 20], radius: 1, speed: 1"), "")
+            .agents[0]
+            .name == "7");
+}
+
 TEST_CASE("rejected: a point that is not two numbers", "[scenario_io][reject]") {
   CHECK(
       test::scenario_error(one_agent("name: a, start: [10, 10, 10], goal: [20, 20], radius: 1, speed: 1")) ==

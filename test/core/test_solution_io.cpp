@@ -285,6 +285,13 @@ TEST_CASE("rejected solutions: numbers, points, names, splines", "[solution_io][
         "p.yaml:5:3: schedule.a0: duplicate agent name 'a0' (first given at line 3)");
   CHECK(read_error("status: solved\nstatistics: {seed: -1}\n") ==
         "p.yaml:2:20: statistics.seed: expected a non-negative integer below 2^64, got '-1'");
+  CHECK(read_error(head + "    - {x: 1, y: \"2\", t: 0}\n") ==
+        "p.yaml:4:17: schedule.a0[0].y: expected a number, got the string \"2\" (numbers are not quoted)");
+  CHECK(read_error(head + "    - {x: 1, y: 2, t: !sec 0}\n") ==
+        "p.yaml:4:23: schedule.a0[0].t: expected a number, got '0' tagged '!sec' (numbers carry no tag)");
+  CHECK(read_error("status: solved\nstatistics: {seed: '3'}\n") ==
+        "p.yaml:2:20: statistics.seed: expected a non-negative integer below 2^64, got the string \"3\" "
+        "(numbers are not quoted)");
   CHECK(read_error("status: solved\nstatistics: {makespan: soon}\n") ==
         "p.yaml:2:24: statistics.makespan: expected a number, got 'soon'");
   CHECK(read_error("status: solved\nschedule: {a0: []}\nraw_paths: {b: [[1, 2]]}\n") ==

@@ -5,6 +5,7 @@
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/random.hpp"
+#include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/settings_io.hpp"
 
 using namespace cecbs;
@@ -136,6 +137,39 @@ TEST_CASE("planner settings: values of the wrong kind name the key and the value
         "s.yaml:10:3: planner.keep_tree: expected true or false, got 'maybe'");
   CHECK(error_of(with_planner({{"threads", "two"}})) ==
         "s.yaml:10:3: planner.threads: expected an integer, got 'two'");
+}
+
+TEST_CASE("planner settings: quoted and tagged numbers and booleans are refused", "[settings_io]") {
+  CHECK(error_of(with_planner({{"step", "\"5\""}})) ==
+        "s.yaml:10:3: planner.step: expected a number, got the string \"5\" (numbers and booleans are not "
+        "quoted)");
+  CHECK(error_of(with_planner({{"seed", "'7'"}})) ==
+        "s.yaml:10:3: planner.seed: expected a non-negative integer, got the string \"7\" (numbers and "
+        "booleans are not quoted)");
+  CHECK(error_of(with_planner({{"keep_tree", "\"true\""}})) ==
+        "s.yaml:10:3: planner.keep_tree: expected true or false, got the string \"true\" (numbers and "
+        "booleans are not quoted)");
+  CHECK(error_of(with_planner({{"s_schedule", "[0, \"1\"]"}})) ==
+        "s.yaml:10:3: planner.s_schedule: expected a number in the list, got the string \"1\" (numbers and "
+        "booleans are not quoted)");
+  CHECK(error_of(with_planner({{"unsafe_margin", "\"auto\""}})) == "(no error)");
+}
+
+TEST_CASE("planner settings: a tagged value in a scenario's planner block keeps its tag", "[settings_io]") {
+  const std::string text =
+      "map: {bounds: [[0, 0], [10, 10]]}\nagents: [{name: a, start: [1, 1], goal: [2, 2], radius: 0.5, "
+      "speed: 1}]\nplanner:\n  step: !meters 2\n  gamma: \"3\"\n";
+  const Scenario s = parse_scenario(text, "s.yaml");
+  CHECK(s.planner.at("step").yaml == "!<!meters> \"2\"");
+  CHECK(error_of(s) ==
+        "s.yaml:5:3: planner.gamma: expected a number, got the string \"3\" (numbers and booleans are not "
+        "quoted)");
+  Scenario only_step = s;
+  only_step.planner.erase("gamma");
+  CHECK(
+      error_of(only_step) ==
+      "s.yaml:4:3: planner.step: expected a number, got '2' tagged '!meters' (numbers and booleans carry no "
+      "tag)");
 }
 
 TEST_CASE("planner settings: values that do not validate are reported at the entry they concern",
