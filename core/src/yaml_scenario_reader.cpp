@@ -126,6 +126,20 @@ double agent_speed(const YamlContext& ctx, const MapView& agent, const std::opti
   ctx.fail(agent.node(), agent.field(), "missing key 'speed' (and no defaults.speed is given)");
 }
 
+// A disk looks the same at every angle, so a heading given to one would be
+// ignored: refuse it where it was written, or at the agent when it comes from defaults.
+void refuse_disk_heading(const YamlContext& ctx, const MapView& view, const yaml_io::BodySpec& inherited) {
+  static const std::string kWhy = " (a disk looks the same at every angle; only box and polygon bodies turn)";
+  for (const char* key : {"heading", "theta"})
+    if (const YAML::Node* node = view.find(key))
+      ctx.fail(*node, view.field(key), "a disk agent takes no " + std::string(key) + kWhy);
+  if (inherited.heading || inherited.theta)
+    ctx.fail(view.node(), view.field(),
+             std::string("a disk agent takes no heading, but defaults.") +
+                 (inherited.heading ? "heading" : "theta") + " applies to it" + kWhy +
+                 "; give the heading to the shaped agents instead");
+}
+
 // Body, heading and theta of one agent: its own keys, else the defaults'. A
 // fixed heading without theta anywhere is theta = 0 (body x along world x).
 void agent_body(const YamlContext& ctx, const MapView& view, const Defaults& defaults, Agent& agent,
@@ -137,6 +151,7 @@ void agent_body(const YamlContext& ctx, const MapView& view, const Defaults& def
     ctx.fail(view.node(), view.field(),
              "missing key 'radius' or 'shape' (and no defaults.radius or defaults.shape is given)");
   agent.body = own.body ? *own.body : *defaults.body.body;
+  if (agent.body.is_disk()) refuse_disk_heading(ctx, view, defaults.body);
   agent.heading = own.heading.value_or(defaults.body.heading.value_or(HeadingMode::Tangent));
   if (agent.heading == HeadingMode::Fixed)
     agent.theta = own.theta.value_or(defaults.body.theta.value_or(0.0));

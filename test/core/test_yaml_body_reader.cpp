@@ -53,6 +53,23 @@ TEST_CASE("heading and theta: fixed takes theta in degrees, default 0", "[scenar
   CHECK(d.agents[0].theta == Approx(-std::numbers::pi / 4));
 }
 
+TEST_CASE("rejected: a heading or theta on a disk agent, its own or from defaults",
+          "[scenario_io][shape][reject]") {
+  const std::string why = " (a disk looks the same at every angle; only box and polygon bodies turn)";
+  CHECK(test::scenario_error(one_agent("radius: 1, heading: fixed")) ==
+        "s.yaml:3:78: agents[0].heading: a disk agent takes no heading" + why);
+  CHECK(test::scenario_error(one_agent("shape: {type: disk, radius: 1}, heading: tangent")) ==
+        "s.yaml:3:99: agents[0].heading: a disk agent takes no heading" + why);
+  CHECK(test::scenario_error(one_agent(
+            "radius: 1", "defaults: {shape: {type: box, size: [4, 2]}, heading: fixed, theta: 10}\n")) ==
+        "s.yaml:4:5: agents[0]: a disk agent takes no heading, but defaults.heading applies to it" + why +
+            "; give the heading to the shaped agents instead");
+  CHECK(test::scenario_error("map: {bounds: [[0, 0], [100, 100]]}\ndefaults: {radius: 1, heading: tangent}\n"
+                             "agents:\n  - {name: a, start: [20, 20], goal: [80, 80], speed: 1}\n") ==
+        "s.yaml:4:5: agents[0]: a disk agent takes no heading, but defaults.heading applies to it" + why +
+            "; give the heading to the shaped agents instead");
+}
+
 TEST_CASE("rejected shapes name the field and the rule", "[scenario_io][shape][reject]") {
   CHECK(test::scenario_error(one_agent("radius: 2, shape: {type: disk, radius: 2}")) ==
         "s.yaml:3:76: agents[0].shape: give either 'radius' or 'shape', not both");

@@ -10,7 +10,7 @@ namespace cecbs {
 // How a non-disk body is oriented along its path. Tangent: the body x axis
 // follows the direction of motion (the trajectory's theta is that direction);
 // Fixed: the body never turns, every theta equals Agent::theta. Disks look the
-// same at every heading, so both are ignored for them.
+// same at every heading: the scenario reader refuses a heading given to one.
 enum class HeadingMode { Tangent, Fixed };
 
 // One robot: it moves at its `speed` (length units per time unit, > 0) from
