@@ -78,6 +78,10 @@ double gap(const Footprint& f, const Footprint& g) {
   return convex_distance(f.outline, g.outline);
 }
 
+bool bounds_usable(const Rect& b) {
+  return b.min.allFinite() && b.max.allFinite() && b.min.x() < b.max.x() && b.min.y() < b.max.y();
+}
+
 void check_map(const Map& map, std::vector<ScenarioProblem>& out) {
   const Rect& b = map.bounds;
   if (!b.min.allFinite() || !b.max.allFinite())
@@ -95,11 +99,14 @@ void check_map(const Map& map, std::vector<ScenarioProblem>& out) {
                      "min " + format_point(o.min) + " exceeds max " + format_point(o.max) +
                          " (an obstacle needs min <= max in x and y)",
                      -1, index});
+    else if (bounds_usable(b) && (o.max.x() < b.min.x() || o.min.x() > b.max.x() || o.max.y() < b.min.y() ||
+                                  o.min.y() > b.max.y()))
+      // Such an obstacle can never block anything: most likely a typo or a map in other units.
+      out.push_back({field,
+                     "obstacle " + format_rect(o) + " lies wholly outside the bounds " + format_rect(b) +
+                         " (it could never block an agent)",
+                     -1, index});
   }
-}
-
-bool bounds_usable(const Rect& b) {
-  return b.min.allFinite() && b.max.allFinite() && b.min.x() < b.max.x() && b.min.y() < b.max.y();
 }
 
 // One end (start or goal) of agent i against the bounds and the obstacles.

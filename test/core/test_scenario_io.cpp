@@ -180,6 +180,30 @@ TEST_CASE("rejected: obstacle min > max, bounds min >= max, bad dimensions", "[s
         "s.yaml:1:45: map.dimensions: give either 'bounds' or 'dimensions', not both");
 }
 
+// Bounds [[0,0],[100,100]]: an obstacle right of x = 100 blocks nothing (rejected);
+// one that only touches the side x = 0 from outside still meets a body touching it.
+TEST_CASE("rejected: an obstacle wholly outside the bounds", "[scenario_io][reject]") {
+  const std::string agents = "agents: [{name: a, start: [50, 50], goal: [60, 60], radius: 1, speed: 1}]\n";
+  const std::string map =
+      "map:\n  bounds: [[0, 0], [100, 100]]\n  obstacles:\n    - {min: [40, 0], max: [45, 5]}\n";
+  CHECK(
+      test::scenario_error(map + "    - {min: [101, 10], max: [120, 40]}\n" + agents) ==
+      "s.yaml:5:7: map.obstacles[1]: obstacle [[101, 10], [120, 40]] lies wholly outside the bounds [[0, 0], "
+      "[100, 100]] (it could never block an agent)");
+  CHECK(test::scenario_error(map + "    - {min: [10, -30], max: [20, -0.5]}\n" + agents) ==
+        "s.yaml:5:7: map.obstacles[1]: obstacle [[10, -30], [20, -0.5]] lies wholly outside the bounds [[0, "
+        "0], "
+        "[100, 100]] (it could never block an agent)");
+  CHECK(parse_scenario(map + "    - {min: [-10, 10], max: [0, 20]}\n" + agents, "").map.obstacles.size() ==
+        2);
+  Scenario built = parse_scenario(map + agents, "");
+  built.map.obstacles.push_back(Rect{Vec2(200, 200), Vec2(210, 210)});
+  const auto problems = find_scenario_problems(built);
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].field == "map.obstacles[1]");
+  CHECK(problems[0].obstacle == 1);
+}
+
 // Bounds [[0,0],[100,100]], r = 5:
 //   +-----------------+
 //   |                 |  (5, 50): touches the left side from inside -> fine

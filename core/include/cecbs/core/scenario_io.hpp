@@ -48,7 +48,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
 
 // Geometric and semantic checks of a scenario built in code (the loader runs the
 // same checks and reports the first problem at the place it was written).
-// Checked: bounds finite with min < max; obstacles finite with min <= max; at
+// Checked: bounds finite with min < max; obstacles finite with min <= max and
+// meeting the bounds (one wholly outside is an error); at
 // least one agent; names non-empty and unique; speed finite and > 0; start and
 // goal finite; each start and goal body inside the bounds (a centre closer than
 // r to a side is out; exactly r is in); clear of every obstacle (a disk touches
