@@ -9,6 +9,7 @@
 
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/collision/conflict_detector.hpp"
+#include "cecbs/core/errors.hpp"
 #include "heading_rules.hpp"
 #include "shaped_world.hpp"
 
@@ -299,6 +300,17 @@ class Checker {
 ValidationReport validate_plan(const Scenario& scenario, const Solution& solution, AtGoal at_goal,
                                const ValidationTolerances& tol) {
   return Checker(scenario, solution, at_goal, tol).run();
+}
+
+AtGoal solution_at_goal(const Solution& solution, const std::string& source) {
+  for (const auto& [key, value] : solution.settings) {
+    if (key != "at_goal") continue;
+    if (value == "park") return AtGoal::Park;
+    if (value == "vanish") return AtGoal::Vanish;
+    throw InputError(SourceMark{source, 0, 0}, "settings.at_goal",
+                     "unknown at_goal value '" + value + "' (expected park or vanish)");
+  }
+  return AtGoal::Park;
 }
 
 }  // namespace cecbs

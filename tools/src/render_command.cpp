@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution_io.hpp"
@@ -58,6 +59,8 @@ int run_render(RenderCommandOptions& opt) {
   try {
     scenario = load_scenario(opt.scenario);
     if (!opt.solution.empty()) solution = read_solution(opt.solution);
+    // An unknown at_goal is refused here, naming the file, rather than while drawing.
+    if (solution && !opt.render.at_goal) opt.render.at_goal = solution_at_goal(*solution, opt.solution);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

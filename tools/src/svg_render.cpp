@@ -323,9 +323,7 @@ std::string agent_colour(std::size_t k) {
 
 AtGoal resolve_at_goal(const Solution& solution, const RenderOptions& options) {
   if (options.at_goal) return *options.at_goal;
-  for (const auto& [key, value] : solution.settings)
-    if (key == "at_goal") return value == "vanish" ? AtGoal::Vanish : AtGoal::Park;
-  return AtGoal::Park;
+  return solution_at_goal(solution, "solution");
 }
 
 PixelFrame pixel_frame(const Scenario& scenario, const RenderOptions& options) {

@@ -7,6 +7,7 @@
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution_io.hpp"
+#include "cecbs/core/status.hpp"
 #include "cecbs/tools/commands.hpp"
 
 namespace cecbs::tools {
@@ -20,25 +21,37 @@ struct ValidateOptions {
 };
 
 AtGoal at_goal_mode(const ValidateOptions& opt, const Solution& sol) {
-  std::string mode = opt.at_goal;
-  if (mode.empty())
-    for (const auto& [key, value] : sol.settings)
-      if (key == "at_goal") mode = value;
-  return mode == "vanish" ? AtGoal::Vanish : AtGoal::Park;
+  if (opt.at_goal.empty()) return solution_at_goal(sol, opt.solution);
+  return opt.at_goal == "vanish" ? AtGoal::Vanish : AtGoal::Park;
 }
 
+// Exit 0 only for a solved plan without violations. A plan of another status
+// fails whatever its schedule: solved_on_grid is still checked (its violations
+// are the point of comparing it), the others carry no plan to check.
 int run_validate(const ValidateOptions& opt) {
   Scenario scenario;
   Solution solution;
+  AtGoal at_goal = AtGoal::Park;
   try {
     scenario = load_scenario(opt.scenario);
     solution = read_solution(opt.solution);
+    at_goal = at_goal_mode(opt, solution);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
   }
-  const ValidationReport report = validate_plan(scenario, solution, at_goal_mode(opt, solution));
+  const std::string not_solved =
+      "status '" + std::string(to_string(solution.status)) + "' is not a solved plan";
+  if (!has_plan(solution.status)) {
+    std::cout << "invalid: " << not_solved << " (nothing to check)\n";
+    return 1;
+  }
+  const ValidationReport report = validate_plan(scenario, solution, at_goal);
   for (const Violation& v : report.violations) std::cout << "violation: " << v.message << '\n';
+  if (solution.status != Status::Solved) {
+    std::cout << "invalid: " << not_solved << " (" << report.violations.size() << " violation(s))\n";
+    return 1;
+  }
   if (report.valid()) {
     if (!opt.quiet)
       std::cout << "valid: " << scenario.agents.size() << " agents, sum_of_costs " << solution.sum_of_costs

@@ -84,4 +84,10 @@ struct ValidationReport {
 ValidationReport validate_plan(const Scenario& scenario, const Solution& solution,
                                AtGoal at_goal = AtGoal::Park, const ValidationTolerances& tol = {});
 
+// The at_goal mode a solution's settings name: "park" or "vanish", Park when the
+// setting is absent. Any other value throws InputError at `source` (the
+// solution's file), field "settings.at_goal": guessing park for a typo would
+// validate the plan under rules its planner did not use.
+AtGoal solution_at_goal(const Solution& solution, const std::string& source);
+
 }  // namespace cecbs

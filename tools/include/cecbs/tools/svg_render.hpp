@@ -115,7 +115,8 @@ std::string svg_poses(const Body& body, const Trajectory& trajectory, const Pixe
 // only known from a plan).
 double drawn_heading(const Agent& agent, const AgentPlan* plan, bool at_goal);
 
-// options.at_goal if set, else the solution's `at_goal` setting, else Park.
+// options.at_goal if set, else the solution's `at_goal` setting, else Park; an
+// unknown setting throws InputError (solution_at_goal, plan_validator.hpp).
 AtGoal resolve_at_goal(const Solution& solution, const RenderOptions& options);
 
 // The <svg> element of render_svg. `standalone` adds the XML declaration and the

@@ -1,0 +1,79 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../support/cecbs_run.hpp"
+#include "../support/scratch_files.hpp"
+
+using cecbs::test::cecbs_run;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One disk driving from (1, 1) to (3, 1) at speed 1, alone on a 10 x 10 map.
+const std::string kScenario =
+    "map: {bounds: [[0, 0], [10, 10]]}\n"
+    "agents: [{name: a, start: [1, 1], goal: [3, 1], radius: 0.5, speed: 1}]\n";
+
+// A solution file with `status` and a plan that is valid for kScenario, plus `extra` lines.
+std::string plan(const std::string& status, const std::string& extra = "") {
+  return "status: " + status + "\nstatistics: {sum_of_costs: 2, makespan: 2}\n" + extra +
+         "schedule:\n  a:\n    - {x: 1, y: 1, t: 0}\n    - {x: 3, y: 1, t: 2}\n";
+}
+
+struct Files {
+  std::string scenario;
+  std::string solution;
+};
+
+Files write_files(const std::string& name, const std::string& solution_text) {
+  const fs::path dir = cecbs::test::scratch_dir("test_validate_command", name);
+  Files f{(dir / "s.yaml").string(), (dir / "p.yaml").string()};
+  std::ofstream(f.scenario) << kScenario;
+  std::ofstream(f.solution) << solution_text;
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("validate: a solved, valid plan passes", "[validate][cli]") {
+  const Files f = write_files("solved", plan("solved"));
+  const auto r = cecbs_run("validate " + f.scenario + " " + f.solution);
+  CHECK(r.status == 0);
+  CHECK(r.out == "valid: 1 agents, sum_of_costs 2, makespan 2\n");
+}
+
+TEST_CASE("validate: a plan whose status is not solved never passes", "[validate][cli]") {
+  for (const std::string status : {"timeout", "infeasible", "failed", "node_limit", "error"}) {
+    const Files f = write_files(status, plan(status));
+    const auto r = cecbs_run("validate " + f.scenario + " " + f.solution);
+    CHECK(r.status == 1);
+    CHECK(r.out == "invalid: status '" + status + "' is not a solved plan (nothing to check)\n");
+  }
+  // solved_on_grid is checked (its violations are worth seeing) but still fails
+  const Files f = write_files("grid", plan("solved_on_grid"));
+  const auto r = cecbs_run("validate " + f.scenario + " " + f.solution);
+  CHECK(r.status == 1);
+  CHECK(r.out == "invalid: status 'solved_on_grid' is not a solved plan (0 violation(s))\n");
+}
+
+TEST_CASE("validate and render: an unknown at_goal in the solution's settings is an error",
+          "[validate][cli]") {
+  const Files f = write_files("at_goal", plan("solved", "settings: {at_goal: stay}\n"));
+  auto r = cecbs_run("validate " + f.scenario + " " + f.solution);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: " + f.solution +
+                     ": settings.at_goal: unknown at_goal value 'stay' (expected park or vanish)\n");
+  // --at-goal decides instead of the setting
+  CHECK(cecbs_run("validate " + f.scenario + " " + f.solution + " --at-goal park").status == 0);
+  const std::string svg = (fs::path(f.solution).parent_path() / "p.svg").string();
+  r = cecbs_run("render " + f.scenario + " " + f.solution + " -q -o " + svg);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: " + f.solution +
+                     ": settings.at_goal: unknown at_goal value 'stay' (expected park or vanish)\n");
+  CHECK_FALSE(fs::exists(svg));
+  const Files vanish = write_files("vanish", plan("solved", "settings: {at_goal: vanish}\n"));
+  CHECK(cecbs_run("validate " + vanish.scenario + " " + vanish.solution).status == 0);
+}
