@@ -140,7 +140,8 @@ void check_endpoint(const Scenario& s, std::size_t i, const Vec2& p, const char*
 void check_agent(const Scenario& s, std::size_t i, std::vector<ScenarioProblem>& out) {
   const Agent& a = s.agents[i];
   const int agent = static_cast<int>(i);
-  if (a.name.empty()) out.push_back({agent_field(i, "name"), "agent name is empty", agent});
+  if (const auto problem = agent_name_problem(a.name))
+    out.push_back({agent_field(i, "name"), *problem, agent});
   if (!(a.speed > 0.0) || !std::isfinite(a.speed))
     out.push_back({agent_field(i, "speed"),
                    "speed must be finite and > 0 (got " + format_number(a.speed) + ")", agent});

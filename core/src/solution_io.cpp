@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cecbs/core/agent.hpp"
 #include "cecbs/core/atomic_write.hpp"
 #include "cecbs/core/solution_io.hpp"
 #include "solution_format_internal.hpp"
@@ -60,6 +61,9 @@ void check_names(const std::vector<Named>& items, NameOf name_of, const char* wh
 void check_writable(const Solution& s) {
   check_names(
       s.agents, [](const AgentPlan& a) -> const std::string& { return a.name; }, "agent");
+  for (std::size_t j = 0; j < s.agents.size(); ++j)
+    if (const auto problem = agent_name_problem(s.agents[j].name))
+      reject("agent " + std::to_string(j) + ": " + *problem);
   check_names(
       s.counters, [](const auto& c) -> const std::string& { return c.first; }, "counter");
   check_names(

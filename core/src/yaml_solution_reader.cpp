@@ -4,6 +4,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "cecbs/core/agent.hpp"
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/solution_io.hpp"
 #include "cecbs/core/suggest.hpp"
@@ -106,7 +107,7 @@ void read_schedule(const YamlContext& ctx, const MapView& top, Solution& out) {
   if (!node) return;
   const MapView schedule(ctx, *node, "schedule", nullptr, true, "agent name");
   for (const MapView::Entry& e : schedule.entries()) {
-    if (e.key.empty()) ctx.fail(e.key_node, "schedule", "agent name is empty");
+    if (const auto problem = agent_name_problem(e.key)) ctx.fail(e.key_node, "schedule", *problem);
     AgentPlan plan;
     plan.name = e.key;
     read_schedule_entry(ctx, e.value, schedule.field(e.key), plan);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "cecbs/core/agent.hpp"
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario_io.hpp"
@@ -223,6 +224,16 @@ TEST_CASE("rejected: a start or goal whose body leaves the bounds", "[scenario_i
 //          +-----+
 //       o  |     |
 //          +-----+
+TEST_CASE("rejected: an agent name too long or with a control character", "[scenario_io][reject]") {
+  const std::string fields = ", start: [10, 10], goal: [20, 20], radius: 1, speed: 1";
+  CHECK_NOTHROW(parse_scenario(one_agent("name: " + std::string(kMaxAgentNameBytes, 'n') + fields), ""));
+  CHECK(test::scenario_error(one_agent("name: " + std::string(1025, 'n') + fields)) ==
+        "s.yaml:3:12: agents[0].name: agent name is 1025 bytes long (at most 256)");
+  CHECK(test::scenario_error(one_agent("name: \"a\\nb\"" + fields)) ==
+        "s.yaml:3:12: agents[0].name: agent name holds the control character 0x0a (a name is one line of "
+        "text)");
+}
+
 TEST_CASE("rejected: a start or goal that touches or overlaps an obstacle", "[scenario_io][reject]") {
   const std::string map =
       "map:\n  bounds: [[0, 0], [100, 100]]\n  obstacles: [{min: [40, 40], max: [60, 60]}]\n";

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "cecbs/core/agent.hpp"
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/solution_io.hpp"
@@ -241,6 +242,14 @@ TEST_CASE("solution_to_yaml refuses what the reader would reject or misread", "[
   CHECK_THROWS_WITH(solution_to_yaml(s), "solution_to_yaml: repeated agent 'a'");
   s.agents[1].name = "";
   CHECK_THROWS_WITH(solution_to_yaml(s), "solution_to_yaml: agent 1 has an empty name");
+  s.agents[1].name = std::string(kMaxAgentNameBytes + 1, 'b');
+  CHECK_THROWS_WITH(solution_to_yaml(s),
+                    "solution_to_yaml: agent 1: agent name is 257 bytes long (at most 256)");
+  s.agents[1].name = "b\nc";
+  CHECK_THROWS_WITH(
+      solution_to_yaml(s),
+      "solution_to_yaml: agent 1: agent name holds the control character 0x0a (a name is one line "
+      "of text)");
   s.agents.pop_back();
   s.counters = {{"seed", 3.0}};
   CHECK_THROWS_WITH(solution_to_yaml(s),
@@ -250,6 +259,18 @@ TEST_CASE("solution_to_yaml refuses what the reader would reject or misread", "[
   CHECK_THROWS_WITH(
       solution_to_yaml(s),
       "solution_to_yaml: spline of agent 'a': expected control points + degree + 1 = 8 knots (got 6)");
+}
+
+TEST_CASE("the longest agent name in its longest quoted form is written and read back", "[solution_io]") {
+  Solution s;
+  s.status = Status::Solved;
+  s.agents.resize(2);
+  s.agents[0].name = std::string(kMaxAgentNameBytes, '"');  // each byte written as \"
+  s.agents[1].name = std::string(kMaxAgentNameBytes / 2, '\\') + std::string(kMaxAgentNameBytes / 2, 'x');
+  const Solution back = parse_solution(solution_to_yaml(s), "p.yaml");
+  REQUIRE(back.agents.size() == 2);
+  CHECK(back.agents[0].name == s.agents[0].name);
+  CHECK(back.agents[1].name == s.agents[1].name);
 }
 
 TEST_CASE("rejected solutions: file, syntax, status, unknown keys", "[solution_io][reject]") {
@@ -281,6 +302,10 @@ TEST_CASE("rejected solutions: numbers, points, names, splines", "[solution_io][
         "p.yaml:5:7: schedule.a0[1]: missing key 't'");
   CHECK(read_error(head + "    - [1, 2, 0]\n") ==
         "p.yaml:4:7: schedule.a0[0]: expected a map, got a list of 3 items");
+  CHECK(read_error("status: solved\nschedule:\n  " + std::string(300, 'n') + ": []\n") ==
+        "p.yaml:3:3: schedule: agent name is 300 bytes long (at most 256)");
+  CHECK(read_error("status: solved\nschedule:\n  \"a\\tb\": []\n") ==
+        "p.yaml:3:3: schedule: agent name holds the control character 0x09 (a name is one line of text)");
   CHECK(read_error(head + "    - {x: 1, y: 2, t: 0}\n  a0: []\n") ==
         "p.yaml:5:3: schedule.a0: duplicate agent name 'a0' (first given at line 3)");
   CHECK(read_error("status: solved\nstatistics: {seed: -1}\n") ==

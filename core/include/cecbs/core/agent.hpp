@@ -1,6 +1,9 @@
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "cecbs/core/body.hpp"
 #include "cecbs/core/geometry.hpp"
@@ -30,5 +33,16 @@ struct Agent {
   // Whether the orientation matters: only for non-disk bodies.
   bool has_heading() const { return !body.is_disk(); }
 };
+
+// The longest agent name, in bytes. Names are keys of a solution file; with at
+// most 256 bytes and no control characters a name's quoted form has at most
+// 514 characters, within the 1024 that YAML (and yaml-cpp) allow a key.
+inline constexpr std::size_t kMaxAgentNameBytes = 256;
+
+// Why `name` cannot name an agent, or nullopt: it is empty, longer than
+// kMaxAgentNameBytes or holds a control character (U+0000-U+001F, U+007F: a
+// name is one line of text). The scenario and solution readers and the
+// solution writer apply this one rule, so every name written reads back.
+std::optional<std::string> agent_name_problem(std::string_view name);
 
 }  // namespace cecbs

@@ -10,7 +10,7 @@
 //     - {name: a0, start: [20, 20], goal: [500, 500], radius: 5, speed: 1}
 //   planner: {seed: 1}                 # optional; kept raw, never validated here
 //
-// Every agent needs a `name` (a non-empty scalar, unique), a `start` and a
+// Every agent needs a `name` (a scalar, unique, agent_name_problem's rule), a `start` and a
 // `goal`; the body and `speed` may come from `defaults`. The body is `radius: R`
 // (Body::disk(R)) or `shape: {type: disk, radius: R}` | `{type: box, size: [l, w]}`
 // | `{type: polygon, vertices: [[x, y], ...]}` (Body::disk / box / polygon);
@@ -50,7 +50,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
 // same checks and reports the first problem at the place it was written).
 // Checked: bounds finite with min < max; obstacles finite with min <= max and
 // meeting the bounds (one wholly outside is an error); at
-// least one agent; names non-empty and unique; speed finite and > 0; start and
+// least one agent; names unique and valid (agent_name_problem, agent.hpp); speed finite and > 0; start and
 // goal finite; each start and goal body inside the bounds (a centre closer than
 // r to a side is out; exactly r is in); clear of every obstacle (a disk touches
 // a closed rectangle when distance(centre, rect) <= r, and touching counts); no
