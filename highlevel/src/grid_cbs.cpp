@@ -35,14 +35,14 @@ namespace {
 // The grids of one solve: the bodies-ignored grid, and with `inflate` one grid
 // per distinct radius; per_agent[k] is agent k's.
 struct Grids {
-  std::unique_ptr<GridMap> base;
-  std::vector<std::pair<double, std::unique_ptr<GridMap>>> inflated;
-  std::vector<const GridMap*> per_agent;
+  std::unique_ptr<GridCbsMap> base;
+  std::vector<std::pair<double, std::unique_ptr<GridCbsMap>>> inflated;
+  std::vector<const GridCbsMap*> per_agent;
 };
 
 Grids build_grids(const Scenario& scenario, const GridCbsSettings& settings) {
   Grids g;
-  g.base = std::make_unique<GridMap>(GridMap::build(scenario.map, settings.cell, 0.0));
+  g.base = std::make_unique<GridCbsMap>(GridCbsMap::build(scenario.map, settings.cell, 0.0));
   for (const Agent& a : scenario.agents) {
     if (!settings.inflate) {
       g.per_agent.push_back(g.base.get());
@@ -51,7 +51,8 @@ Grids build_grids(const Scenario& scenario, const GridCbsSettings& settings) {
     const double r = a.radius();
     auto it = std::find_if(g.inflated.begin(), g.inflated.end(), [r](const auto& e) { return e.first == r; });
     if (it == g.inflated.end()) {
-      g.inflated.emplace_back(r, std::make_unique<GridMap>(GridMap::build(scenario.map, settings.cell, r)));
+      g.inflated.emplace_back(
+          r, std::make_unique<GridCbsMap>(GridCbsMap::build(scenario.map, settings.cell, r)));
       it = std::prev(g.inflated.end());
     }
     g.per_agent.push_back(it->second.get());
@@ -65,7 +66,7 @@ std::string point_text(const Vec2& p) {
   return s.str();
 }
 
-std::string cell_text(const GridMap& map, int idx) {
+std::string cell_text(const GridCbsMap& map, int idx) {
   std::ostringstream s;  // a stream, not operator+ chains: GCC 12 -O3 warns falsely (-Wrestrict) on those
   s << '(' << map.col(idx) << ", " << map.row(idx) << ')';
   return s.str();
@@ -74,7 +75,7 @@ std::string cell_text(const GridMap& map, int idx) {
 // Maps one endpoint to its cell; "" when usable, else why not.
 std::string endpoint_cell(const Scenario& scenario, const Grids& grids, std::size_t k, bool goal, int& cell) {
   const Agent& a = scenario.agents[k];
-  const GridMap& map = *grids.per_agent[k];
+  const GridCbsMap& map = *grids.per_agent[k];
   const Vec2& p = goal ? a.goal : a.start;
   const std::string head = "agent '" + a.name + "': " + (goal ? "goal " : "start ") + point_text(p);
   std::ostringstream msg;
@@ -140,7 +141,7 @@ std::string map_agents(const Scenario& scenario, const Grids& grids, GridCbsProb
 }
 
 // Exact start, the cell centres, exact goal at the agent's speed; a wait is a pause of cell / speed.
-Trajectory to_trajectory(const GridMap& map, const GridPath& path, const Agent& agent) {
+Trajectory to_trajectory(const GridCbsMap& map, const GridPath& path, const Agent& agent) {
   std::vector<TimedPoint> points{{agent.start, 0.0}};
   double t = 0.0;
   auto go = [&](const Vec2& p) {
@@ -170,7 +171,8 @@ std::string number_text(double v) {
   return std::string(buf.data(), end);
 }
 
-void fill_counters(Solution& s, const HighLevelStats& st, const GridAstarStats& astar, const GridMap& base) {
+void fill_counters(Solution& s, const HighLevelStats& st, const GridAstarStats& astar,
+                   const GridCbsMap& base) {
   auto count = [](std::uint64_t v) { return static_cast<double>(v); };
   s.counters = {{"high_level_expanded", count(st.expanded)},
                 {"high_level_generated", count(st.generated)},

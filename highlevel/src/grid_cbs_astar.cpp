@@ -18,7 +18,7 @@ namespace {
 // The constraints of one agent as hash sets, and the steps that bound them.
 class ConstraintTable {
  public:
-  ConstraintTable(const GridMap& map, int goal, std::span<const GridConstraint> constraints)
+  ConstraintTable(const GridCbsMap& map, int goal, std::span<const GridConstraint> constraints)
       : cells_(static_cast<std::uint64_t>(map.cells())) {
     for (const GridConstraint& c : constraints) {
       if (c.cell < 0 || c.cell >= map.cells() || c.t < 0) continue;
@@ -46,10 +46,10 @@ class ConstraintTable {
   int merge_step() const { return last_step_ + 1; }
 
  private:
-  static int direction(const GridMap& map, int from, int to) {
-    for (int d = 0; d < GridMap::kDirections; ++d) {
-      const int c = map.col(from) + GridMap::kDx[d];
-      const int r = map.row(from) + GridMap::kDy[d];
+  static int direction(const GridCbsMap& map, int from, int to) {
+    for (int d = 0; d < GridCbsMap::kDirections; ++d) {
+      const int c = map.col(from) + GridCbsMap::kDx[d];
+      const int r = map.row(from) + GridCbsMap::kDy[d];
       if (map.in_grid(c, r) && map.index(c, r) == to) return d;
     }
     return -1;  // not a move of the grid: it can never be taken, nothing to forbid
@@ -58,7 +58,7 @@ class ConstraintTable {
     return static_cast<std::uint64_t>(t) * cells_ + static_cast<std::uint64_t>(cell);
   }
   std::uint64_t edge_key(int cell, int dir, int t) const {
-    return vertex_key(cell, t) * GridMap::kDirections + static_cast<std::uint64_t>(dir);
+    return vertex_key(cell, t) * GridCbsMap::kDirections + static_cast<std::uint64_t>(dir);
   }
 
   std::uint64_t cells_;
@@ -69,11 +69,11 @@ class ConstraintTable {
 };
 
 // The direction of the step from cell a to its neighbour b, or -1.
-int step_direction(const GridMap& map, int a, int b) {
+int step_direction(const GridCbsMap& map, int a, int b) {
   const int dc = map.col(b) - map.col(a);
   const int dr = map.row(b) - map.row(a);
-  for (int d = 0; d < GridMap::kDirections; ++d)
-    if (GridMap::kDx[d] == dc && GridMap::kDy[d] == dr) return d;
+  for (int d = 0; d < GridCbsMap::kDirections; ++d)
+    if (GridCbsMap::kDx[d] == dc && GridCbsMap::kDy[d] == dr) return d;
   return -1;
 }
 
@@ -82,7 +82,7 @@ int step_direction(const GridMap& map, int a, int b) {
 // with fewer conflicts (vertex, edge, crossing, as in grid_cbs_conflicts.cpp) with them.
 class AvoidanceTable {
  public:
-  AvoidanceTable(const GridMap& map, std::span<const GridPath* const> paths)
+  AvoidanceTable(const GridCbsMap& map, std::span<const GridPath* const> paths)
       : map_(map), cells_(static_cast<std::uint64_t>(map.cells())) {
     for (const GridPath* p : paths) {
       if (!p || p->empty()) continue;
@@ -108,10 +108,10 @@ class AvoidanceTable {
     if (next == cell) return n;
     const int d = step_direction(map_, cell, next);
     n += moves_.count(key(next, t) * 8 + static_cast<std::uint64_t>((d + 4) % 8));  // a swap
-    if (GridMap::diagonal(d)) {
+    if (GridCbsMap::diagonal(d)) {
       // The other diagonal of the block, either way: side cells a = cell + dx, b = cell + dy.
-      const int a = map_.index(map_.col(cell) + GridMap::kDx[d], map_.row(cell));
-      const int b = map_.index(map_.col(cell), map_.row(cell) + GridMap::kDy[d]);
+      const int a = map_.index(map_.col(cell) + GridCbsMap::kDx[d], map_.row(cell));
+      const int b = map_.index(map_.col(cell), map_.row(cell) + GridCbsMap::kDy[d]);
       n += moves_.count(key(a, t) * 8 + static_cast<std::uint64_t>(step_direction(map_, a, b)));
       n += moves_.count(key(b, t) * 8 + static_cast<std::uint64_t>(step_direction(map_, b, a)));
     }
@@ -123,7 +123,7 @@ class AvoidanceTable {
     return static_cast<std::uint64_t>(t) * cells_ + static_cast<std::uint64_t>(cell);
   }
 
-  const GridMap& map_;
+  const GridCbsMap& map_;
   std::uint64_t cells_;
   std::unordered_map<std::uint64_t, int> vertex_;     // (cell, step) -> agents there, before their last step
   std::unordered_set<std::uint64_t> moves_;           // (cell, step, direction) of every move
@@ -212,7 +212,7 @@ namespace {
 class SpaceTimeAstar {
  public:
   using Buffers = GridPathPlanner::Buffers;
-  SpaceTimeAstar(const GridMap& map, int goal, const ConstraintTable& table, const AvoidanceTable& avoid,
+  SpaceTimeAstar(const GridCbsMap& map, int goal, const ConstraintTable& table, const AvoidanceTable& avoid,
                  Buffers& buf, GridAstarStats& stats)
       : map_(map), goal_(goal), table_(table), avoid_(avoid), buf_(buf), stats_(stats) {
     buf_.reset(map.cells());
@@ -270,11 +270,12 @@ class SpaceTimeAstar {
     };
     if (!table_.vertex_forbidden(node.cell, t1))
       push(node.cell, t1, id, node.g + GridCost{1, 0}, conflicts(node.cell));  // wait
-    for (int d = 0; d < GridMap::kDirections; ++d) {
+    for (int d = 0; d < GridCbsMap::kDirections; ++d) {
       if (!map_.can_move(node.cell, d)) continue;
       const int next = map_.neighbour(node.cell, d);
       if (table_.vertex_forbidden(next, t1) || table_.edge_forbidden(node.cell, d, node.t)) continue;
-      push(next, t1, id, node.g + (GridMap::diagonal(d) ? GridCost{0, 1} : GridCost{1, 0}), conflicts(next));
+      push(next, t1, id, node.g + (GridCbsMap::diagonal(d) ? GridCost{0, 1} : GridCost{1, 0}),
+           conflicts(next));
     }
   }
 
@@ -288,7 +289,7 @@ class SpaceTimeAstar {
     return result;
   }
 
-  const GridMap& map_;
+  const GridCbsMap& map_;
   int goal_;
   const ConstraintTable& table_;
   const AvoidanceTable& avoid_;
@@ -298,7 +299,7 @@ class SpaceTimeAstar {
 
 }  // namespace
 
-GridPathPlanner::GridPathPlanner(const GridMap& map) : map_(&map), buffers_(std::make_unique<Buffers>()) {}
+GridPathPlanner::GridPathPlanner(const GridCbsMap& map) : map_(&map), buffers_(std::make_unique<Buffers>()) {}
 GridPathPlanner::~GridPathPlanner() = default;
 GridPathPlanner::GridPathPlanner(GridPathPlanner&&) noexcept = default;
 GridPathPlanner& GridPathPlanner::operator=(GridPathPlanner&&) noexcept = default;
@@ -306,7 +307,7 @@ GridPathPlanner& GridPathPlanner::operator=(GridPathPlanner&&) noexcept = defaul
 GridAstarResult GridPathPlanner::plan(int start, int goal, std::span<const GridConstraint> constraints,
                                       std::span<const GridPath* const> avoid,
                                       const TerminationCondition& stop, GridAstarStats& stats) {
-  const GridMap& map = *map_;
+  const GridCbsMap& map = *map_;
   if (start < 0 || start >= map.cells() || goal < 0 || goal >= map.cells())
     throw std::invalid_argument("plan_grid_path: start or goal cell outside the grid");
   const auto t0 = std::chrono::steady_clock::now();
@@ -319,7 +320,7 @@ GridAstarResult GridPathPlanner::plan(int start, int goal, std::span<const GridC
   return result;
 }
 
-GridAstarResult plan_grid_path(const GridMap& map, int start, int goal,
+GridAstarResult plan_grid_path(const GridCbsMap& map, int start, int goal,
                                std::span<const GridConstraint> constraints, const TerminationCondition& stop,
                                GridAstarStats& stats, std::span<const GridPath* const> avoid) {
   GridPathPlanner planner(map);

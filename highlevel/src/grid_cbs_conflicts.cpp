@@ -18,7 +18,7 @@ namespace {
 
 // The conflict of the move pa -> pa2 against qb -> qb2 in one step, if any
 // (vertex conflicts at either end are found as vertex conflicts, not here).
-std::optional<GridConflict::Kind> move_conflict(const GridMap& map, int pa, int pa2, int qb, int qb2) {
+std::optional<GridConflict::Kind> move_conflict(const GridCbsMap& map, int pa, int pa2, int qb, int qb2) {
   if (pa == pa2 || qb == qb2 || pa == qb) return std::nullopt;
   if (pa == qb2 && pa2 == qb) return GridConflict::Kind::Edge;
   // Doubled midpoints agree, both moves diagonal (a straight and a diagonal move
@@ -35,7 +35,7 @@ int horizon(const GridPath& pa, const GridPath& pb) {
 
 }  // namespace
 
-std::optional<GridConflict> first_grid_conflict(const GridMap& map, const GridPath& pa, const GridPath& pb,
+std::optional<GridConflict> first_grid_conflict(const GridCbsMap& map, const GridPath& pa, const GridPath& pb,
                                                 int a, int b) {
   // After both paths end the agents stand still, so the last step of the longer one is the last to check.
   const int end = horizon(pa, pb);
@@ -51,7 +51,8 @@ std::optional<GridConflict> first_grid_conflict(const GridMap& map, const GridPa
   return std::nullopt;
 }
 
-std::optional<GridConflict> first_grid_conflict(const GridMap& map, std::span<const GridPath* const> paths) {
+std::optional<GridConflict> first_grid_conflict(const GridCbsMap& map,
+                                                std::span<const GridPath* const> paths) {
   std::optional<GridConflict> best;
   // Order of events: a vertex conflict at t (2t) before a move conflict between t and t + 1 (2t + 1).
   auto order = [](const GridConflict& c) { return 2 * c.t + (c.kind == GridConflict::Kind::Vertex ? 0 : 1); };
@@ -64,7 +65,7 @@ std::optional<GridConflict> first_grid_conflict(const GridMap& map, std::span<co
   return best;
 }
 
-int count_grid_conflicts(const GridMap& map, const GridPath& pa, const GridPath& pb) {
+int count_grid_conflicts(const GridCbsMap& map, const GridPath& pa, const GridPath& pb) {
   int count = 0;
   const int end = horizon(pa, pb);
   for (int t = 0; t < end; ++t) {

@@ -61,11 +61,11 @@ std::pair<int, int> candidate_range(double a, double b, double margin, double or
 
 }  // namespace
 
-std::pair<double, double> GridMap::dimensions(const Map& map, double cell) {
+std::pair<double, double> GridCbsMap::dimensions(const Map& map, double cell) {
   return {fitting_cells(map.bounds.width(), cell), fitting_cells(map.bounds.height(), cell)};
 }
 
-GridMap GridMap::build(const Map& map, double cell, double clearance) {
+GridCbsMap GridCbsMap::build(const Map& map, double cell, double clearance) {
   if (!std::isfinite(cell) || cell <= 0.0) {
     std::ostringstream msg;
     msg << "grid: cell must be finite and > 0 (got " << cell << ")";
@@ -87,7 +87,7 @@ GridMap GridMap::build(const Map& map, double cell, double clearance) {
       msg << ", more than " << kMaxCells << "; use a larger cell";
     throw std::invalid_argument(msg.str());
   }
-  GridMap g;
+  GridCbsMap g;
   g.cols_ = static_cast<int>(cols);
   g.rows_ = static_cast<int>(rows);
   g.cell_ = cell;
@@ -102,11 +102,11 @@ GridMap GridMap::build(const Map& map, double cell, double clearance) {
   return g;
 }
 
-Vec2 GridMap::centre(int idx) const {
+Vec2 GridCbsMap::centre(int idx) const {
   return {origin_.x() + (col(idx) + 0.5) * cell_, origin_.y() + (row(idx) + 0.5) * cell_};
 }
 
-std::optional<int> GridMap::cell_of(const Vec2& p) const {
+std::optional<int> GridCbsMap::cell_of(const Vec2& p) const {
   auto axis = [this](double v, double origin, int n) -> std::optional<int> {
     const double u = (v - origin) / cell_;
     if (!(u >= 0.0) || u > n) return std::nullopt;
@@ -118,11 +118,11 @@ std::optional<int> GridMap::cell_of(const Vec2& p) const {
   return index(*c, *r);
 }
 
-int GridMap::blocked_cells() const {
+int GridCbsMap::blocked_cells() const {
   return static_cast<int>(std::count(free_.begin(), free_.end(), std::uint8_t{0}));
 }
 
-void GridMap::block_obstacle_cells(const Map& map) {
+void GridCbsMap::block_obstacle_cells(const Map& map) {
   // The closed rectangle [a, b] meets the open interval (lo, hi) iff a < hi and b > lo.
   for (const Rect& o : map.obstacles) {
     const auto [c0, c1] = candidate_range(o.min.x(), o.max.x(), 0.0, origin_.x(), cell_, cols_);
@@ -138,7 +138,7 @@ void GridMap::block_obstacle_cells(const Map& map) {
   }
 }
 
-void GridMap::block_inflated_cells(const Map& map) {
+void GridCbsMap::block_inflated_cells(const Map& map) {
   const double r_body = clearance_;
   const Rect& b = map.bounds;
   for (int idx = 0; idx < cells(); ++idx) {
@@ -157,7 +157,7 @@ void GridMap::block_inflated_cells(const Map& map) {
   }
 }
 
-void GridMap::allow_moves() {
+void GridCbsMap::allow_moves() {
   for (int r = 0; r < rows_; ++r) {
     for (int c = 0; c < cols_; ++c) {
       const int idx = index(c, r);
@@ -176,7 +176,7 @@ void GridMap::allow_moves() {
   }
 }
 
-void GridMap::forbid_touching_moves(const Map& map) {
+void GridCbsMap::forbid_touching_moves(const Map& map) {
   // A move whose segment comes within the clearance of an obstacle has both end
   // centres within clearance + sqrt(2) cell of it, so these ranges hold them all.
   const double reach = clearance_ + 1.5 * cell_;
@@ -197,7 +197,7 @@ void GridMap::forbid_touching_moves(const Map& map) {
   }
 }
 
-bool grid_reachable(const GridMap& map, int from, int to) {
+bool grid_reachable(const GridCbsMap& map, int from, int to) {
   if (!map.free(from) || !map.free(to)) return false;
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(map.cells()), 0);
   std::deque<int> queue{from};
@@ -206,7 +206,7 @@ bool grid_reachable(const GridMap& map, int from, int to) {
     const int idx = queue.front();
     queue.pop_front();
     if (idx == to) return true;
-    for (int d = 0; d < GridMap::kDirections; ++d) {
+    for (int d = 0; d < GridCbsMap::kDirections; ++d) {
       if (!map.can_move(idx, d)) continue;
       const int next = map.neighbour(idx, d);
       if (seen[static_cast<std::size_t>(next)]) continue;
@@ -217,7 +217,7 @@ bool grid_reachable(const GridMap& map, int from, int to) {
   return false;
 }
 
-GridCost grid_path_cost(const GridMap& map, const GridPath& path) {
+GridCost grid_path_cost(const GridCbsMap& map, const GridPath& path) {
   GridCost cost;
   for (std::size_t k = 1; k < path.size(); ++k) {
     const int dc = std::abs(map.col(path[k]) - map.col(path[k - 1]));

@@ -46,7 +46,7 @@ class GridCbsTree {
               GridAstarStats& astar)
       : problem_(problem), stop_(stop), stats_(stats), astar_(astar) {
     // One A* (and its buffers) per distinct grid: with inflate, agents of one radius share theirs.
-    for (const GridMap* m : problem.maps) {
+    for (const GridCbsMap* m : problem.maps) {
       std::size_t k = 0;
       while (k < planners_.size() && &planners_[k].map() != m) ++k;
       if (k == planners_.size()) planners_.emplace_back(*m);
@@ -223,7 +223,7 @@ GridCbsOutcome grid_cbs_search(const GridCbsProblem& problem, std::uint64_t node
   const std::size_t n = problem.maps.size();
   if (n == 0 || problem.starts.size() != n || problem.goals.size() != n)
     throw std::invalid_argument("grid_cbs_search: maps, starts and goals must be non-empty and of one size");
-  for (const GridMap* m : problem.maps)
+  for (const GridCbsMap* m : problem.maps)
     if (!m || m->cols() != problem.maps[0]->cols() || m->rows() != problem.maps[0]->rows())
       throw std::invalid_argument("grid_cbs_search: every agent's grid must have the same size");
   GridCbsTree tree(problem, stop, stats, astar);

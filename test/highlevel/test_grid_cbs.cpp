@@ -274,7 +274,7 @@ TEST_CASE("solve_grid_cbs: random scenes, validated - deterministic", "[grid_cbs
   gen.radius_min = 0.2;
   gen.radius_max = 0.35;
   const auto reachable = [](const Map& m, const Agent& a) {
-    const GridMap g = GridMap::build(m, 1.0, a.radius());
+    const GridCbsMap g = GridCbsMap::build(m, 1.0, a.radius());
     const auto s = g.cell_of(a.start), e = g.cell_of(a.goal);
     return s && e && grid_reachable(g, *s, *e);
   };

@@ -21,13 +21,13 @@ Map room(double w, double h, std::vector<Rect> obstacles = {}) {
   return m;
 }
 
-GridAstarResult plan(const GridMap& g, int start, int goal, const std::vector<GridConstraint>& cons = {}) {
+GridAstarResult plan(const GridCbsMap& g, int start, int goal, const std::vector<GridConstraint>& cons = {}) {
   GridAstarStats stats;
   return plan_grid_path(g, start, goal, cons, TerminationCondition(), stats);
 }
 
 // Independent shortest distances (Dijkstra on doubles over the allowed moves, no waits).
-std::vector<double> dijkstra(const GridMap& g, int from) {
+std::vector<double> dijkstra(const GridCbsMap& g, int from) {
   std::vector<double> dist(static_cast<std::size_t>(g.cells()), 1e300);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
@@ -37,10 +37,10 @@ std::vector<double> dijkstra(const GridMap& g, int from) {
     const auto [d, c] = q.top();
     q.pop();
     if (d > dist[static_cast<std::size_t>(c)]) continue;
-    for (int k = 0; k < GridMap::kDirections; ++k) {
+    for (int k = 0; k < GridCbsMap::kDirections; ++k) {
       if (!g.can_move(c, k)) continue;
       const int n = g.neighbour(c, k);
-      const double nd = d + (GridMap::diagonal(k) ? std::numbers::sqrt2 : 1.0) * g.cell();
+      const double nd = d + (GridCbsMap::diagonal(k) ? std::numbers::sqrt2 : 1.0) * g.cell();
       if (nd < dist[static_cast<std::size_t>(n)]) {
         dist[static_cast<std::size_t>(n)] = nd;
         q.push({nd, n});
@@ -51,14 +51,14 @@ std::vector<double> dijkstra(const GridMap& g, int from) {
 }
 
 // Path well formed: starts and ends where asked, every step a wait or an allowed move.
-void check_path(const GridMap& g, const GridPath& p, int start, int goal) {
+void check_path(const GridCbsMap& g, const GridPath& p, int start, int goal) {
   REQUIRE(!p.empty());
   CHECK(p.front() == start);
   CHECK(p.back() == goal);
   for (std::size_t t = 1; t < p.size(); ++t) {
     if (p[t] == p[t - 1]) continue;
     bool allowed = false;
-    for (int k = 0; k < GridMap::kDirections; ++k)
+    for (int k = 0; k < GridCbsMap::kDirections; ++k)
       allowed |= g.can_move(p[t - 1], k) && g.neighbour(p[t - 1], k) == p[t];
     CHECK(allowed);
   }
@@ -67,7 +67,7 @@ void check_path(const GridMap& g, const GridPath& p, int start, int goal) {
 }  // namespace
 
 TEST_CASE("A*: on an empty grid every cost is the octile distance", "[grid_cbs]") {
-  const GridMap g = GridMap::build(room(6, 5), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(6, 5), 1.0, 0.0);
   for (int s = 0; s < g.cells(); ++s) {
     for (int e = 0; e < g.cells(); ++e) {
       const GridAstarResult r = plan(g, s, e);
@@ -91,7 +91,7 @@ TEST_CASE("A*: around a wall, the sum of the octile legs", "[grid_cbs]") {
   //   1 . S . # . G .
   //   0 . . . # . . .
   //     0 1 2 3 4 5 6
-  const GridMap g = GridMap::build(room(7, 5, {{Vec2(3, 0), Vec2(4, 4)}}), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(7, 5, {{Vec2(3, 0), Vec2(4, 4)}}), 1.0, 0.0);
   const GridAstarResult r = plan(g, g.index(1, 1), g.index(5, 1));
   REQUIRE(r.status == Status::Solved);
   const GridCost legs = octile_cost(1, 3) + GridCost{2, 0} + octile_cost(1, 3);
@@ -110,7 +110,7 @@ TEST_CASE("A*: agrees with an independent Dijkstra on random grids", "[grid_cbs]
       const Vec2 lo(uniform(rng, 0, 14), uniform(rng, 0, 10));
       m.obstacles.push_back({lo, lo + Vec2(uniform(rng, 0.2, 3), uniform(rng, 0.2, 3))});
     }
-    const GridMap g = GridMap::build(m, 1.0, trial % 2 ? 0.3 : 0.0);
+    const GridCbsMap g = GridCbsMap::build(m, 1.0, trial % 2 ? 0.3 : 0.0);
     for (int q = 0; q < 10; ++q) {
       const int s = static_cast<int>(uniform_index(rng, static_cast<std::uint64_t>(g.cells())));
       const int e = static_cast<int>(uniform_index(rng, static_cast<std::uint64_t>(g.cells())));
@@ -131,7 +131,7 @@ TEST_CASE("A*: constraints are respected and cost what they must", "[grid_cbs]")
   // 1 x 5 corridor (one row): S = 0, G = 4; no way around anything.
   //
   //   S . . . G
-  const GridMap g = GridMap::build(room(5, 1), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(5, 1), 1.0, 0.0);
   using K = GridConstraint::Kind;
   SECTION("a vertex constraint on the way costs one wait") {
     const GridAstarResult r = plan(g, 0, 4, {{K::Vertex, 2, -1, 2}});
@@ -168,7 +168,7 @@ TEST_CASE("A*: constraints are respected and cost what they must", "[grid_cbs]")
 TEST_CASE("A*: diagonal detour beats a wait when it is cheaper", "[grid_cbs]") {
   // 5 x 3 room, S = (0, 1), G = (4, 1); cell (2, 1) forbidden at step 2. Going
   // around through (2, 0) or (2, 2) takes two diagonals: 2 + 2 sqrt(2) < 5.
-  const GridMap g = GridMap::build(room(5, 3), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(5, 3), 1.0, 0.0);
   const GridAstarResult r =
       plan(g, g.index(0, 1), g.index(4, 1), {{GridConstraint::Kind::Vertex, g.index(2, 1), -1, 2}});
   REQUIRE(r.status == Status::Solved);
@@ -178,7 +178,7 @@ TEST_CASE("A*: diagonal detour beats a wait when it is cheaper", "[grid_cbs]") {
 TEST_CASE("A*: stops when the termination condition fires", "[grid_cbs]") {
   // A goal walled off while the start's side is large: the search runs until it
   // has seen every state, far more than 1024, so the stop is checked on the way.
-  const GridMap g = GridMap::build(room(200, 100, {{Vec2(190, 0), Vec2(191, 100)}}), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(200, 100, {{Vec2(190, 0), Vec2(191, 100)}}), 1.0, 0.0);
   auto flag = std::make_shared<std::atomic<bool>>(true);
   GridAstarStats stats;
   const GridAstarResult r =
@@ -200,7 +200,7 @@ TEST_CASE("A*: among plans of equal cost, fewer conflicts with the other agents'
   //   2 . . . .
   //   1 . . B G
   //   0 A . . .
-  const GridMap g = GridMap::build(room(4, 3), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(4, 3), 1.0, 0.0);
   const GridPath b{g.index(2, 1)};
   const std::vector<const GridPath*> avoid{&b};
   GridAstarStats stats;
@@ -233,7 +233,7 @@ TEST_CASE("A*: among plans of equal cost, fewer conflicts with the other agents'
     const Vec2 lo(uniform(rng, 0, 11), uniform(rng, 0, 8));
     m.obstacles.push_back({lo, lo + Vec2(uniform(rng, 0.2, 2), uniform(rng, 0.2, 2))});
   }
-  const GridMap h = GridMap::build(m, 1.0, 0.0);
+  const GridCbsMap h = GridCbsMap::build(m, 1.0, 0.0);
   std::vector<int> free_cells;
   for (int c = 0; c < h.cells(); ++c)
     if (h.free(c)) free_cells.push_back(c);

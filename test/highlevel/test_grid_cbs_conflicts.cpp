@@ -9,16 +9,16 @@ using namespace cecbs;
 
 namespace {
 
-GridMap open_grid(int w, int h) {
+GridCbsMap open_grid(int w, int h) {
   Map m;
   m.bounds = {Vec2(0, 0), Vec2(w, h)};
-  return GridMap::build(m, 1.0, 0.0);
+  return GridCbsMap::build(m, 1.0, 0.0);
 }
 
 // Independent test: do two points moving linearly from cell a0 to a1 and b0 to b1
 // during one step (positions a0 + s (a1 - a0), s in [0, 1]) ever coincide? With
 // d0 = a0 - b0 and dd = (a1 - a0) - (b1 - b0): d0 + s dd = 0 for some s in [0, 1].
-bool points_meet(const GridMap& g, int a0, int a1, int b0, int b1) {
+bool points_meet(const GridCbsMap& g, int a0, int a1, int b0, int b1) {
   const long d0x = g.col(a0) - g.col(b0), d0y = g.row(a0) - g.row(b0);
   const long ddx = (g.col(a1) - g.col(a0)) - (g.col(b1) - g.col(b0));
   const long ddy = (g.row(a1) - g.row(a0)) - (g.row(b1) - g.row(b0));
@@ -33,11 +33,11 @@ bool points_meet(const GridMap& g, int a0, int a1, int b0, int b1) {
 TEST_CASE("Grid conflicts: exactly the meetings of point agents, over every pair of moves", "[grid_cbs]") {
   // Every move (or wait) of agent a from every cell of a 4 x 4 grid against every
   // move of agent b: first_grid_conflict finds a conflict iff the points meet.
-  const GridMap g = open_grid(4, 4);
+  const GridCbsMap g = open_grid(4, 4);
   std::vector<std::pair<int, int>> moves;
   for (int c = 0; c < g.cells(); ++c) {
     moves.push_back({c, c});
-    for (int d = 0; d < GridMap::kDirections; ++d)
+    for (int d = 0; d < GridCbsMap::kDirections; ++d)
       if (g.can_move(c, d)) moves.push_back({c, g.neighbour(c, d)});
   }
   int meetings = 0, crossings = 0;
@@ -69,7 +69,7 @@ TEST_CASE("Grid conflicts: kinds, times and the parked agent", "[grid_cbs]") {
   //
   //   5 6 7 8 9
   //   0 1 2 3 4
-  const GridMap g = open_grid(5, 2);
+  const GridCbsMap g = open_grid(5, 2);
   SECTION("vertex") {
     const auto c = first_grid_conflict(g, GridPath{0, 1, 2}, GridPath{4, 3, 2}, 0, 1);
     REQUIRE(c);

@@ -21,7 +21,7 @@ Map room(double w, double h, std::vector<Rect> obstacles = {}) {
 }
 
 // The grid as text, top row first: '#' blocked, '.' free.
-std::string picture(const GridMap& g) {
+std::string picture(const GridCbsMap& g) {
   std::string s;
   for (int r = g.rows() - 1; r >= 0; --r) {
     for (int c = 0; c < g.cols(); ++c) s += g.free(g.index(c, r)) ? '.' : '#';
@@ -56,9 +56,9 @@ TEST_CASE("GridCost: exact order of a + b sqrt(2)", "[grid_cbs]") {
   CHECK(octile_cost(4, 4) == GridCost{0, 4});
 }
 
-TEST_CASE("GridMap: dimensions, centres and the cell of a point", "[grid_cbs]") {
+TEST_CASE("GridCbsMap: dimensions, centres and the cell of a point", "[grid_cbs]") {
   // 5.5 x 2 room, cell 1: five whole columns (the strip x in (5, 5.5] is off the grid), two rows.
-  const GridMap g = GridMap::build(room(5.5, 2), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(5.5, 2), 1.0, 0.0);
   CHECK(g.cols() == 5);
   CHECK(g.rows() == 2);
   CHECK(g.centre(g.index(3, 1)) == Vec2(3.5, 1.5));
@@ -68,15 +68,15 @@ TEST_CASE("GridMap: dimensions, centres and the cell of a point", "[grid_cbs]") 
   CHECK_FALSE(g.cell_of({5.2, 0.5}));
   CHECK_FALSE(g.cell_of({-0.1, 0.5}));
   // 540 / 0.1 is not exactly 5400 in floating point; the cells that fit are still 5400.
-  CHECK(GridMap::dimensions(room(540, 540), 0.1).first == 5400.0);
+  CHECK(GridCbsMap::dimensions(room(540, 540), 0.1).first == 5400.0);
   // An origin away from zero shifts the centres.
   Map shifted = room(4, 4);
   shifted.bounds = {Vec2(-2, 10), Vec2(2, 14)};
-  const GridMap s = GridMap::build(shifted, 2.0, 0.0);
+  const GridCbsMap s = GridCbsMap::build(shifted, 2.0, 0.0);
   CHECK(s.centre(s.index(1, 0)) == Vec2(1, 11));
 }
 
-TEST_CASE("GridMap: a cell is blocked when an obstacle reaches into it", "[grid_cbs]") {
+TEST_CASE("GridCbsMap: a cell is blocked when an obstacle reaches into it", "[grid_cbs]") {
   // 6 x 4 room, cell 1. Obstacle A = [1, 3] x [1, 2] is grid-aligned: it blocks its
   // two cells only (the cells it touches along their borders stay free). Obstacle
   // B = [4.5, 4.6] x [2.5, 3.5] is small: it blocks cell (4, 2) and (4, 3).
@@ -86,8 +86,8 @@ TEST_CASE("GridMap: a cell is blocked when an obstacle reaches into it", "[grid_
   //   row 1 | . # # . . . |
   //   row 0 | . . . . . . |
   //     col   0 1 2 3 4 5
-  const GridMap g =
-      GridMap::build(room(6, 4, {{Vec2(1, 1), Vec2(3, 2)}, {Vec2(4.5, 2.5), Vec2(4.6, 3.5)}}), 1.0, 0.0);
+  const GridCbsMap g =
+      GridCbsMap::build(room(6, 4, {{Vec2(1, 1), Vec2(3, 2)}, {Vec2(4.5, 2.5), Vec2(4.6, 3.5)}}), 1.0, 0.0);
   CHECK(picture(g) ==
         "....#.\n"
         "....#.\n"
@@ -96,13 +96,13 @@ TEST_CASE("GridMap: a cell is blocked when an obstacle reaches into it", "[grid_
   CHECK(g.blocked_cells() == 4);
 }
 
-TEST_CASE("GridMap: moves, no corner cutting, and a wall on a grid line", "[grid_cbs]") {
+TEST_CASE("GridCbsMap: moves, no corner cutting, and a wall on a grid line", "[grid_cbs]") {
   // 3 x 3 room with cell (1, 1) blocked:
   //
   //   . . .
   //   . # .      from (0, 0): E and N allowed, NE blocked (target); from (1, 0) the
   //   . . .      diagonals NE, NW cut the blocked cell's corner: forbidden.
-  const GridMap g = GridMap::build(room(3, 3, {{Vec2(1.2, 1.2), Vec2(1.8, 1.8)}}), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(3, 3, {{Vec2(1.2, 1.2), Vec2(1.8, 1.8)}}), 1.0, 0.0);
   const int o = g.index(0, 0);
   CHECK(g.can_move(o, 0));        // E
   CHECK(g.can_move(o, 2));        // N
@@ -126,7 +126,7 @@ TEST_CASE("GridMap: moves, no corner cutting, and a wall on a grid line", "[grid
   //     | . | . |    (0, 0) -> (1, 0) crosses at (1, 0.5): forbidden
   //   0 +---+---+
   //     0   1   2
-  const GridMap w = GridMap::build(room(2, 3, {{Vec2(1, 0), Vec2(1, 1.5)}}), 1.0, 0.0);
+  const GridCbsMap w = GridCbsMap::build(room(2, 3, {{Vec2(1, 0), Vec2(1, 1.5)}}), 1.0, 0.0);
   CHECK(w.blocked_cells() == 0);
   CHECK_FALSE(w.can_move(w.index(0, 0), 0));
   CHECK_FALSE(w.can_move(w.index(1, 0), 4));
@@ -136,7 +136,7 @@ TEST_CASE("GridMap: moves, no corner cutting, and a wall on a grid line", "[grid
   CHECK(w.can_move(w.index(0, 1), 1));        // NE from (0, 1) passes (1, 2), clear of the wall
 }
 
-TEST_CASE("GridMap: inflated for a radius", "[grid_cbs]") {
+TEST_CASE("GridCbsMap: inflated for a radius", "[grid_cbs]") {
   // 5 x 5 room, obstacle = cell (2, 2). With r = 0.6 the centres 0.5 from a side
   // (the outer ring) and 0.5 from the obstacle (its four side neighbours) are
   // blocked; its diagonal neighbours (0.71 away) stay free:
@@ -147,7 +147,7 @@ TEST_CASE("GridMap: inflated for a radius", "[grid_cbs]") {
   //   # . # . #
   //   # # # # #
   const Map m = room(5, 5, {{Vec2(2, 2), Vec2(3, 3)}});
-  CHECK(picture(GridMap::build(m, 1.0, 0.6)) ==
+  CHECK(picture(GridCbsMap::build(m, 1.0, 0.6)) ==
         "#####\n"
         "#.#.#\n"
         "#####\n"
@@ -155,16 +155,16 @@ TEST_CASE("GridMap: inflated for a radius", "[grid_cbs]") {
         "#####\n");
   // Exactly r from a side is in (as in check_scenario): r = 0.5 keeps the outer ring, and 0.5 from
   // the obstacle is "within r" (touching), so its side neighbours go.
-  CHECK(picture(GridMap::build(m, 1.0, 0.5)) ==
+  CHECK(picture(GridCbsMap::build(m, 1.0, 0.5)) ==
         ".....\n"
         "..#..\n"
         ".###.\n"
         "..#..\n"
         ".....\n");
-  CHECK(GridMap::build(m, 1.0, 0.0).blocked_cells() == 1);
+  CHECK(GridCbsMap::build(m, 1.0, 0.0).blocked_cells() == 1);
 }
 
-TEST_CASE("GridMap: an inflated move must keep its clearance along the whole segment", "[grid_cbs]") {
+TEST_CASE("GridCbsMap: an inflated move must keep its clearance along the whole segment", "[grid_cbs]") {
   // Obstacle [1.9, 2.1] x [2.01, 2.2] reaches into cells (1, 2) and (2, 2) and hangs
   // 0.01 above the line y = 2. The centres a = (1.5, 1.5), b = (2.5, 1.5) are 0.648
   // from it, the midpoint of a-b only 0.51:
@@ -176,46 +176,46 @@ TEST_CASE("GridMap: an inflated move must keep its clearance along the whole seg
   //   1 +---+---+---+---+
   //     0   1   2   3   4
   const Map m = room(4, 4, {{Vec2(1.9, 2.01), Vec2(2.1, 2.2)}});
-  const GridMap g6 = GridMap::build(m, 1.0, 0.6);
+  const GridCbsMap g6 = GridCbsMap::build(m, 1.0, 0.6);
   const int a = g6.index(1, 1);
   const int b = g6.index(2, 1);
   REQUIRE(g6.free(a));
   REQUIRE(g6.free(b));
   CHECK_FALSE(g6.can_move(a, 0));
   CHECK_FALSE(g6.can_move(b, 4));
-  const GridMap g5 = GridMap::build(m, 1.0, 0.5);
+  const GridCbsMap g5 = GridCbsMap::build(m, 1.0, 0.5);
   CHECK(g5.can_move(a, 0));
   CHECK(g5.can_move(b, 4));
 }
 
-TEST_CASE("GridMap: reachability", "[grid_cbs]") {
+TEST_CASE("GridCbsMap: reachability", "[grid_cbs]") {
   // A full-height wall [2, 3] x [0, 3] cuts the 5 x 3 room in two.
   //
   //   . . # . .
   //   . . # . .
   //   . . # . .
-  const GridMap cut = GridMap::build(room(5, 3, {{Vec2(2, 0), Vec2(3, 3)}}), 1.0, 0.0);
+  const GridCbsMap cut = GridCbsMap::build(room(5, 3, {{Vec2(2, 0), Vec2(3, 3)}}), 1.0, 0.0);
   CHECK(grid_reachable(cut, cut.index(0, 0), cut.index(1, 2)));
   CHECK_FALSE(grid_reachable(cut, cut.index(0, 0), cut.index(4, 0)));
   CHECK_FALSE(grid_reachable(cut, cut.index(0, 0), cut.index(2, 1)));  // a blocked goal
   // A wall [2, 3] x [0, 2] leaves the top row open.
-  const GridMap open = GridMap::build(room(5, 3, {{Vec2(2, 0), Vec2(3, 2)}}), 1.0, 0.0);
+  const GridCbsMap open = GridCbsMap::build(room(5, 3, {{Vec2(2, 0), Vec2(3, 2)}}), 1.0, 0.0);
   CHECK(grid_reachable(open, open.index(0, 0), open.index(4, 0)));
 }
 
-TEST_CASE("GridMap: bad arguments are refused with their value", "[grid_cbs]") {
+TEST_CASE("GridCbsMap: bad arguments are refused with their value", "[grid_cbs]") {
   const Map m = room(540, 540);
-  CHECK_THROWS_WITH(GridMap::build(m, 0.0, 0.0), "grid: cell must be finite and > 0 (got 0)");
-  CHECK_THROWS_WITH(GridMap::build(m, 1.0, -1.0), "grid: clearance must be finite and >= 0 (got -1)");
-  CHECK_THROWS_WITH(GridMap::build(m, 1e-4, 0.0),
+  CHECK_THROWS_WITH(GridCbsMap::build(m, 0.0, 0.0), "grid: cell must be finite and > 0 (got 0)");
+  CHECK_THROWS_WITH(GridCbsMap::build(m, 1.0, -1.0), "grid: clearance must be finite and >= 0 (got -1)");
+  CHECK_THROWS_WITH(GridCbsMap::build(m, 1e-4, 0.0),
                     "grid: cell 0.0001 gives 5400000 x 5400000 cells, more than 33554432; use a larger cell");
-  CHECK_THROWS_WITH(GridMap::build(room(0.5, 4), 1.0, 0.0),
+  CHECK_THROWS_WITH(GridCbsMap::build(room(0.5, 4), 1.0, 0.0),
                     "grid: cell 1 gives 0 x 4 cells, none inside the bounds; use a smaller cell");
-  CHECK_THROWS_AS(GridMap::build(m, std::nan(""), 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(GridCbsMap::build(m, std::nan(""), 0.0), std::invalid_argument);
 }
 
 TEST_CASE("grid_path_cost counts waits as straight moves", "[grid_cbs]") {
-  const GridMap g = GridMap::build(room(3, 3), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(3, 3), 1.0, 0.0);
   // (0, 0) -> (1, 1) diagonal, wait, -> (2, 1) straight, -> (2, 2) straight.
   const GridPath p{g.index(0, 0), g.index(1, 1), g.index(1, 1), g.index(2, 1), g.index(2, 2)};
   CHECK(grid_path_cost(g, p) == GridCost{3, 1});

@@ -21,7 +21,7 @@ Map room(double w, double h, std::vector<Rect> obstacles = {}) {
 }
 
 // Independent: do points moving linearly a0 -> a1 and b0 -> b1 in one step meet?
-bool points_meet(const GridMap& g, int a0, int a1, int b0, int b1) {
+bool points_meet(const GridCbsMap& g, int a0, int a1, int b0, int b1) {
   const long d0x = g.col(a0) - g.col(b0), d0y = g.row(a0) - g.row(b0);
   const long ddx = (g.col(a1) - g.col(a0)) - (g.col(b1) - g.col(b0));
   const long ddy = (g.row(a1) - g.row(a0)) - (g.row(b1) - g.row(b0));
@@ -31,15 +31,15 @@ bool points_meet(const GridMap& g, int a0, int a1, int b0, int b1) {
   return num >= 0 && num <= ddx * ddx + ddy * ddy;
 }
 
-bool allowed_step(const GridMap& g, int from, int to) {
+bool allowed_step(const GridCbsMap& g, int from, int to) {
   if (from == to) return true;
-  for (int d = 0; d < GridMap::kDirections; ++d)
+  for (int d = 0; d < GridCbsMap::kDirections; ++d)
     if (g.can_move(from, d) && g.neighbour(from, d) == to) return true;
   return false;
 }
 
 // Every path legal and no two points ever meet on the grid clock (until all have stopped).
-void check_plan(const GridMap& g, const GridCbsProblem& p, const GridCbsOutcome& out) {
+void check_plan(const GridCbsMap& g, const GridCbsProblem& p, const GridCbsOutcome& out) {
   REQUIRE(out.status == Status::Solved);
   REQUIRE(out.paths.size() == p.starts.size());
   GridCost sum;
@@ -67,7 +67,7 @@ void check_plan(const GridMap& g, const GridCbsProblem& p, const GridCbsOutcome&
 // not finished pays for every action (move or wait); at its goal it may finish,
 // after which it stays there for free. This is the sum of costs of standard CBS.
 // A state is (cells of all agents, finished bits), encoded as one integer.
-GridCost joint_optimum(const GridMap& g, const GridCbsProblem& p) {
+GridCost joint_optimum(const GridCbsMap& g, const GridCbsProblem& p) {
   const std::size_t n = p.starts.size();
   const long cells = g.cells();
   auto encode = [&](const std::vector<int>& at, unsigned done) {
@@ -106,7 +106,7 @@ GridCost joint_optimum(const GridMap& g, const GridCbsProblem& p) {
       }
       options[k] = {8};
       if (at[k] == p.goals[k]) options[k].push_back(9);
-      for (int d = 0; d < GridMap::kDirections; ++d)
+      for (int d = 0; d < GridCbsMap::kDirections; ++d)
         if (g.can_move(at[k], d)) options[k].push_back(d);
     }
     std::vector<std::size_t> pick(n, 0);
@@ -118,7 +118,7 @@ GridCost joint_optimum(const GridMap& g, const GridCbsProblem& p) {
         const int a = options[k][pick[k]];
         next[k] = a < 8 ? g.neighbour(at[k], a) : at[k];
         if (a == 9) done |= 1U << k;
-        if (a <= 8) cost = cost + (a < 8 && GridMap::diagonal(a) ? GridCost{0, 1} : GridCost{1, 0});
+        if (a <= 8) cost = cost + (a < 8 && GridCbsMap::diagonal(a) ? GridCost{0, 1} : GridCost{1, 0});
       }
       bool ok = true;
       for (std::size_t i = 0; i < n && ok; ++i)
@@ -158,8 +158,8 @@ TEST_CASE("Grid CBS search: swap in a corridor with a side pocket, optimal by ha
   // pocket agent is in P at step 3 at the earliest, and the other agent, 2 moves
   // from (2, 0), may only be there while P is occupied: it must lose 1 step. So
   // the optimum is 4 + 4 + 2 + 1 = 11 cells (e.g. A: 0 1 2 P 2 3 4, B: 4 3 3 2 1 0).
-  const GridMap g =
-      GridMap::build(room(5, 2, {{Vec2(0, 1), Vec2(2, 2)}, {Vec2(3, 1), Vec2(5, 2)}}), 1.0, 0.0);
+  const GridCbsMap g =
+      GridCbsMap::build(room(5, 2, {{Vec2(0, 1), Vec2(2, 2)}, {Vec2(3, 1), Vec2(5, 2)}}), 1.0, 0.0);
   const GridCbsProblem p{{&g, &g}, {g.index(0, 0), g.index(4, 0)}, {g.index(4, 0), g.index(0, 0)}};
   const GridCbsOutcome out = search(p);
   check_plan(g, p, out);
@@ -177,7 +177,7 @@ TEST_CASE("Grid CBS search: two agents crossing, optimal by hand", "[grid_cbs]")
   //   2 A - + - A
   //   1 . . | . .
   //   0 . . B . .
-  const GridMap g = GridMap::build(room(5, 5), 1.0, 0.0);
+  const GridCbsMap g = GridCbsMap::build(room(5, 5), 1.0, 0.0);
   const GridCbsProblem p{{&g, &g}, {g.index(0, 2), g.index(2, 0)}, {g.index(4, 2), g.index(2, 4)}};
   const GridCbsOutcome out = search(p);
   check_plan(g, p, out);
@@ -198,7 +198,7 @@ TEST_CASE("Grid CBS search: optimal against the joint-space optimum on random sm
                     static_cast<double>(uniform_index(rng, static_cast<std::uint64_t>(h))));
       m.obstacles.push_back({lo + Vec2(0.2, 0.2), lo + Vec2(0.8, 0.8)});
     }
-    const GridMap g = GridMap::build(m, 1.0, 0.0);
+    const GridCbsMap g = GridCbsMap::build(m, 1.0, 0.0);
     std::vector<int> free_cells;
     for (int c = 0; c < g.cells(); ++c)
       if (g.free(c)) free_cells.push_back(c);
@@ -227,8 +227,8 @@ TEST_CASE("Grid CBS search: optimal against the joint-space optimum on random sm
 }
 
 TEST_CASE("Grid CBS search: limits, determinism and bad input", "[grid_cbs]") {
-  const GridMap g =
-      GridMap::build(room(5, 2, {{Vec2(0, 1), Vec2(2, 2)}, {Vec2(3, 1), Vec2(5, 2)}}), 1.0, 0.0);
+  const GridCbsMap g =
+      GridCbsMap::build(room(5, 2, {{Vec2(0, 1), Vec2(2, 2)}, {Vec2(3, 1), Vec2(5, 2)}}), 1.0, 0.0);
   const GridCbsProblem p{{&g, &g}, {g.index(0, 0), g.index(4, 0)}, {g.index(4, 0), g.index(0, 0)}};
   SECTION("node limit") {
     HighLevelStats stats;
@@ -250,7 +250,7 @@ TEST_CASE("Grid CBS search: limits, determinism and bad input", "[grid_cbs]") {
   }
   SECTION("an impossible swap runs into the node limit (CBS cannot prove it)") {
     //   A . B    a 1 x 3 corridor: the agents can never pass each other
-    const GridMap c = GridMap::build(room(3, 1), 1.0, 0.0);
+    const GridCbsMap c = GridCbsMap::build(room(3, 1), 1.0, 0.0);
     const GridCbsProblem q{{&c, &c}, {0, 2}, {2, 0}};
     CHECK(search(q, 200).status == Status::NodeLimit);
   }

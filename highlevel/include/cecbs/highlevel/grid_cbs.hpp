@@ -22,7 +22,7 @@
 // The centre paths never touch an obstacle; with `inflate` no body touches an
 // obstacle or leaves the bounds.
 //
-// The grid (GridMap): cells of side `cell` over the bounds, cell (i, j) covering
+// The grid (GridCbsMap): cells of side `cell` over the bounds, cell (i, j) covering
 // [x0 + i c, x0 + (i+1) c] x [y0 + j c, y0 + (j+1) c], centre at ((i + 0.5) c + x0,
 // (j + 0.5) c + y0); cols = floor(width / c + 1e-9) (the cells that fit; the 1e-9
 // absorbs rounding, e.g. 540 / 0.1), likewise rows. A cell is blocked when a
@@ -116,8 +116,10 @@ inline bool operator<(const GridCost& a, const GridCost& b) {
 // |dx - dy| straight moves.
 GridCost octile_cost(int dx, int dy);
 
-// One grid for one clearance (0: bodies ignored; r: inflated for radius r).
-class GridMap {
+// One grid for one clearance (0: bodies ignored; r: inflated for radius r). Not
+// the MovingAI map (cecbs::GridMap, core/movingai.hpp): this is the free-cell
+// graph grid CBS searches, built from a scenario's rectangles.
+class GridCbsMap {
  public:
   // Directions, counter-clockwise from east: E, NE, N, NW, W, SW, S, SE (odd = diagonal).
   static constexpr int kDirections = 8;
@@ -134,7 +136,7 @@ class GridMap {
   // (0 or an agent radius, finite, >= 0). Throws std::invalid_argument on a bad
   // cell or clearance, on a grid with no cell, or with more than kMaxCells cells
   // ("grid: cell 0.001 gives 540000 x 540000 cells, more than 33554432; use a larger cell").
-  static GridMap build(const Map& map, double cell, double clearance);
+  static GridCbsMap build(const Map& map, double cell, double clearance);
 
   int cols() const { return cols_; }
   int rows() const { return rows_; }
@@ -156,7 +158,7 @@ class GridMap {
   int blocked_cells() const;
 
  private:
-  GridMap() = default;
+  GridCbsMap() = default;
   void block_obstacle_cells(const Map& map);
   void block_inflated_cells(const Map& map);
   void allow_moves();
@@ -172,7 +174,7 @@ class GridMap {
 };
 
 // True iff `to` can be reached from `from` by allowed moves (breadth-first search).
-bool grid_reachable(const GridMap& map, int from, int to);
+bool grid_reachable(const GridCbsMap& map, int from, int to);
 
 // A cell path on the grid clock: path[t] is the cell at step t; after the last
 // step the agent stays at path.back() for ever.
@@ -181,7 +183,7 @@ inline int cell_at(const GridPath& path, int t) {
   return t < static_cast<int>(path.size()) ? path[static_cast<std::size_t>(t)] : path.back();
 }
 // The CBS cost of a path: its moves and waits up to its last step.
-GridCost grid_path_cost(const GridMap& map, const GridPath& path);
+GridCost grid_path_cost(const GridCbsMap& map, const GridPath& path);
 
 // A constraint on one agent: Vertex forbids being in `cell` at step t; Edge forbids
 // the move from `cell` (at step t) to `to` (at step t + 1).
@@ -215,7 +217,7 @@ struct GridAstarResult {
 // plans: the conflict avoidance table of CBS's low level, Sharon et al. 2015; it never
 // changes the cost), then to deeper states. Checks `stop` every 1024 expansions.
 // Throws std::invalid_argument when start or goal is not a cell index of the grid.
-GridAstarResult plan_grid_path(const GridMap& map, int start, int goal,
+GridAstarResult plan_grid_path(const GridCbsMap& map, int start, int goal,
                                std::span<const GridConstraint> constraints, const TerminationCondition& stop,
                                GridAstarStats& stats, std::span<const GridPath* const> avoid = {});
 
@@ -224,11 +226,11 @@ GridAstarResult plan_grid_path(const GridMap& map, int start, int goal,
 // must outlive the planner.
 class GridPathPlanner {
  public:
-  explicit GridPathPlanner(const GridMap& map);
+  explicit GridPathPlanner(const GridCbsMap& map);
   ~GridPathPlanner();
   GridPathPlanner(GridPathPlanner&&) noexcept;
   GridPathPlanner& operator=(GridPathPlanner&&) noexcept;
-  const GridMap& map() const { return *map_; }
+  const GridCbsMap& map() const { return *map_; }
   // As plan_grid_path on map().
   GridAstarResult plan(int start, int goal, std::span<const GridConstraint> constraints,
                        std::span<const GridPath* const> avoid, const TerminationCondition& stop,
@@ -236,7 +238,7 @@ class GridPathPlanner {
   struct Buffers;
 
  private:
-  const GridMap* map_;
+  const GridCbsMap* map_;
   std::unique_ptr<Buffers> buffers_;
 };
 
@@ -255,16 +257,17 @@ struct GridConflict {
 
 // The earliest conflict between two paths (a vertex conflict at t comes before a
 // move conflict between t and t + 1), with agent indices a, b filled in.
-std::optional<GridConflict> first_grid_conflict(const GridMap& map, const GridPath& pa, const GridPath& pb,
+std::optional<GridConflict> first_grid_conflict(const GridCbsMap& map, const GridPath& pa, const GridPath& pb,
                                                 int a, int b);
 // The earliest conflict among all paths; ties go to the lowest pair (a, b).
-std::optional<GridConflict> first_grid_conflict(const GridMap& map, std::span<const GridPath* const> paths);
+std::optional<GridConflict> first_grid_conflict(const GridCbsMap& map,
+                                                std::span<const GridPath* const> paths);
 // Number of conflicts (vertex, edge and crossing events) between two paths.
-int count_grid_conflicts(const GridMap& map, const GridPath& pa, const GridPath& pb);
+int count_grid_conflicts(const GridCbsMap& map, const GridPath& pa, const GridPath& pb);
 
 // The discrete problem: per agent its grid (all of one size), start and goal cells.
 struct GridCbsProblem {
-  std::vector<const GridMap*> maps;
+  std::vector<const GridCbsMap*> maps;
   std::vector<int> starts;
   std::vector<int> goals;
 };
@@ -291,7 +294,7 @@ GridCbsOutcome grid_cbs_search(const GridCbsProblem& problem, std::uint64_t node
 
 // Solves `scenario` with grid CBS (above). Throws std::invalid_argument if the
 // settings do not validate, the scenario fails check_scenario, or the grid is too
-// large (GridMap::build). The time limit runs from the call and is combined with
+// large (GridCbsMap::build). The time limit runs from the call and is combined with
 // `stop`. Fills solution.status / message / agents (trajectories) / sum_of_costs /
 // makespan / runtime_s / counters (high_level_expanded, high_level_generated,
 // low_level_calls, low_level_expanded, grid_cols, grid_rows, grid_cells,
