@@ -182,13 +182,43 @@ TEST_CASE("batch: grid CBS rows name their algorithm - a CE-CBS batch will not r
   CHECK(s.run == 1);
   const auto rows = read_rows(d / "results.csv");
   REQUIRE(rows.size() == 2);
-  REQUIRE(rows[0].back() == "algorithm");
-  CHECK(rows[1].back() == "grid-cbs");
+  REQUIRE(rows[0][12] == "algorithm");
+  CHECK(rows[1][12] == "grid-cbs");
   CHECK((rows[1][2] == "solved" || rows[1][2] == "solved_on_grid"));
   CHECK_FALSE(rows[1][3].empty());  // sum_of_costs is reported either way
   spec.overrides.algorithm.reset();
   CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
                     Catch::Contains("holds grid-cbs runs; this batch runs cecbs: use another --csv"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("batch: rows record their overrides - a batch with other settings will not resume into them",
+          "[batch]") {
+  const fs::path d = fresh_dir("settings");
+  BatchSpec spec = small_batch(d, 1);
+  spec.inputs = {std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml"};
+  spec.seeds = parse_seeds("1");
+  spec.overrides.eta_max = 3000;
+  spec.overrides.fit = "smoothing";
+  CHECK(run_batch(spec, TerminationCondition()).run == 1);
+  const auto rows = read_rows(d / "results.csv");
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0] == batch_csv_columns());
+  REQUIRE(rows[0].back() == "settings");  // appended after the older columns
+  CHECK(rows[1].back() == "time_limit=60 eta_max=3000 fit=smoothing");
+  // the same settings resume (nothing left to do); others are refused, naming both
+  CHECK(run_batch(spec, TerminationCondition()).skipped == 1);
+  spec.overrides.time_limit_s = 30.0;
+  spec.seeds = parse_seeds("1..2");
+  CHECK_THROWS_WITH(
+      run_batch(spec, TerminationCondition()),
+      "CSV '" + (d / "results.csv").string() +
+          "' holds runs made with the settings 'time_limit=60 eta_max=3000 fit=smoothing'; this "
+          "batch runs with 'time_limit=30 eta_max=3000 fit=smoothing': give the same settings to "
+          "resume it, or use another --csv");
+  spec.overrides = {};
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()), Catch::Contains("this batch runs with 'none'"));
+  CHECK(read_rows(d / "results.csv").size() == 2);  // nothing was run or appended
   fs::remove_all(d);
 }
 

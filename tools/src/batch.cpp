@@ -102,8 +102,47 @@ std::string fmt(double v) {
   return out.str();
 }
 
+std::string shortest(double v) {
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, result.ptr);
+}
+
+// What the rows of one batch have in common, whoever wrote them: the algorithm
+// (its own column) and the settings text below.
+struct RowKind {
+  std::string algorithm;
+  std::string settings;
+};
+
+// The overrides every run of the batch shares, as one CSV field in a fixed
+// order ("time_limit=60 eta_max=200"; "none" without any). The seed is per run
+// and threads are always 1 in a batch, so neither is part of it.
+std::string overrides_text(const SettingOverrides& o) {
+  std::vector<std::string> parts;
+  if (o.time_limit_s) parts.push_back("time_limit=" + shortest(*o.time_limit_s));
+  if (o.node_limit) parts.push_back("node_limit=" + std::to_string(*o.node_limit));
+  if (o.eta_max) parts.push_back("eta_max=" + std::to_string(*o.eta_max));
+  if (o.eta_min) parts.push_back("eta_min=" + std::to_string(*o.eta_min));
+  if (o.min_angle_deg) parts.push_back("min_angle=" + shortest(*o.min_angle_deg));
+  if (o.fit) parts.push_back("fit=" + *o.fit);
+  if (o.at_goal) parts.push_back("at_goal=" + *o.at_goal);
+  if (o.waiting) parts.push_back("waiting=" + *o.waiting);
+  if (o.keep_tree) parts.push_back("keep_tree=true");
+  if (o.cell) parts.push_back("cell=" + shortest(*o.cell));
+  if (o.inflate) parts.push_back("inflate=true");
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : " ") + p;
+  return out.empty() ? "none" : out;
+}
+
+std::size_t column_of(const std::string& name) {
+  const auto& cols = batch_csv_columns();
+  return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+}
+
 std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std::string& file,
-                                 const std::string& algorithm) {
+                                 const RowKind& kind) {
   // A grid CBS plan with bodies in contact still has its costs (for comparison).
   const bool solved = has_plan(sol.status);
   return {run.scenario,
@@ -118,7 +157,8 @@ std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std:
           fmt(sol.counter("lower_bound").value_or(0.0)),
           solved ? fmt(sol.counter("ratio").value_or(0.0)) : "",
           file,
-          algorithm};
+          kind.algorithm,
+          kind.settings};
 }
 
 // Appends whole lines to the CSV: one write(2) per line on an O_APPEND
@@ -156,10 +196,9 @@ class CsvAppender {
 
 // (scenario, seed) pairs already recorded in an existing CSV. A last line cut
 // short by a kill (no newline) is ignored, and the file is truncated before it.
-// A CSV with other columns, or with rows of another algorithm, is refused:
-// resuming into it would mix runs that are not comparable.
-std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string& path,
-                                                              const std::string& algorithm) {
+// A CSV with other columns, or with rows of another algorithm or other
+// settings, is refused: resuming into it would mix runs that are not comparable.
+std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string& path, const RowKind& kind) {
   std::set<std::pair<std::string, std::uint64_t>> done;
   if (!fs::exists(path) || is_stream(path)) return done;
   std::ifstream in(path, std::ios::binary);
@@ -173,7 +212,8 @@ std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string&
   std::istringstream lines(text);
   std::string line;
   bool header = true;
-  const std::size_t algorithm_col = batch_csv_columns().size() - 1;
+  const std::size_t algorithm_col = column_of("algorithm");
+  const std::size_t settings_col = column_of("settings");
   while (std::getline(lines, line)) {
     const std::vector<std::string> fields = parse_csv_line(line);
     if (header) {
@@ -183,9 +223,13 @@ std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string&
                                     line + "); use a new --csv");
       continue;
     }
-    if (fields.size() > algorithm_col && fields[algorithm_col] != algorithm)
+    if (fields.size() > algorithm_col && fields[algorithm_col] != kind.algorithm)
       throw std::invalid_argument("CSV '" + path + "' holds " + fields[algorithm_col] +
-                                  " runs; this batch runs " + algorithm + ": use another --csv");
+                                  " runs; this batch runs " + kind.algorithm + ": use another --csv");
+    if (fields.size() > settings_col && fields[settings_col] != kind.settings)
+      throw std::invalid_argument("CSV '" + path + "' holds runs made with the settings '" +
+                                  fields[settings_col] + "'; this batch runs with '" + kind.settings +
+                                  "': give the same settings to resume it, or use another --csv");
     if (fields.size() < 2) continue;
     try {
       done.insert({fields[0], std::stoull(fields[1])});
@@ -322,7 +366,8 @@ const std::vector<std::string>& batch_csv_columns() {
                                              "lower_bound",
                                              "ratio",
                                              "solution",
-                                             "algorithm"};
+                                             "algorithm",
+                                             "settings"};
   return cols;
 }
 
@@ -346,8 +391,8 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
 
   BatchSummary summary;
   summary.total = mine.size();
-  const std::string algorithm = spec.overrides.algorithm.value_or("cecbs");
-  const auto done = recorded_runs(csv_path, algorithm);
+  const RowKind kind{spec.overrides.algorithm.value_or("cecbs"), overrides_text(spec.overrides)};
+  const auto done = recorded_runs(csv_path, kind);
   std::vector<Run> todo;
   for (const Run& r : mine) {
     if (done.count({r.scenario, r.seed}))
@@ -384,7 +429,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     if (sol.status == Status::Cancelled) return;  // in flight when interrupted: not recorded
     const std::string name = solution_name(run.scenario, run.seed);
     write_solution((fs::path(spec.out_dir) / name).string(), sol);
-    csv.append(csv_row(run, sol, name, algorithm));
+    csv.append(csv_row(run, sol, name, kind));
     ++recorded;
     progress.done(sol.status == Status::Solved);
   };

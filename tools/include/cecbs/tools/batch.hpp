@@ -1,7 +1,9 @@
 #pragma once
 // `cecbs batch`: many scenarios x seeds, on worker threads, one solution file per
 // run and one CSV row per run.
-//  - Resumable: a (scenario, seed) already in the CSV is not run again.
+//  - Resumable: a (scenario, seed) already in the CSV is not run again. Each row
+//    records its algorithm and the overrides it ran with (column `settings`);
+//    a CSV whose rows ran with another algorithm or other overrides is refused.
 //  - Rows are appended atomically (one write(2) of a whole line on an O_APPEND
 //    descriptor, then fsync), so killing the batch loses at most the runs in flight.
 //  - Sharding: run k (in the sorted order of scenarios x seeds) belongs to shard
