@@ -1,6 +1,13 @@
 # One Catch2 executable per test file (test/<module>/test_<file>.cpp mirrors
 # <module>/src/<file>.cpp), so one file's failure to build never hides the rest.
 # Tests may read the shipped data (CECBS_SOURCE_DIR) and ../shared (CECBS_SHARED_DIR).
+
+# Per-test limits [s], sized for the sanitizer build (about 10x slower than
+# Release) with ctest -j on a loaded machine: every test not tagged [slow] takes
+# under 5 s in Release, the slowest [slow] one about 30-60 s.
+set(CECBS_TEST_TIMEOUT 180)
+set(CECBS_SLOW_TEST_TIMEOUT 900)
+
 function(cecbs_tests module)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
   foreach(src ${test_sources})
@@ -16,7 +23,18 @@ function(cecbs_tests module)
       CECBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
       CECBS_BINARY_DIR="${PROJECT_BINARY_DIR}")
     cecbs_warnings(${name})
-    catch_discover_tests(${name} TEST_PREFIX "${module}/" PROPERTIES TIMEOUT 900)
+    # Tests tagged [slow] (whole bundled scenarios over many seeds, dense-sampling
+    # sweeps) get the label "slow" (ctest -LE slow skips them) and the longer limit.
+    file(READ ${src} test_text)
+    string(FIND "${test_text}" "[slow]" slow_at)
+    if(slow_at EQUAL -1)
+      catch_discover_tests(${name} TEST_PREFIX "${module}/" PROPERTIES TIMEOUT ${CECBS_TEST_TIMEOUT})
+    else()
+      catch_discover_tests(${name} TEST_PREFIX "${module}/" TEST_SPEC "~[slow]"
+                           PROPERTIES TIMEOUT ${CECBS_TEST_TIMEOUT})
+      catch_discover_tests(${name} TEST_PREFIX "${module}/" TEST_SPEC "[slow]"
+                           PROPERTIES TIMEOUT ${CECBS_SLOW_TEST_TIMEOUT} LABELS slow)
+    endif()
   endforeach()
 endfunction()
 

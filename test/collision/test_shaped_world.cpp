@@ -138,7 +138,7 @@ void check_random_motions(Narrowphase narrowphase, std::uint64_t seed, const Ban
   CHECK(blocked > 50);
 }
 
-TEST_CASE("motion_clear never reports clear where a dense sample touches", "[shaped_world]") {
+TEST_CASE("motion_clear never reports clear where a dense sample touches", "[shaped_world][slow]") {
   // Blocked means a sample within 2 eps: the contract of shaped_motion.hpp.
   check_random_motions(Narrowphase::ClosedForm, 61, [](const Body& body, double) {
     return 2 * kShapedClearance * body.bounding_radius();
@@ -146,7 +146,7 @@ TEST_CASE("motion_clear never reports clear where a dense sample touches", "[sha
 }
 
 TEST_CASE("FCL's conservative advancement agrees with dense sampling, to 1e-4 of the motion",
-          "[shaped_world][fcl]") {
+          "[shaped_world][fcl][slow]") {
   // FCL stops at a time step of 1e-4 (fcl_settings.cpp): a distance of at most
   // 1e-4 of the motion bound counts as contact there.
   check_random_motions(Narrowphase::Fcl, 61, [](const Body& body, double lipschitz) {
