@@ -22,8 +22,10 @@
 //    agent, in scenario order, whose Trajectory (core/trajectory.hpp) gives
 //    position_at(t) and heading_at(t) [rad] for any t >= 0 (before its start at the
 //    start, after its end parked at the goal). write_solution / read_solution (core/solution_io.hpp).
-//  - the yardstick (highlevel/lower_bound.hpp): lower_bound(scenario).sum, which no
-//    valid plan's sum_of_costs is below.
+//  - the yardstick (highlevel/lower_bound.hpp): objective_bound(scenario,
+//    lower_bound(scenario), objective_of(settings.low.waiting)), which no valid
+//    plan's sum_of_costs is below (the shortest paths' lengths, or with waits
+//    allowed their driving times).
 //  - the independent check (collision/plan_validator.hpp): validate_plan(scenario,
 //    solution, settings.high.at_goal) re-checks a plan exactly, whoever made it;
 //    solve_cecbs's plans are meant to pass it, and a program should still check.

@@ -66,9 +66,17 @@ int main() {
       return 1;
     }
 
-    const cecbs::LowerBound bound = cecbs::lower_bound(scenario);
-    std::cout << "sum of costs " << plan.sum_of_costs << ", lower bound " << bound.sum << ", makespan "
-              << plan.makespan << ", high-level nodes " << result.stats.expanded << '\n';
+    // The bound in the plan's objective (with waits allowed, the default: the
+    // shortest paths' driving times); no valid plan is below it.
+    const double bound = cecbs::objective_bound(scenario, cecbs::lower_bound(scenario),
+                                                cecbs::objective_of(settings.low.waiting));
+    std::cout << "sum of costs " << plan.sum_of_costs << ", lower bound " << bound << ", makespan "
+              << plan.makespan << ", total wait " << plan.total_wait.value_or(0.0) << ", high-level nodes "
+              << result.stats.expanded << '\n';
+    if (plan.sum_of_costs < bound * (1.0 - 1e-9)) {
+      std::cout << "sum of costs below the lower bound\n";
+      return 1;
+    }
     for (const double frac : {0.0, 0.25, 0.5, 0.75, 1.0}) {
       const double t = frac * plan.makespan;
       std::cout << "t = " << t << ':';
