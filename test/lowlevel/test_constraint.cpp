@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "../support/moving_disk.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
 
@@ -14,16 +15,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Constraint make(std::vector<TimedPoint> pts, double t_from, double t_to, double radius) {
-  Constraint c;
-  c.agent = 0;
-  c.other = 1;
-  c.path = Trajectory(std::move(pts));
-  c.t_from = t_from;
-  c.t_to = t_to;
-  c.radius = radius;
-  return c;
-}
+const auto make = test::moving_disk;
 
 // Random constraint: a path of 1..40 points with increasing times, a window that
 // may start before and end after the path (or be infinite).

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../support/disk_agent.hpp"
+#include "../support/moving_disk.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/collision/relative_motion.hpp"
 #include "cecbs/core/random.hpp"
@@ -27,16 +28,7 @@ Map room(double w, double h) {
   return m;
 }
 
-Constraint moving_disk(std::vector<TimedPoint> pts, double t_from, double t_to, double radius) {
-  Constraint c;
-  c.agent = 0;
-  c.other = 1;
-  c.path = Trajectory(std::move(pts));
-  c.t_from = t_from;
-  c.t_to = t_to;
-  c.radius = radius;
-  return c;
-}
+using test::moving_disk;
 
 // The exact check of the constraint language, independent of the planner.
 bool violates(const Trajectory& tr, const Constraint& c) {
