@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <numbers>
 #include <queue>
+#include <stdexcept>
 #include <unordered_map>
 #include <utility>
 
@@ -25,6 +28,7 @@ using disk_path::Scratch;
 using disk_path::Touch;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The nodes and edges one query adds: ids from graph.nodes.size() on; the start
 // is the first, the goal the second.
@@ -153,22 +157,56 @@ std::pair<double, std::vector<int>> astar(const QueryGraph& q) {
   return {dist[static_cast<std::size_t>(q.goal())], std::move(prev)};
 }
 
-// Start, the points where a segment begins or ends, goal (arcs join nodes of one corner).
-std::vector<Vec2> waypoints(const QueryGraph& q, const std::vector<int>& prev) {
+// Start, the points where a segment begins or ends, goal (arcs join nodes of
+// one corner), and the centre of each leg that is an arc.
+void set_waypoints(const QueryGraph& q, const Graph& g, const std::vector<int>& prev, ShortestPath& out) {
   std::vector<int> path;
   for (int v = q.goal(); v >= 0; v = prev[static_cast<std::size_t>(v)]) path.push_back(v);
   std::reverse(path.begin(), path.end());
-  std::vector<Vec2> out;
+  const Vec2 straight(kNaN, kNaN);
   for (std::size_t i = 0; i < path.size(); ++i) {
     const int c = q.node(path[i]).corner;
     const bool segment_in = i == 0 || q.node(path[i - 1]).corner != c;
     const bool segment_out = i + 1 == path.size() || q.node(path[i + 1]).corner != c;
-    if (segment_in || segment_out) out.push_back(q.node(path[i]).p);
+    if (!segment_in && !segment_out) continue;
+    // A waypoint reached along its corner's rail ends an arc leg.
+    if (!out.waypoints.empty())
+      out.arc_centres.push_back(segment_in ? straight : g.corners[static_cast<std::size_t>(c)].c);
+    out.waypoints.push_back(q.node(path[i]).p);
   }
-  return out;
 }
 
 }  // namespace
+
+std::vector<Vec2> tangent_polyline(const ShortestPath& path, double radius, double max_turn) {
+  if (!(max_turn > 0.0 && max_turn <= std::numbers::pi / 2))
+    throw std::invalid_argument("tangent_polyline: max_turn must be in (0, pi/2]");
+  std::vector<Vec2> out;
+  if (path.waypoints.empty()) return out;
+  out.push_back(path.waypoints.front());
+  for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
+    const Vec2& a = path.waypoints[k];
+    const Vec2& b = path.waypoints[k + 1];
+    const Vec2 c = k < path.arc_centres.size() ? path.arc_centres[k] : Vec2(kNaN, kNaN);
+    if (c.allFinite()) {
+      // The arc's tangent lines at n + 1 evenly spaced angles meet at radius
+      // r / cos(delta / 2), halfway between the angles.
+      const Vec2 u = a - c;
+      const Vec2 v = b - c;
+      const double sweep = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+      const double n = std::ceil(std::abs(sweep) / max_turn);
+      const double delta = sweep / n;
+      const double a0 = std::atan2(u.y(), u.x());
+      const double reach = radius / std::cos(0.5 * delta);
+      for (double i = 0.0; i < n; i += 1.0) {
+        const double angle = a0 + (i + 0.5) * delta;
+        out.push_back(c + reach * Vec2(std::cos(angle), std::sin(angle)));
+      }
+    }
+    out.push_back(b);
+  }
+  return out;
+}
 
 struct DiskShortestPaths::Impl {
   Impl(const Map& map, double radius) : graph(map, radius) {}
@@ -195,13 +233,14 @@ ShortestPath DiskShortestPaths::shortest_path(const Vec2& start, const Vec2& goa
   if (g.fs.segment_free(start, goal, scratch)) {  // nothing is shorter than the straight line
     out.length = (goal - start).norm();
     out.waypoints = {start, goal};
+    out.arc_centres = {Vec2(kNaN, kNaN)};
     return out;
   }
   QueryGraph q(g, start, goal);
   q.join(scratch);
   auto [length, prev] = astar(q);
   out.length = length;
-  if (std::isfinite(length)) out.waypoints = waypoints(q, prev);
+  if (std::isfinite(length)) set_waypoints(q, g, prev, out);
   return out;
 }
 

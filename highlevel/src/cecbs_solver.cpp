@@ -36,6 +36,7 @@ void fill_counters(Solution& solution, const HighLevelStats& s) {
                        {"smoothing_tries", count(s.smoothing_tries)},
                        {"dropped_children", count(s.dropped_children)},
                        {"raw_fallbacks", count(s.raw_fallbacks)},
+                       {"budget_growths", count(s.budget_growths)},
                        {"relaxed_children", count(s.relaxed_children)},
                        {"high_level_time_s", s.high_level_time_s},
                        {"low_level_time_s", s.low_level_time_s}};

@@ -93,6 +93,7 @@ void HighLevelSearch::account(const Replan& r) {
   stats_->replans += r.stats.replans;
   stats_->smoothing_tries += r.stats.smoothing_tries;
   stats_->raw_fallbacks += r.stats.raw_fallbacks;
+  stats_->budget_growths += r.stats.budget_growths;
   stats_->low_level_time_s += r.seconds;
 }
 

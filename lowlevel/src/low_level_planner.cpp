@@ -25,6 +25,7 @@ LowLevelStats& LowLevelStats::operator+=(const LowLevelStats& o) {
   smoothing_tries += o.smoothing_tries;
   angle_repairs += o.angle_repairs;
   raw_fallbacks += o.raw_fallbacks;
+  budget_growths += o.budget_growths;
   rrt_time_s += o.rrt_time_s;
   repair_time_s += o.repair_time_s;
   smoothing_time_s += o.smoothing_time_s;
@@ -261,7 +262,11 @@ std::size_t next_budget(std::size_t eta, const LowLevelSettings& s) {
 
 LowLevelPlanner::LowLevelPlanner(const CollisionWorld& world, LowLevelSettings settings,
                                  SmoothingSettings smoothing, AtGoal at_goal)
-    : world_(&world), settings_(std::move(settings)), smoothing_(std::move(smoothing)), at_goal_(at_goal) {
+    : world_(&world),
+      settings_(std::move(settings)),
+      smoothing_(std::move(smoothing)),
+      at_goal_(at_goal),
+      guides_(std::make_shared<GuideCache>(world.map())) {
   settings_.validate();
   smoothing_.validate();
 }
@@ -294,14 +299,20 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
   bool rrt_roomy = false;
   std::vector<std::pair<Vec2, Vec2>> tree;
   std::size_t eta = settings_.eta_max;
+  std::size_t floor = settings_.eta_min;  // no budget below one at which RRT* found no path
+  double tube = 1.0;                      // widens with every search that found no path
   std::size_t replans_at_min = 0;
   while (!stop.should_stop()) {
     if (!rrt || rrt_roomy != call.use_roomy) {
-      rrt.emplace(call.raw_validator(), settings_);
+      const MotionValidator& v = call.raw_validator();
+      std::shared_ptr<const Guide> guide;
+      if (settings_.guide)
+        guide = guides_->guide(v.body().bounding_radius() + v.margin(), agent.start, agent.goal);
+      rrt.emplace(v, settings_, RrtOptions{}, std::move(guide));
       rrt_roomy = call.use_roomy;
     }
     const Clock::time_point t0 = Clock::now();
-    RrtResult r = rrt->plan(eta, rng, stop);
+    RrtResult r = rrt->plan(eta, rng, stop, tube);
     stats.rrt_time_s += seconds_since(t0);
     ++stats.rrt_runs;
     stats.nodes_sampled += r.nodes;
@@ -318,8 +329,15 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
     }
     if (r.status == Status::Infeasible && call.use_roomy) {
       call.use_roomy = false;  // maybe only the clearance blocks it: same budget without it
-    } else if (eta > settings_.eta_min) {
-      eta = next_budget(eta, settings_);
+    } else if (r.status == Status::Infeasible) {
+      // No path at all: a smaller tree would do worse, so the budget doubles.
+      if (eta >= settings_.budget_cap()) break;
+      eta = std::min(settings_.budget_cap(), std::max(eta, eta * 2));
+      floor = eta;
+      tube *= 2.0;
+      ++stats.budget_growths;
+    } else if (eta > floor) {
+      eta = std::max(floor, next_budget(eta, settings_));
     } else if (replans_at_min++ >= settings_.max_replans) {
       break;
     }

@@ -24,8 +24,12 @@ void LowLevelSettings::validate() const {
   if (eta_min < 2) bad("eta_min", "must be at least 2", eta_min);
   if (eta_min > eta_max) bad("eta_min", "must not exceed eta_max = " + std::to_string(eta_max), eta_min);
   if (!(eta_step > 0.0 && eta_step < 1.0)) bad("eta_step", "must be in (0, 1)", eta_step);
+  if (eta_cap != 0 && eta_cap < eta_max)
+    bad("eta_cap", "must be 0 (16 x eta_max) or at least eta_max = " + std::to_string(eta_max), eta_cap);
   if (!finite_positive(step)) bad("step", "must be finite and > 0", step);
   if (!(goal_bias >= 0.0 && goal_bias < 1.0)) bad("goal_bias", "must be in [0, 1)", goal_bias);
+  if (!(guide_bias >= 0.0 && guide_bias < 1.0 && goal_bias + guide_bias < 1.0))
+    bad("guide_bias", "must be in [0, 1) with goal_bias + guide_bias < 1", guide_bias);
   if (!std::isfinite(gamma) || gamma < 0.0) bad("gamma", "must be finite and >= 0 (0 = automatic)", gamma);
   if (!finite_positive(radius_cap)) bad("radius_cap", "must be finite and > 0", radius_cap);
   if (!(min_angle_deg >= 0.0 && min_angle_deg < 180.0))

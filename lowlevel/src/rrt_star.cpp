@@ -54,8 +54,9 @@ double rrt_star_radius(double gamma, std::size_t n, double cap) {
   return std::min(cap, gamma * std::sqrt(std::log(nn) / nn));
 }
 
-RrtStar::RrtStar(const MotionValidator& validator, const LowLevelSettings& settings, RrtOptions options)
-    : validator_(&validator), settings_(settings), options_(options) {
+RrtStar::RrtStar(const MotionValidator& validator, const LowLevelSettings& settings, RrtOptions options,
+                 std::shared_ptr<const Guide> guide)
+    : validator_(&validator), settings_(settings), options_(options), guide_(std::move(guide)) {
   settings_.validate();
   if (!std::isfinite(options_.grid_cell) || options_.grid_cell < 0.0) {
     std::ostringstream msg;
@@ -67,17 +68,23 @@ RrtStar::RrtStar(const MotionValidator& validator, const LowLevelSettings& setti
                : rrt_star_gamma(free_space_area(validator.world().map(), validator.body().bounding_radius()));
 }
 
-RrtResult RrtStar::plan(std::size_t eta_max, Rng& rng, const TerminationCondition& stop) const {
+RrtResult RrtStar::plan(std::size_t eta_max, Rng& rng, const TerminationCondition& stop, double tube) const {
   if (eta_max < 2) {
     std::ostringstream msg;
     msg << "RrtStar::plan: eta_max must be at least 2 (got " << eta_max << ")";
     throw std::invalid_argument(msg.str());
   }
+  if (!std::isfinite(tube) || tube <= 0.0) {
+    std::ostringstream msg;
+    msg << "RrtStar::plan: tube must be finite and > 0 (got " << tube << ")";
+    throw std::invalid_argument(msg.str());
+  }
+  const rrt_detail::Sampler sampler(*validator_, settings_, guide_.get(), tube);
   if (settings_.waiting == Waiting::Allowed && validator_->has_constraints()) {
-    rrt_detail::SiSearch search(*validator_, settings_, options_, gamma_, eta_max, rng, stop);
+    rrt_detail::SiSearch search(*validator_, settings_, options_, gamma_, eta_max, rng, stop, sampler);
     return search.run();
   }
-  rrt_detail::Search search(*validator_, settings_, options_, gamma_, eta_max, rng, stop);
+  rrt_detail::Search search(*validator_, settings_, options_, gamma_, eta_max, rng, stop, sampler);
   RrtResult r = search.run();
   r.arrival = r.cost / validator_->speed();
   return r;

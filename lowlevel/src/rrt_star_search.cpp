@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -23,10 +24,27 @@ Rect sample_region(const MotionValidator& validator) {
   return {bounds.min + Vec2(r, r), bounds.max - Vec2(r, r)};
 }
 
-Vec2 sample_point(Rng& rng, const Rect& region, const Vec2& goal, double goal_bias) {
-  if (uniform01(rng) < goal_bias) return goal;
-  const double x = uniform(rng, region.min.x(), region.max.x());
-  const double y = uniform(rng, region.min.y(), region.max.y());
+Sampler::Sampler(const MotionValidator& validator, const LowLevelSettings& settings, const Guide* guide,
+                 double tube)
+    : region_(sample_region(validator)),
+      goal_(validator.agent().goal),
+      goal_bias_(settings.goal_bias),
+      guide_bias_(guide && guide->points.size() >= 2 ? settings.guide_bias : 0.0),
+      guide_(guide),
+      half_width_(kTubeRadii * (validator.body().bounding_radius() + validator.margin()) * tube) {}
+
+Vec2 Sampler::operator()(Rng& rng) const {
+  const double u = uniform01(rng);
+  if (u < goal_bias_) return goal_;
+  if (u < goal_bias_ + guide_bias_) {
+    const Vec2 c = guide_->at(uniform(rng, 0.0, guide_->length()));
+    const double angle = uniform(rng, 0.0, 2.0 * std::numbers::pi);
+    const double r = half_width_ * std::sqrt(uniform01(rng));
+    const Vec2 p = c + r * Vec2(std::cos(angle), std::sin(angle));
+    return p.cwiseMax(region_.min).cwiseMin(region_.max);
+  }
+  const double x = uniform(rng, region_.min.x(), region_.max.x());
+  const double y = uniform(rng, region_.min.y(), region_.max.y());
   return {x, y};
 }
 
@@ -45,7 +63,8 @@ Vec2 steer_towards(const Vec2& from, const Vec2& to, double step) {
 }
 
 Search::Search(const MotionValidator& validator, const LowLevelSettings& settings, const RrtOptions& options,
-               double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop)
+               double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop,
+               const Sampler& sampler)
     : validator_(validator),
       settings_(settings),
       options_(options),
@@ -53,17 +72,14 @@ Search::Search(const MotionValidator& validator, const LowLevelSettings& setting
       eta_max_(eta_max),
       rng_(rng),
       stop_(stop),
+      sampler_(sampler),
       speed_(validator.speed()),
       start_(validator.agent().start),
       goal_(validator.agent().goal),
-      sample_region_(sample_region(validator)),
+      sample_region_(sampler.region()),
       turns_(validator.turns()),
       timing_on_(options.measure_timings),
       timing_(false) {}
-
-Vec2 Search::sample() {
-  return sample_point(rng_, sample_region_, goal_, settings_.goal_bias);
-}
 
 Vec2 Search::steer(const Vec2& from, const Vec2& to) const {
   return steer_towards(from, to, settings_.step);
@@ -266,8 +282,30 @@ std::optional<std::uint32_t> Search::best_goal() {
   return std::nullopt;
 }
 
+std::optional<std::uint32_t> Search::insert(const Vec2& x, std::uint32_t nearest) {
+  gather(x, nearest);
+  const std::optional<std::size_t> parent = choose_parent(x);
+  if (!parent) return std::nullopt;
+  const std::uint32_t parent_id = cands_[*parent].id;
+  const std::uint32_t id = add_node(x, *parent);
+  rewire(id, parent_id);
+  note_goal_connection(id);
+  return id;
+}
+
+void Search::seed() {
+  const Guide* guide = sampler_.guide();
+  if (!guide) return;
+  std::uint32_t last = 0;  // the latest guide point in the tree (the root at first)
+  for (std::size_t k = 1; k < guide->points.size() && nodes_.size() < eta_max_; ++k) {
+    const Vec2& x = guide->points[k];
+    if (x == nodes_[last].p || !validator_.point_clear(x)) continue;
+    if (const std::optional<std::uint32_t> id = insert(x, last)) last = *id;
+  }
+}
+
 bool Search::iterate() {
-  const Vec2 s = sample();
+  const Vec2 s = sampler_(rng_);
   std::uint32_t nearest = 0;
   {
     Stopwatch w(timing_, timings_.nearest_s);
@@ -281,14 +319,7 @@ bool Search::iterate() {
     Stopwatch w(timing_, timings_.collision_s);
     if (!validator_.point_clear(x)) return false;
   }
-  gather(x, nearest);
-  const std::optional<std::size_t> parent = choose_parent(x);
-  if (!parent) return false;
-  const std::uint32_t parent_id = cands_[*parent].id;
-  const std::uint32_t id = add_node(x, *parent);
-  rewire(id, parent_id);
-  note_goal_connection(id);
-  return true;
+  return insert(x, nearest).has_value();
 }
 
 RrtResult Search::run() {
@@ -310,6 +341,7 @@ RrtResult Search::run() {
   nn_->add(start_);
   note_goal_connection(0);
   if (start_ == goal_ && validator_.arrival_valid(0.0)) return done(Status::Solved);  // nothing can beat 0
+  seed();
   const std::uint64_t max_iterations = kIterationsPerNode * eta_max_;
   while (nodes_.size() < eta_max_ && iterations_ < max_iterations) {
     if (iterations_ % kStopCheckEvery == 0 && stop_.should_stop())

@@ -24,9 +24,30 @@ constexpr std::uint64_t kIterationsPerNode = 20;
 // may reach that close to the bounds when aligned with them; the point and edge
 // checks decide the rest).
 Rect sample_region(const MotionValidator& validator);
-// The goal with probability goal_bias, else a uniform point of the region: one
-// draw decides goal or not, then x before y, so the sequence is fixed.
-Vec2 sample_point(Rng& rng, const Rect& region, const Vec2& goal, double goal_bias);
+// Where both searches draw their samples, and the guide they seed the tree
+// with. One draw decides: the goal with probability goal_bias, a point of the
+// guide's tube with probability guide_bias (only when there is a guide), else a
+// uniform point of the region (x before y, so the sequence is fixed). A tube
+// point is a uniform point of the guide by arc length, moved by a uniform
+// offset in the disk of half-width kTubeRadii x covering radius x tube, clamped
+// into the region.
+class Sampler {
+ public:
+  Sampler(const MotionValidator& validator, const LowLevelSettings& settings, const Guide* guide,
+          double tube);
+  Vec2 operator()(Rng& rng) const;
+  const Rect& region() const { return region_; }
+  // The guide to seed the tree with, or null.
+  const Guide* guide() const { return guide_; }
+
+ private:
+  Rect region_;
+  Vec2 goal_;
+  double goal_bias_;
+  double guide_bias_;
+  const Guide* guide_;
+  double half_width_;
+};
 // Why no tree can grow for the validator's agent (the bounds are too small for
 // the body, or its start or goal is not clear), or nullptr; logged at Debug by
 // the caller with its name.
@@ -80,13 +101,18 @@ class Stopwatch {
 class Search {
  public:
   Search(const MotionValidator& validator, const LowLevelSettings& settings, const RrtOptions& options,
-         double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop);
+         double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop,
+         const Sampler& sampler);
   RrtResult run();
 
  private:
   // One iteration; true if a node was added.
   bool iterate();
-  Vec2 sample();
+  // Adds x through its cheapest valid parent among its neighbours and
+  // `nearest` (always a candidate), then rewires; the new node, if any.
+  std::optional<std::uint32_t> insert(const Vec2& x, std::uint32_t nearest);
+  // Puts the guide's points into the tree (RrtStar's constructor states how).
+  void seed();
   Vec2 steer(const Vec2& from, const Vec2& to) const;
   // Fills cands_ with the neighbours of x (within the radius, plus `nearest`).
   void gather(const Vec2& x, std::uint32_t nearest);
@@ -133,6 +159,7 @@ class Search {
   std::size_t eta_max_;
   Rng& rng_;
   const TerminationCondition& stop_;
+  const Sampler& sampler_;
   double speed_;
   Vec2 start_;
   Vec2 goal_;

@@ -30,7 +30,7 @@ std::vector<TimeInterval> capped(std::vector<TimeInterval> w) {
 
 SiSearch::SiSearch(const MotionValidator& validator, const LowLevelSettings& settings,
                    const RrtOptions& options, double gamma, std::size_t eta_max, Rng& rng,
-                   const TerminationCondition& stop)
+                   const TerminationCondition& stop, const Sampler& sampler)
     : validator_(validator),
       timing_(validator),
       settings_(settings),
@@ -39,10 +39,11 @@ SiSearch::SiSearch(const MotionValidator& validator, const LowLevelSettings& set
       eta_max_(eta_max),
       rng_(rng),
       stop_(stop),
+      sampler_(sampler),
       speed_(validator.speed()),
       start_(validator.agent().start),
       goal_(validator.agent().goal),
-      sample_region_(sample_region(validator)),
+      sample_region_(sampler.region()),
       turns_(validator.turns()),
       has_heading_(validator.has_heading()),
       park_(validator.at_goal() == AtGoal::Park) {}
@@ -176,12 +177,27 @@ void SiSearch::note_goal_connection(std::uint32_t id) {
 }
 
 bool SiSearch::iterate() {
-  const Vec2 s = sample_point(rng_, sample_region_, goal_, settings_.goal_bias);
+  const Vec2 s = sampler_(rng_);
   const auto nearest = static_cast<std::uint32_t>(nn_->nearest(s));
   const Vec2 x = steer_towards(nodes_[nearest].p, s, settings_.step);
   if (x == nodes_[nearest].p || !validator_.point_clear(x)) return false;
+  return insert(x, nearest).has_value();
+}
+
+void SiSearch::seed() {
+  const Guide* guide = sampler_.guide();
+  if (!guide) return;
+  std::uint32_t last = 0;  // the latest guide vertex in the tree (the root at first)
+  for (std::size_t k = 1; k < guide->points.size() && nodes_.size() < eta_max_; ++k) {
+    const Vec2& x = guide->points[k];
+    if (x == nodes_[last].p || !validator_.point_clear(x)) continue;
+    if (const std::optional<std::uint32_t> id = insert(x, last)) last = *id;
+  }
+}
+
+std::optional<std::uint32_t> SiSearch::insert(const Vec2& x, std::uint32_t nearest) {
   const std::vector<TimeInterval> windows = capped(timing_.safe_intervals(x));
-  if (windows.empty()) return false;
+  if (windows.empty()) return std::nullopt;
   gather(x, nearest);
   std::vector<std::uint32_t> added;
   for (const TimeInterval& w : windows) {
@@ -206,7 +222,8 @@ bool SiSearch::iterate() {
     rewire(id);
     note_goal_connection(id);
   }
-  return !added.empty();
+  if (added.empty()) return std::nullopt;
+  return added.front();
 }
 
 std::optional<std::pair<std::uint32_t, double>> SiSearch::best_goal() {
@@ -271,6 +288,7 @@ RrtResult SiSearch::run() {
   note_goal_connection(0);
   if (start_ == goal_ && (!park_ || root.window.hi == kInf) && validator_.arrival_valid(0.0))
     return done(Status::Solved);
+  seed();
   const std::uint64_t max_iterations = kIterationsPerNode * eta_max_;
   while (nodes_.size() < eta_max_ && iterations_ < max_iterations) {
     if (iterations_ % kStopCheckEvery == 0 && stop_.should_stop())

@@ -44,7 +44,8 @@ struct SiNode {
 class SiSearch {
  public:
   SiSearch(const MotionValidator& validator, const LowLevelSettings& settings, const RrtOptions& options,
-           double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop);
+           double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop,
+           const Sampler& sampler);
   RrtResult run();
 
  private:
@@ -60,6 +61,12 @@ class SiSearch {
   };
 
   bool iterate();
+  // Adds a vertex at x for each of its safe intervals that some neighbour (or
+  // `nearest`, always a candidate) reaches, then rewires; the vertex of the
+  // earliest interval added, if any.
+  std::optional<std::uint32_t> insert(const Vec2& x, std::uint32_t nearest);
+  // Puts the guide's points into the tree (RrtStar's constructor states how).
+  void seed();
   void gather(const Vec2& x, std::uint32_t nearest);
   // The earliest arrival at x inside `window` leaving node `from` (nullopt if none).
   std::optional<Arrival> arrival_from(std::uint32_t from, const Vec2& x, const TimeInterval& window);
@@ -83,6 +90,7 @@ class SiSearch {
   std::size_t eta_max_;
   Rng& rng_;
   const TerminationCondition& stop_;
+  const Sampler& sampler_;
   double speed_;
   Vec2 start_;
   Vec2 goal_;

@@ -52,6 +52,9 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
                                    {"eta_min", "400"},
                                    {"eta_step", "0.25"},
                                    {"max_replans", "3"},
+                                   {"eta_cap", "9000"},
+                                   {"guide", "false"},
+                                   {"guide_bias", "0.4"},
                                    {"step", "15"},
                                    {"goal_bias", "0.1"},
                                    {"gamma", "300"},
@@ -86,6 +89,9 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
   CHECK(p.low.eta_min == 400);
   CHECK(p.low.eta_step == 0.25);
   CHECK(p.low.max_replans == 3);
+  CHECK(p.low.eta_cap == 9000);
+  CHECK_FALSE(p.low.guide);
+  CHECK(p.low.guide_bias == 0.4);
   CHECK(p.low.step == 15.0);
   CHECK(p.low.goal_bias == 0.1);
   CHECK(p.low.gamma == 300.0);

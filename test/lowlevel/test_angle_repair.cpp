@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "../support/square_map.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/lowlevel/angle_repair.hpp"
@@ -9,15 +10,9 @@
 #include "cecbs/lowlevel/path_shortcut.hpp"
 
 using namespace cecbs;
+using cecbs::test::square_map;
 
 namespace {
-
-Map square_map(double side, std::vector<Rect> obstacles = {}) {
-  Map m;
-  m.bounds = Rect{{0.0, 0.0}, {side, side}};
-  m.obstacles = std::move(obstacles);
-  return m;
-}
 
 Agent disk_agent(Vec2 start, Vec2 goal, double radius = 2.0) {
   Agent a;

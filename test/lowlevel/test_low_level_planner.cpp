@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../support/shortest_path_reference.hpp"
+#include "../support/square_map.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/lowlevel/angle_repair.hpp"
@@ -15,15 +16,9 @@
 #include "cecbs/lowlevel/motion_validator.hpp"
 
 using namespace cecbs;
+using cecbs::test::square_map;
 
 namespace {
-
-Map square_map(double side, std::vector<Rect> obstacles = {}) {
-  Map m;
-  m.bounds = Rect{{0.0, 0.0}, {side, side}};
-  m.obstacles = std::move(obstacles);
-  return m;
-}
 
 Agent disk_agent(Vec2 start, Vec2 goal, double radius = 5.0, double speed = 1.0) {
   Agent a;
@@ -236,11 +231,14 @@ TEST_CASE("the same seed gives the same trajectory bit for bit", "[planner][dete
   CHECK(c.raw_path != a.raw_path);
 }
 
+// RRT*'s own convergence, so without the guide (with it both budgets reach the
+// shortest path's length).
 TEST_CASE("a larger node budget gives shorter plans: median over 20 seeds", "[planner][property]") {
   const CollisionWorld world(random_rect_map(7, 20, {15, 15}, {525, 525}));
   const Agent agent = disk_agent({15, 15}, {525, 525});
   auto median_length = [&](std::size_t eta) {
     LowLevelSettings s;
+    s.guide = false;
     s.eta_max = eta;
     s.eta_min = std::min<std::size_t>(eta, 500);
     std::vector<double> lengths;
@@ -255,8 +253,9 @@ TEST_CASE("a larger node budget gives shorter plans: median over 20 seeds", "[pl
   CHECK(median_length(8000) < median_length(1000));
 }
 
-// The goal sits in a closed box: every search fails, the budget steps down
-// 1000 -> 500 and then max_replans = 2 more searches run at 500.
+// The goal sits in a closed box: every search fails, so the budget doubles
+// 1000 -> 2000 -> 4000 (eta_cap), and the search at the cap ends the call
+// (eta_min and max_replans are for paths that fail later steps).
 //  540 +-------------+
 //      |   +-----+   |
 //      |   |  g  |   |
@@ -270,15 +269,18 @@ TEST_CASE("an unreachable goal ends Infeasible after the replans", "[planner]") 
   s.eta_max = 1000;
   s.eta_min = 500;
   s.max_replans = 2;
+  s.eta_cap = 4000;
   s.smoothing_clearance = 0.0;
   const LowLevelResult res = plan_once(world, agent, {}, s, 1);
   CHECK(res.status == Status::Infeasible);
   CHECK(res.trajectory.empty());
-  CHECK(res.stats.rrt_runs == 4);
-  CHECK(res.stats.replans == 3);
+  CHECK(res.stats.rrt_runs == 3);
+  CHECK(res.stats.replans == 2);
+  CHECK(res.stats.budget_growths == 2);
+  CHECK(res.stats.nodes_sampled <= 1000 + 2000 + 4000);
   // With the clearance the first failure retries once at the same budget without it.
   s.smoothing_clearance = 0.5;
-  CHECK(plan_once(world, agent, {}, s, 1).stats.rrt_runs == 5);
+  CHECK(plan_once(world, agent, {}, s, 1).stats.rrt_runs == 4);
 }
 
 // Smoothing that cannot pass (one huge distance budget: every curve cuts the

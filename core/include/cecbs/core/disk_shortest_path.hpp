@@ -46,7 +46,20 @@ namespace cecbs {
 struct ShortestPath {
   double length = std::numeric_limits<double>::infinity();  // +inf if there is no path
   std::vector<Vec2> waypoints;  // start, the tangent points where segments meet arcs, goal (arcs not sampled)
+  // Per leg waypoints[k] -> waypoints[k + 1]: the centre of the corner circle it
+  // wraps when the leg is an arc (of the graph's radius), NaN when it is straight.
+  std::vector<Vec2> arc_centres;
 };
+
+// The path as a polyline that keeps at least `radius` from every arc's centre:
+// each arc is replaced by pieces of its tangent lines, turning at most
+// `max_turn` (radians, in (0, pi/2]) at each vertex; straight legs are kept.
+// Every vertex of an arc lies on or outside its circle, within radius *
+// (1 / cos(max_turn / 2) - 1) of it, and the polyline is longer than the path by
+// at most the arcs' length times tan(h) / h - 1, h = max_turn / 2. The vertices
+// where a leg meets an arc are the path's waypoints. Empty for a path of +inf.
+// Throws std::invalid_argument on a max_turn outside (0, pi/2].
+std::vector<Vec2> tangent_polyline(const ShortestPath& path, double radius, double max_turn);
 
 class DiskShortestPaths {
  public:

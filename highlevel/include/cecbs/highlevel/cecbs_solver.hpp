@@ -95,6 +95,7 @@ struct HighLevelStats {
   std::uint64_t smoothing_tries = 0;
   std::uint64_t dropped_children = 0;  // children whose replanning failed
   std::uint64_t raw_fallbacks = 0;     // low-level calls solved with an unsmoothed raw path
+  std::uint64_t budget_growths = 0;    // RRT* budgets doubled because no path was found
   std::uint64_t relaxed_children = 0;  // children planned under the relaxed constraint
   // Wall time of the solve outside low-level calls (reachability, conflict
   // detection, tree bookkeeping) [s].
@@ -122,7 +123,8 @@ struct SolveResult {
 // from the call. Solution::settings is settings_to_pairs(settings), counters
 // are the stats above by name (high_level_expanded, high_level_generated,
 // low_level_calls, rrt_nodes, replans, smoothing_tries, dropped_children,
-// raw_fallbacks, relaxed_children, high_level_time_s, low_level_time_s).
+// raw_fallbacks, budget_growths, relaxed_children, high_level_time_s,
+// low_level_time_s).
 // Deterministic: the same scenario and settings give the same plans and
 // counters (times aside), with threads = 1 or 2. Logs one Info line.
 SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings,

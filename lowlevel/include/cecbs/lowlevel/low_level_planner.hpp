@@ -4,9 +4,11 @@
 // re-validation, retrying smoothing settings and then replanning with a smaller
 // node budget (down to eta_min, then fresh samples at eta_min).
 //
-// One call, in order (issue 3; Janovska & Surynek, "Path validation" and
-// "Path smoothing"):
+// One call, in order (Janovska & Surynek, "Path validation" and "Path
+// smoothing"):
 //   1. RRT* with budget eta (rrt_star.hpp); eta starts at settings.eta_max.
+//      With settings.guide the tree is first seeded with the agent's guide
+//      (guide.hpp) and part of the samples are drawn about it.
 //   2. Shortcutting of its path (path_shortcut.hpp): vertex elimination,
 //      random shortcuts and corner cutting, each change validated exactly with
 //      the new times.
@@ -14,10 +16,13 @@
 //   4. Smoothing: PathSmoother::smooth(raw, attempt) for each attempt in turn,
 //      the dense polyline time-stamped at the agent's speed and validated
 //      (MotionValidator::trajectory_valid); the first that passes is the result.
-//   5. When RRT* finds no path, the repair fails or no smoothing attempt
-//      passes: replan from 1 with eta <- max(eta_min, eta * eta_step); once at
-//      eta_min, replan there with fresh samples up to settings.max_replans
-//      times; then the call ends Infeasible, or, with
+//   5. When the repair fails or no smoothing attempt passes: replan from 1
+//      with eta <- max(floor, eta * eta_step), floor = eta_min at first; once at
+//      the floor, replan there with fresh samples up to settings.max_replans
+//      times. When RRT* finds no path at all, the budget doubles instead (up
+//      to settings.budget_cap(); the floor becomes that budget, and the guide's
+//      sampling tube doubles its width); a search at the cap that finds no path
+//      ends the call. The call then ends Infeasible, or, with
 //      settings.accept_raw_fallback, Solved with the shortest valid raw path
 //      seen (resampled, spline = nullopt).
 // Steps 1-3 work with the body inflated by safety_margin + smoothing_clearance
@@ -59,6 +64,7 @@
 // heading 0 (Tangent) or Agent::theta (Fixed).
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -72,6 +78,7 @@
 #include "cecbs/core/termination.hpp"
 #include "cecbs/core/trajectory.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
+#include "cecbs/lowlevel/guide.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
 #include "cecbs/smoothing/smoothing_settings.hpp"
 
@@ -82,8 +89,9 @@ struct LowLevelStats {
   std::uint64_t replans = 0;        // searches after the first
   std::uint64_t nodes_sampled = 0;  // RRT* nodes added, over all runs
   std::uint64_t smoothing_tries = 0;
-  std::uint64_t angle_repairs = 0;  // vertices removed or moved by the minimum-angle repair
-  std::uint64_t raw_fallbacks = 0;  // calls solved with the unsmoothed raw path (accept_raw_fallback)
+  std::uint64_t angle_repairs = 0;   // vertices removed or moved by the minimum-angle repair
+  std::uint64_t raw_fallbacks = 0;   // calls solved with the unsmoothed raw path (accept_raw_fallback)
+  std::uint64_t budget_growths = 0;  // budgets doubled because RRT* found no path
   double rrt_time_s = 0.0;
   double repair_time_s = 0.0;     // shortcutting and angle repair
   double smoothing_time_s = 0.0;  // fitting, resampling and re-validation
@@ -128,6 +136,9 @@ class LowLevelPlanner {
   LowLevelSettings settings_;
   SmoothingSettings smoothing_;
   AtGoal at_goal_;
+  // The agents' guides (guide.hpp), shared by copies of the planner and by
+  // calls on two threads.
+  std::shared_ptr<GuideCache> guides_;
 };
 
 }  // namespace cecbs

@@ -5,6 +5,7 @@
 // Each field's YAML key (in the scenario's `planner:` block) is in backquotes.
 
 #include <cstddef>
+#include <limits>
 
 #include "cecbs/core/solution.hpp"
 
@@ -36,10 +37,22 @@ struct LowLevelSettings {
   double eta_step = 0.5;
   // `max_replans`: replans at eta_min before the call fails (Status::Infeasible).
   std::size_t max_replans = 20;
+  // `eta_cap`: the largest budget [nodes]. When RRT* finds no path at all, the
+  // next budget is twice the last (and never again below it), up to this cap;
+  // the eta_max -> eta_min steps are for paths that fail the angle repair or
+  // smoothing. 0 (default) = 16 x eta_max; else >= eta_max.
+  std::size_t eta_cap = 0;
   // `step`: maximum steering length [length units], > 0.
   double step = 20.0;
   // `goal_bias`: probability of sampling the goal, in [0, 1).
   double goal_bias = 0.05;
+  // `guide`: seed RRT*'s tree with the agent's guide, the exact shortest path
+  // of a disk covering its body (guide.hpp), and sample around it.
+  bool guide = true;
+  // `guide_bias`: probability of sampling near the guide (within a tube of a
+  // few body radii that widens on each replan) rather than the whole bounds,
+  // in [0, 1) with goal_bias + guide_bias < 1.
+  double guide_bias = 0.1;
   // `gamma`: RRT* neighbourhood constant, >= 0; 0 = derived from the free area.
   double gamma = 0.0;
   // `radius_cap`: cap of the near-neighbour radius [length units], > 0; may exceed step.
@@ -80,6 +93,12 @@ struct LowLevelSettings {
   bool accept_raw_fallback = true;
 
   void validate() const;
+  // eta_cap, or 16 x eta_max when it is 0.
+  std::size_t budget_cap() const {
+    if (eta_cap > 0) return eta_cap;
+    return eta_max > std::numeric_limits<std::size_t>::max() / 16 ? std::numeric_limits<std::size_t>::max()
+                                                                  : 16 * eta_max;
+  }
 };
 
 }  // namespace cecbs

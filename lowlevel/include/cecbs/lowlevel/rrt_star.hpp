@@ -39,6 +39,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -46,6 +47,7 @@
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/status.hpp"
 #include "cecbs/core/termination.hpp"
+#include "cecbs/lowlevel/guide.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
 #include "cecbs/lowlevel/motion_validator.hpp"
 #include "cecbs/lowlevel/nearest_neighbors.hpp"
@@ -76,6 +78,10 @@ struct RrtResult {
   std::vector<std::pair<Vec2, Vec2>> tree_edges;  // filled when settings.keep_tree
 };
 
+// Half-width of the guide's sampling tube, in covering radii of the body
+// (times the plan call's `tube`).
+constexpr double kTubeRadii = 4.0;
+
 // Knobs that are not (yet) low-level settings: the benchmark swaps them.
 struct RrtOptions {
   NeighborsKind neighbors = NeighborsKind::BucketGrid;
@@ -95,17 +101,25 @@ double rrt_star_radius(double gamma, std::size_t n, double cap);
 
 class RrtStar {
  public:
-  // Uses settings.step, goal_bias, gamma, radius_cap and keep_tree.
+  // Uses settings.step, goal_bias, guide_bias, gamma, radius_cap and keep_tree.
+  // `guide` (may be null: none) is the agent's guide for this validator
+  // (guide.hpp): each search first puts its points into the tree, in order,
+  // each joined to the cheapest valid parent among its neighbours and the
+  // previous guide point (and rewired, as a sample is), and then draws a sample
+  // with probability guide_bias from a tube about it.
   // Throws std::invalid_argument if the settings do not validate.
-  RrtStar(const MotionValidator& validator, const LowLevelSettings& settings, RrtOptions options = {});
+  RrtStar(const MotionValidator& validator, const LowLevelSettings& settings, RrtOptions options = {},
+          std::shared_ptr<const Guide> guide = nullptr);
 
   // Grows a tree of at most `eta_max` nodes (the paper's node budget) from the
   // agent's start and returns the best goal-connected path once the budget is
   // spent. Deterministic for a given rng state and options (the neighbour
   // structures list neighbours in different orders, and rewiring follows that
   // order, so two structures may grow different trees from one seed).
-  // Throws std::invalid_argument if eta_max < 2.
-  RrtResult plan(std::size_t eta_max, Rng& rng, const TerminationCondition& stop) const;
+  // `tube` scales the half-width of the guide's sampling tube (the body's
+  // covering radius x kTubeRadii x tube); the planner widens it on replans.
+  // Throws std::invalid_argument if eta_max < 2 or tube is not finite and > 0.
+  RrtResult plan(std::size_t eta_max, Rng& rng, const TerminationCondition& stop, double tube = 1.0) const;
 
   const RrtOptions& options() const { return options_; }
   // The gamma used (settings.gamma or the one derived from the free area).
@@ -115,6 +129,7 @@ class RrtStar {
   const MotionValidator* validator_;
   LowLevelSettings settings_;
   RrtOptions options_;
+  std::shared_ptr<const Guide> guide_;
   double gamma_ = 0.0;
 };
 
