@@ -123,6 +123,14 @@ E read_choice(const YAML::Node& node, const std::array<std::pair<std::string_vie
   throw ValueError{"expected " + expected + ", got '" + text + "'"};
 }
 
+std::vector<double> read_list(const YAML::Node& node);
+
+// `auto` (nullopt) or a list of numbers.
+std::optional<std::vector<double>> read_auto_or_list(const YAML::Node& node) {
+  if (node.IsScalar() && node.Scalar() == "auto") return std::nullopt;
+  return read_list(node);
+}
+
 std::vector<double> read_list(const YAML::Node& node) {
   if (!node.IsSequence()) throw ValueError{"expected a list of numbers, got " + describe_node(node)};
   std::vector<double> out;
@@ -162,6 +170,10 @@ std::string number_text(double v) {
   return std::string(buf.data(), end);
 }
 
+std::string auto_or_number(const std::optional<double>& v) {
+  return v ? number_text(*v) : "auto";
+}
+
 std::string bool_text(bool b) {
   return b ? "true" : "false";
 }
@@ -190,7 +202,7 @@ const std::vector<KeySpec>& key_specs() {
       {"node_limit", [](S& s, const N& n) { s.high.node_limit = read_count(n); },
        [=](const S& s) { return count(s.high.node_limit); }},
       {"unsafe_margin", [](S& s, const N& n) { s.high.unsafe_margin = read_auto_or_double(n); },
-       [](const S& s) { return s.high.unsafe_margin ? number_text(*s.high.unsafe_margin) : "auto"; }},
+       [](const S& s) { return auto_or_number(s.high.unsafe_margin); }},
       {"at_goal", [](S& s, const N& n) { s.high.at_goal = read_choice(n, kAtGoal); },
        [](const S& s) { return choice_name(s.high.at_goal, kAtGoal); }},
       {"relax_on_failure", [](S& s, const N& n) { s.high.relax_on_failure = read_bool(n); },
@@ -212,8 +224,8 @@ const std::vector<KeySpec>& key_specs() {
        [=](const S& s) { return count(s.low.max_replans); }},
       {"eta_cap", [](S& s, const N& n) { s.low.eta_cap = read_count(n); },
        [=](const S& s) { return count(s.low.eta_cap); }},
-      {"step", [](S& s, const N& n) { s.low.step = read_double(n); },
-       [](const S& s) { return number_text(s.low.step); }},
+      {"step", [](S& s, const N& n) { s.low.step = read_auto_or_double(n); },
+       [](const S& s) { return auto_or_number(s.low.step); }},
       {"goal_bias", [](S& s, const N& n) { s.low.goal_bias = read_double(n); },
        [](const S& s) { return number_text(s.low.goal_bias); }},
       {"guide", [](S& s, const N& n) { s.low.guide = read_bool(n); },
@@ -222,18 +234,18 @@ const std::vector<KeySpec>& key_specs() {
        [](const S& s) { return number_text(s.low.guide_bias); }},
       {"gamma", [](S& s, const N& n) { s.low.gamma = read_double(n); },
        [](const S& s) { return number_text(s.low.gamma); }},
-      {"radius_cap", [](S& s, const N& n) { s.low.radius_cap = read_double(n); },
-       [](const S& s) { return number_text(s.low.radius_cap); }},
+      {"radius_cap", [](S& s, const N& n) { s.low.radius_cap = read_auto_or_double(n); },
+       [](const S& s) { return auto_or_number(s.low.radius_cap); }},
       {"min_angle", [](S& s, const N& n) { s.low.min_angle_deg = read_double(n); },
        [](const S& s) { return number_text(s.low.min_angle_deg); }},
       {"shortcut_tries", [](S& s, const N& n) { s.low.shortcut_tries = read_count(n); },
        [=](const S& s) { return count(s.low.shortcut_tries); }},
       {"corner_cut_passes", [](S& s, const N& n) { s.low.corner_cut_passes = read_count(n); },
        [=](const S& s) { return count(s.low.corner_cut_passes); }},
-      {"safety_margin", [](S& s, const N& n) { s.low.safety_margin = read_double(n); },
-       [](const S& s) { return number_text(s.low.safety_margin); }},
-      {"smoothing_clearance", [](S& s, const N& n) { s.low.smoothing_clearance = read_double(n); },
-       [](const S& s) { return number_text(s.low.smoothing_clearance); }},
+      {"safety_margin", [](S& s, const N& n) { s.low.safety_margin = read_auto_or_double(n); },
+       [](const S& s) { return auto_or_number(s.low.safety_margin); }},
+      {"smoothing_clearance", [](S& s, const N& n) { s.low.smoothing_clearance = read_auto_or_double(n); },
+       [](const S& s) { return auto_or_number(s.low.smoothing_clearance); }},
       {"accept_raw_fallback", [](S& s, const N& n) { s.low.accept_raw_fallback = read_bool(n); },
        [](const S& s) { return bool_text(s.low.accept_raw_fallback); }},
       {"spline_degree", [](S& s, const N& n) { s.smoothing.degree = read_int(n); },
@@ -242,10 +254,10 @@ const std::vector<KeySpec>& key_specs() {
        [](const S& s) { return choice_name(s.smoothing.fit, kFit); }},
       {"knots", [](S& s, const N& n) { s.smoothing.knots = read_choice(n, kKnots); },
        [](const S& s) { return choice_name(s.smoothing.knots, kKnots); }},
-      {"s_schedule", [](S& s, const N& n) { s.smoothing.s_schedule = read_list(n); },
-       [](const S& s) { return list_text(s.smoothing.s_schedule); }},
-      {"samples_per_unit", [](S& s, const N& n) { s.smoothing.samples_per_unit = read_double(n); },
-       [](const S& s) { return number_text(s.smoothing.samples_per_unit); }},
+      {"s_schedule", [](S& s, const N& n) { s.smoothing.s_schedule = read_auto_or_list(n); },
+       [](const S& s) { return s.smoothing.s_schedule ? list_text(*s.smoothing.s_schedule) : "auto"; }},
+      {"samples_per_unit", [](S& s, const N& n) { s.smoothing.samples_per_unit = read_auto_or_double(n); },
+       [](const S& s) { return auto_or_number(s.smoothing.samples_per_unit); }},
   };
   return specs;
 }

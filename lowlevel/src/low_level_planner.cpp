@@ -158,8 +158,8 @@ std::optional<std::vector<Vec2>> repaired_path(const Call& call, const std::vect
 // valid with at least the safety margin; the check guards the time stamps'
 // rounding).
 std::optional<Candidate> raw_candidate(const Call& call, const std::vector<Vec2>& raw) {
-  std::optional<Trajectory> tr =
-      schedule(call, call.exact, call.exact_timing, resampled(raw, call.smoothing.samples_per_unit), nullptr);
+  std::optional<Trajectory> tr = schedule(call, call.exact, call.exact_timing,
+                                          resampled(raw, *call.smoothing.samples_per_unit), nullptr);
   if (!tr || !call.exact.trajectory_valid(*tr)) return std::nullopt;
   return Candidate{raw, std::move(*tr), std::nullopt};
 }
@@ -279,36 +279,40 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
         << agent.speed << ")";
     throw std::invalid_argument(msg.str());
   }
-  const double margin = settings_.safety_margin;
-  const double roomy_margin = margin + settings_.smoothing_clearance;
+  // The lengths of this agent's scale (the `auto` settings).
+  const double scale = agent.body.bounding_radius();
+  const LowLevelSettings settings = settings_.resolved(scale);
+  const SmoothingSettings smoothing = smoothing_.resolved(scale);
+  const double margin = settings.margin();
+  const double roomy_margin = margin + settings.clearance();
   const MotionValidator exact(*world_, agent, constraints, margin, at_goal_);
   const MotionValidator roomy(*world_, agent, constraints, roomy_margin, at_goal_);
   const MotionValidator free_exact(*world_, agent, {}, margin, at_goal_);
   const MotionValidator free_roomy(*world_, agent, {}, roomy_margin, at_goal_);
   const WaitTiming exact_timing(exact);
   const WaitTiming roomy_timing(roomy);
-  const PathSmoother smoother(smoothing_);
+  const PathSmoother smoother(smoothing);
   LowLevelStats stats;
   std::optional<Candidate> fallback;
-  Call call{settings_,    smoothing_,   exact,    roomy, free_exact, free_roomy,
+  Call call{settings,     smoothing,    exact,    roomy, free_exact, free_roomy,
             exact_timing, roomy_timing, smoother, stop,  stats,      fallback};
-  call.waits = settings_.waiting == Waiting::Allowed && exact.has_constraints();
+  call.waits = settings.waiting == Waiting::Allowed && exact.has_constraints();
   call.use_roomy =
-      settings_.smoothing_clearance > 0.0 && roomy.point_clear(agent.start) && roomy.point_clear(agent.goal);
+      settings.clearance() > 0.0 && roomy.point_clear(agent.start) && roomy.point_clear(agent.goal);
   std::optional<RrtStar> rrt;  // built for the validator in use (it derives gamma from the free area)
   bool rrt_roomy = false;
   std::vector<std::pair<Vec2, Vec2>> tree;
-  std::size_t eta = settings_.eta_max;
-  std::size_t floor = settings_.eta_min;  // no budget below one at which RRT* found no path
-  double tube = 1.0;                      // widens with every search that found no path
+  std::size_t eta = settings.eta_max;
+  std::size_t floor = settings.eta_min;  // no budget below one at which RRT* found no path
+  double tube = 1.0;                     // widens with every search that found no path
   std::size_t replans_at_min = 0;
   while (!stop.should_stop()) {
     if (!rrt || rrt_roomy != call.use_roomy) {
       const MotionValidator& v = call.raw_validator();
       std::shared_ptr<const Guide> guide;
-      if (settings_.guide)
+      if (settings.guide)
         guide = guides_->guide(v.body().bounding_radius() + v.margin(), agent.start, agent.goal);
-      rrt.emplace(v, settings_, RrtOptions{}, std::move(guide));
+      rrt.emplace(v, settings, RrtOptions{}, std::move(guide));
       rrt_roomy = call.use_roomy;
     }
     const Clock::time_point t0 = Clock::now();
@@ -331,14 +335,14 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
       call.use_roomy = false;  // maybe only the clearance blocks it: same budget without it
     } else if (r.status == Status::Infeasible) {
       // No path at all: a smaller tree would do worse, so the budget doubles.
-      if (eta >= settings_.budget_cap()) break;
-      eta = std::min(settings_.budget_cap(), std::max(eta, eta * 2));
+      if (eta >= settings.budget_cap()) break;
+      eta = std::min(settings.budget_cap(), std::max(eta, eta * 2));
       floor = eta;
       tube *= 2.0;
       ++stats.budget_growths;
     } else if (eta > floor) {
-      eta = std::max(floor, next_budget(eta, settings_));
-    } else if (replans_at_min++ >= settings_.max_replans) {
+      eta = std::max(floor, next_budget(eta, settings));
+    } else if (replans_at_min++ >= settings.max_replans) {
       break;
     }
     ++stats.replans;

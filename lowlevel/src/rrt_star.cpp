@@ -56,7 +56,10 @@ double rrt_star_radius(double gamma, std::size_t n, double cap) {
 
 RrtStar::RrtStar(const MotionValidator& validator, const LowLevelSettings& settings, RrtOptions options,
                  std::shared_ptr<const Guide> guide)
-    : validator_(&validator), settings_(settings), options_(options), guide_(std::move(guide)) {
+    : validator_(&validator),
+      settings_(settings.resolved(validator.body().bounding_radius())),
+      options_(options),
+      guide_(std::move(guide)) {
   settings_.validate();
   if (!std::isfinite(options_.grid_cell) || options_.grid_cell < 0.0) {
     std::ostringstream msg;

@@ -82,7 +82,7 @@ Search::Search(const MotionValidator& validator, const LowLevelSettings& setting
       timing_(false) {}
 
 Vec2 Search::steer(const Vec2& from, const Vec2& to) const {
-  return steer_towards(from, to, settings_.step);
+  return steer_towards(from, to, settings_.step_length());
 }
 
 bool Search::obstacle_free(std::size_t cand_index, const Vec2& x) {
@@ -116,7 +116,7 @@ bool Search::children_turns_free(std::uint32_t j, double heading) {
 }
 
 void Search::gather(const Vec2& x, std::uint32_t nearest) {
-  const double r = rrt_star_radius(gamma_, nodes_.size() + 1, settings_.radius_cap);
+  const double r = rrt_star_radius(gamma_, nodes_.size() + 1, settings_.neighbour_cap());
   {
     Stopwatch w(timing_, timings_.nearest_s);
     nn_->within(x, r, near_);
@@ -247,7 +247,7 @@ void Search::rewire(std::uint32_t x, std::uint32_t parent) {
 void Search::note_goal_connection(std::uint32_t id) {
   const Vec2& p = nodes_[id].p;
   const double d = (p - goal_).norm();
-  if (d > rrt_star_radius(gamma_, nodes_.size(), settings_.radius_cap)) return;
+  if (d > rrt_star_radius(gamma_, nodes_.size(), settings_.neighbour_cap())) return;
   bool ok = d == 0.0;
   if (!ok) {
     Stopwatch w(timing_, timings_.collision_s);
@@ -334,7 +334,7 @@ RrtResult Search::run() {
     log(LogLevel::Debug, std::string("RRT*: ") + why);
     return done(Status::Infeasible);
   }
-  const double cell = options_.grid_cell > 0.0 ? options_.grid_cell : 0.5 * settings_.radius_cap;
+  const double cell = options_.grid_cell > 0.0 ? options_.grid_cell : 0.5 * settings_.neighbour_cap();
   nn_ = make_nearest_neighbors(options_.neighbors, sample_region_, cell);
   nodes_.reserve(eta_max_);
   nodes_.push_back(Node{start_, 0.0, 0.0, kNone, kNone, kNone});

@@ -61,7 +61,7 @@ bool SiSearch::children_turns_free(std::uint32_t j, double heading) const {
 }
 
 void SiSearch::gather(const Vec2& x, std::uint32_t nearest) {
-  nn_->within(x, rrt_star_radius(gamma_, nodes_.size() + 1, settings_.radius_cap), near_);
+  nn_->within(x, rrt_star_radius(gamma_, nodes_.size() + 1, settings_.neighbour_cap()), near_);
   cands_.clear();
   bool has_nearest = false;
   for (const Neighbor& nb : near_) {
@@ -172,14 +172,14 @@ void SiSearch::rewire(std::uint32_t x) {
 void SiSearch::note_goal_connection(std::uint32_t id) {
   const Vec2& p = nodes_[id].p;
   const double d = (p - goal_).norm();
-  if (d > rrt_star_radius(gamma_, nodes_.size(), settings_.radius_cap)) return;
+  if (d > rrt_star_radius(gamma_, nodes_.size(), settings_.neighbour_cap())) return;
   if (d == 0.0 || validator_.segment_obstacle_free(p, goal_)) goal_nodes_.push_back(id);
 }
 
 bool SiSearch::iterate() {
   const Vec2 s = sampler_(rng_);
   const auto nearest = static_cast<std::uint32_t>(nn_->nearest(s));
-  const Vec2 x = steer_towards(nodes_[nearest].p, s, settings_.step);
+  const Vec2 x = steer_towards(nodes_[nearest].p, s, settings_.step_length());
   if (x == nodes_[nearest].p || !validator_.point_clear(x)) return false;
   return insert(x, nearest).has_value();
 }
@@ -277,7 +277,7 @@ RrtResult SiSearch::run() {
     return done(Status::Infeasible);
   }
   goal_windows_ = timing_.safe_intervals(goal_);
-  const double cell = options_.grid_cell > 0.0 ? options_.grid_cell : 0.5 * settings_.radius_cap;
+  const double cell = options_.grid_cell > 0.0 ? options_.grid_cell : 0.5 * settings_.neighbour_cap();
   nn_ = make_nearest_neighbors(options_.neighbors, sample_region_, cell);
   nodes_.reserve(eta_max_);
   SiNode root;

@@ -75,12 +75,14 @@ std::vector<double> tangent_headings(const BSplineCurve& c, const std::vector<do
 
 PathSmoother::PathSmoother(SmoothingSettings settings) : settings_(std::move(settings)) {
   settings_.validate();
-  budgets_ = settings_.s_schedule;
+  if (!settings_.is_resolved())
+    throw std::invalid_argument("PathSmoother: s_schedule and samples_per_unit are auto: resolve them first");
+  budgets_ = *settings_.s_schedule;
   std::sort(budgets_.begin(), budgets_.end(), std::greater<>());
 }
 
 std::size_t PathSmoother::attempts() const {
-  const std::size_t n = settings_.s_schedule.size();
+  const std::size_t n = settings_.s_schedule->size();
   return settings_.fit == SplineFit::ControlPoints ? n + 1 : n;
 }
 
@@ -103,7 +105,7 @@ BSplineCurve PathSmoother::curve(const std::vector<Vec2>& raw, std::size_t attem
 
 SmoothedPath PathSmoother::smooth(const std::vector<Vec2>& raw, std::size_t attempt, double max_turn) const {
   const BSplineCurve c = curve(raw, attempt);
-  const double spacing = 1.0 / settings_.samples_per_unit;
+  const double spacing = 1.0 / *settings_.samples_per_unit;
   CurveSamples samples = sample_by_arc_length(c, spacing, kChordDeviationShare * spacing, max_turn);
   std::vector<double> headings = tangent_headings(c, samples.parameters, samples.points);
   SmoothedPath out{std::move(samples.points), std::move(headings), c.to_data()};

@@ -74,12 +74,13 @@ struct Split {
 };
 
 // The planner's stages one by one, for RRT*'s internal time split.
-void run_stages(const CollisionWorld& world, const Agent& agent, const LowLevelSettings& s,
+void run_stages(const CollisionWorld& world, const Agent& agent, const LowLevelSettings& settings,
                 std::uint64_t seed, double shortest, Split& out) {
-  const MotionValidator roomy(world, agent, {}, s.safety_margin + s.smoothing_clearance);
-  const MotionValidator exact(world, agent, {}, s.safety_margin);
+  const LowLevelSettings s = settings.resolved(agent.body.bounding_radius());
+  const MotionValidator roomy(world, agent, {}, s.margin() + s.clearance());
+  const MotionValidator exact(world, agent, {}, s.margin());
   const RrtStar rrt(roomy, s);
-  const PathSmoother smoother{SmoothingSettings{}};
+  const PathSmoother smoother{SmoothingSettings{}.resolved(agent.body.bounding_radius())};
   const TerminationCondition never;
   Rng rng(seed);
   const RrtResult r = rrt.plan(s.eta_max, rng, never);

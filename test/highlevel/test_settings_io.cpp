@@ -130,7 +130,7 @@ TEST_CASE("planner settings: values of the wrong kind name the key and the value
   CHECK(error_of(with_planner({{"unsafe_margin", "soon"}})) ==
         "s.yaml:10:3: planner.unsafe_margin: expected auto or a number, got 'soon'");
   CHECK(error_of(with_planner({{"step", "far"}})) ==
-        "s.yaml:10:3: planner.step: expected a number, got 'far'");
+        "s.yaml:10:3: planner.step: expected auto or a number, got 'far'");
   CHECK(error_of(with_planner({{"at_goal", "stay"}})) ==
         "s.yaml:10:3: planner.at_goal: expected park or vanish, got 'stay'");
   CHECK(error_of(with_planner({{"fit", "[1, 2]"}})) ==
@@ -147,7 +147,8 @@ TEST_CASE("planner settings: values of the wrong kind name the key and the value
 
 TEST_CASE("planner settings: quoted and tagged numbers and booleans are refused", "[settings_io]") {
   CHECK(error_of(with_planner({{"step", "\"5\""}})) ==
-        "s.yaml:10:3: planner.step: expected a number, got the string \"5\" (numbers and booleans are not "
+        "s.yaml:10:3: planner.step: expected auto or a number, got the string \"5\" (numbers and booleans "
+        "are not "
         "quoted)");
   CHECK(error_of(with_planner({{"seed", "'7'"}})) ==
         "s.yaml:10:3: planner.seed: expected a non-negative integer, got the string \"7\" (numbers and "
@@ -172,10 +173,10 @@ TEST_CASE("planner settings: a tagged value in a scenario's planner block keeps 
         "quoted)");
   Scenario only_step = s;
   only_step.planner.erase("gamma");
-  CHECK(
-      error_of(only_step) ==
-      "s.yaml:4:3: planner.step: expected a number, got '2' tagged '!meters' (numbers and booleans carry no "
-      "tag)");
+  CHECK(error_of(only_step) ==
+        "s.yaml:4:3: planner.step: expected auto or a number, got '2' tagged '!meters' (numbers and booleans "
+        "carry no "
+        "tag)");
 }
 
 TEST_CASE("planner settings: values that do not validate are reported at the entry they concern",

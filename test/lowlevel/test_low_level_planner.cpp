@@ -61,7 +61,7 @@ void check_plan(const LowLevelResult& res, const CollisionWorld& world, const Ag
   for (std::size_t k = 0; k + 1 < tr.size(); ++k) {
     const double d = (tr[k + 1].p - tr[k].p).norm();
     const double dt = tr[k + 1].t - tr[k].t;
-    too_far += d > (1.0 + 1e-9) / smoothing.samples_per_unit ? 1 : 0;
+    too_far += d > (1.0 + 1e-9) / *smoothing.resolved(agent.body.bounding_radius()).samples_per_unit ? 1 : 0;
     wrong_speed += std::abs(d - agent.speed * dt) > 1e-9 * std::max(1.0, d) ? 1 : 0;
     hits += world.segment_clear(agent.body, tr[k].p, tr[k + 1].p) ? 0 : 1;
   }

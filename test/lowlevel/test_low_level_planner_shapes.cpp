@@ -88,7 +88,8 @@ TEST_CASE("shapes: a box longer than the gap is wide gets through only by turnin
     CHECK(std::abs(std::remainder(q.theta - kPi / 2.0, 2.0 * kPi)) < 0.7);
   }
   CHECK(in_gap > 0);
-  CHECK(MotionValidator(world, turning, {}, settings.safety_margin).trajectory_valid(res.trajectory));
+  CHECK(MotionValidator(world, turning, {}, settings.resolved(turning.body.bounding_radius()).margin())
+            .trajectory_valid(res.trajectory));
 
   // Held across the gap (fixed heading 0) it cannot pass; held along it, it can.
   LowLevelSettings quick = settings;

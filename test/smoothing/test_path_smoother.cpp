@@ -10,11 +10,13 @@
 using namespace cecbs;
 
 namespace {
+// The settings at the scale of these paths' units (covering radius 5: the
+// former absolute defaults).
 SmoothingSettings settings_with(SplineFit fit, KnotPlacement knots = KnotPlacement::ChordLength) {
   SmoothingSettings s;
   s.fit = fit;
   s.knots = knots;
-  return s;
+  return s.resolved(5.0);
 }
 }  // namespace
 
@@ -28,6 +30,9 @@ TEST_CASE("smoother: attempts per fit follow the schedule", "[smoother]") {
   CHECK_THROWS_WITH(PathSmoother(s).smooth(raw, 2), "PathSmoother: attempt 2 out of range (there are 2)");
   s.samples_per_unit = -1.0;
   CHECK_THROWS_WITH(PathSmoother(s), Catch::Contains("'samples_per_unit' must be finite and > 0 (got -1)"));
+  // `auto` values must be resolved for a radius first.
+  CHECK_THROWS_WITH(PathSmoother(SmoothingSettings{}), Catch::Contains("resolve them first"));
+  CHECK_NOTHROW(PathSmoother(SmoothingSettings{}.resolved(0.3)));
 }
 
 TEST_CASE("smoother: dense polyline spacing and exact ends for every fit and attempt", "[smoother]") {

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 
 #include "cecbs/core/solution.hpp"
 
@@ -21,6 +22,12 @@ enum class Waiting {
 inline Objective objective_of(Waiting waiting) {
   return waiting == Waiting::Allowed ? Objective::Flowtime : Objective::SumOfLengths;
 }
+
+// The multiples of the covering radius that the `auto` lengths below take.
+inline constexpr double kAutoStepRadii = 4.0;
+inline constexpr double kAutoRadiusCapRadii = 6.0;
+inline constexpr double kAutoSafetyMarginRadii = 2e-7;
+inline constexpr double kAutoSmoothingClearanceRadii = 0.02;
 
 struct LowLevelSettings {
   // `waiting`: `allowed` (default: every robot can stop, and a one-lane
@@ -42,8 +49,12 @@ struct LowLevelSettings {
   // the eta_max -> eta_min steps are for paths that fail the angle repair or
   // smoothing. 0 (default) = 16 x eta_max; else >= eta_max.
   std::size_t eta_cap = 0;
-  // `step`: maximum steering length [length units], > 0.
-  double step = 20.0;
+  // Length settings: nullopt (YAML `auto`, the default) is a multiple of the
+  // agent's covering radius R (Body::bounding_radius), so a scene scaled by any
+  // factor is planned alike; a number is an absolute length. The multiples give
+  // the former absolute defaults at R = 5 (the paper's scenes).
+  // `step`: maximum steering length [length units], > 0; auto = 4 R.
+  std::optional<double> step;
   // `goal_bias`: probability of sampling the goal, in [0, 1).
   double goal_bias = 0.05;
   // `guide`: seed RRT*'s tree with the agent's guide, the exact shortest path
@@ -55,16 +66,18 @@ struct LowLevelSettings {
   double guide_bias = 0.1;
   // `gamma`: RRT* neighbourhood constant, >= 0; 0 = derived from the free area.
   double gamma = 0.0;
-  // `radius_cap`: cap of the near-neighbour radius [length units], > 0; may exceed step.
-  double radius_cap = 30.0;
+  // `radius_cap`: cap of the near-neighbour radius [length units], > 0; may
+  // exceed step; auto = 6 R.
+  std::optional<double> radius_cap;
   // `min_angle`: minimum interior angle between raw path segments [degrees], in [0, 180).
   double min_angle_deg = 90.0;
   // `shortcut_tries`: random shortcut attempts after the search (0 = vertex elimination only).
   std::size_t shortcut_tries = 200;
   // `corner_cut_passes`: passes of corner cutting after the random shortcuts (0 = none).
   std::size_t corner_cut_passes = 4;
-  // `safety_margin`: body inflation against obstacles and constraints [length units], >= 0.
-  double safety_margin = 1e-6;
+  // `safety_margin`: body inflation against obstacles and constraints [length
+  // units], >= 0; auto = 2e-7 R.
+  std::optional<double> safety_margin;
   // `smoothing_clearance`: further inflation [length units], >= 0, of the body
   // for the raw path (RRT*, shortcutting and angle repair), so that a smoothed
   // curve may stray this far from the raw path towards an obstacle and still be
@@ -72,13 +85,13 @@ struct LowLevelSettings {
   // Without it the shortcut path touches the obstacles and every curve that
   // cuts a corner collides (measured: no plan smoothed, each call replanning
   // down to the raw fallback). The smoothing's closest attempt strays at most
-  // sqrt(min s_schedule) + 1 / (20 samples_per_unit) (path_smoother.hpp, 0.37
+  // sqrt(min s_schedule) + 1 / (20 samples_per_unit) (path_smoother.hpp, 0.37 at R = 5
   // with the defaults), but that bound is the control hull's; the curve cuts
   // corners far less: with 0.05 and 0.1 every benchmark plan was smoothed. A
   // passage narrower than the body plus twice this is closed to the raw path
   // (a gap that measured +0.65% length at 0.5, nothing at 0.1), and when RRT*
-  // finds no path with it the call goes on without it.
-  double smoothing_clearance = 0.1;
+  // finds no path with it the call goes on without it. auto = 0.02 R (0.1 at R = 5).
+  std::optional<double> smoothing_clearance;
   // `keep_tree`: keep the sampled tree's edges in the result (for pictures).
   bool keep_tree = false;
   // `accept_raw_fallback`: when no smoothing attempt of any raw path passes
@@ -93,6 +106,15 @@ struct LowLevelSettings {
   bool accept_raw_fallback = true;
 
   void validate() const;
+  // A copy with every `auto` length replaced by its multiple of `radius` (> 0,
+  // finite), the agent's covering radius; set lengths are kept.
+  LowLevelSettings resolved(double radius) const;
+  // The lengths of settings resolved() for some radius (throw std::logic_error
+  // on an unresolved one).
+  double step_length() const;
+  double neighbour_cap() const;
+  double margin() const;
+  double clearance() const;
   // eta_cap, or 16 x eta_max when it is 0.
   std::size_t budget_cap() const {
     if (eta_cap > 0) return eta_cap;

@@ -63,7 +63,8 @@ struct SmoothedPath {
 
 class PathSmoother {
  public:
-  // Throws std::invalid_argument if the settings do not validate.
+  // Throws std::invalid_argument if the settings do not validate or are not
+  // resolved (SmoothingSettings::resolved for the agent's covering radius).
   explicit PathSmoother(SmoothingSettings settings);
 
   const SmoothingSettings& settings() const { return settings_; }
