@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cecbs/core/input_limits.hpp"
 #include "yaml_util_internal.hpp"
 
 namespace cecbs {
@@ -30,8 +31,9 @@ using yaml_io::format_number;
   throw std::invalid_argument("generate: " + what + " must be " + rule + " (got " + format_number(got) + ")");
 }
 
+// Within what the scenario reader accepts back (core/input_limits.hpp).
 bool finite_positive(double v) {
-  return std::isfinite(v) && v > 0.0;
+  return std::isfinite(v) && v >= limits::kMinPositive && v <= limits::kMaxMagnitude;
 }
 
 // The same test as find_scenario_problems (scenario_io.cpp): inside the bounds
@@ -96,23 +98,28 @@ Agent place_agent(const GeneratorSettings& s, const Map& map, const std::vector<
 }  // namespace
 
 void GeneratorSettings::validate() const {
-  if (!finite_positive(width)) bad("width", "finite and > 0", width);
-  if (!finite_positive(height)) bad("height", "finite and > 0", height);
-  if (obstacles < 0) bad("obstacles", ">= 0", obstacles);
-  if (!finite_positive(obstacle_min)) bad("obstacle_min", "finite and > 0", obstacle_min);
+  const std::string in_range =
+      "in [" + format_number(limits::kMinPositive) + ", " + format_number(limits::kMaxMagnitude) + "]";
+  if (!finite_positive(width)) bad("width", in_range, width);
+  if (!finite_positive(height)) bad("height", in_range, height);
+  if (obstacles < 0 || static_cast<std::size_t>(obstacles) > limits::kMaxObstacles)
+    bad("obstacles", "in [0, " + std::to_string(limits::kMaxObstacles) + "] (the scenario reader's limit)",
+        obstacles);
+  if (!finite_positive(obstacle_min)) bad("obstacle_min", in_range, obstacle_min);
   if (!std::isfinite(obstacle_max) || obstacle_max < obstacle_min)
     bad("obstacle_max", "finite and >= obstacle_min = " + format_number(obstacle_min), obstacle_max);
   if (obstacle_max > std::min(width, height))
     bad("obstacle_max", "at most the map's shorter side " + format_number(std::min(width, height)),
         obstacle_max);
-  if (agents < 1) bad("agents", ">= 1", agents);
-  if (!finite_positive(radius_min)) bad("radius_min", "finite and > 0", radius_min);
+  if (agents < 1 || static_cast<std::size_t>(agents) > limits::kMaxAgents)
+    bad("agents", "in [1, " + std::to_string(limits::kMaxAgents) + "] (the scenario reader's limit)", agents);
+  if (!finite_positive(radius_min)) bad("radius_min", in_range, radius_min);
   if (!std::isfinite(radius_max) || radius_max < radius_min)
     bad("radius_max", "finite and >= radius_min = " + format_number(radius_min), radius_max);
   if (2.0 * radius_max >= std::min(width, height))
     bad("radius_max", "below half the map's shorter side " + format_number(std::min(width, height) / 2.0),
         radius_max);
-  if (!finite_positive(speed)) bad("speed", "finite and > 0", speed);
+  if (!finite_positive(speed)) bad("speed", in_range, speed);
   if (max_attempts < 1) bad("max_attempts", ">= 1", max_attempts);
 }
 

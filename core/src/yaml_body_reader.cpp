@@ -15,13 +15,6 @@ namespace {
 const std::vector<std::string> kShapeKeys{"type", "radius", "size", "vertices"};
 const std::vector<std::string> kShapeTypes{"disk", "box", "polygon"};
 
-double positive(const YamlContext& ctx, const YAML::Node& node, const std::string& field, const char* name) {
-  const double value = read_number(ctx, node, field);
-  if (!(value > 0.0))
-    ctx.fail(node, field, std::string(name) + " must be > 0 (got " + format_number(value) + ")");
-  return value;
-}
-
 // Only the keys of the shape's own type may appear.
 void expect_keys_of(const YamlContext& ctx, const MapView& shape, const std::string& type, const char* key) {
   for (const MapView::Entry& e : shape.entries()) {
@@ -37,21 +30,22 @@ Body read_shape(const YamlContext& ctx, const YAML::Node& node, const std::strin
   const std::string type = read_text(ctx, type_node, shape.field("type"));
   if (type == "disk") {
     expect_keys_of(ctx, shape, type, "radius");
-    return Body::disk(positive(ctx, shape.require("radius"), shape.field("radius"), "radius"));
+    return Body::disk(read_positive(ctx, shape.require("radius"), shape.field("radius"), "radius"));
   }
   if (type == "box") {
     expect_keys_of(ctx, shape, type, "size");
     const YAML::Node& size_node = shape.require("size");
-    const Vec2 size = read_point(ctx, size_node, shape.field("size"));
-    if (!(size.x() > 0.0 && size.y() > 0.0))
-      ctx.fail(size_node, shape.field("size"),
-               "length and width must be > 0 (got " + format_point(size) + ")");
-    return Body::box(size.x(), size.y());
+    if (!size_node.IsSequence() || size_node.size() != 2)
+      ctx.fail(size_node, shape.field("size"), "expected [length, width], got " + describe(size_node));
+    const double length = read_positive(ctx, size_node[0], field_index(shape.field("size"), 0), "length");
+    const double width = read_positive(ctx, size_node[1], field_index(shape.field("size"), 1), "width");
+    return Body::box(length, width);
   }
   if (type == "polygon") {
     expect_keys_of(ctx, shape, type, "vertices");
     const YAML::Node& list = shape.require("vertices");
-    std::vector<Vec2> vertices = read_point_list(ctx, list, shape.field("vertices"));
+    std::vector<Vec2> vertices =
+        read_point_list(ctx, list, shape.field("vertices"), limits::kMaxPolygonVertices, "vertices");
     try {
       return Body::polygon(std::move(vertices));
     } catch (const std::invalid_argument& e) {
@@ -69,7 +63,7 @@ BodySpec read_body_spec(const YamlContext& ctx, const MapView& view, const BodyS
   const YAML::Node* radius = view.find("radius");
   const YAML::Node* shape = view.find("shape");
   if (radius && shape) ctx.fail(*shape, view.field("shape"), "give either 'radius' or 'shape', not both");
-  if (radius) out.body = Body::disk(positive(ctx, *radius, view.field("radius"), "radius"));
+  if (radius) out.body = Body::disk(read_positive(ctx, *radius, view.field("radius"), "radius"));
   if (shape) out.body = read_shape(ctx, *shape, view.field("shape"));
   if (const YAML::Node* heading = view.find("heading")) {
     const std::string text = read_text(ctx, *heading, view.field("heading"));

@@ -52,14 +52,6 @@ struct Defaults {
   std::optional<double> speed;
 };
 
-double read_positive(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
-                     const char* name) {
-  const double value = yaml_io::read_number(ctx, node, field);
-  if (!(value > 0.0))
-    ctx.fail(node, field, std::string(name) + " must be > 0 (got " + yaml_io::format_number(value) + ")");
-  return value;
-}
-
 Rect read_bounds(const YamlContext& ctx, const MapView& map, MarkTable& marks) {
   const YAML::Node* bounds = map.find("bounds");
   const YAML::Node* dimensions = map.find("dimensions");
@@ -91,7 +83,8 @@ std::vector<Rect> read_obstacles(const YamlContext& ctx, const MapView& map, Mar
   const YAML::Node* list = map.find("obstacles");
   if (!list || list->IsNull()) return out;  // "may be empty or absent"
   const std::string field = map.field("obstacles");
-  yaml_io::expect_list(ctx, *list, field);
+  yaml_io::expect_list_of_at_most(ctx, *list, field, limits::kMaxObstacles, "obstacles");
+  out.reserve(list->size());
   for (std::size_t k = 0; k < list->size(); ++k) {
     const YAML::Node item = (*list)[k];
     const MapView obstacle(ctx, item, yaml_io::field_index(field, k), &kObstacleKeys);
@@ -111,7 +104,7 @@ Defaults read_defaults(const YamlContext& ctx, const MapView& top) {
   const MapView defaults(ctx, *node, "defaults", &kDefaultsKeys, true);
   out.body = yaml_io::read_body_spec(ctx, defaults, nullptr);
   if (const YAML::Node* v = defaults.find("speed"))
-    out.speed = read_positive(ctx, *v, defaults.field("speed"), "speed");
+    out.speed = yaml_io::read_positive(ctx, *v, defaults.field("speed"), "speed");
   return out;
 }
 
@@ -120,7 +113,7 @@ double agent_speed(const YamlContext& ctx, const MapView& agent, const std::opti
                    MarkTable& marks) {
   if (const YAML::Node* node = agent.find("speed")) {
     marks.add(agent.field("speed"), ctx.mark(*node));
-    return read_positive(ctx, *node, agent.field("speed"), "speed");
+    return yaml_io::read_positive(ctx, *node, agent.field("speed"), "speed");
   }
   if (fallback) return *fallback;
   ctx.fail(agent.node(), agent.field(), "missing key 'speed' (and no defaults.speed is given)");
@@ -179,11 +172,12 @@ Agent read_agent(const YamlContext& ctx, const YAML::Node& node, const std::stri
 std::vector<Agent> read_agents(const YamlContext& ctx, const MapView& top, const Defaults& defaults,
                                MarkTable& marks) {
   const YAML::Node& list = top.require("agents");
-  yaml_io::expect_list(ctx, list, "agents");
+  yaml_io::expect_list_of_at_most(ctx, list, "agents", limits::kMaxAgents, "agents");
   if (list.size() == 0) ctx.fail(list, "agents", "no agents (the list is empty)");
   marks.add("agents", ctx.mark(list));
   // Repeated names are found by find_scenario_problems, reported at the name.
   std::vector<Agent> agents;
+  agents.reserve(list.size());
   for (std::size_t k = 0; k < list.size(); ++k)
     agents.push_back(read_agent(ctx, list[k], yaml_io::field_index("agents", k), defaults, marks));
   return agents;

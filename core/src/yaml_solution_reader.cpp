@@ -79,7 +79,7 @@ void read_settings(const YamlContext& ctx, const MapView& top, Solution& out) {
 // One agent's points; theta on all of them or on none (the first point decides).
 void read_schedule_entry(const YamlContext& ctx, const YAML::Node& list, const std::string& field,
                          AgentPlan& plan) {
-  yaml_io::expect_list(ctx, list, field);
+  yaml_io::expect_list_of_at_most(ctx, list, field, limits::kMaxPathPoints, "points");
   std::vector<TimedPoint> points;
   points.reserve(list.size());
   for (std::size_t k = 0; k < list.size(); ++k) {
@@ -105,6 +105,10 @@ void read_schedule_entry(const YamlContext& ctx, const YAML::Node& list, const s
 void read_schedule(const YamlContext& ctx, const MapView& top, Solution& out) {
   const YAML::Node* node = top.find("schedule");
   if (!node) return;
+  if (node->size() > limits::kMaxAgents)
+    ctx.fail(*node, "schedule",
+             "plans of " + std::to_string(node->size()) + " agents, more than the limit of " +
+                 std::to_string(limits::kMaxAgents));
   const MapView schedule(ctx, *node, "schedule", nullptr, true, "agent name");
   for (const MapView::Entry& e : schedule.entries()) {
     if (const auto problem = agent_name_problem(e.key)) ctx.fail(e.key_node, "schedule", *problem);
@@ -132,9 +136,11 @@ SplineData read_spline(const YamlContext& ctx, const YAML::Node& node, const std
   if (p < 1 || p > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
     ctx.fail(degree, view.field("degree"), "degree must be >= 1 (got " + yaml_io::describe(degree) + ")");
   spline.degree = static_cast<int>(p);
-  spline.knots = yaml_io::read_number_list(ctx, view.require("knots"), view.field("knots"));
+  spline.knots = yaml_io::read_number_list(ctx, view.require("knots"), view.field("knots"),
+                                           limits::kMaxPathPoints, "knots");
   spline.control_points =
-      yaml_io::read_point_list(ctx, view.require("control_points"), view.field("control_points"));
+      yaml_io::read_point_list(ctx, view.require("control_points"), view.field("control_points"),
+                               limits::kMaxPathPoints, "control points");
   if (const auto problem = solution_format::spline_problem(spline)) ctx.fail(node, field, *problem);
   return spline;
 }
@@ -151,7 +157,7 @@ void read_splines_and_paths(const YamlContext& ctx, const MapView& top, Solution
     const MapView paths(ctx, *node, "raw_paths", nullptr, true, "agent name");
     for (const MapView::Entry& e : paths.entries())
       plan_of(ctx, paths, e, index, out).raw_path =
-          yaml_io::read_point_list(ctx, e.value, paths.field(e.key));
+          yaml_io::read_point_list(ctx, e.value, paths.field(e.key), limits::kMaxPathPoints, "points");
   }
 }
 

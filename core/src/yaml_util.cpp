@@ -1,6 +1,7 @@
 // Reading side of the YAML helpers (yaml_util_internal.hpp): marks, files,
 // typed values, checked maps.
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "cecbs/core/input_limits.hpp"
 #include "cecbs/core/suggest.hpp"
 #include "yaml_util_internal.hpp"
 
@@ -33,7 +35,7 @@ void YamlContext::fail(const YAML::Node& at, const std::string& field, const std
   throw InputError(mark(at), field, message);
 }
 
-std::string read_text_file(const std::string& path) {
+std::string read_text_file(const std::string& path, std::uint64_t max_bytes) {
   const SourceMark where{path, 0, 0};
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -43,11 +45,56 @@ std::string read_text_file(const std::string& path) {
     const int err = errno;
     throw InputError(where, "", "cannot read file: " + std::generic_category().message(err));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read in pieces, never more than max_bytes + 1: a device or a pipe has no
+  // size to ask for beforehand, and one byte past the cap proves it too large.
+  std::string text;
+  std::vector<char> piece(std::size_t{1} << 16);
+  while (in && text.size() <= max_bytes) {
+    const std::uint64_t room = max_bytes + 1 - text.size();
+    in.read(piece.data(), static_cast<std::streamsize>(std::min<std::uint64_t>(piece.size(), room)));
+    text.append(piece.data(), static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw InputError(where, "", "cannot read file: read error");
-  return text.str();
+  if (text.size() > max_bytes) {
+    const bool whole_mib = max_bytes > 0 && max_bytes % (1u << 20) == 0;
+    throw InputError(where, "",
+                     "the file is larger than the input limit of " + std::to_string(max_bytes) + " bytes" +
+                         (whole_mib ? " (" + std::to_string(max_bytes >> 20) + " MiB)" : std::string()));
+  }
+  return text;
 }
+
+namespace {
+
+// Whether the tree below `root` has at most `budget` nodes, each alias counted
+// as a copy of the node it names (an alias may even name a node that contains
+// it). Nodes are counted as they are queued, so the walk stops after at most
+// `budget` steps whatever the aliases make of the tree. `over` is then the
+// node at which the count ran out.
+bool within_node_budget(const YAML::Node& root, std::size_t budget, YAML::Node& over) {
+  std::vector<YAML::Node> queued{root};
+  std::size_t count = 1;
+  const auto queue = [&](const YAML::Node& n) {
+    queued.push_back(n);
+    return ++count <= budget;
+  };
+  while (!queued.empty()) {
+    const YAML::Node node = queued.back();
+    queued.pop_back();
+    bool ok = true;
+    if (node.IsSequence())
+      for (auto it = node.begin(); ok && it != node.end(); ++it) ok = queue(*it);
+    else if (node.IsMap())
+      for (auto it = node.begin(); ok && it != node.end(); ++it) ok = queue(it->first) && queue(it->second);
+    if (!ok) {
+      over = queued.back();
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 YAML::Node load_document(const std::string& text, const YamlContext& ctx) {
   std::vector<YAML::Node> documents;
@@ -59,7 +106,15 @@ YAML::Node load_document(const std::string& text, const YamlContext& ctx) {
   // A second document would be ignored silently by YAML::Load.
   if (documents.size() > 1)
     ctx.fail(documents[1], "", "expected one YAML document, found " + std::to_string(documents.size()));
-  return documents.empty() ? YAML::Node() : documents.front();
+  if (documents.empty()) return YAML::Node();
+  const std::size_t budget = text.size() + limits::kAliasNodeSlack;
+  YAML::Node over;
+  if (!within_node_budget(documents.front(), budget, over))
+    ctx.fail(over, "",
+             "YAML aliases expand the document to more than " + std::to_string(budget) +
+                 " nodes (its size in bytes plus " + std::to_string(limits::kAliasNodeSlack) +
+                 "); write repeated parts out instead of nesting aliases (*name)");
+  return documents.front();
 }
 
 std::string field_key(const std::string& parent, std::string_view key) {
@@ -155,7 +210,31 @@ double read_number(const YamlContext& ctx, const YAML::Node& node, const std::st
     ctx.fail(node, field, "expected a finite number, got NaN (" + describe(node) + ")");
   if (parsed.kind == NumberKind::Infinite)
     ctx.fail(node, field, "expected a finite number, got infinity (" + describe(node) + ")");
+  if (std::abs(parsed.value) > limits::kMaxMagnitude)
+    ctx.fail(node, field,
+             "number " + describe(node) + " exceeds the limit of " + format_number(limits::kMaxMagnitude) +
+                 " in magnitude (on coordinates, lengths, speeds, times and angles)");
   return parsed.value;
+}
+
+double read_positive(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                     const std::string& name) {
+  const double value = read_number(ctx, node, field);
+  if (!(value > 0.0)) ctx.fail(node, field, name + " must be > 0 (got " + format_number(value) + ")");
+  if (value < limits::kMinPositive)
+    ctx.fail(node, field,
+             name + " " + format_number(value) + " is below the limit of " +
+                 format_number(limits::kMinPositive) + " on radii, sizes and speeds");
+  return value;
+}
+
+void expect_list_of_at_most(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                            std::size_t max_items, const std::string& what) {
+  expect_list(ctx, node, field);
+  if (node.size() > max_items)
+    ctx.fail(node, field,
+             "a list of " + std::to_string(node.size()) + " " + what + ", more than the limit of " +
+                 std::to_string(max_items));
 }
 
 double read_any_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
@@ -181,13 +260,15 @@ std::string read_text(const YamlContext& ctx, const YAML::Node& node, const std:
 Vec2 read_point(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
   if (!node.IsSequence() || node.size() != 2)
     ctx.fail(node, field, "expected a point [x, y] of two numbers, got " + describe(node));
-  return Vec2(read_number(ctx, node[0], field_index(field, 0)),
-              read_number(ctx, node[1], field_index(field, 1)));
+  // x first: the order of a constructor's arguments is unspecified, and the first bad number is reported.
+  const double x = read_number(ctx, node[0], field_index(field, 0));
+  const double y = read_number(ctx, node[1], field_index(field, 1));
+  return Vec2(x, y);
 }
 
-std::vector<double> read_number_list(const YamlContext& ctx, const YAML::Node& node,
-                                     const std::string& field) {
-  expect_list(ctx, node, field);
+std::vector<double> read_number_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                                     std::size_t max_items, const std::string& what) {
+  expect_list_of_at_most(ctx, node, field, max_items, what);
   std::vector<double> out;
   out.reserve(node.size());
   for (std::size_t k = 0; k < node.size(); ++k)
@@ -195,8 +276,9 @@ std::vector<double> read_number_list(const YamlContext& ctx, const YAML::Node& n
   return out;
 }
 
-std::vector<Vec2> read_point_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
-  expect_list(ctx, node, field);
+std::vector<Vec2> read_point_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                                  std::size_t max_items, const std::string& what) {
+  expect_list_of_at_most(ctx, node, field, max_items, what);
   std::vector<Vec2> out;
   out.reserve(node.size());
   for (std::size_t k = 0; k < node.size(); ++k)

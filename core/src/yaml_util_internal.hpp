@@ -18,6 +18,7 @@
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/geometry.hpp"
+#include "cecbs/core/input_limits.hpp"
 #include "cecbs/core/source_mark.hpp"
 
 namespace cecbs::yaml_io {
@@ -37,9 +38,12 @@ class YamlContext {
   std::string source_;
 };
 
-// The whole file as text. Throws InputError (no line) when it cannot be read.
-std::string read_text_file(const std::string& path);
-// Parses one YAML document; a syntax error becomes an InputError at its mark.
+// The whole file as text. Throws InputError (no line) when it cannot be read or
+// holds more than max_bytes, of which at most max_bytes + 1 are read.
+std::string read_text_file(const std::string& path, std::uint64_t max_bytes = limits::kMaxInputBytes);
+// Parses one YAML document; a syntax error becomes an InputError at its mark,
+// and so does a document whose aliases expand it to more than its size in
+// bytes plus limits::kAliasNodeSlack nodes.
 YAML::Node load_document(const std::string& text, const YamlContext& ctx);
 
 // "agents" + "radius" -> "agents.radius"; "" + "map" -> "map".
@@ -52,12 +56,20 @@ std::string describe(const YAML::Node& node);
 // Throws "expected <what>, got <describe(node)>" unless the node has that type.
 void expect_map(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
 void expect_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
+// expect_list, and "a list of 1001 <what>, more than the limit of 1000" beyond max_items.
+void expect_list_of_at_most(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                            std::size_t max_items, const std::string& what);
 
 // Numbers are plain scalars: a quoted ("5") or tagged (!meters 2) one is refused
 // with "expected a number, got the string \"5\"" or "... tagged '!meters'".
-// A finite number (YAML 1.2 core forms: 12, -3.5, 1e-3, 1.0e+300). NaN
-// (".nan") and infinities (".inf", "-.inf") are rejected with their own messages.
+// A finite number (YAML 1.2 core forms: 12, -3.5, 1e-3, 1.0e+11) of magnitude
+// at most limits::kMaxMagnitude: every number read this way is a coordinate,
+// length, speed, time or angle. NaN (".nan"), infinities (".inf", "-.inf") and
+// larger numbers are rejected with their own messages.
 double read_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
+// read_number, and > 0 and at least limits::kMinPositive ("<name> must be > 0 (got -1)").
+double read_positive(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                     const std::string& name);
 // A number that may also be ".nan", ".inf" or "-.inf" (statistics that round-trip).
 double read_any_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
 // A non-negative integer that fits in 64 bits, written in decimal.
@@ -66,9 +78,11 @@ std::uint64_t read_unsigned(const YamlContext& ctx, const YAML::Node& node, cons
 std::string read_text(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
 // A point [x, y]: a list of exactly two finite numbers.
 Vec2 read_point(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
-std::vector<double> read_number_list(const YamlContext& ctx, const YAML::Node& node,
-                                     const std::string& field);
-std::vector<Vec2> read_point_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
+// Lists of at most max_items numbers or points (expect_list_of_at_most names them `what`).
+std::vector<double> read_number_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                                     std::size_t max_items, const std::string& what);
+std::vector<Vec2> read_point_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                                  std::size_t max_items, const std::string& what);
 
 // The entries of one YAML map, checked once: keys are scalars, none repeats, and
 // (when `known` is given) every key is known, else "unknown key 'raduis' (did you

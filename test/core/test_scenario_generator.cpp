@@ -129,18 +129,26 @@ TEST_CASE("generator settings reject nonsense with the value named", "[generator
     return "";
   };
   CHECK(error([](GeneratorSettings&) {}).empty());
-  CHECK(error([](GeneratorSettings& s) { s.width = 0; }) == "generate: width must be finite and > 0 (got 0)");
-  CHECK(error([](GeneratorSettings& s) { s.obstacles = -2; }) == "generate: obstacles must be >= 0 (got -2)");
+  CHECK(error([](GeneratorSettings& s) { s.width = 0; }) ==
+        "generate: width must be in [1.0e-12, 1.0e+12] (got 0)");
+  CHECK(error([](GeneratorSettings& s) { s.width = 2e12; }) ==
+        "generate: width must be in [1.0e-12, 1.0e+12] (got 2.0e+12)");
+  CHECK(error([](GeneratorSettings& s) { s.obstacles = -2; }) ==
+        "generate: obstacles must be in [0, 1000000] (the scenario reader's limit) (got -2)");
+  CHECK(error([](GeneratorSettings& s) { s.obstacles = 100000000; }) ==
+        "generate: obstacles must be in [0, 1000000] (the scenario reader's limit) (got 1.0e+08)");
   CHECK(error([](GeneratorSettings& s) { s.obstacle_max = 5; }) ==
         "generate: obstacle_max must be finite and >= obstacle_min = 10 (got 5)");
   CHECK(error([](GeneratorSettings& s) { s.obstacle_max = 600; }) ==
         "generate: obstacle_max must be at most the map's shorter side 540 (got 600)");
-  CHECK(error([](GeneratorSettings& s) { s.agents = 0; }) == "generate: agents must be >= 1 (got 0)");
+  CHECK(error([](GeneratorSettings& s) { s.agents = 0; }) ==
+        "generate: agents must be in [1, 100000] (the scenario reader's limit) (got 0)");
   CHECK(error([](GeneratorSettings& s) { s.radius_min = -1; }) ==
-        "generate: radius_min must be finite and > 0 (got -1)");
+        "generate: radius_min must be in [1.0e-12, 1.0e+12] (got -1)");
   CHECK(error([](GeneratorSettings& s) { s.radius_max = 270; }) ==
         "generate: radius_max must be below half the map's shorter side 270 (got 270)");
-  CHECK(error([](GeneratorSettings& s) { s.speed = 0; }) == "generate: speed must be finite and > 0 (got 0)");
+  CHECK(error([](GeneratorSettings& s) { s.speed = 0; }) ==
+        "generate: speed must be in [1.0e-12, 1.0e+12] (got 0)");
   CHECK(error([](GeneratorSettings& s) { s.max_attempts = 0; }) ==
         "generate: max_attempts must be >= 1 (got 0)");
   Rng rng(1);

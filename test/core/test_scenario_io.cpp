@@ -7,9 +7,11 @@
 
 #include "cecbs/core/agent.hpp"
 #include "cecbs/core/errors.hpp"
+#include "cecbs/core/input_limits.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario_io.hpp"
 
+#include "../support/nested_aliases.hpp"
 #include "../support/scenario_error.hpp"
 
 using namespace cecbs;
@@ -415,4 +417,48 @@ TEST_CASE("every bundled scenario loads, is clean and round-trips", "[scenario_i
   const Scenario room = load_scenario(CECBS_SOURCE_DIR "/data/room4x4_4.yaml");
   REQUIRE(room.agents.size() == 4);
   for (const Agent& a : room.agents) CHECK(a.radius() == std::sqrt(2.0) / 4.0);
+}
+
+TEST_CASE("rejected: inputs beyond the limits of core/input_limits.hpp", "[scenario_io][reject][limits]") {
+  const std::string valid = one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1, speed: 1");
+  // Nested aliases: a few hundred bytes that would expand to 10^6 nodes.
+  const std::string bomb = valid + "planner:\n" + test::nested_aliases(5);
+  CHECK(bomb.size() < 600);
+  CHECK_THAT(test::scenario_error(bomb),
+             Catch::EndsWith(": YAML aliases expand the document to more than " +
+                             std::to_string(bomb.size() + limits::kAliasNodeSlack) +
+                             " nodes (its size in bytes plus " + std::to_string(limits::kAliasNodeSlack) +
+                             "); write repeated parts out instead of nesting aliases (*name)"));
+  // One level less is within the budget and reads as before.
+  CHECK(parse_scenario(valid + "planner:\n" + test::nested_aliases(3), "s.yaml").planner.size() == 4);
+  CHECK(test::scenario_error(one_agent("name: a, start: [1e155, 10], goal: [20, 20], radius: 1, speed: 1")) ==
+        "s.yaml:3:23: agents[0].start[0]: number '1e155' exceeds the limit of 1.0e+12 in magnitude (on "
+        "coordinates, lengths, speeds, times and angles)");
+  CHECK(test::scenario_error("map: {bounds: [[0, 0], [100, 2e12]]}\nagents: []\n") ==
+        "s.yaml:1:30: map.bounds[1][1]: number '2e12' exceeds the limit of 1.0e+12 in magnitude (on "
+        "coordinates, lengths, speeds, times and angles)");
+  CHECK(
+      test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1e-13, speed: 1")) ==
+      "s.yaml:3:56: agents[0].radius: radius 1.0e-13 is below the limit of 1.0e-12 on radii, sizes and "
+      "speeds");
+  CHECK(
+      test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], radius: 1, speed: 1e-300")) ==
+      "s.yaml:3:66: agents[0].speed: speed 1.0e-300 is below the limit of 1.0e-12 on radii, sizes and "
+      "speeds");
+  CHECK(
+      test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], speed: 1, shape: {type: box, "
+                                     "size: [2, 1e13]}")) ==
+      "s.yaml:3:87: agents[0].shape.size[1]: number '1e13' exceeds the limit of 1.0e+12 in magnitude (on "
+      "coordinates, lengths, speeds, times and angles)");
+  // A polygon of 1001 vertices (on a circle, counter-clockwise and convex).
+  std::string vertices;
+  for (int k = 0; k < 1001; ++k) {
+    const double angle = 2.0 * 3.14159265358979 * k / 1001.0;
+    vertices +=
+        (k ? ", [" : "[") + std::to_string(std::cos(angle)) + ", " + std::to_string(std::sin(angle)) + "]";
+  }
+  CHECK(test::scenario_error(one_agent("name: a, start: [10, 10], goal: [20, 20], speed: 1, shape: {type: "
+                                       "polygon, vertices: [" +
+                                       vertices + "]}")) ==
+        "s.yaml:3:91: agents[0].shape.vertices: a list of 1001 vertices, more than the limit of 1000");
 }

@@ -10,8 +10,11 @@
 
 #include "cecbs/core/agent.hpp"
 #include "cecbs/core/errors.hpp"
+#include "cecbs/core/input_limits.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/solution_io.hpp"
+
+#include "../support/nested_aliases.hpp"
 
 using namespace cecbs;
 namespace fs = std::filesystem;
@@ -28,6 +31,15 @@ double any_finite(Rng& rng) {
   for (;;) {
     const double d = std::bit_cast<double>(rng());
     if (std::isfinite(d)) return d;
+  }
+}
+
+// Any double the reader takes as a coordinate or time: as any_finite, redrawn
+// while its magnitude exceeds limits::kMaxMagnitude.
+double any_coordinate(Rng& rng) {
+  for (;;) {
+    const double d = any_finite(rng);
+    if (std::abs(d) <= limits::kMaxMagnitude) return d;
   }
 }
 
@@ -51,22 +63,22 @@ Solution random_solution(Rng& rng) {
     const std::uint64_t n = uniform_index(rng, 6);
     plan.has_heading = n > 0 && uniform01(rng) < 0.5;
     for (std::uint64_t k = 0; k < n; ++k)
-      points.push_back({Vec2(any_finite(rng), uniform(rng, -1, 1)), any_finite(rng),
-                        plan.has_heading ? any_finite(rng) : 0.0});
+      points.push_back({Vec2(any_coordinate(rng), uniform(rng, -1, 1)), any_coordinate(rng),
+                        plan.has_heading ? any_coordinate(rng) : 0.0});
     plan.trajectory = Trajectory(points);
     if (uniform01(rng) < 0.7) {
       SplineData spline;
       spline.degree = 1 + static_cast<int>(uniform_index(rng, 3));
       const std::size_t n_points = static_cast<std::size_t>(spline.degree) + 1 + uniform_index(rng, 4);
       for (std::size_t k = 0; k < n_points; ++k)
-        spline.control_points.emplace_back(any_finite(rng), uniform01(rng));
+        spline.control_points.emplace_back(any_coordinate(rng), uniform01(rng));
       double knot = 0.0;
       for (std::size_t k = 0; k < n_points + static_cast<std::size_t>(spline.degree) + 1; ++k)
         spline.knots.push_back(knot += uniform01(rng) < 0.5 ? 0.0 : uniform01(rng));
       plan.spline = spline;
     }
     for (std::uint64_t k = 0, n = uniform_index(rng, 3); k < n; ++k)
-      plan.raw_path.emplace_back(any_finite(rng), any_finite(rng));
+      plan.raw_path.emplace_back(any_coordinate(rng), any_coordinate(rng));
     s.agents.push_back(plan);
   }
   return s;
@@ -364,4 +376,20 @@ schedule:
   CHECK(s.agents[0].trajectory[1].p == Vec2(21, 20.5));
   CHECK(s.agents[1].trajectory.empty());
   CHECK(s.find_agent("a") == 1);
+}
+
+TEST_CASE("rejected solutions: beyond the limits of core/input_limits.hpp", "[solution_io][reject][limits]") {
+  const std::string head = "status: solved\nschedule:\n  a0:\n";
+  CHECK(read_error(head + "    - {x: 1e155, y: 2, t: 0}\n") ==
+        "p.yaml:4:11: schedule.a0[0].x: number '1e155' exceeds the limit of 1.0e+12 in magnitude (on "
+        "coordinates, lengths, speeds, times and angles)");
+  CHECK(read_error(head + "    - {x: 1, y: 2, t: -3e12}\n") ==
+        "p.yaml:4:23: schedule.a0[0].t: number '-3e12' exceeds the limit of 1.0e+12 in magnitude (on "
+        "coordinates, lengths, speeds, times and angles)");
+  // Nested aliases in settings: 10^6 copies from a few hundred bytes.
+  const std::string bomb = "status: solved\nsettings:\n" + test::nested_aliases(5);
+  CHECK_THAT(read_error(bomb), Catch::EndsWith("YAML aliases expand the document to more than " +
+                                               std::to_string(bomb.size() + limits::kAliasNodeSlack) +
+                                               " nodes (its size in bytes plus 100000); write repeated parts "
+                                               "out instead of nesting aliases (*name)"));
 }

@@ -79,7 +79,7 @@ TEST_CASE("rejected shapes name the field and the rule", "[scenario_io][shape][r
         "s.yaml:3:77: agents[0].shape.radius: key 'radius' does not belong to a shape of type box (it takes "
         "'size')");
   CHECK(test::scenario_error(one_agent("shape: {type: box, size: [4, 0]}")) ==
-        "s.yaml:3:83: agents[0].shape.size: length and width must be > 0 (got [4, 0])");
+        "s.yaml:3:87: agents[0].shape.size[1]: width must be > 0 (got 0)");
   CHECK(test::scenario_error(one_agent("shape: {type: polygon, vertices: [[1, 0], [-1, -1], [-1, 1]]}")) ==
         "s.yaml:3:91: agents[0].shape.vertices: Body::polygon: vertices are in clockwise order (expected "
         "counter-clockwise)");

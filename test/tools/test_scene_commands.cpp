@@ -65,7 +65,12 @@ TEST_CASE("cecbs generate: impossible requests are errors with exit status 2",
         "fewer or smaller obstacles or agents, or a larger map\n");
   r = cecbs_run("generate --radius -1");
   CHECK(r.status == 2);
-  CHECK(r.err == "error: generate: radius_min must be finite and > 0 (got -1)\n");
+  CHECK(r.err == "error: generate: radius_min must be in [1.0e-12, 1.0e+12] (got -1)\n");
+  // A count beyond the scenario reader's limit.
+  r = cecbs_run("generate --obstacles 100000000");
+  CHECK(r.status == 2);
+  CHECK(r.err ==
+        "error: generate: obstacles must be in [0, 1000000] (the scenario reader's limit) (got 1.0e+08)\n");
   CHECK(cecbs_run("generate --radius 2 --radius-range 1 3").status == 2);  // one or the other
 }
 

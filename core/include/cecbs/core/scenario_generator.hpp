@@ -36,11 +36,12 @@ struct GeneratorSettings {
   int max_attempts = 1000;  // draws of (start, goal) per agent before giving up
 
   // Throws std::invalid_argument naming the bad value ("generate: radius_min must be
-  // finite and > 0 (got -1)") on: width or height not finite and > 0; obstacles < 0;
-  // obstacle sizes not finite, obstacle_min <= 0 or obstacle_min > obstacle_max, or
-  // obstacle_max larger than the map; agents < 1; radii not finite, radius_min <= 0
-  // or radius_min > radius_max, or 2 * radius_max >= the map's shorter side;
-  // speed not finite and > 0; max_attempts < 1.
+  // in [1e-12, 1e12] (got -1)") on: width, height, obstacle_min, radius_min or
+  // speed outside [limits::kMinPositive, limits::kMaxMagnitude] (core/input_limits.hpp,
+  // what the scenario reader accepts back); obstacles outside [0, limits::kMaxObstacles];
+  // obstacle_max not finite, below obstacle_min or larger than the map; agents
+  // outside [1, limits::kMaxAgents]; radius_max not finite, below radius_min, or
+  // 2 * radius_max >= the map's shorter side; max_attempts < 1.
   void validate() const;
 };
 
