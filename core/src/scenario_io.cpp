@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "box_sweep_internal.hpp"
 #include "cecbs/core/convex_polygon.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "yaml_util_internal.hpp"
@@ -109,9 +110,39 @@ void check_map(const Map& map, std::vector<ScenarioProblem>& out) {
   }
 }
 
-// One end (start or goal) of agent i against the bounds and the obstacles.
+// The box around a footprint, for the sweep that finds what it may touch. It
+// is grown by a few parts in 1e9 of its size and place, so that rounding in
+// its corners never drops a contact the exact tests below would find.
+Rect footprint_box(const Footprint& f) {
+  Rect box{f.centre - Vec2(f.r, f.r), f.centre + Vec2(f.r, f.r)};
+  if (!f.outline.empty()) box = {f.outline.front(), f.outline.front()};
+  for (const Vec2& v : f.outline) {
+    box.min = box.min.cwiseMin(v);
+    box.max = box.max.cwiseMax(v);
+  }
+  const double pad = 1e-9 * (1.0 + box.min.cwiseAbs().maxCoeff() + box.max.cwiseAbs().maxCoeff());
+  return {box.min - Vec2(pad, pad), box.max + Vec2(pad, pad)};
+}
+
+std::vector<Rect> end_boxes(const Scenario& s, Vec2 Agent::*end) {
+  std::vector<Rect> out;
+  out.reserve(s.agents.size());
+  for (const Agent& a : s.agents) out.push_back(footprint_box(footprint(a, a.*end)));
+  return out;
+}
+
+// For each agent, the obstacles (ascending) whose boxes meet the box of its `end` footprint.
+std::vector<std::vector<std::size_t>> obstacles_near(const Scenario& s, Vec2 Agent::*end) {
+  std::vector<std::vector<std::size_t>> out(s.agents.size());
+  for (const auto& [agent, obstacle] : detail::meeting_boxes(end_boxes(s, end), s.map.obstacles, false))
+    out[agent].push_back(obstacle);
+  return out;
+}
+
+// One end (start or goal) of agent i against the bounds and the obstacles
+// `near` it (the only ones it can touch).
 void check_endpoint(const Scenario& s, std::size_t i, const Vec2& p, const char* leaf,
-                    std::vector<ScenarioProblem>& out) {
+                    const std::vector<std::size_t>& near, std::vector<ScenarioProblem>& out) {
   const Agent& a = s.agents[i];
   const int agent = static_cast<int>(i);
   const std::string field = agent_field(i, leaf);
@@ -126,10 +157,10 @@ void check_endpoint(const Scenario& s, std::size_t i, const Vec2& p, const char*
   if (bounds_usable(b) && leaves(f, b))
     out.push_back(
         {field, body_text(a) + " at " + format_point(p) + " leaves the bounds " + format_rect(b), agent});
-  for (std::size_t k = 0; k < s.map.obstacles.size(); ++k) {
+  for (const std::size_t k : near) {
     const Rect& o = s.map.obstacles[k];
     // Obstacles are closed: a body at distance exactly r touches it, which counts.
-    if (o.min.allFinite() && o.max.allFinite() && touches(f, o))
+    if (touches(f, o))
       out.push_back({field,
                      body_text(a) + " at " + format_point(p) + " touches or overlaps map.obstacles[" +
                          std::to_string(k) + "] " + format_rect(o),
@@ -137,7 +168,8 @@ void check_endpoint(const Scenario& s, std::size_t i, const Vec2& p, const char*
   }
 }
 
-void check_agent(const Scenario& s, std::size_t i, std::vector<ScenarioProblem>& out) {
+void check_agent(const Scenario& s, std::size_t i, const std::vector<std::size_t>& near_start,
+                 const std::vector<std::size_t>& near_goal, std::vector<ScenarioProblem>& out) {
   const Agent& a = s.agents[i];
   const int agent = static_cast<int>(i);
   if (const auto problem = agent_name_problem(a.name))
@@ -145,30 +177,30 @@ void check_agent(const Scenario& s, std::size_t i, std::vector<ScenarioProblem>&
   if (!(a.speed > 0.0) || !std::isfinite(a.speed))
     out.push_back({agent_field(i, "speed"),
                    "speed must be finite and > 0 (got " + format_number(a.speed) + ")", agent});
-  check_endpoint(s, i, a.start, "start", out);
-  check_endpoint(s, i, a.goal, "goal", out);
+  check_endpoint(s, i, a.start, "start", near_start, out);
+  check_endpoint(s, i, a.goal, "goal", near_goal, out);
 }
 
 // Two disk starts (or goals) overlap when their centres are closer than
 // r_i + r_j (touching is allowed); a footprint with an outline may not touch.
+// Only pairs whose boxes meet can, and the sweep lists them by j, then i.
 void check_pairs(const Scenario& s, Vec2 Agent::*end, const char* leaf, std::vector<ScenarioProblem>& out) {
-  for (std::size_t j = 1; j < s.agents.size(); ++j)
-    for (std::size_t i = 0; i < j; ++i) {
-      const Agent& ai = s.agents[i];
-      const Agent& aj = s.agents[j];
-      const Footprint fi = footprint(ai, ai.*end);
-      const Footprint fj = footprint(aj, aj.*end);
-      const bool disks = fi.outline.empty() && fj.outline.empty();
-      const double g = gap(fi, fj);
-      if (disks ? g >= 0.0 : g > 0.0) continue;
-      const std::string what = disks ? ": distance " + format_number((ai.*end - aj.*end).norm()) +
-                                           " < r_i + r_j = " + format_number(ai.radius() + aj.radius())
-                                     : ": the bodies touch or overlap";
-      out.push_back({agent_field(j, leaf),
-                     body_text(aj) + " at " + format_point(aj.*end) + " overlaps the " + leaf + " of " +
-                         agent_field(i) + " '" + ai.name + "' at " + format_point(ai.*end) + what,
-                     static_cast<int>(j)});
-    }
+  for (const auto& [i, j] : detail::meeting_boxes(end_boxes(s, end), {}, true)) {
+    const Agent& ai = s.agents[i];
+    const Agent& aj = s.agents[j];
+    const Footprint fi = footprint(ai, ai.*end);
+    const Footprint fj = footprint(aj, aj.*end);
+    const bool disks = fi.outline.empty() && fj.outline.empty();
+    const double g = gap(fi, fj);
+    if (disks ? g >= 0.0 : g > 0.0) continue;
+    const std::string what = disks ? ": distance " + format_number((ai.*end - aj.*end).norm()) +
+                                         " < r_i + r_j = " + format_number(ai.radius() + aj.radius())
+                                   : ": the bodies touch or overlap";
+    out.push_back({agent_field(j, leaf),
+                   body_text(aj) + " at " + format_point(aj.*end) + " overlaps the " + leaf + " of " +
+                       agent_field(i) + " '" + ai.name + "' at " + format_point(ai.*end) + what,
+                   static_cast<int>(j)});
+  }
 }
 
 void check_names(const Scenario& s, std::vector<ScenarioProblem>& out) {
@@ -221,7 +253,10 @@ std::vector<ScenarioProblem> find_scenario_problems(const Scenario& scenario) {
   std::vector<ScenarioProblem> out;
   check_map(scenario.map, out);
   if (scenario.agents.empty()) out.push_back({"agents", "no agents (the list is empty)"});
-  for (std::size_t i = 0; i < scenario.agents.size(); ++i) check_agent(scenario, i, out);
+  const std::vector<std::vector<std::size_t>> near_start = obstacles_near(scenario, &Agent::start);
+  const std::vector<std::vector<std::size_t>> near_goal = obstacles_near(scenario, &Agent::goal);
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i)
+    check_agent(scenario, i, near_start[i], near_goal[i], out);
   check_pairs(scenario, &Agent::start, "start", out);
   check_pairs(scenario, &Agent::goal, "goal", out);
   check_names(scenario, out);
