@@ -75,8 +75,12 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
   result.solution.seed = settings.high.seed;
   result.solution.settings = settings_to_pairs(settings);
   double low_wall_s = 0.0;
-  const std::vector<int> unreachable = unreachable_agents(scenario);
-  if (!unreachable.empty()) {
+  const std::vector<int> unreachable = unreachable_agents(scenario, limits.stop);
+  if (limits.stop.should_stop()) {
+    result.solution.status = limits.stop.reason().value_or(Status::Timeout);
+    result.solution.message = "stopped (" + std::string(to_string(result.solution.status)) +
+                              ") while checking that the goals are reachable, before the search";
+  } else if (!unreachable.empty()) {
     result.solution.status = Status::Infeasible;
     result.solution.message = unreachable_message(scenario, unreachable);
   } else {

@@ -146,7 +146,7 @@ double default_reachability_cell(const Map& map, double radius) {
   return std::max({radius / 4.0, std::sqrt(w * h / kTargetCells), std::max(w, h) / kTargetCells});
 }
 
-std::vector<int> unreachable_agents(const Scenario& scenario) {
+std::vector<int> unreachable_agents(const Scenario& scenario, const TerminationCondition& stop) {
   std::map<double, FreeSpaceGrid> grids;  // one grid per distinct radius
   std::vector<int> out;
   for (std::size_t k = 0; k < scenario.agents.size(); ++k) {
@@ -157,6 +157,7 @@ std::vector<int> unreachable_agents(const Scenario& scenario) {
     // (A bounding disk would shrink F, and "unreachable" would not be certain.)
     const double r = agent.body.inscribed_radius();
     auto it = grids.find(r);
+    if (it == grids.end() && stop.should_stop()) break;
     if (it == grids.end())
       it = grids.emplace(r, FreeSpaceGrid(scenario.map, r, default_reachability_cell(scenario.map, r))).first;
     if (!it->second.maybe_connected(agent.start, agent.goal)) out.push_back(static_cast<int>(k));

@@ -79,6 +79,20 @@ TEST_CASE("a hard scenario with a 2 s limit returns in time with status timeout"
   CHECK(secs < 2.2 * 1.5);  // 2.2 s in Release; headroom for the sanitizer build
 }
 
+TEST_CASE("the time limit counts from before the scenario is read", "[solve]") {
+  // A limit that is used up by reading the file: the solve stops before the
+  // search, with status timeout, and writes that status.
+  const std::filesystem::path dir = test::scratch_dir("test_solve", "limit_covers_loading");
+  const std::string out = (dir / "p.yaml").string();
+  const std::string scenario = kSrc + "/data/star3.yaml";
+  CHECK(run_cli("solve " + scenario + " --time-limit 1e-9 -o " + out) == 1);
+  const Solution sol = read_solution(out);
+  CHECK(sol.status == Status::Timeout);
+  CHECK(sol.message == "stopped (timeout) while checking that the goals are reachable, before the search");
+  CHECK(sol.agents.empty());
+  CHECK_FALSE(sol.counter("lower_bound").has_value());  // left out once the time is up
+}
+
 TEST_CASE("the same seed gives the same plan", "[solve]") {
   const std::string path = kSrc + "/data/swap_gap.yaml";
   const Solution a = solve_file(path, 7).result.solution;

@@ -412,11 +412,13 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   auto run_one = [&](const Run& run) {
     Solution sol;
     try {
+      const auto t0 = TerminationCondition::Clock::now();  // the run's time limit covers reading
       const Scenario sc = load_scenario(run.scenario);
       SettingOverrides o = spec.overrides;
       o.seed = run.seed;
       o.threads = 1;  // parallelism is across runs
-      sol = solve_checked(sc, resolve_request(sc, o), stop).result.solution;
+      const SolveRequest request = resolve_request(sc, o);
+      sol = solve_checked(sc, request, stop_from(request, t0, stop)).result.solution;
     } catch (const InputError& e) {
       sol.status = Status::InvalidInput;
       sol.message = e.what();

@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -81,12 +83,29 @@ SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& o
   return request;
 }
 
+TerminationCondition stop_from(const SolveRequest& request, TerminationCondition::Clock::time_point t0,
+                               const TerminationCondition& outer) {
+  const double limit = request.algorithm == Algorithm::GridCbs ? request.grid.time_limit_s
+                                                               : request.settings.high.time_limit_s;
+  if (!std::isfinite(limit)) return outer;
+  const double spent = std::chrono::duration<double>(TerminationCondition::Clock::now() - t0).count();
+  return TerminationCondition::any_of(
+      {outer, TerminationCondition::time_limit(std::max(0.0, limit - spent))});
+}
+
 namespace {
 
-void add_lower_bound(const Scenario& scenario, Solution& sol, Objective objective) {
+void add_lower_bound(const Scenario& scenario, Solution& sol, Objective objective,
+                     const TerminationCondition& stop) {
   // The yardstick of every plan: the sum of each agent's shortest path around
   // the inflated obstacles, other agents ignored (highlevel/lower_bound.hpp),
-  // in the objective's terms (lengths, or the times to drive them).
+  // in the objective's terms (lengths, or the times to drive them). Its
+  // tangent graphs grow with the square of the obstacle corners, so it is left
+  // out once the caller's time is up.
+  if (stop.should_stop()) {
+    log(LogLevel::Info, "lower bound not computed: the time limit or an interrupt ended the run");
+    return;
+  }
   const double bound = objective_bound(scenario, lower_bound(scenario), objective);
   sol.counters.emplace_back("lower_bound", bound);
   if (has_plan(sol.status) && bound > 0.0) sol.counters.emplace_back("ratio", sol.sum_of_costs / bound);
@@ -143,7 +162,7 @@ CheckedSolve solve_checked(const Scenario& scenario, const SolveRequest& request
     const ValidationReport report = validate_plan(scenario, sol, AtGoal::Park);
     if (!report.valid()) classify_grid_plan(out, report.violations, request.grid.inflate);
   }
-  add_lower_bound(scenario, sol, Objective::SumOfLengths);  // grid CBS sums path lengths
+  add_lower_bound(scenario, sol, Objective::SumOfLengths, stop);  // grid CBS sums path lengths
   return out;
 }
 
@@ -152,7 +171,7 @@ CheckedSolve solve_checked(const Scenario& scenario, const SolverSettings& setti
   CheckedSolve out;
   out.result = solve_cecbs(scenario, settings, stop);
   Solution& sol = out.result.solution;
-  add_lower_bound(scenario, sol, objective_of(settings.low.waiting));
+  add_lower_bound(scenario, sol, objective_of(settings.low.waiting), stop);
   if (sol.status != Status::Solved) return out;
   const ValidationReport report = validate_plan(scenario, sol, settings.high.at_goal);
   if (!report.valid()) mark_as_bug(out, report.violations);

@@ -70,6 +70,7 @@ std::vector<NamedPath> outputs(const SolveOptions& opt) {
 }
 
 int run_solve(SolveOptions& opt) {
+  const auto t0 = TerminationCondition::Clock::now();
   try {
     check_outputs(outputs(opt), {{"the scenario", opt.scenario}});
   } catch (const std::invalid_argument& e) {
@@ -88,8 +89,8 @@ int run_solve(SolveOptions& opt) {
     write_invalid_input(opt, opt.scenario + ": " + e.what());
     return 2;
   }
-  const TerminationCondition stop = TerminationCondition::cancel_flag(install_interrupt_flag());
-  const CheckedSolve run = solve_checked(scenario, request, stop);
+  const CheckedSolve run = solve_checked(
+      scenario, request, stop_from(request, t0, TerminationCondition::cancel_flag(install_interrupt_flag())));
   if (!opt.output.empty()) write_solution(opt.output, run.result.solution);
   write_pictures(opt, scenario, run);
   if (!opt.quiet) print_summary(run.result.solution, run.result.stats);

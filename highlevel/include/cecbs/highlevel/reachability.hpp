@@ -21,6 +21,7 @@
 
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/scenario.hpp"
+#include "cecbs/core/termination.hpp"
 
 namespace cecbs {
 
@@ -69,7 +70,10 @@ double default_reachability_cell(const Map& map, double radius);
 // A scenario with a solution never yields an index here. A body that is not a
 // disk is checked as its inscribed disk (Body::inscribed_radius()), which it
 // contains at every heading: the disk's free space over-approximates the
-// positions the body can reach, so "unreachable" stays certain.
-std::vector<int> unreachable_agents(const Scenario& scenario);
+// positions the body can reach, so "unreachable" stays certain. `stop` is
+// checked before each grid is built (one per distinct radius, up to 4 million
+// cells each): once it fires, the agents found so far are returned, and the
+// caller, seeing stop.should_stop(), must not take the list as complete.
+std::vector<int> unreachable_agents(const Scenario& scenario, const TerminationCondition& stop = {});
 
 }  // namespace cecbs

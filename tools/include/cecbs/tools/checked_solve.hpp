@@ -64,6 +64,13 @@ SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides
 // for grid-cbs with AtGoal::Vanish (grid CBS plans park at goals).
 SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& overrides);
 
+// `outer` (an interrupt flag, say), and the request's time limit counted from
+// `t0`, taken before the scenario was read, so that reading and checking a
+// large scenario spend the same budget as the search (status Timeout when
+// they use it up). With no time limit, just `outer`.
+TerminationCondition stop_from(const SolveRequest& request, TerminationCondition::Clock::time_point t0,
+                               const TerminationCondition& outer);
+
 struct CheckedSolve {
   SolveResult result;                 // result.solution.status is Error if validation failed
   std::vector<Violation> violations;  // what the validator found in a plan called solved
