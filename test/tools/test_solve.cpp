@@ -289,3 +289,15 @@ TEST_CASE("cecbs solve writes into devices and through links, never replacing th
   CHECK(read_solution((dir / "real" / "sol.yaml").string()).status == Status::Solved);
   CHECK(test::entries(dir / "real") == 1);
 }
+
+TEST_CASE("a scenario the solver refuses is written as invalid_input, naming the file", "[solve][errors]") {
+  // star3 is 540 wide: a grid of cell 1e-3 would have 2.9e11 cells.
+  const std::filesystem::path dir = test::scratch_dir("test_solve", "solver_refuses");
+  const std::string out = (dir / "p.yaml").string();
+  const std::string scenario = kSrc + "/data/star3.yaml";
+  CHECK(run_cli("solve " + scenario + " --algorithm grid-cbs --cell 1e-3 -o " + out) == 2);
+  const Solution sol = read_solution(out);
+  CHECK(sol.status == Status::InvalidInput);
+  CHECK(sol.message.rfind(scenario + ": grid: cell 0.001 gives ", 0) == 0);
+  CHECK(sol.message.find("; use a larger cell") != std::string::npos);
+}

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cecbs/tools/commands.hpp"
+#include "cecbs/tools/user_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"cecbs: multi-agent path finding in continuous environments (CE-CBS)"};
@@ -32,8 +33,8 @@ int main(int argc, char** argv) {
       const int rc = command();
       if (rc >= 0) return rc;
     }
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
+  } catch (const std::exception& e) {  // the commands name their inputs; this names what is left
+    std::cerr << "error: " << cecbs::tools::user_error_message(e, "", "working") << '\n';
     return 2;
   }
   return 2;

@@ -13,6 +13,7 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/tools/commands.hpp"
+#include "cecbs/tools/user_error.hpp"
 #include "scenario_output.hpp"
 
 namespace cecbs::tools {
@@ -74,7 +75,7 @@ int run_bound(const BoundOptions& opt) {
     else
       print_table(scenario, bound);
   } catch (const std::exception& e) {  // InputError, or a map the bound cannot use
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << "error: " << user_error_message(e, opt.scenario, "bounding") << '\n';
     return 2;
   }
   return 0;

@@ -15,6 +15,7 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/tools/commands.hpp"
+#include "cecbs/tools/user_error.hpp"
 #include "option_checks.hpp"
 #include "output_check.hpp"
 #include "scenario_output.hpp"
@@ -63,7 +64,7 @@ int run_generate(GenerateOptions& opt) {
       std::cout << "wrote " << opt.output << ": " << scenario.map.obstacles.size() << " obstacles, "
                 << scenario.agents.size() << " agents\n";
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << "error: " << user_error_message(e, "", "generating") << '\n';
     return 2;
   }
   return 0;

@@ -16,6 +16,7 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/tools/commands.hpp"
+#include "cecbs/tools/user_error.hpp"
 #include "option_checks.hpp"
 #include "output_check.hpp"
 #include "scenario_output.hpp"
@@ -68,7 +69,7 @@ int run_import(const ImportOptions& opt) {
       std::cout << "wrote " << opt.output << ": " << scenario.map.obstacles.size() << " obstacles, "
                 << scenario.agents.size() << " agents\n";
   } catch (const std::exception& e) {  // InputError names file and line
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << "error: " << user_error_message(e, opt.map, "importing") << '\n';
     return 2;
   }
   return 0;

@@ -1,11 +1,12 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution_io.hpp"
 #include "cecbs/tools/checked_solve.hpp"
@@ -13,6 +14,7 @@
 #include "cecbs/tools/html_render.hpp"
 #include "cecbs/tools/interrupt.hpp"
 #include "cecbs/tools/svg_render.hpp"
+#include "cecbs/tools/user_error.hpp"
 #include "option_checks.hpp"
 #include "output_check.hpp"
 
@@ -79,18 +81,30 @@ int run_solve(SolveOptions& opt) {
   }
   Scenario scenario;
   SolveRequest request;
+  // A bad value the planner's or the solver's checks refuse names no file: the scenario's name is added.
+  const auto refuse = [&](const std::exception& e, std::string_view stage) {
+    const bool bare = dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
+    write_invalid_input(opt,
+                        bare ? opt.scenario + ": " + e.what() : user_error_message(e, opt.scenario, stage));
+    return 2;
+  };
   try {
     scenario = load_scenario(opt.scenario);
     request = resolve_request(scenario, opt.overrides);
-  } catch (const InputError& e) {
-    write_invalid_input(opt, e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    write_invalid_input(opt, opt.scenario + ": " + e.what());
-    return 2;
+  } catch (const std::exception& e) {
+    return refuse(e, "reading");
   }
-  const CheckedSolve run = solve_checked(
-      scenario, request, stop_from(request, t0, TerminationCondition::cancel_flag(install_interrupt_flag())));
+  CheckedSolve run;
+  try {
+    run = solve_checked(scenario, request,
+                        stop_from(request, t0, TerminationCondition::cancel_flag(install_interrupt_flag())));
+  } catch (const std::invalid_argument& e) {  // a scenario beyond what the solver's structures take
+    return refuse(e, "solving");
+  } catch (const std::bad_alloc& e) {
+    return refuse(e, "solving");
+  } catch (const std::length_error& e) {
+    return refuse(e, "solving");
+  }
   if (!opt.output.empty()) write_solution(opt.output, run.result.solution);
   write_pictures(opt, scenario, run);
   if (!opt.quiet) print_summary(run.result.solution, run.result.stats);
