@@ -1,6 +1,7 @@
 // MovingAI grids as continuous scenarios (movingai.hpp): the map from the block
 // cover, agents from a .scen file or from random free cells.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "cecbs/core/errors.hpp"
+#include "cecbs/core/input_limits.hpp"
 #include "cecbs/core/movingai.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "yaml_util_internal.hpp"
@@ -107,8 +109,18 @@ Scenario grid_to_scenario(const GridMap& grid, const GridImportSettings& setting
   settings.validate();
   Scenario out;
   out.map.bounds = {Vec2(0.0, 0.0), Vec2(grid.width * settings.cell, grid.height * settings.cell)};
-  for (const CellBlock& b : cover_blocked_cells(grid, settings.sw_passable))
-    out.map.obstacles.push_back(block_rect(grid, settings.cell, b));
+  const double side = std::max(out.map.bounds.max.x(), out.map.bounds.max.y());
+  if (side > limits::kMaxMagnitude)
+    bad("cell", "at most " + format_number(limits::kMaxMagnitude) + " / the map's longer side",
+        settings.cell);
+  const std::vector<CellBlock> blocks = cover_blocked_cells(grid, settings.sw_passable);
+  if (blocks.size() > limits::kMaxObstacles)
+    throw std::invalid_argument("import: the blocked cells of " +
+                                (grid.source.empty() ? std::string("the map") : grid.source) + " make " +
+                                std::to_string(blocks.size()) + " rectangles, more than the limit of " +
+                                std::to_string(limits::kMaxObstacles) + " obstacles");
+  out.map.obstacles.reserve(blocks.size());
+  for (const CellBlock& b : blocks) out.map.obstacles.push_back(block_rect(grid, settings.cell, b));
   return out;
 }
 
@@ -133,11 +145,15 @@ Scenario import_movingai_scen(const GridMap& grid, const ScenFile& scen, const G
   return out;
 }
 
-Scenario import_movingai_random(const GridMap& grid, const GridImportSettings& settings, Rng& rng,
-                                const ReachabilityCheck& reachable) {
+Scenario import_movingai_random(const GridMap& grid, const GridImportSettings& settings, Rng& rng) {
   Scenario out = grid_to_scenario(grid, settings);
-  if (settings.agents < 1) bad("agents", ">= 1 for random agents", settings.agents);
-  if (!reachable) throw std::invalid_argument("import: no reachability check given");
+  if (settings.agents < 1 || static_cast<std::size_t>(settings.agents) > limits::kMaxAgents)
+    bad("agents", "in [1, " + std::to_string(limits::kMaxAgents) + "] for random agents", settings.agents);
+  const std::vector<int> component = free_cell_components(grid, settings.sw_passable);
+  const auto component_of = [&](const std::pair<int, int>& cell) {
+    return component[static_cast<std::size_t>(cell.second) * static_cast<std::size_t>(grid.width) +
+                     static_cast<std::size_t>(cell.first)];
+  };
   const std::vector<std::pair<int, int>> cells = free_cells(grid, settings.sw_passable);
   const std::size_t n = static_cast<std::size_t>(settings.agents);
   if (cells.size() < std::max<std::size_t>(n, 2))
@@ -153,11 +169,10 @@ Scenario import_movingai_random(const GridMap& grid, const GridImportSettings& s
       const std::size_t ks = uniform_index(rng, starts.size());
       const std::size_t kg = uniform_index(rng, goals.size());
       if (starts[ks] == goals[kg]) continue;
+      if (component_of(cells[starts[ks]]) != component_of(cells[goals[kg]])) continue;
       const auto [sx, sy] = cells[starts[ks]];
       const auto [gx, gy] = cells[goals[kg]];
-      Agent a = cell_agent(grid, settings, i, sx, sy, gx, gy);
-      if (!reachable(out.map, a)) continue;
-      out.agents.push_back(std::move(a));
+      out.agents.push_back(cell_agent(grid, settings, i, sx, sy, gx, gy));
       take(starts, ks);
       take(goals, kg);
       placed = true;

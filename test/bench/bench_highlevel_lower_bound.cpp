@@ -60,8 +60,7 @@ int main(int argc, char** argv) {
     GridImportSettings s;
     s.agents = 10;
     Rng rng(1);
-    report(std::string(name) + " (10 random agents)",
-           import_movingai_random(grid, s, rng, make_reachability_check()), reps);
+    report(std::string(name) + " (10 random agents)", import_movingai_random(grid, s, rng), reps);
   }
   for (const int n : {10, 40, 160, 640}) {
     GeneratorSettings g;

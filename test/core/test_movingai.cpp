@@ -136,11 +136,10 @@ TEST_CASE("den520d is 256 x 257 and merges into fewer than 1000 rectangles", "[m
   GridImportSettings settings;
   settings.agents = 10;
   Rng rng(3);
-  const Scenario agents = import_movingai_random(g, settings, rng, [&](const Map&, const Agent& a) {
-    return cell_label(a.start) == cell_label(a.goal);
-  });
+  const Scenario agents = import_movingai_random(g, settings, rng);
   CHECK(agents.agents.size() == 10);
   CHECK(find_scenario_problems(agents).empty());
+  for (const Agent& a : agents.agents) CHECK(cell_label(a.start) == cell_label(a.goal));
 }
 
 TEST_CASE("cell (x, y) of the file is the square [x, x+1] x [H-1-y, H-y] times the cell", "[movingai]") {
@@ -216,9 +215,7 @@ TEST_CASE("random agents sit on distinct free cells, pass the checks and the rea
           "[movingai]") {
   const GridMap g = load_movingai_map(shared_path("room-32-32-4.map"));
   const std::vector<int> label = components(g);
-  int calls = 0;
-  const ReachabilityCheck same_component = [&](const Map&, const Agent& a) {
-    ++calls;
+  const auto same_component = [&](const Agent& a) {
     const auto [sx, sy] = cell_of(g, 2.0, a.start);
     const auto [gx, gy] = cell_of(g, 2.0, a.goal);
     return label[static_cast<std::size_t>(sy * g.width + sx)] ==
@@ -228,9 +225,8 @@ TEST_CASE("random agents sit on distinct free cells, pass the checks and the rea
   s.cell = 2.0;
   s.agents = 40;
   Rng rng(7);
-  const Scenario sc = import_movingai_random(g, s, rng, same_component);
+  const Scenario sc = import_movingai_random(g, s, rng);
   REQUIRE(sc.agents.size() == 40);
-  CHECK(calls >= 40);
   CHECK(find_scenario_problems(sc).empty());
   std::set<std::pair<int, int>> starts, goals;
   for (const Agent& a : sc.agents) {
@@ -240,7 +236,7 @@ TEST_CASE("random agents sit on distinct free cells, pass the checks and the rea
     CHECK_FALSE(terrain_blocked(g.terrain(cs.first, cs.second), false));
     CHECK_FALSE(terrain_blocked(g.terrain(cg.first, cg.second), false));
     CHECK(cs != cg);
-    CHECK(same_component(sc.map, a));
+    CHECK(same_component(a));
     starts.insert(cs);
     goals.insert(cg);
   }
@@ -248,22 +244,36 @@ TEST_CASE("random agents sit on distinct free cells, pass the checks and the rea
   CHECK(goals.size() == 40);
   // Same seed, same agents; another seed, other agents.
   Rng again(7), other(8);
-  CHECK(scenario_to_yaml(import_movingai_random(g, s, again, same_component)) == scenario_to_yaml(sc));
-  CHECK(scenario_to_yaml(import_movingai_random(g, s, other, same_component)) != scenario_to_yaml(sc));
+  CHECK(scenario_to_yaml(import_movingai_random(g, s, again)) == scenario_to_yaml(sc));
+  CHECK(scenario_to_yaml(import_movingai_random(g, s, other)) != scenario_to_yaml(sc));
+}
+
+TEST_CASE("the free components are the 4-connected ones, as the reference labelling", "[movingai]") {
+  // row 0:  . @ .     (0,0) and (1,1) touch only at a corner: two components,
+  // row 1:  @ . .     and (2,0)-(2,1)-(1,1) is one.
+  const GridMap tiny = parse_movingai_map(map_text(3, 2, ".@.\n@..\n"), "corner.map");
+  CHECK(free_cell_components(tiny, false) == std::vector<int>{0, -1, 1, -1, 1, 1});
+  for (const char* name : kShippedMaps) {
+    INFO(name);
+    const GridMap g = load_movingai_map(shared_path(std::string(name) + ".map"));
+    CHECK(free_cell_components(g, false) == components(g));
+  }
 }
 
 TEST_CASE("random import gives up with a clear error when no pair is reachable", "[movingai]") {
-  const GridMap g = parse_movingai_map(map_text(3, 1, "...\n"), "line.map");
+  // Two free cells, split by a blocked one: no goal is ever reachable.
+  const GridMap split = parse_movingai_map(map_text(3, 1, ".@.\n"), "split.map");
   GridImportSettings s;
   s.agents = 1;
   s.max_attempts = 5;
   Rng rng(1);
-  CHECK_THROWS_WITH(import_movingai_random(g, s, rng, [](const Map&, const Agent&) { return false; }),
+  CHECK_THROWS_WITH(import_movingai_random(split, s, rng),
                     "import: agent a0: no reachable pair of free cells in 5 attempts; the map's free space "
                     "may be split into "
                     "small pieces");
+  const GridMap g = parse_movingai_map(map_text(3, 1, "...\n"), "line.map");
   s.agents = 4;
-  CHECK_THROWS_WITH(import_movingai_random(g, s, rng, [](const Map&, const Agent&) { return true; }),
+  CHECK_THROWS_WITH(import_movingai_random(g, s, rng),
                     "import: 4 agents need at least 4 free cells, line.map has 3");
 }
 

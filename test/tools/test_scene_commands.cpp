@@ -66,11 +66,16 @@ TEST_CASE("cecbs generate: impossible requests are errors with exit status 2",
   r = cecbs_run("generate --radius -1");
   CHECK(r.status == 2);
   CHECK(r.err == "error: generate: radius_min must be in [1.0e-12, 1.0e+12] (got -1)\n");
-  // A count beyond the scenario reader's limit.
+  // Counts beyond the scenario reader's limit, and beyond what the reachability test can take.
   r = cecbs_run("generate --obstacles 100000000");
   CHECK(r.status == 2);
   CHECK(r.err ==
         "error: generate: obstacles must be in [0, 1000000] (the scenario reader's limit) (got 1.0e+08)\n");
+  r = cecbs_run("generate --obstacles 4001");
+  CHECK(r.status == 2);
+  CHECK(r.err ==
+        "error: generate: obstacles must be at most 4000 (each goal is checked reachable on a tangent graph "
+        "that grows with the square of the obstacles) (got 4001)\n");
   CHECK(cecbs_run("generate --radius 2 --radius-range 1 3").status == 2);  // one or the other
 }
 
@@ -113,7 +118,7 @@ TEST_CASE("cecbs import: .scen agents, random agents, and bad maps", "[commands]
             "/bad.map:6:2: row y=1: unknown terrain character 'x' (MovingAI maps use . G @ O T S W)\n");
   r = cecbs_run("import " + kMaps + "empty-16-16.map");
   CHECK(r.status == 2);
-  CHECK(r.err == "error: import: agents must be >= 1 for random agents (got 0)\n");
+  CHECK(r.err == "error: import: agents must be in [1, 100000] for random agents (got 0)\n");
 }
 
 TEST_CASE("cecbs generate and import: bad outputs and seeds are errors, not silent", "[commands][errors]") {

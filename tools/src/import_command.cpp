@@ -2,9 +2,9 @@
 // [-o FILE.yaml]`: a MovingAI grid map as a continuous scenario
 // (core/movingai.hpp): blocked cells merged into rectangles, agents at cell
 // centres, from the first N entries of SCEN or on N random free cells whose
-// goals the lower bound's test finds reachable. Exit status: 0 written, 2 an
-// invalid map or .scen (file and line named), bad options, agents that cannot
-// be placed, or an output that cannot be written.
+// goals lie in their start's 4-connected free component (exact reachability).
+// Exit status: 0 written, 2 an invalid map or .scen (file and line named), bad
+// options, agents that cannot be placed, or an output that cannot be written.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <iostream>
@@ -14,7 +14,6 @@
 
 #include "cecbs/core/movingai.hpp"
 #include "cecbs/core/scenario_io.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/user_error.hpp"
 #include "option_checks.hpp"
@@ -58,7 +57,7 @@ int run_import(const ImportOptions& opt) {
       scenario = import_movingai_scen(grid, load_movingai_scen(opt.scen), opt.settings);
     } else {
       Rng rng(opt.seed);
-      scenario = import_movingai_random(grid, opt.settings, rng, make_reachability_check());
+      scenario = import_movingai_random(grid, opt.settings, rng);
     }
     const std::string header = "# " + command_line(opt) + "\n# " + std::to_string(grid.width) + " x " +
                                std::to_string(grid.height) + " cells of side " +

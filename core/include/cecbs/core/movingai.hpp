@@ -24,7 +24,6 @@
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario.hpp"
-#include "cecbs/core/scenario_generator.hpp"
 
 namespace cecbs {
 
@@ -84,6 +83,11 @@ struct CellBlock {
 // one block and no free cell in any; blocks in order of their top row, then x0.
 std::vector<CellBlock> cover_blocked_cells(const GridMap& grid, bool sw_passable);
 
+// The 4-connected components of the free cells: label[y * width + x] is the
+// component of cell (x, y), numbered 0, 1, ... in row-major order of their first
+// cell, or -1 for a blocked cell. O(width * height).
+std::vector<int> free_cell_components(const GridMap& grid, bool sw_passable);
+
 // The continuous rectangle of a block and the centre of a cell (frame above).
 Rect block_rect(const GridMap& grid, double cell, const CellBlock& block);
 Vec2 cell_centre(const GridMap& grid, double cell, int x, int y);
@@ -105,7 +109,10 @@ struct GridImportSettings {
 };
 
 // The map alone: bounds [0, W*C] x [0, H*C], one obstacle per block of
-// cover_blocked_cells, no agents.
+// cover_blocked_cells, no agents. Throws std::invalid_argument as
+// settings.validate(), and when there are more blocks than
+// limits::kMaxObstacles or the bounds exceed limits::kMaxMagnitude
+// (core/input_limits.hpp: the scenario reader would refuse the result).
 Scenario grid_to_scenario(const GridMap& grid, const GridImportSettings& settings);
 
 // The map and the first `settings.agents` entries of `scen` (all if 0) as
@@ -116,14 +123,17 @@ Scenario grid_to_scenario(const GridMap& grid, const GridImportSettings& setting
 Scenario import_movingai_scen(const GridMap& grid, const ScenFile& scen, const GridImportSettings& settings);
 
 // The map and `settings.agents` agents on random free cells: starts pairwise
-// distinct, goals pairwise distinct, each goal != its start, each pair passing
-// `reachable` (a pair that fails is drawn again, up to max_attempts times per
-// agent). Cells are drawn with uniform_index over the free cells still unused,
-// through `rng` only, so a seed reproduces the scenario. Throws
-// std::invalid_argument as settings.validate(), when settings.agents < 1 or the
-// grid has fewer than max(agents, 2) free cells; std::runtime_error when an
-// agent cannot be placed.
-Scenario import_movingai_random(const GridMap& grid, const GridImportSettings& settings, Rng& rng,
-                                const ReachabilityCheck& reachable);
+// distinct, goals pairwise distinct, each goal != its start and in the start's
+// component of free_cell_components (a pair that is not is drawn again, up to
+// max_attempts times per agent). For a disk of radius < cell / 2 at cell
+// centres that is exactly continuous reachability: the centre can cross between
+// edge-sharing free cells, and a corner point only where all four cells around
+// it are free, so the cells a free path visits are 4-connected. Cells are drawn
+// with uniform_index over the free cells still unused, through `rng` only, so a
+// seed reproduces the scenario. O(width * height + agents * max_attempts).
+// Throws std::invalid_argument as grid_to_scenario, when settings.agents < 1 or
+// above limits::kMaxAgents, or the grid has fewer than max(agents, 2) free
+// cells; std::runtime_error when an agent cannot be placed.
+Scenario import_movingai_random(const GridMap& grid, const GridImportSettings& settings, Rng& rng);
 
 }  // namespace cecbs
