@@ -25,6 +25,26 @@ inline Agent make_agent(const std::string& name, Vec2 start, Vec2 goal, double r
   return disk_agent(name, start, goal, r, speed);
 }
 
+// Many agents with a large node budget: planning the root alone takes longer
+// than the limits the tests use, so the search cannot finish before it is stopped.
+inline Scenario crowded_room() {
+  Scenario s;
+  s.map.bounds = {Vec2(0, 0), Vec2(300, 300)};
+  s.map.obstacles = {{Vec2(100, 100), Vec2(200, 200)}};
+  for (int k = 0; k < 12; ++k) {
+    const double y = 15.0 + 22.0 * k;
+    s.agents.push_back(make_agent("a" + std::to_string(k), {15, y}, {285, 285 - y}));
+  }
+  return s;
+}
+
+inline SolverSettings heavy_settings() {
+  SolverSettings s;
+  s.low.eta_max = 100000;
+  s.low.eta_min = 50000;
+  return s;
+}
+
 // Two agents swap corners through a 30-wide gap in a wall (radius 5):
 //
 //   200 +---------------------+

@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <functional>
 #include <memory>
 #include <thread>
 
@@ -12,36 +11,6 @@
 
 using namespace cecbs;
 using namespace cecbs::test;
-
-namespace {
-
-// Many agents with a large node budget: planning the root alone takes longer
-// than the limits used below, so the search cannot finish before it is stopped.
-Scenario crowded_room() {
-  Scenario s;
-  s.map.bounds = {Vec2(0, 0), Vec2(300, 300)};
-  s.map.obstacles = {{Vec2(100, 100), Vec2(200, 200)}};
-  for (int k = 0; k < 12; ++k) {
-    const double y = 15.0 + 22.0 * k;
-    s.agents.push_back(make_agent("a" + std::to_string(k), {15, y}, {285, 285 - y}));
-  }
-  return s;
-}
-
-SolverSettings heavy_settings() {
-  SolverSettings s;
-  s.low.eta_max = 100000;
-  s.low.eta_min = 50000;
-  return s;
-}
-
-double seconds_of(const std::function<void()>& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 // The wall leaves no gap at all for a1; a0 stays on its own side:
 //
@@ -93,15 +62,13 @@ TEST_CASE("CE-CBS limits: a root plan that fails within the low level's budgets 
   CHECK(r.stats.low_level_calls == 1);
 }
 
-TEST_CASE("CE-CBS limits: a short time limit stops the search on time", "[solver][limits]") {
+// How soon a limit or a cancel takes effect is measured by bench_highlevel_limits, not asserted here.
+TEST_CASE("CE-CBS limits: a short time limit stops the search with timeout", "[solver][limits]") {
   const Scenario s = crowded_room();
   SolverSettings settings = heavy_settings();
   settings.high.time_limit_s = 0.5;
-  SolveResult r;
-  const double took = seconds_of([&] { r = solve_cecbs(s, settings); });
+  const SolveResult r = solve_cecbs(s, settings);
   CHECK(r.solution.status == Status::Timeout);
-  CHECK(took <= 0.5 * 1.1);
-  CHECK(r.solution.runtime_s <= 0.5 * 1.1);
   CHECK(r.solution.message == "time limit reached after 0 expansions");
   CHECK(r.solution.agents.empty());
 }
@@ -136,12 +103,10 @@ TEST_CASE("CE-CBS limits: the cancel flag stops the search with cancelled", "[so
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       flag->store(true);
     });
-    SolveResult r;
-    const double took = seconds_of([&] { r = solve_cecbs(s, heavy_settings(), stop); });
+    const SolveResult r = solve_cecbs(s, heavy_settings(), stop);
     raiser.join();
     CHECK(r.solution.status == Status::Cancelled);
     CHECK(r.solution.message == "cancelled after 0 expansions");
-    CHECK(took < 2.0);
   }
 }
 
