@@ -190,3 +190,17 @@ TEST_CASE("reachability: a shaped body is judged by its inscribed disk", "[reach
   s.agents = {slim, wide};
   CHECK(unreachable_agents(s) == std::vector<int>{1});
 }
+
+TEST_CASE("reachability: once the stop condition has fired no grid is built", "[reachability]") {
+  //   +------#------+
+  //   | a S  #  a G |   a wall across the whole map: a0 is certainly unreachable
+  //   +------#------+
+  Scenario s;
+  s.map.bounds = {Vec2(0, 0), Vec2(200, 100)};
+  s.map.obstacles = {{Vec2(95, 0), Vec2(105, 100)}};
+  s.agents.push_back(disk_agent("a", Vec2(20, 50), Vec2(180, 50), 5.0));
+  CHECK(unreachable_agents(s, TerminationCondition()) == std::vector<int>{0});
+  const TerminationCondition fired = TerminationCondition::time_limit(0.0);
+  CHECK(fired.should_stop());
+  CHECK(unreachable_agents(s, fired).empty());  // incomplete: the caller sees the fired condition
+}
