@@ -66,3 +66,22 @@ TEST_CASE("the real cap applies to load_scenario", "[yaml_util][limits]") {
                                                     std::to_string(limits::kMaxInputBytes) +
                                                     " bytes (64 MiB)");
 }
+
+TEST_CASE("expect_list_of_at_most names the count and the limit", "[yaml_util][limits]") {
+  const yaml_io::YamlContext ctx("l.yaml");
+  const YAML::Node list = yaml_io::load_document("[1, 2, 3]\n", ctx);
+  CHECK_NOTHROW(yaml_io::expect_list_of_at_most(ctx, list, "agents", 3, "agents"));
+  CHECK_THROWS_WITH(yaml_io::expect_list_of_at_most(ctx, list, "agents", 2, "agents"),
+                    "l.yaml:1:1: agents: a list of 3 agents, more than the limit of 2");
+}
+
+TEST_CASE("an alias inside the node it names is stopped by the node budget", "[yaml_util][limits]") {
+  // yaml-cpp registers an anchor before reading its content, so *x here is the list itself.
+  const yaml_io::YamlContext ctx("loop.yaml");
+  try {
+    yaml_io::load_document("a: &x [*x, *x]\n", ctx);
+    FAIL("a self-referential alias was accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("YAML aliases expand the document to more than 100015 nodes"));
+  }
+}
