@@ -235,6 +235,26 @@ ConstraintIndex::ConstraintIndex(const Constraint& c, double radius)
   }
 }
 
+std::vector<ConstraintIndex::SpanBox> ConstraintIndex::span_boxes() const {
+  std::vector<SpanBox> out;
+  const Vec2 grow(radius_, radius_);
+  const auto add = [&](double lo, double hi, Box b) {
+    lo = std::max(lo, t_from_);
+    hi = std::min(hi, t_to_);
+    if (!(lo <= hi)) return;
+    b.min -= grow;
+    b.max += grow;
+    out.push_back({lo, hi, b});
+  };
+  const TimedPoint& first = points_.front();
+  const TimedPoint& last = points_.back();
+  add(-kInfinity, first.t, box_of(first.p, first.p));
+  for (std::size_t j = 0; j < blocks_.size(); ++j)
+    add(points_[j * kBlock].t, points_[std::min((j + 1) * kBlock, points_.size() - 1)].t, blocks_[j]);
+  add(last.t, kInfinity, box_of(last.p, last.p));
+  return out;
+}
+
 bool ConstraintIndex::maybe_near(const Vec2& p0, double t0, const Vec2& p1, double t1, double lo,
                                  double hi) const {
   Vec2 a = p0;
@@ -334,6 +354,10 @@ void ConstraintIndex::blocked_departures(const Vec2& a, const Vec2& b, double du
       }
     }
     if (s1 < s0) continue;
+    // The piece's own box: most pieces of a block near the motion are not.
+    const Vec2& q0 = points_[k == 0 ? 0 : k - 1].p;
+    const Vec2& q1 = points_[k < n ? k : n - 1].p;
+    if (apart(cand, box_of(q0, q1))) continue;
     Vec2 centre = points_[k == 0 ? 0 : k - 1].p;
     Vec2 w = Vec2::Zero();
     if (k > 0 && k < n) {

@@ -1,8 +1,11 @@
 #include "cecbs/lowlevel/motion_validator.hpp"
 
+#include "constraint_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -22,10 +25,33 @@ double checked_margin(double margin) {
   return margin;
 }
 
+// The grid's answer in this thread's scratch space (a validator may be asked
+// from several threads; each check uses the ids before it asks again).
+std::vector<std::uint32_t>& near_ids(const ConstraintGrid& grid, const Vec2& lo, const Vec2& hi, double t_lo,
+                                     double t_hi) {
+  thread_local std::vector<std::uint32_t> ids;
+  grid.query(lo, hi, t_lo, t_hi, ids);
+  return ids;
+}
+
+// True if the motion (positions or poses a -> b over [t_a, t_b], its centre
+// inside the box [lo, hi]) violates no part of `ci` (a ConstraintIndex or a
+// ShapedConstraintIndex): the window and box tests inline first, as most
+// constraints are far from a short motion.
+template <typename Index, typename Point>
+bool keeps_clear(const Index& ci, const Vec2& lo, const Vec2& hi, const Point& a, double t_a, const Point& b,
+                 double t_b) {
+  if (ci.t_to() < t_a || ci.t_from() > t_b) return true;
+  const ConstraintIndex::Box& w = ci.window_box();
+  if (hi.x() < w.min.x() || lo.x() > w.max.x() || hi.y() < w.min.y() || lo.y() > w.max.y()) return true;
+  return !ci.violated(a, t_a, b, t_b);
+}
+
 }  // namespace
 
 MotionValidator::MotionValidator(const CollisionWorld& world, const Agent& agent,
-                                 std::vector<Constraint> constraints, double margin, AtGoal at_goal)
+                                 std::vector<Constraint> constraints, double margin, AtGoal at_goal,
+                                 ConstraintLookup lookup)
     : world_(&world),
       agent_(agent),
       body_(agent.body.inflated(checked_margin(margin))),
@@ -61,6 +87,16 @@ MotionValidator::MotionValidator(const CollisionWorld& world, const Agent& agent
   };
   for (const ConstraintIndex& ci : index_) widen(ci);
   for (const ShapedConstraintIndex& ci : shaped_index_) widen(ci);
+  const std::size_t n = index_.size() + shaped_index_.size();
+  if (lookup == ConstraintLookup::Grid || (lookup == ConstraintLookup::Auto && n >= kGridMinConstraints))
+    grid_ = std::make_shared<const ConstraintGrid>(constraint_disks());
+}
+
+void MotionValidator::constraint_disks_near(const Vec2& lo, const Vec2& hi, double t_lo, double t_hi,
+                                            std::vector<std::uint32_t>& ids) const {
+  if (grid_) return grid_->query(lo, hi, t_lo, t_hi, ids);
+  ids.resize(index_.size() + shaped_index_.size());
+  std::iota(ids.begin(), ids.end(), 0U);
 }
 
 double MotionValidator::edge_heading(const Vec2& a, const Vec2& b) const {
@@ -116,12 +152,15 @@ bool MotionValidator::motion_constraint_free(const Pose& a, double t_a, const Po
   if (!disk_constraints_free(a.p, t_a, b.p, t_b)) return false;
   const Vec2 lo = a.p.cwiseMin(b.p);
   const Vec2 hi = a.p.cwiseMax(b.p);
+  const auto clear = [&](const ShapedConstraintIndex& ci) { return keeps_clear(ci, lo, hi, a, t_a, b, t_b); };
+  if (grid_) {
+    for (std::uint32_t id : near_ids(*grid_, lo, hi, t_a, t_b))
+      if (id >= index_.size() && !clear(shaped_index_[id - index_.size()])) return false;
+    return true;
+  }
   for (const ShapedConstraintIndex& ci : shaped_index_) {
     if (ci.t_from() > t_b) break;
-    if (ci.t_to() < t_a) continue;
-    const ConstraintIndex::Box& w = ci.window_box();
-    if (hi.x() < w.min.x() || lo.x() > w.max.x() || hi.y() < w.min.y() || lo.y() > w.max.y()) continue;
-    if (ci.violated(a, t_a, b, t_b)) return false;
+    if (!clear(ci)) return false;
   }
   return true;
 }
@@ -136,13 +175,17 @@ bool MotionValidator::disk_constraints_free(const Vec2& a, double t_a, const Vec
   if (index_.empty() || t_b < t_min_ || t_a > t_max_) return true;
   const Vec2 lo = a.cwiseMin(b);
   const Vec2 hi = a.cwiseMax(b);
+  const auto clear = [&](const ConstraintIndex& ci) { return keeps_clear(ci, lo, hi, a, t_a, b, t_b); };
+  if (grid_) {
+    for (std::uint32_t id : near_ids(*grid_, lo, hi, t_a, t_b)) {
+      if (id >= index_.size()) break;  // the shaped ones follow
+      if (!clear(index_[id])) return false;
+    }
+    return true;
+  }
   for (const ConstraintIndex& ci : index_) {
     if (ci.t_from() > t_b) break;  // this and all later windows start after the motion
-    if (ci.t_to() < t_a) continue;
-    // The box test inline: most constraints are far from a short motion.
-    const ConstraintIndex::Box& w = ci.window_box();
-    if (hi.x() < w.min.x() || lo.x() > w.max.x() || hi.y() < w.min.y() || lo.y() > w.max.y()) continue;
-    if (ci.violated(a, t_a, b, t_b)) return false;
+    if (!clear(ci)) return false;
   }
   return true;
 }

@@ -35,7 +35,8 @@ WaitTiming::WaitTiming(const MotionValidator& validator)
 
 std::vector<TimeInterval> WaitTiming::safe_intervals(const Vec2& p) const {
   std::vector<TimeInterval> unsafe;
-  for (const ConstraintIndex* c : disks_) c->parked_overlaps(p, 0.0, unsafe);
+  validator_->constraint_disks_near(p, p, 0.0, kInf, near_);
+  for (std::uint32_t id : near_) disks_[id]->parked_overlaps(p, 0.0, unsafe);
   std::sort(unsafe.begin(), unsafe.end(), by_lo);
   std::vector<TimeInterval> safe;
   double from = 0.0;
@@ -61,6 +62,11 @@ std::optional<double> WaitTiming::earliest_departure(const Pose& a, const Pose& 
     if (y_lo > t_ready && !v.motion_constraint_free(a, t_ready, a, y_lo)) return std::nullopt;
     return y_lo;
   }
+  // Setting off at once (no wait, no window to wait for at b) is checked
+  // exactly first: in open space nearly every motion is free then, and nothing
+  // needs gathering. Departures bounded by arrive_lo are left to the windows,
+  // whose ends put the arrival where the parked or waiting checks at b pass.
+  if (y_lo == t_ready && v.motion_constraint_free(a, y_lo, b, y_lo + duration)) return y_lo;
   // The blocked departures are gathered up to a horizon that doubles while
   // everything before it is blocked: the earliest free time is usually near
   // y_lo, and a long open window would otherwise scan every later piece.
@@ -68,7 +74,8 @@ std::optional<double> WaitTiming::earliest_departure(const Pose& a, const Pose& 
   double horizon = std::min(y_hi, y_lo + 4.0 * duration);
   const auto collect = [&] {
     blocked.clear();
-    for (const ConstraintIndex* c : disks_) c->blocked_departures(a.p, b.p, duration, y_lo, horizon, blocked);
+    v.constraint_disks_near(a.p.cwiseMin(b.p), a.p.cwiseMax(b.p), y_lo, horizon + duration, near_);
+    for (std::uint32_t id : near_) disks_[id]->blocked_departures(a.p, b.p, duration, y_lo, horizon, blocked);
     std::sort(blocked.begin(), blocked.end(), by_lo);
   };
   // The first free time from `from`, exact when below the horizon.

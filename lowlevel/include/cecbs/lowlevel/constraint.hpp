@@ -90,6 +90,20 @@ class ConstraintIndex {
   // whose box misses it cannot overlap (callers may test this first).
   const Box& window_box() const { return window_box_; }
 
+  // A box that holds the whole disk (radius included) from t_lo to t_hi.
+  struct SpanBox {
+    double t_lo = 0.0;
+    double t_hi = 0.0;
+    Box box;
+  };
+  // Boxes that cover the disk over the window, in time order: at every time t
+  // in [t_from, t_to] the disk lies inside the box of a span with
+  // t_lo <= t <= t_hi (the wait before the path, each block of pieces, and the
+  // park after it; t_lo may be -infinity and t_hi +infinity where the window
+  // is). A centre outside every span's box at time t does not overlap the disk
+  // then. Empty for an empty window.
+  std::vector<SpanBox> span_boxes() const;
+
   // As constraint_overlap (same arguments and exceptions).
   std::optional<TimeInterval> overlap(const Vec2& p0, double t0, const Vec2& p1, double t1) const;
   // overlap(...).has_value(), stopping at the first overlapping piece.

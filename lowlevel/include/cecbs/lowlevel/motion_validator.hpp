@@ -29,6 +29,8 @@
 //    (inflated by the margin) against the other's (shaped_constraint.hpp);
 //    the others as disks, as above, on the reference point.
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -42,14 +44,31 @@
 
 namespace cecbs {
 
+class ConstraintGrid;
+
+// How a check finds the constraints near a motion. Results are the same either
+// way; only the cost differs.
+enum class ConstraintLookup {
+  Auto,    // Grid from kGridMinConstraints constraints on, else Linear
+  Linear,  // every constraint whose window meets the motion's time is tested
+  Grid     // a space-time grid over the constraints (constraint_grid.hpp) picks the ones near it
+};
+
 class MotionValidator {
  public:
+  // From this many constraints on, ConstraintLookup::Auto builds the grid.
+  // Below it the grid gains little: among 10 moving disks a check costs about
+  // 0.08 us with it and 0.10 us without, and it takes 0.09 ms more to build;
+  // among 150, 0.5 us against 1.8 us (bench_lowlevel_constraint_lookup).
+  static constexpr std::size_t kGridMinConstraints = 16;
+
   // `constraints` are those of `agent` only (others are ignored). `margin` >= 0
   // inflates the body against obstacles and constraint disks.
   // Throws std::invalid_argument on a negative or non-finite margin, a speed that
   // is not finite and > 0, or a malformed constraint (see ConstraintIndex).
   MotionValidator(const CollisionWorld& world, const Agent& agent, std::vector<Constraint> constraints,
-                  double margin, AtGoal at_goal = AtGoal::Park);
+                  double margin, AtGoal at_goal = AtGoal::Park,
+                  ConstraintLookup lookup = ConstraintLookup::Auto);
 
   const Agent& agent() const { return agent_; }
   const CollisionWorld& world() const { return *world_; }
@@ -117,6 +136,13 @@ class MotionValidator {
   // the timing of waits (wait_timing.hpp), whose choices are then checked with
   // the exact checks above.
   std::vector<const ConstraintIndex*> constraint_disks() const;
+  // Replaces `ids` with the indices into constraint_disks() (ascending) of the
+  // disks that may overlap a centre staying in the box [lo, hi] during
+  // [t_lo, t_hi] (t_hi may be +infinity); the others certainly do not. All of
+  // them without the grid.
+  void constraint_disks_near(const Vec2& lo, const Vec2& hi, double t_lo, double t_hi,
+                             std::vector<std::uint32_t>& ids) const;
+  bool uses_grid() const { return grid_ != nullptr; }
 
  private:
   // The constraints checked as disks (index_) only.
@@ -128,7 +154,9 @@ class MotionValidator {
   std::vector<Constraint> constraints_;
   std::vector<ConstraintIndex> index_;               // disk constraints, sorted by t_from
   std::vector<ShapedConstraintIndex> shaped_index_;  // is_shaped constraints, sorted by t_from
-  std::optional<Body> inscribed_;                    // Tangent agents: the point_clear disk
+  // Over constraint_disks() (index_ then shaped_index_); null: linear scans.
+  std::shared_ptr<const ConstraintGrid> grid_;
+  std::optional<Body> inscribed_;  // Tangent agents: the point_clear disk
   bool has_heading_ = false;
   bool turns_ = false;
   double t_min_ = 0.0;  // smallest t_from over index_

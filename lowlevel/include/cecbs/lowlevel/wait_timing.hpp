@@ -18,6 +18,7 @@
 // their real shapes).
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -56,8 +57,9 @@ class WaitTiming {
  private:
   const MotionValidator* validator_;
   std::vector<const ConstraintIndex*> disks_;
-  // Scratch space of earliest_departure (so one WaitTiming is for one thread).
+  // Scratch space of the queries (so one WaitTiming is for one thread).
   mutable std::vector<TimeInterval> blocked_;
+  mutable std::vector<std::uint32_t> near_;  // the disks near a point or motion (constraint_disks_near)
 };
 
 // The fastest timing of a fixed path with waits allowed at its vertices: the
