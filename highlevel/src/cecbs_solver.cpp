@@ -10,21 +10,11 @@
 #include "cecbs/highlevel/settings_io.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "high_level_search.hpp"
+#include "solver_parts.hpp"
 
 namespace cecbs {
 
 namespace {
-
-std::string unreachable_message(const Scenario& scenario, const std::vector<int>& agents) {
-  std::ostringstream msg;
-  msg << "the goal of agent";
-  if (agents.size() > 1) msg << 's';
-  for (std::size_t k = 0; k < agents.size(); ++k)
-    msg << (k ? ", '" : " '") << scenario.agents[static_cast<std::size_t>(agents[k])].name << "'";
-  msg << " cannot be reached from the start in the static map: obstacles and bounds leave no passage wide "
-         "enough for the body";
-  return msg.str();
-}
 
 void fill_counters(Solution& solution, const HighLevelStats& s) {
   auto count = [](std::uint64_t v) { return static_cast<double>(v); };
@@ -40,23 +30,6 @@ void fill_counters(Solution& solution, const HighLevelStats& s) {
                        {"relaxed_children", count(s.relaxed_children)},
                        {"high_level_time_s", s.high_level_time_s},
                        {"low_level_time_s", s.low_level_time_s}};
-}
-
-void fill_plans(SolveResult& result, const Scenario& scenario, const SolverSettings& settings) {
-  const bool keep_tree = settings.low.keep_tree;
-  const CtNode& node = *result.final_node;
-  for (std::size_t k = 0; k < scenario.agents.size(); ++k) {
-    const PlannedPath& plan = *node.plan(static_cast<int>(k));
-    AgentPlan out;
-    out.name = scenario.agents[k].name;
-    out.trajectory = *plan.trajectory;
-    out.spline = plan.spline;
-    out.raw_path = plan.raw_path;
-    out.has_heading = scenario.agents[k].has_heading();
-    result.solution.agents.push_back(std::move(out));
-    if (keep_tree) result.trees.push_back(plan.tree_edges);
-  }
-  result.solution.update_costs(objective_of(settings.low.waiting));
 }
 
 }  // namespace
@@ -92,7 +65,12 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
     result.solution.status = outcome.status;
     result.solution.message = std::move(outcome.message);
     result.final_node = std::move(outcome.node);
-    if (outcome.status == Status::Solved) fill_plans(result, scenario, used);
+    if (outcome.status == Status::Solved) {
+      std::vector<std::shared_ptr<const PlannedPath>> plans;
+      for (std::size_t k = 0; k < scenario.agents.size(); ++k)
+        plans.push_back(result.final_node->plan(static_cast<int>(k)));
+      fill_plans(result, scenario, plans, used);
+    }
   }
   const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.stats.high_level_time_s = std::max(0.0, runtime - low_wall_s);

@@ -72,6 +72,14 @@ Constraint constraint_for(int agent, const Body& body_agent, int other, const Bo
   return c;
 }
 
+Constraint trajectory_constraint(int agent, const Body& body_agent, int other, const Body& body_other,
+                                 const Trajectory& other_traj, AtGoal at_goal) {
+  if (other_traj.empty())
+    throw std::invalid_argument("trajectory_constraint: empty trajectory of the other agent");
+  return constraint_for(agent, body_agent, other, body_other, other_traj, other_traj.start_time(),
+                        other_traj.end_time(), 0.0, at_goal);
+}
+
 double min_distance(const Trajectory& a, const Trajectory& b, double t0, double t1) {
   if (a.empty() || b.empty()) throw std::invalid_argument("min_distance: empty trajectory");
   if (std::isnan(t0) || std::isnan(t1) || t1 < t0) {

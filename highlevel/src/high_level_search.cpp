@@ -11,6 +11,7 @@
 
 #include "cecbs/core/random.hpp"
 #include "cecbs/highlevel/conflict_constraint.hpp"
+#include "solver_parts.hpp"
 
 namespace cecbs {
 
@@ -72,29 +73,13 @@ HighLevelSearch::Replan HighLevelSearch::plan_agent(int agent, const std::vector
   r.seconds = seconds_since(t0);
   r.status = res.status;
   r.stats = res.stats;
-  if (res.status == Status::Solved) {
-    auto plan = std::make_shared<PlannedPath>();
-    plan->trajectory = std::make_shared<const Trajectory>(std::move(res.trajectory));
-    plan->raw_path = std::move(res.raw_path);
-    plan->spline = std::move(res.spline);
-    // From the trajectory itself, so node costs equal Solution::update_costs.
-    plan->cost = settings_->low.waiting == Waiting::Allowed ? plan->trajectory->end_time()
-                                                            : plan->trajectory->length();
-    plan->tree_edges = std::move(res.tree_edges);
-    r.plan = std::move(plan);
-  }
+  if (res.status == Status::Solved) r.plan = planned_path(std::move(res), settings_->low.waiting);
   return r;
 }
 
 void HighLevelSearch::account(const Replan& r) {
-  stats_->low_level_calls += r.calls;
+  add_low_level(*stats_, r.stats, r.calls, r.seconds);
   stats_->relaxed_children += r.relaxed ? 1 : 0;
-  stats_->rrt_nodes += r.stats.nodes_sampled;
-  stats_->replans += r.stats.replans;
-  stats_->smoothing_tries += r.stats.smoothing_tries;
-  stats_->raw_fallbacks += r.stats.raw_fallbacks;
-  stats_->budget_growths += r.stats.budget_growths;
-  stats_->low_level_time_s += r.seconds;
 }
 
 std::optional<HighLevelSearch::Open> HighLevelSearch::plan_root(SearchOutcome& failure) {

@@ -18,6 +18,7 @@
 #include <limits>
 #include <vector>
 
+#include "../support/median.hpp"
 #include "../support/moving_crowd.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/lowlevel/motion_validator.hpp"
@@ -25,6 +26,7 @@
 
 using namespace cecbs;
 using Clock = std::chrono::steady_clock;
+using cecbs::test::median;
 
 namespace {
 
@@ -35,11 +37,6 @@ struct Motion {
   Vec2 b;
   double t_a;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 template <typename F>
 double micros_per_call(std::size_t calls, F&& f) {

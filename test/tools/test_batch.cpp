@@ -192,6 +192,27 @@ TEST_CASE("batch: grid CBS rows name their algorithm - a CE-CBS batch will not r
   fs::remove_all(d);
 }
 
+TEST_CASE("batch: pp rows name their algorithm and hold checked plans", "[batch][pp]") {
+  const fs::path d = fresh_dir("pp");
+  BatchSpec spec = small_batch(d, 1);
+  spec.inputs = {std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml"};
+  spec.seeds = parse_seeds("1..2");
+  spec.overrides.algorithm = "pp";
+  const BatchSummary s = run_batch(spec, TerminationCondition());
+  CHECK(s.run == 2);
+  CHECK(s.solved == 2);
+  const auto rows = read_rows(d / "results.csv");
+  REQUIRE(rows.size() == 3);
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    CHECK(rows[r][2] == "solved");
+    CHECK(rows[r][12] == "pp");
+  }
+  spec.overrides.algorithm.reset();
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    Catch::Contains("holds pp runs; this batch runs cecbs: use another --csv"));
+  fs::remove_all(d);
+}
+
 TEST_CASE("batch: rows record their overrides - a batch with other settings will not resume into them",
           "[batch]") {
   const fs::path d = fresh_dir("settings");

@@ -295,3 +295,21 @@ TEST_CASE("a scenario the solver refuses is written as invalid_input, naming the
   CHECK(sol.message.rfind(scenario + ": grid: cell 0.001 gives ", 0) == 0);
   CHECK(sol.message.find("; use a larger cell") != std::string::npos);
 }
+
+TEST_CASE("cecbs solve --algorithm pp: a valid plan, its settings say pp, the validator agrees",
+          "[solve][cli][pp]") {
+  const std::filesystem::path dir = cecbs::test::scratch_dir("test_solve", "pp");
+  const std::string scenario = kSrc + "/data/star3.yaml";
+  const std::string out = (dir / "sol.yaml").string();
+  CHECK(run_cli("solve " + scenario + " --algorithm pp --seed 2 -o " + out) == 0);
+  const Solution sol = read_solution(out);
+  REQUIRE(sol.status == Status::Solved);
+  REQUIRE(!sol.settings.empty());
+  CHECK(sol.settings.front() == std::pair<std::string, std::string>{"algorithm", "pp"});
+  CHECK(sol.counter("pp_orders").value_or(0) >= 1);
+  CHECK(sol.counter("lower_bound").value_or(0) > 0);
+  CHECK(validate_plan(load_scenario(scenario), sol).valid());
+  CHECK(run_cli("validate " + scenario + " " + out) == 0);
+  // grid CBS's options mean nothing to pp.
+  CHECK(run_cli("solve " + scenario + " --algorithm pp --cell 2") == 2);
+}

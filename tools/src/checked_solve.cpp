@@ -34,14 +34,24 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o) {
       ->check(CLI::IsMember({"allowed", "never"}));
   cmd.add_option("--threads", o.threads, "Threads for the two children of a node (1 or 2)")
       ->check(CLI::Range(1, 2));
-  cmd.add_option("--algorithm", o.algorithm, "cecbs (default) | grid-cbs (the discrete CBS baseline)")
-      ->check(CLI::IsMember({"cecbs", "grid-cbs"}));
+  cmd.add_option("--algorithm", o.algorithm,
+                 "cecbs (default) | pp (prioritized planning, for many agents) | grid-cbs (the discrete CBS "
+                 "baseline)")
+      ->check(CLI::IsMember({"cecbs", "pp", "grid-cbs"}));
   cmd.add_option("--cell", o.cell, "grid-cbs: side of a grid cell (default 1)")->check(CLI::PositiveNumber);
   cmd.add_flag("--inflate", o.inflate, "grid-cbs: inflate obstacles and bounds by each agent's radius");
 }
 
 std::string_view to_string(Algorithm a) {
-  return a == Algorithm::GridCbs ? "grid-cbs" : "cecbs";
+  switch (a) {
+    case Algorithm::GridCbs:
+      return "grid-cbs";
+    case Algorithm::Pp:
+      return "pp";
+    case Algorithm::Cecbs:
+      break;
+  }
+  return "cecbs";
 }
 
 SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides& o) {
@@ -67,8 +77,11 @@ SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides
 SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& o) {
   SolveRequest request;
   request.settings = resolve_settings(scenario, o);
-  request.algorithm = (o.algorithm && *o.algorithm == "grid-cbs") ? Algorithm::GridCbs : Algorithm::Cecbs;
-  if (request.algorithm == Algorithm::Cecbs) {
+  const std::string name = o.algorithm.value_or("cecbs");
+  request.algorithm = name == "grid-cbs" ? Algorithm::GridCbs
+                      : name == "pp"     ? Algorithm::Pp
+                                         : Algorithm::Cecbs;
+  if (request.algorithm != Algorithm::GridCbs) {
     if (o.cell) throw std::invalid_argument("--cell applies only to --algorithm grid-cbs");
     if (o.inflate) throw std::invalid_argument("--inflate applies only to --algorithm grid-cbs");
     return request;
@@ -150,11 +163,27 @@ void classify_grid_plan(CheckedSolve& out, const std::vector<Violation>& violati
   log(LogLevel::Info, sol.message);
 }
 
+// The lower bound and the exact re-check of a continuous planner's plan.
+void check_continuous(const Scenario& scenario, const SolverSettings& settings, const TerminationCondition& stop,
+                      CheckedSolve& out) {
+  Solution& sol = out.result.solution;
+  add_lower_bound(scenario, sol, objective_of(settings.low.waiting), stop);
+  if (sol.status != Status::Solved) return;
+  const ValidationReport report = validate_plan(scenario, sol, settings.high.at_goal);
+  if (!report.valid()) mark_as_bug(out, report.violations);
+}
+
 }  // namespace
 
 CheckedSolve solve_checked(const Scenario& scenario, const SolveRequest& request,
                            const TerminationCondition& stop) {
   if (request.algorithm == Algorithm::Cecbs) return solve_checked(scenario, request.settings, stop);
+  if (request.algorithm == Algorithm::Pp) {
+    CheckedSolve out;
+    out.result = solve_pp(scenario, request.settings, stop);
+    check_continuous(scenario, request.settings, stop, out);
+    return out;
+  }
   CheckedSolve out;
   out.result = solve_grid_cbs(scenario, request.grid, stop);
   Solution& sol = out.result.solution;
@@ -170,11 +199,7 @@ CheckedSolve solve_checked(const Scenario& scenario, const SolverSettings& setti
                            const TerminationCondition& stop) {
   CheckedSolve out;
   out.result = solve_cecbs(scenario, settings, stop);
-  Solution& sol = out.result.solution;
-  add_lower_bound(scenario, sol, objective_of(settings.low.waiting), stop);
-  if (sol.status != Status::Solved) return out;
-  const ValidationReport report = validate_plan(scenario, sol, settings.high.at_goal);
-  if (!report.valid()) mark_as_bug(out, report.violations);
+  check_continuous(scenario, settings, stop, out);
   return out;
 }
 

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -57,8 +58,12 @@ void print_summary(const Solution& sol, const HighLevelStats& st) {
   std::cerr << "status: " << to_string(sol.status);
   if (has_plan(sol.status))
     std::cerr << ", sum_of_costs " << sol.sum_of_costs << ", makespan " << sol.makespan;
-  std::cerr << ", runtime " << sol.runtime_s << " s, high-level expanded " << st.expanded
-            << ", low-level calls " << st.low_level_calls << '\n';
+  std::cerr << ", runtime " << sol.runtime_s << " s";
+  if (const std::optional<double> orders = sol.counter("pp_orders"))
+    std::cerr << ", priority orders " << *orders;
+  else
+    std::cerr << ", high-level expanded " << st.expanded;
+  std::cerr << ", low-level calls " << st.low_level_calls << '\n';
   if (!sol.message.empty()) std::cerr << "message: " << sol.message << '\n';
 }
 
@@ -114,7 +119,8 @@ int run_solve(SolveOptions& opt) {
 
 Command add_solve_command(CLI::App& app) {
   auto opt = std::make_shared<SolveOptions>();
-  CLI::App* sub = app.add_subcommand("solve", "Solve a scenario with CE-CBS (or the grid CBS baseline)");
+  CLI::App* sub = app.add_subcommand(
+      "solve", "Solve a scenario with CE-CBS (or prioritized planning, or the grid CBS baseline)");
   sub->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   sub->add_option("-o,--output", opt->output, "Write the solution YAML here")->check(output_path_check());
   sub->add_option("--svg", opt->svg, "Write a picture of the plan (SVG)")->check(output_path_check());

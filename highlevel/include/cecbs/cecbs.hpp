@@ -18,6 +18,8 @@
 //    defaults (SolverSettings::high / low / smoothing), or settings_from_scenario for
 //    a `planner:` block (highlevel/settings_io.hpp). The stop condition
 //    (core/termination.hpp) is a time limit, a cancel flag, a predicate, or any_of them.
+//    solve_pp (highlevel/pp_solver.hpp) takes the same arguments and returns the same
+//    result by prioritized planning: far faster for many agents, with no bound on cost.
 //  - the plan (core/solution.hpp): Solution::status, and when Solved one AgentPlan per
 //    agent, in scenario order, whose Trajectory (core/trajectory.hpp) gives
 //    position_at(t) and heading_at(t) [rad] for any t >= 0 (before its start at the
@@ -60,4 +62,5 @@
 #include "cecbs/core/trajectory.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/highlevel/pp_solver.hpp"
 #include "cecbs/highlevel/settings_io.hpp"

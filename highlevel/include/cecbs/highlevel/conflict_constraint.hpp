@@ -42,6 +42,15 @@ Constraint constraint_for(int agent, const Body& body_agent, int other, const Bo
                           const Trajectory& other_traj, double t_enter, double t_exit, double unsafe_margin,
                           AtGoal at_goal);
 
+// The constraint on `agent` to keep clear of `other`'s body along the whole of
+// other_traj: constraint_for over [start, arrival] with no margin, so with
+// AtGoal::Park the window is [start, +infinity) (the other stays parked at its
+// goal), with AtGoal::Vanish it ends at the arrival. What prioritized planning
+// puts on an agent for each agent planned before it. Throws
+// std::invalid_argument on an empty trajectory.
+Constraint trajectory_constraint(int agent, const Body& body_agent, int other, const Body& body_other,
+                                 const Trajectory& other_traj, AtGoal at_goal);
+
 // Minimum distance between the centres of two trajectories over [t0, t1]
 // (exact: closed form between merged breakpoints; t1 may be +infinity). Throws
 // std::invalid_argument on an empty trajectory or a bad window.

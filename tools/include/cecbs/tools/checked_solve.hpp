@@ -15,6 +15,7 @@
 #include "cecbs/core/termination.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/grid_cbs.hpp"
+#include "cecbs/highlevel/pp_solver.hpp"
 
 namespace CLI {
 class App;
@@ -35,20 +36,20 @@ struct SettingOverrides {
   std::optional<std::string> waiting;  // allowed | never
   std::optional<int> threads;
   bool keep_tree = false;
-  std::optional<std::string> algorithm;  // cecbs | grid-cbs
+  std::optional<std::string> algorithm;  // cecbs | pp | grid-cbs
   std::optional<double> cell;            // grid-cbs only
   bool inflate = false;                  // grid-cbs only
 };
 
-enum class Algorithm { Cecbs, GridCbs };
-std::string_view to_string(Algorithm a);  // "cecbs", "grid-cbs"
+enum class Algorithm { Cecbs, GridCbs, Pp };
+std::string_view to_string(Algorithm a);  // "cecbs", "grid-cbs", "pp"
 
 // What one run solves with: the algorithm and its settings. For grid CBS the
 // time and node limits come from the same planner settings as for CE-CBS
 // (planner.time_limit, planner.node_limit and their flags).
 struct SolveRequest {
   Algorithm algorithm = Algorithm::Cecbs;
-  SolverSettings settings;  // CE-CBS settings (also the source of at_goal for validation)
+  SolverSettings settings;  // CE-CBS and pp settings (also the source of at_goal for validation)
   GridCbsSettings grid;     // used when algorithm == GridCbs
 };
 
@@ -80,7 +81,7 @@ struct CheckedSolve {
 // plan that fails is logged as an error and its status becomes Error.
 CheckedSolve solve_checked(const Scenario& scenario, const SolverSettings& settings,
                            const TerminationCondition& stop);
-// As above with either algorithm. A grid CBS plan that the validator finds
+// As above with any algorithm (pp's plans are checked as CE-CBS's). A grid CBS plan that the validator finds
 // valid stays Solved. One whose only violations are those its model leaves out
 // (bodies overlapping each other; without `inflate` also bodies touching
 // obstacles or leaving the bounds) becomes SolvedOnGrid, with the counters

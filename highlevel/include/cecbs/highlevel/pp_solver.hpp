@@ -1,0 +1,76 @@
+#pragma once
+// Prioritized planning (Erdmann & Lozano-Perez 1987; over safe intervals in
+// continuous space this is SI-CPP, Sim, Kim & Nam 2024): `cecbs solve
+// --algorithm pp`. A peer of solve_cecbs on the same machinery: the agents are
+// planned one at a time in a priority order, each by the low level
+// (LowLevelPlanner, with waits allowed safe-interval RRT*) against every
+// earlier agent's whole timed trajectory as a moving obstacle
+// (conflict_constraint.hpp trajectory_constraint: exact checks of the real
+// bodies; with AtGoal::Park an earlier agent stays at its goal for ever, so the
+// later ones route around it).
+//
+// Orders: the first is PpSettings::order; when an agent finds no plan among the
+// earlier ones, the search restarts with a new order (PpSettings::restart)
+// until one order plans every agent or the termination condition fires. Every
+// order and every low-level call draws its randomness from settings.high.seed
+// (derive_seed), so the same scenario and settings give the same plan.
+//
+// Outcomes (Solution::status): Solved; Infeasible when an agent's goal is
+// certainly unreachable in the static map (reachability.hpp); Failed when an
+// agent planned first (no constraints) has no path within the low level's
+// limits (not a proof); Timeout and Cancelled when the termination condition
+// fired first; NodeLimit when settings.high.node_limit orders were tried and
+// each left an agent without a plan. Solution::agents holds the plans only when
+// solved; message says why not.
+//
+// Guarantee: as solve_cecbs's (cecbs_solver.hpp): a Solved plan keeps every
+// pair of bodies apart at all times, clear of obstacles and in bounds.
+// Settings used: all of SolverSettings except high.threads (one thread),
+// high.unsafe_margin and high.relax_on_failure (CE-CBS's conflict constraints).
+
+#include <cstdint>
+
+#include "cecbs/core/scenario.hpp"
+#include "cecbs/core/termination.hpp"
+#include "cecbs/highlevel/cecbs_solver.hpp"
+
+namespace cecbs {
+
+// The first priority order.
+enum class PriorityOrder {
+  LongestFirst,   // decreasing shortest-path time (lower_bound.hpp, length / speed); ties by index
+  ShortestFirst,  // increasing shortest-path time; ties by index
+  Scenario        // the scenario's order
+};
+
+// How the next order is made when agent f found no plan in the current one.
+enum class PriorityRestart {
+  // f moves to the front, the others keep their order; an order that was
+  // already tried is replaced by a random one.
+  FailedFirst,
+  Random  // a uniformly random permutation
+};
+
+struct PpSettings {
+  // Default LongestFirst: agents with long paths cross most of the map and are
+  // the hardest to route around the parked goals of others, so they go first
+  // (bench_highlevel_pp compares the orders; data/experiments/README.md).
+  PriorityOrder order = PriorityOrder::LongestFirst;
+  // Default FailedFirst: the failed agent is the one the order hurt; planned
+  // first it cannot fail for the same reason again.
+  PriorityRestart restart = PriorityRestart::FailedFirst;
+};
+
+// Solves the scenario by prioritized planning. Throws std::invalid_argument if
+// settings do not validate or the scenario fails check_scenario. The time limit
+// (settings.high.time_limit_s) counts from the call and is combined with `stop`.
+// Solution::settings is `algorithm: pp` followed by settings_to_pairs(settings);
+// counters: pp_orders (orders tried), pp_restarts (orders - 1), pp_failed_calls
+// (low-level calls that found no plan), low_level_calls, rrt_nodes, replans,
+// smoothing_tries, raw_fallbacks, high_level_time_s, low_level_time_s.
+// SolveResult::final_node is null (no constraint tree); stats.expanded counts
+// the orders tried. Logs one Info line.
+SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,
+                     const TerminationCondition& stop = TerminationCondition(), const PpSettings& pp = {});
+
+}  // namespace cecbs

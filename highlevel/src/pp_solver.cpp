@@ -1,0 +1,175 @@
+#include "cecbs/highlevel/pp_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "cecbs/collision/collision_world.hpp"
+#include "cecbs/core/logger.hpp"
+#include "cecbs/core/random.hpp"
+#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/highlevel/reachability.hpp"
+#include "cecbs/highlevel/settings_io.hpp"
+#include "priority_planner.hpp"
+#include "solver_parts.hpp"
+
+namespace cecbs {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Order = std::vector<int>;
+
+// Order number a draws its low-level seeds from derive_seed(seed, a), its
+// random successor from derive_seed(seed, kOrderStream + a).
+constexpr std::uint64_t kOrderStream = 0x4000'0000'0000'0000ULL;
+
+Order first_order(const Scenario& scenario, PriorityOrder rule) {
+  Order order(scenario.agents.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (rule == PriorityOrder::Scenario) return order;
+  const LowerBound bound = lower_bound(scenario);
+  std::vector<double> time(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) time[k] = bound.agents[k].length / scenario.agents[k].speed;
+  const bool longest = rule == PriorityOrder::LongestFirst;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const double ta = time[static_cast<std::size_t>(a)];
+    const double tb = time[static_cast<std::size_t>(b)];
+    return longest ? ta > tb : ta < tb;
+  });
+  return order;
+}
+
+Order shuffled(Order order, std::uint64_t seed) {
+  Rng rng(seed);
+  for (std::size_t k = order.size(); k > 1; --k)
+    std::swap(order[k - 1], order[static_cast<std::size_t>(uniform_index(rng, k))]);
+  return order;
+}
+
+Order next_order(const Order& order, int failed, PriorityRestart rule, std::uint64_t seed,
+                 const std::set<Order>& tried) {
+  if (rule == PriorityRestart::FailedFirst) {
+    Order front = order;
+    const auto at = std::find(front.begin(), front.end(), failed);
+    std::rotate(front.begin(), at, at + 1);
+    if (!tried.count(front)) return front;
+  }
+  return shuffled(order, seed);
+}
+
+void fill_counters(Solution& solution, const HighLevelStats& s, std::uint64_t failed_calls) {
+  auto count = [](std::uint64_t v) { return static_cast<double>(v); };
+  solution.counters = {{"pp_orders", count(s.expanded)},
+                       {"pp_restarts", count(s.expanded > 0 ? s.expanded - 1 : 0)},
+                       {"pp_failed_calls", count(failed_calls)},
+                       {"low_level_calls", count(s.low_level_calls)},
+                       {"rrt_nodes", count(s.rrt_nodes)},
+                       {"replans", count(s.replans)},
+                       {"smoothing_tries", count(s.smoothing_tries)},
+                       {"raw_fallbacks", count(s.raw_fallbacks)},
+                       {"high_level_time_s", s.high_level_time_s},
+                       {"low_level_time_s", s.low_level_time_s}};
+}
+
+std::string stop_message(Status reason, std::uint64_t orders) {
+  std::ostringstream msg;
+  msg << (reason == Status::Timeout ? std::string("time limit reached") : std::string(to_string(reason)))
+      << " after " << orders << " priority order(s)";
+  return msg.str();
+}
+
+// The restarts of one solve: orders are tried until one plans every agent.
+void search(const Scenario& scenario, const SolverSettings& settings, const PpSettings& pp,
+            const TerminationCondition& stop, SolveResult& result, std::uint64_t& failed_calls) {
+  const CollisionWorld world(scenario.map);
+  const LowLevelPlanner planner(world, settings.low, settings.smoothing, settings.high.at_goal);
+  PriorityPlanner sequence(scenario, settings, planner, stop, result.stats);
+  Solution& sol = result.solution;
+  const std::uint64_t seed = settings.high.seed;
+  std::set<Order> tried;
+  Order order = first_order(scenario, pp.order);
+  std::vector<std::shared_ptr<const PlannedPath>> plans;
+  for (std::uint64_t attempt = 0;; ++attempt) {
+    if (attempt >= settings.high.node_limit) {
+      sol.status = Status::NodeLimit;
+      sol.message = "node limit of " + std::to_string(settings.high.node_limit) +
+                    " priority orders reached, each leaving an agent without a plan";
+      break;
+    }
+    tried.insert(order);
+    plans.assign(scenario.agents.size(), nullptr);
+    ++result.stats.expanded;
+    const PriorityPlanner::Outcome out = sequence.plan_in_order(order, plans, derive_seed(seed, attempt));
+    failed_calls = sequence.failed_calls();
+    if (out.status == Status::Solved) {
+      sol.status = Status::Solved;
+      fill_plans(result, scenario, plans, settings);
+      break;
+    }
+    if (out.status != Status::Infeasible) {
+      sol.status = out.status;
+      sol.message = stop_message(out.status, attempt + 1);
+      break;
+    }
+    const std::string& name = scenario.agents[static_cast<std::size_t>(out.failed)].name;
+    if (out.alone) {
+      std::ostringstream msg;
+      msg << "agent '" << name
+          << "' has no path on its own: the low level failed at eta_min = " << settings.low.eta_min
+          << " after " << settings.low.max_replans << " replans";
+      sol.status = Status::Failed;
+      sol.message = msg.str();
+      break;
+    }
+    std::ostringstream note;
+    note << "pp: order " << attempt + 1 << " failed at agent '" << name << "' (position " << out.position + 1
+         << " of " << order.size() << ")";
+    log(LogLevel::Debug, note.str());
+    order = next_order(order, out.failed, pp.restart, derive_seed(seed, kOrderStream + attempt), tried);
+  }
+}
+
+}  // namespace
+
+SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,
+                     const TerminationCondition& stop, const PpSettings& pp) {
+  const auto t0 = Clock::now();
+  settings.validate();
+  check_scenario(scenario);
+  std::vector<TerminationCondition> parts{stop};
+  if (std::isfinite(settings.high.time_limit_s))
+    parts.push_back(TerminationCondition::time_limit(settings.high.time_limit_s));
+  const TerminationCondition limits = TerminationCondition::any_of(std::move(parts));
+  SolverSettings used = settings;
+  used.low.keep_tree = settings.low.keep_tree || settings.high.keep_tree;
+
+  SolveResult result;
+  Solution& sol = result.solution;
+  sol.seed = settings.high.seed;
+  sol.settings = {{"algorithm", "pp"}};
+  for (auto& kv : settings_to_pairs(settings)) sol.settings.push_back(std::move(kv));
+  std::uint64_t failed_calls = 0;
+  const std::vector<int> unreachable = unreachable_agents(scenario);
+  if (!unreachable.empty()) {
+    sol.status = Status::Infeasible;
+    sol.message = unreachable_message(scenario, unreachable);
+  } else {
+    search(scenario, used, pp, limits, result, failed_calls);
+  }
+  sol.runtime_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  result.stats.high_level_time_s = std::max(0.0, sol.runtime_s - result.stats.low_level_time_s);
+  fill_counters(sol, result.stats, failed_calls);
+  std::ostringstream note;
+  note << "PP " << to_string(sol.status) << " in " << sol.runtime_s << " s, " << result.stats.expanded
+       << " order(s), " << result.stats.low_level_calls << " low-level calls";
+  log(LogLevel::Info, note.str());
+  return result;
+}
+
+}  // namespace cecbs

@@ -1,0 +1,56 @@
+#pragma once
+// Planning agents one after another, each against the timed trajectories of
+// all agents that already have a plan (internal to cecbs_highlevel; the driver
+// of solve_pp, pp_solver.hpp).
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cecbs/core/scenario.hpp"
+#include "cecbs/core/status.hpp"
+#include "cecbs/core/termination.hpp"
+#include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/constraint_tree.hpp"
+#include "cecbs/lowlevel/low_level_planner.hpp"
+
+namespace cecbs {
+
+class PriorityPlanner {
+ public:
+  struct Outcome {
+    // Solved (every agent of the order planned), Infeasible (agent `failed`
+    // found no plan within the low level's limits) or the stop's reason.
+    Status status = Status::Infeasible;
+    int failed = -1;     // the agent without a plan, -1 if none
+    int position = -1;   // its position in the order
+    bool alone = false;  // it had no constraints: it has no path on its own
+  };
+
+  // All references must outlive the planner; `stats` is added to.
+  PriorityPlanner(const Scenario& scenario, const SolverSettings& settings, const LowLevelPlanner& planner,
+                  const TerminationCondition& stop, HighLevelStats& stats);
+
+  // Plans the agents of `order` in turn. Agent order[i] is planned under one
+  // trajectory_constraint per agent j != order[i] with plans[j] set: the
+  // agents fixed beforehand and those planned before it in the order. The
+  // entries of `order` in `plans` must be null; each is set when its agent is
+  // planned. Agent k's low-level call draws from derive_seed(seed, k).
+  Outcome plan_in_order(const std::vector<int>& order, std::vector<std::shared_ptr<const PlannedPath>>& plans,
+                        std::uint64_t seed);
+
+  std::uint64_t failed_calls() const { return failed_calls_; }
+
+ private:
+  std::vector<Constraint> constraints_for(int agent,
+                                          const std::vector<std::shared_ptr<const PlannedPath>>& plans) const;
+
+  const Scenario* scenario_;
+  const SolverSettings* settings_;
+  const LowLevelPlanner* planner_;
+  const TerminationCondition* stop_;
+  HighLevelStats* stats_;
+  std::uint64_t failed_calls_ = 0;
+};
+
+}  // namespace cecbs

@@ -1,0 +1,35 @@
+#pragma once
+// Pieces that every continuous solver of highlevel/ (CE-CBS, prioritized
+// planning) uses the same way: the message of an unreachable goal, a low-level
+// result turned into a PlannedPath, the low level's counters added to the
+// stats, and the solved plans written into the result (internal to
+// cecbs_highlevel).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cecbs/core/scenario.hpp"
+#include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/constraint_tree.hpp"
+#include "cecbs/lowlevel/low_level_planner.hpp"
+
+namespace cecbs {
+
+// "the goal of agent 'a' cannot be reached ..." for unreachable_agents' indices.
+std::string unreachable_message(const Scenario& scenario, const std::vector<int>& agents);
+
+// A Solved low-level result as an immutable plan; its cost is the trajectory's
+// arrival time with waits allowed, else its length (so costs equal
+// Solution::update_costs).
+std::shared_ptr<const PlannedPath> planned_path(LowLevelResult&& result, Waiting waiting);
+
+// Adds one agent's low-level calls (`calls` of them, `seconds` of wall time) to `stats`.
+void add_low_level(HighLevelStats& stats, const LowLevelStats& low, int calls, double seconds);
+
+// Writes plans[k] (scenario order, none null) into result.solution.agents and,
+// with settings.low.keep_tree, their trees into result.trees; then the costs.
+void fill_plans(SolveResult& result, const Scenario& scenario,
+                const std::vector<std::shared_ptr<const PlannedPath>>& plans, const SolverSettings& settings);
+
+}  // namespace cecbs
