@@ -52,10 +52,12 @@ enum class PriorityRestart {
 };
 
 struct PpSettings {
-  // Default LongestFirst: agents with long paths cross most of the map and are
-  // the hardest to route around the parked goals of others, so they go first
-  // (bench_highlevel_pp compares the orders; data/experiments/README.md).
-  PriorityOrder order = PriorityOrder::LongestFirst;
+  // Default ShortestFirst: agents with short paths park soon and the long ones
+  // route around them, where longest-first makes many short agents wait for
+  // the long ones to pass. On generated 540 x 540 scenes with 30 agents it
+  // solved 3 of 3 with one order each at 1.006 x the lower bound, against 3 of
+  // 3 with two orders at 1.124 (bench_highlevel_pp; data/experiments/README.md).
+  PriorityOrder order = PriorityOrder::ShortestFirst;
   // Default FailedFirst: the failed agent is the one the order hurt; planned
   // first it cannot fail for the same reason again.
   PriorityRestart restart = PriorityRestart::FailedFirst;
