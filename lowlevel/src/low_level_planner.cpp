@@ -306,6 +306,11 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
   std::size_t floor = settings.eta_min;  // no budget below one at which RRT* found no path
   double tube = 1.0;                     // widens with every search that found no path
   std::size_t replans_at_min = 0;
+  // Under constraints a search without a path mostly means they leave no way
+  // in time (a child of the constraint tree to drop), so the budget doubles
+  // once at most there; alone, up to the cap.
+  const std::size_t cap =
+      exact.has_constraints() ? std::min(settings.budget_cap(), 2 * settings.eta_max) : settings.budget_cap();
   while (!stop.should_stop()) {
     if (!rrt || rrt_roomy != call.use_roomy) {
       const MotionValidator& v = call.raw_validator();
@@ -335,8 +340,8 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
       call.use_roomy = false;  // maybe only the clearance blocks it: same budget without it
     } else if (r.status == Status::Infeasible) {
       // No path at all: a smaller tree would do worse, so the budget doubles.
-      if (eta >= settings.budget_cap()) break;
-      eta = std::min(settings.budget_cap(), std::max(eta, eta * 2));
+      if (eta >= cap) break;
+      eta = std::min(cap, std::max(eta, eta * 2));
       floor = eta;
       tube *= 2.0;
       ++stats.budget_growths;

@@ -20,7 +20,9 @@
 //      with eta <- max(floor, eta * eta_step), floor = eta_min at first; once at
 //      the floor, replan there with fresh samples up to settings.max_replans
 //      times. When RRT* finds no path at all, the budget doubles instead (up
-//      to settings.budget_cap(); the floor becomes that budget, and the guide's
+//      to settings.budget_cap(), or for an agent with constraints up to
+//      min(cap, 2 eta_max): there a failure mostly means the constraints leave
+//      no way, and a larger tree rarely helps; the floor becomes that budget, and the guide's
 //      sampling tube doubles its width); a search at the cap that finds no path
 //      ends the call. The call then ends Infeasible, or, with
 //      settings.accept_raw_fallback, Solved with the shortest valid raw path

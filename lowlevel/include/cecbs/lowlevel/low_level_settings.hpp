@@ -47,7 +47,8 @@ struct LowLevelSettings {
   // `eta_cap`: the largest budget [nodes]. When RRT* finds no path at all, the
   // next budget is twice the last (and never again below it), up to this cap;
   // the eta_max -> eta_min steps are for paths that fail the angle repair or
-  // smoothing. 0 (default) = 16 x eta_max; else >= eta_max.
+  // smoothing. 0 (default) = 16 x eta_max; else >= eta_max. An agent with
+  // constraints grows to min(eta_cap, 2 eta_max) at most (low_level_planner.hpp).
   std::size_t eta_cap = 0;
   // Length settings: nullopt (YAML `auto`, the default) is a multiple of the
   // agent's covering radius R (Body::bounding_radius), so a scene scaled by any
