@@ -16,7 +16,7 @@ namespace cecbs {
 
 namespace {
 
-void fill_counters(Solution& solution, const HighLevelStats& s) {
+void fill_counters(Solution& solution, const HighLevelStats& s, double suboptimality, const CtNode* solved) {
   auto count = [](std::uint64_t v) { return static_cast<double>(v); };
   solution.counters = {{"high_level_expanded", count(s.expanded)},
                        {"high_level_generated", count(s.generated)},
@@ -29,7 +29,13 @@ void fill_counters(Solution& solution, const HighLevelStats& s) {
                        {"budget_growths", count(s.budget_growths)},
                        {"relaxed_children", count(s.relaxed_children)},
                        {"high_level_time_s", s.high_level_time_s},
-                       {"low_level_time_s", s.low_level_time_s}};
+                       {"low_level_time_s", s.low_level_time_s},
+                       {"suboptimality", suboptimality}};
+  if (!solved) return;
+  solution.counters.emplace_back("focal_lower_bound", s.focal_lower_bound);
+  // A lowest open cost of 0 (every agent already at its goal) is met exactly.
+  const double achieved = s.focal_lower_bound > 0.0 ? solved->cost() / s.focal_lower_bound : 1.0;
+  solution.counters.emplace_back("achieved_bound", achieved);
 }
 
 }  // namespace
@@ -75,7 +81,9 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
   const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.stats.high_level_time_s = std::max(0.0, runtime - low_wall_s);
   result.solution.runtime_s = runtime;
-  fill_counters(result.solution, result.stats);
+  const bool solved = result.solution.status == Status::Solved;
+  fill_counters(result.solution, result.stats, settings.high.suboptimality,
+                solved ? result.final_node.get() : nullptr);
   std::ostringstream note;
   note << "CE-CBS " << to_string(result.solution.status) << " in " << runtime << " s, "
        << result.stats.expanded << " expansions, " << result.stats.low_level_calls << " low-level calls";

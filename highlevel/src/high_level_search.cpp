@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
-#include <queue>
+#include <iterator>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -53,9 +53,22 @@ std::shared_ptr<ConflictDetector> HighLevelSearch::make_detector() const {
   return std::make_shared<ConflictDetector>(std::move(bodies), settings_->high.at_goal);
 }
 
-bool HighLevelSearch::Worse::operator()(const Open& a, const Open& b) const {
-  return std::make_tuple(a.node->cost(), a.node->conflicts(), a.node->id()) >
+bool HighLevelSearch::Before::operator()(const Open& a, const Open& b) const {
+  return std::make_tuple(a.node->cost(), a.node->conflicts(), a.node->id()) <
          std::make_tuple(b.node->cost(), b.node->conflicts(), b.node->id());
+}
+
+HighLevelSearch::OpenList::const_iterator HighLevelSearch::focal_pick(const OpenList& open) const {
+  // The open list is sorted by cost, so FOCAL is a prefix of it; scanning it in
+  // that order and keeping the first node with strictly fewer conflicts breaks
+  // ties by cost, then id.
+  const double bound = settings_->high.suboptimality * open.begin()->node->cost();
+  auto best = open.begin();
+  for (auto it = std::next(best); it != open.end() && it->node->cost() <= bound; ++it) {
+    if (best->node->conflicts() == 0) break;
+    if (it->node->conflicts() < best->node->conflicts()) best = it;
+  }
+  return best;
 }
 
 HighLevelSearch::Replan HighLevelSearch::plan_agent(int agent, const std::vector<Constraint>& constraints,
@@ -221,19 +234,24 @@ SearchOutcome HighLevelSearch::run() {
   SearchOutcome outcome;
   std::optional<Open> root = plan_root(outcome);
   if (!root) return outcome;
-  std::priority_queue<Open, std::vector<Open>, Worse> open;
-  open.push(std::move(*root));
+  OpenList open;
+  open.insert(std::move(*root));
   std::vector<Open> children;
   while (!open.empty()) {
     if (stats_->expanded >= settings_->high.node_limit) limits_->node_limit_hit->store(true);
-    if (limits_->stop.should_stop()) return stopped(open.top().node);
-    const Open top = open.top();
-    open.pop();
+    if (limits_->stop.should_stop()) return stopped(open.begin()->node);
+    const double lowest_cost = open.begin()->node->cost();
+    const auto pick = focal_pick(open);
+    const Open top = *pick;
+    open.erase(pick);
     ++stats_->expanded;
-    if (!top.conflict) return {Status::Solved, "", top.node};
+    if (!top.conflict) {
+      stats_->focal_lower_bound = lowest_cost;
+      return {Status::Solved, "", top.node};
+    }
     children.clear();
     if (!expand(top, children, outcome)) return outcome;
-    for (Open& child : children) open.push(std::move(child));
+    for (Open& child : children) open.insert(std::move(child));
   }
   std::ostringstream msg;
   // Not a proof: the low level gave up within its own limits on every branch.

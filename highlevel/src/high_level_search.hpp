@@ -1,10 +1,15 @@
 #pragma once
-// The best-first search over the CE-CBS constraint tree (internal to
+// The focal search over the CE-CBS constraint tree (internal to
 // cecbs_highlevel; solve_cecbs in cecbs_solver.hpp is the public entry).
 //
-// Order: lowest sum of costs, then fewest conflicting pairs, then lowest node
-// id; ids are given in generation order (root 0, then the children of each
-// expansion, side i before side j), so the order never depends on threads.
+// Order of the open list: lowest sum of costs, then fewest conflicting pairs,
+// then lowest node id; ids are given in generation order (root 0, then the
+// children of each expansion, side i before side j), so the order never
+// depends on threads. Expanded next (ECBS's FOCAL, Barer et al. 2014): among
+// the open nodes with cost <= W x the lowest open cost (W =
+// HighLevelSettings::suboptimality), the one with the fewest conflicting pairs,
+// ties broken by the open order. At W = 1 that is the open list's first node:
+// plain best-first search.
 // Randomness: agent k's root plan draws from derive_seed(seed, kRootStream + k);
 // the child of node n on side s (0: constrain agent_i, 1: agent_j) from
 // derive_seed(seed, 2 n + s), and its relaxed retry (relax_on_failure) from
@@ -16,6 +21,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -61,9 +67,12 @@ class HighLevelSearch {
     std::shared_ptr<const ConflictDetector> detector;  // this node's trajectories
     std::optional<Conflict> conflict;                  // its earliest conflict
   };
-  struct Worse {
+  struct Before {
     bool operator()(const Open& a, const Open& b) const;
   };
+  using OpenList = std::set<Open, Before>;
+  // The node to expand: the FOCAL node of the header comment.
+  OpenList::const_iterator focal_pick(const OpenList& open) const;
   // One child's low-level call(s) and, when they succeed, its conflict state.
   struct Replan {
     Status status = Status::Infeasible;

@@ -207,6 +207,8 @@ const std::vector<KeySpec>& key_specs() {
        [](const S& s) { return choice_name(s.high.at_goal, kAtGoal); }},
       {"relax_on_failure", [](S& s, const N& n) { s.high.relax_on_failure = read_bool(n); },
        [](const S& s) { return bool_text(s.high.relax_on_failure); }},
+      {"suboptimality", [](S& s, const N& n) { s.high.suboptimality = read_double(n); },
+       [](const S& s) { return number_text(s.high.suboptimality); }},
       {"threads", [](S& s, const N& n) { s.high.threads = read_int(n); },
        [](const S& s) { return std::to_string(s.high.threads); }},
       // One key for the two flags: the high level asks the low level for the trees it keeps.

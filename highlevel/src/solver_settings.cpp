@@ -24,6 +24,8 @@ void HighLevelSettings::validate() const {
   if (node_limit < 1) bad("node_limit", "must be at least 1", node_limit);
   if (unsafe_margin && (!std::isfinite(*unsafe_margin) || *unsafe_margin < 0.0))
     bad("unsafe_margin", "must be finite and >= 0 (or auto)", *unsafe_margin);
+  if (!std::isfinite(suboptimality) || suboptimality < 1.0)
+    bad("suboptimality", "must be finite and >= 1", suboptimality);
   if (threads != 1 && threads != 2) bad("threads", "must be 1 or 2", threads);
 }
 

@@ -59,24 +59,31 @@ TEST_CASE("CE-CBS: agents that vanish on arrival", "[solver]") {
 
 TEST_CASE("CE-CBS: the same seed gives the same plan, with one thread or two", "[solver][determinism]") {
   const Scenario s = four_crossing();
-  SolverSettings one = quick_settings(9);
-  SolverSettings two = one;
-  two.high.threads = 2;
-  const SolveResult a = solve_cecbs(s, one);
-  const SolveResult b = solve_cecbs(s, one);
-  const SolveResult c = solve_cecbs(s, two);
-  REQUIRE(a.solution.status == Status::Solved);
-  CHECK(same_plans(a.solution, b.solution));
-  CHECK(same_plans(a.solution, c.solution));
-  for (const SolveResult* r : {&b, &c}) {
-    CHECK(r->stats.expanded == a.stats.expanded);
-    CHECK(r->stats.generated == a.stats.generated);
-    CHECK(r->stats.rrt_nodes == a.stats.rrt_nodes);
-    CHECK(r->final_node->id() == a.final_node->id());
+  // Best-first (W = 1) and focal search (W > 1) alike.
+  for (const double w : {1.0, 1.2}) {
+    INFO("suboptimality " << w);
+    SolverSettings one = quick_settings(9);
+    one.high.suboptimality = w;
+    SolverSettings two = one;
+    two.high.threads = 2;
+    const SolveResult a = solve_cecbs(s, one);
+    const SolveResult b = solve_cecbs(s, one);
+    const SolveResult c = solve_cecbs(s, two);
+    REQUIRE(a.solution.status == Status::Solved);
+    CHECK(same_plans(a.solution, b.solution));
+    CHECK(same_plans(a.solution, c.solution));
+    for (const SolveResult* r : {&b, &c}) {
+      CHECK(r->stats.expanded == a.stats.expanded);
+      CHECK(r->stats.generated == a.stats.generated);
+      CHECK(r->stats.rrt_nodes == a.stats.rrt_nodes);
+      CHECK(r->final_node->id() == a.final_node->id());
+      CHECK(r->stats.focal_lower_bound == a.stats.focal_lower_bound);
+    }
+    // A different seed explores differently (the planner is not ignoring its seed).
+    SolverSettings other = quick_settings(10);
+    other.high.suboptimality = w;
+    CHECK_FALSE(same_plans(a.solution, solve_cecbs(s, other).solution));
   }
-  // A different seed explores differently (the planner is not ignoring its seed).
-  const SolveResult d = solve_cecbs(s, quick_settings(10));
-  CHECK_FALSE(same_plans(a.solution, d.solution));
 }
 
 TEST_CASE("CE-CBS: a corridor meeting needs both agents to step aside (relaxed constraints)", "[solver]") {

@@ -45,6 +45,7 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
                                    {"unsafe_margin", "2.5"},
                                    {"at_goal", "vanish"},
                                    {"relax_on_failure", "false"},
+                                   {"suboptimality", "1.25"},
                                    {"threads", "2"},
                                    {"keep_tree", "true"},
                                    {"waiting", "never"},
@@ -79,6 +80,8 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
   CHECK_FALSE(SolverSettings{}.high.unsafe_margin);  // auto by default
   CHECK(p.high.at_goal == AtGoal::Vanish);
   CHECK_FALSE(p.high.relax_on_failure);
+  CHECK(p.high.suboptimality == 1.25);
+  CHECK(SolverSettings{}.high.suboptimality == 1.0);  // best-first by default
   CHECK(p.high.threads == 2);
   CHECK(p.high.keep_tree);
   CHECK(p.low.keep_tree);
@@ -186,6 +189,9 @@ TEST_CASE("planner settings: values that do not validate are reported at the ent
       "s.yaml:11:3: planner.eta_min: low-level setting 'eta_min' must not exceed eta_max = 5000 (got 6000)");
   CHECK(error_of(with_planner({{"threads", "3"}})) ==
         "s.yaml:10:3: planner.threads: high-level setting 'threads' must be 1 or 2 (got 3)");
+  CHECK(error_of(with_planner({{"suboptimality", "0.9"}})) ==
+        "s.yaml:10:3: planner.suboptimality: high-level setting 'suboptimality' must be finite and >= 1 (got "
+        "0.9)");
   CHECK(error_of(with_planner({{"time_limit", "-1"}})) ==
         "s.yaml:10:3: planner.time_limit: high-level setting 'time_limit' must be > 0 seconds (.inf = none) "
         "(got -1)");
@@ -212,6 +218,7 @@ TEST_CASE("planner settings: settings_to_pairs reads back to the same settings",
     if (trial % 4) s.high.unsafe_margin = uniform(rng, 0.0, 10.0);
     s.high.at_goal = trial % 2 ? AtGoal::Park : AtGoal::Vanish;
     s.high.threads = 1 + static_cast<int>(uniform_index(rng, 2));
+    s.high.suboptimality = trial % 3 ? uniform(rng, 1.0, 3.0) : 1.0;
     s.low.eta_max = 1000 + uniform_index(rng, 9000);
     s.low.eta_min = 2 + uniform_index(rng, 998);
     s.low.eta_step = uniform(rng, 0.1, 0.9);

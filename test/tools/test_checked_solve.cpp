@@ -114,3 +114,22 @@ TEST_CASE("settings that grid CBS or CE-CBS would ignore are refused", "[solve][
   CHECK(r.grid.time_limit_s == 7.0);
   CHECK(r.grid.node_limit == 99);
 }
+
+TEST_CASE("the suboptimality flag reaches CE-CBS's settings; other algorithms and bad values are refused",
+          "[solve]") {
+  Scenario sc;
+  sc.map.bounds = {{0, 0}, {10, 10}};
+  sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
+  SettingOverrides o;
+  CHECK(resolve_request(sc, o).settings.high.suboptimality == 1.0);
+  o.suboptimality = 1.2;
+  CHECK(resolve_request(sc, o).settings.high.suboptimality == 1.2);
+  for (const char* other : {"pp", "grid-cbs"}) {
+    o.algorithm = other;
+    CHECK_THROWS_WITH(resolve_request(sc, o), "--suboptimality applies only to --algorithm cecbs");
+  }
+  o.algorithm.reset();
+  o.suboptimality = 0.8;
+  CHECK_THROWS_WITH(resolve_request(sc, o),
+                    Catch::Contains("high-level setting 'suboptimality' must be finite and >= 1 (got 0.8)"));
+}

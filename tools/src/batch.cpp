@@ -128,6 +128,7 @@ std::string overrides_text(const SettingOverrides& o) {
   if (o.fit) parts.push_back("fit=" + *o.fit);
   if (o.at_goal) parts.push_back("at_goal=" + *o.at_goal);
   if (o.waiting) parts.push_back("waiting=" + *o.waiting);
+  if (o.suboptimality) parts.push_back("suboptimality=" + shortest(*o.suboptimality));
   if (o.keep_tree) parts.push_back("keep_tree=true");
   if (o.cell) parts.push_back("cell=" + shortest(*o.cell));
   if (o.inflate) parts.push_back("inflate=true");

@@ -32,6 +32,9 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o) {
   cmd.add_option("--waiting", o.waiting,
                  "allowed (default: agents may stand still) | never (the paper's model)")
       ->check(CLI::IsMember({"allowed", "never"}));
+  cmd.add_option(
+      "--suboptimality", o.suboptimality,
+      "Focal search: cost <= W x the lowest open cost, W >= 1 (planner.suboptimality; 1 = best-first)");
   cmd.add_option("--threads", o.threads, "Threads for the two children of a node (1 or 2)")
       ->check(CLI::Range(1, 2));
   cmd.add_option("--algorithm", o.algorithm,
@@ -65,6 +68,7 @@ SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides
   if (o.fit) s.smoothing.fit = (*o.fit == "smoothing") ? SplineFit::Smoothing : SplineFit::ControlPoints;
   if (o.at_goal) s.high.at_goal = (*o.at_goal == "vanish") ? AtGoal::Vanish : AtGoal::Park;
   if (o.waiting) s.low.waiting = (*o.waiting == "never") ? Waiting::Never : Waiting::Allowed;
+  if (o.suboptimality) s.high.suboptimality = *o.suboptimality;
   if (o.threads) s.high.threads = *o.threads;
   if (o.keep_tree) {
     s.high.keep_tree = true;
@@ -81,6 +85,8 @@ SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& o
   request.algorithm = name == "grid-cbs" ? Algorithm::GridCbs
                       : name == "pp"     ? Algorithm::Pp
                                          : Algorithm::Cecbs;
+  if (o.suboptimality && request.algorithm != Algorithm::Cecbs)
+    throw std::invalid_argument("--suboptimality applies only to --algorithm cecbs");
   if (request.algorithm != Algorithm::GridCbs) {
     if (o.cell) throw std::invalid_argument("--cell applies only to --algorithm grid-cbs");
     if (o.inflate) throw std::invalid_argument("--inflate applies only to --algorithm grid-cbs");
@@ -164,8 +170,8 @@ void classify_grid_plan(CheckedSolve& out, const std::vector<Violation>& violati
 }
 
 // The lower bound and the exact re-check of a continuous planner's plan.
-void check_continuous(const Scenario& scenario, const SolverSettings& settings, const TerminationCondition& stop,
-                      CheckedSolve& out) {
+void check_continuous(const Scenario& scenario, const SolverSettings& settings,
+                      const TerminationCondition& stop, CheckedSolve& out) {
   Solution& sol = out.result.solution;
   add_lower_bound(scenario, sol, objective_of(settings.low.waiting), stop);
   if (sol.status != Status::Solved) return;

@@ -68,6 +68,14 @@ struct HighLevelSettings {
   // is dropped; false drops it at once. Needed for meetings in corridors that fit
   // two bodies side by side only when both step aside.
   bool relax_on_failure = true;
+  // Suboptimality bound W of focal search (ECBS, Barer et al. 2014), finite and
+  // >= 1 (unitless). The high level expands, among the open nodes whose cost is
+  // at most W x the lowest open cost (FOCAL), the one with the fewest
+  // conflicting agent pairs (ties: cost, then node id), so a solution's sum of
+  // costs is at most W x the lowest open cost when it was found. The default 1
+  // is plain best-first search on cost: the near-optimum the tree can prove,
+  // with no trade of cost for scale unless the user asks for it.
+  double suboptimality = 1.0;
   int threads = 1;         // 1 or 2: the two children may be planned on two threads
   bool keep_tree = false;  // keep the RRT* tree edges of the final plans
 
@@ -103,6 +111,10 @@ struct HighLevelStats {
   // Sum of the low-level calls' wall times [s]; with threads = 2 it may exceed
   // the solve's runtime, as two calls run at once.
   double low_level_time_s = 0.0;
+  // The lowest cost among the open nodes (the solution node included) when the
+  // solution was taken from the open list; 0 unless solved. The solution's cost
+  // is at most HighLevelSettings::suboptimality times this.
+  double focal_lower_bound = 0.0;
 };
 
 struct SolveResult {
@@ -124,7 +136,8 @@ struct SolveResult {
 // are the stats above by name (high_level_expanded, high_level_generated,
 // low_level_calls, rrt_nodes, replans, smoothing_tries, dropped_children,
 // raw_fallbacks, budget_growths, relaxed_children, high_level_time_s,
-// low_level_time_s).
+// low_level_time_s, suboptimality) and, when solved, focal_lower_bound and
+// achieved_bound (the solution's cost / focal_lower_bound, <= suboptimality).
 // Deterministic: the same scenario and settings give the same plans and
 // counters (times aside), with threads = 1 or 2. Logs one Info line.
 SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings,

@@ -31,9 +31,10 @@ struct SettingOverrides {
   std::optional<std::size_t> eta_max;
   std::optional<std::size_t> eta_min;
   std::optional<double> min_angle_deg;
-  std::optional<std::string> fit;      // control_points | smoothing
-  std::optional<std::string> at_goal;  // park | vanish
-  std::optional<std::string> waiting;  // allowed | never
+  std::optional<std::string> fit;       // control_points | smoothing
+  std::optional<std::string> at_goal;   // park | vanish
+  std::optional<std::string> waiting;   // allowed | never
+  std::optional<double> suboptimality;  // cecbs only
   std::optional<int> threads;
   bool keep_tree = false;
   std::optional<std::string> algorithm;  // cecbs | pp | grid-cbs
@@ -54,7 +55,7 @@ struct SolveRequest {
 };
 
 // Registers --seed, --time-limit, --node-limit, --eta-max, --eta-min, --min-angle,
-// --fit, --at-goal, --threads, --algorithm, --cell, --inflate on `cmd`.
+// --fit, --at-goal, --waiting, --suboptimality, --threads, --algorithm, --cell, --inflate on `cmd`.
 void add_setting_overrides(CLI::App& cmd, SettingOverrides& overrides);
 
 // The scenario's planner settings with the overrides applied. Throws InputError
