@@ -164,7 +164,10 @@ TEST_CASE("one-lane scenes are solved with waits on 10 seeds, every plan valid",
     const Scenario sc = load_scenario(path);
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
       INFO(name << " seed " << seed);
-      const CheckedSolve run = solve_file(path, seed, 30.0);
+      // A bound, not a speed claim (that is measured in data/experiments section 7):
+      // ring_rotation seed 5 takes ~6 s in a Release build, several times that
+      // under the sanitizers.
+      const CheckedSolve run = solve_file(path, seed, 300.0);
       const Solution& sol = run.result.solution;
       REQUIRE(sol.status == Status::Solved);
       CHECK(run.violations.empty());
