@@ -73,6 +73,7 @@ void fill_counters(Solution& solution, const HighLevelStats& s, std::uint64_t fa
                        {"replans", count(s.replans)},
                        {"smoothing_tries", count(s.smoothing_tries)},
                        {"raw_fallbacks", count(s.raw_fallbacks)},
+                       {"budget_growths", count(s.budget_growths)},
                        {"high_level_time_s", s.high_level_time_s},
                        {"low_level_time_s", s.low_level_time_s}};
 }

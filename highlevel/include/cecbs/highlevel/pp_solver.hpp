@@ -69,7 +69,7 @@ struct PpSettings {
 // Solution::settings is `algorithm: pp` followed by settings_to_pairs(settings);
 // counters: pp_orders (orders tried), pp_restarts (orders - 1), pp_failed_calls
 // (low-level calls that found no plan), low_level_calls, rrt_nodes, replans,
-// smoothing_tries, raw_fallbacks, high_level_time_s, low_level_time_s.
+// smoothing_tries, raw_fallbacks, budget_growths, high_level_time_s, low_level_time_s.
 // SolveResult::final_node is null (no constraint tree); stats.expanded counts
 // the orders tried. Logs one Info line.
 SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,
