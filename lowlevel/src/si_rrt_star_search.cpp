@@ -16,6 +16,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Safe intervals kept per sampled point: the earliest ones and the last (the
 // one that stays open, where a goal is reached); more are rare and far in time.
 constexpr std::size_t kMaxWindows = 8;
+// Iterations between two refreshes of the best goal arrival.
+constexpr std::uint64_t kRefreshEvery = 256;
 
 std::vector<TimeInterval> capped(std::vector<TimeInterval> w) {
   if (w.size() > kMaxWindows) {
@@ -90,11 +92,13 @@ bool SiSearch::edge_free(Near& c, const Vec2& x) {
 }
 
 std::optional<SiSearch::Arrival> SiSearch::arrival_from(std::uint32_t from, const Vec2& x,
-                                                        const TimeInterval& window) {
+                                                        const TimeInterval& window, double cap) {
   const SiNode& n = nodes_[from];
   const double h = has_heading_ ? validator_.edge_heading(n.p, x) : 0.0;
+  const double hi = std::min(window.hi, cap);
+  if (!(window.lo <= hi)) return std::nullopt;
   const std::optional<double> y =
-      timing_.earliest_departure({n.p, h}, {x, h}, n.arrive, n.window.hi, window.lo, window.hi);
+      timing_.earliest_departure({n.p, h}, {x, h}, n.arrive, n.window.hi, window.lo, hi);
   if (!y) return std::nullopt;
   return Arrival{*y + (x - n.p).norm() / speed_, *y};
 }
@@ -137,7 +141,7 @@ void SiSearch::propagate(std::uint32_t x) {
     const std::uint32_t y = stack_.back();
     stack_.pop_back();
     for (std::uint32_t c = nodes_[y].first_child; c != kNone; c = nodes_[c].next_sibling) {
-      const std::optional<Arrival> a = arrival_from(y, nodes_[c].p, nodes_[c].window);
+      const std::optional<Arrival> a = arrival_from(y, nodes_[c].p, nodes_[c].window, nodes_[c].arrive);
       if (!a || !(a->arrive < nodes_[c].arrive)) continue;
       nodes_[c].arrive = a->arrive;
       nodes_[c].depart = a->depart;
@@ -152,19 +156,23 @@ void SiSearch::rewire(std::uint32_t x) {
     const std::uint32_t j = c.id;
     if (j == nodes_[x].parent || nodes_[j].p == px) continue;
     // Arrivals grow strictly along every branch, so an ancestor of x never passes this.
-    if (!(nodes_[x].arrive + c.dist / speed_ < nodes_[j].arrive)) continue;
+    const double lower = nodes_[x].arrive + c.dist / speed_;
+    if (!(lower < nodes_[j].arrive)) continue;
+    const double h = to_goal(nodes_[j].p);
+    if (lower + h >= best_arrival_) continue;
     // The segment j -> x was checked (or not) above; a body that turns with its
     // path sweeps x -> j heading the other way, so it is checked anew.
     if (turns_ ? !validator_.segment_obstacle_free(px, nodes_[j].p) : !edge_free(c, px)) continue;
-    const double h = turns_ ? validator_.edge_heading(px, nodes_[j].p) : 0.0;
-    if (turns_ && (!turn_free(x, h) || !children_turns_free(j, h))) continue;
-    const std::optional<Arrival> a = arrival_from(x, nodes_[j].p, nodes_[j].window);
-    if (!a || !(a->arrive < nodes_[j].arrive)) continue;
+    const double heading = turns_ ? validator_.edge_heading(px, nodes_[j].p) : 0.0;
+    if (turns_ && (!turn_free(x, heading) || !children_turns_free(j, heading))) continue;
+    const std::optional<Arrival> a =
+        arrival_from(x, nodes_[j].p, nodes_[j].window, std::min(nodes_[j].arrive, best_arrival_ - h));
+    if (!a || !(a->arrive < nodes_[j].arrive) || a->arrive + h >= best_arrival_) continue;
     relink(j, x);
     nodes_[j].arrive = a->arrive;
     nodes_[j].depart = a->depart;
     nodes_[j].edge = c.dist;
-    if (turns_) nodes_[j].heading = h;
+    if (turns_) nodes_[j].heading = heading;
     propagate(j);
   }
 }
@@ -173,15 +181,28 @@ void SiSearch::note_goal_connection(std::uint32_t id) {
   const Vec2& p = nodes_[id].p;
   const double d = (p - goal_).norm();
   if (d > rrt_star_radius(gamma_, nodes_.size(), settings_.neighbour_cap())) return;
-  if (d == 0.0 || validator_.segment_obstacle_free(p, goal_)) goal_nodes_.push_back(id);
+  if (d != 0.0 && !validator_.segment_obstacle_free(p, goal_)) return;
+  goal_nodes_.push_back(id);
+  if (const std::optional<double> t = goal_arrival(id)) best_arrival_ = std::min(best_arrival_, *t);
 }
 
 bool SiSearch::iterate() {
   const Vec2 s = sampler_(rng_);
   const auto nearest = static_cast<std::uint32_t>(nn_->nearest(s));
   const Vec2 x = steer_towards(nodes_[nearest].p, s, settings_.step_length());
-  if (x == nodes_[nearest].p || !validator_.point_clear(x)) return false;
-  return insert(x, nearest).has_value();
+  if (x == nodes_[nearest].p) return false;
+  // Once the goal is reached, a sample that adds no vertex spends one unit of
+  // the budget too (SI-RRT* counts iterations): the bound then shortens the
+  // search instead of making it run to the iteration cap.
+  const bool reached = best_arrival_ < kInf;
+  if (reached && (x - start_).norm() / speed_ + to_goal(x) >= best_arrival_) {
+    ++spent_;
+    return false;
+  }
+  if (!validator_.point_clear(x)) return false;
+  const bool added = insert(x, nearest).has_value();
+  if (!added && reached) ++spent_;
+  return added;
 }
 
 void SiSearch::seed() {
@@ -200,16 +221,20 @@ std::optional<std::uint32_t> SiSearch::insert(const Vec2& x, std::uint32_t neare
   if (windows.empty()) return std::nullopt;
   gather(x, nearest);
   std::vector<std::uint32_t> added;
+  const double h = to_goal(x);
   for (const TimeInterval& w : windows) {
+    if (w.lo + h >= best_arrival_) break;  // the windows are in time order
     std::optional<Arrival> best;
     std::uint32_t parent = kNone;
     double edge = 0.0;
     for (Near& c : cands_) {
-      if (best && std::max(c.bound, w.lo) >= best->arrive) break;
+      const double lower = std::max(c.bound, w.lo);
+      if ((best && lower >= best->arrive) || lower + h >= best_arrival_) break;
       if (nodes_[c.id].window.hi + c.dist / speed_ < w.lo) continue;  // must leave before w opens
       if (!edge_free(c, x)) continue;
-      const std::optional<Arrival> a = arrival_from(c.id, x, w);
-      if (a && (!best || a->arrive < best->arrive)) {
+      const double cap = std::min(best ? best->arrive : kInf, best_arrival_ - h);
+      const std::optional<Arrival> a = arrival_from(c.id, x, w, cap);
+      if (a && a->arrive + h < best_arrival_ && (!best || a->arrive < best->arrive)) {
         best = a;
         parent = c.id;
         edge = c.dist;
@@ -227,37 +252,43 @@ std::optional<std::uint32_t> SiSearch::insert(const Vec2& x, std::uint32_t neare
 }
 
 std::optional<std::pair<std::uint32_t, double>> SiSearch::best_goal() {
-  if (goal_windows_.empty()) return std::nullopt;
-  // Parked for good: the goal's last interval, which must stay open.
-  const TimeInterval last = goal_windows_.back();
-  if (park_ && last.hi < kInf) return std::nullopt;
   std::sort(goal_nodes_.begin(), goal_nodes_.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const double ta = nodes_[a].arrive + (nodes_[a].p - goal_).norm() / speed_;
-    const double tb = nodes_[b].arrive + (nodes_[b].p - goal_).norm() / speed_;
+    const double ta = nodes_[a].arrive + to_goal(nodes_[a].p);
+    const double tb = nodes_[b].arrive + to_goal(nodes_[b].p);
     return ta < tb || (ta == tb && a < b);
   });
   std::optional<std::pair<std::uint32_t, double>> best;
   for (const std::uint32_t id : goal_nodes_) {
     const SiNode& n = nodes_[id];
-    const double bound = n.arrive + (n.p - goal_).norm() / speed_;
-    if (best && bound >= best->second) break;
-    double arrive = n.arrive;
-    double h = n.heading;
-    if (n.p == goal_) {
-      if (park_ && n.window.hi < kInf) continue;
-    } else {
-      h = validator_.edge_heading(n.p, goal_);
-      if (!turn_free(id, h)) continue;
-      const TimeInterval target = park_ ? last : TimeInterval{0.0, kInf};
-      const std::optional<double> y =
-          timing_.earliest_departure({n.p, h}, {goal_, h}, n.arrive, n.window.hi, target.lo, target.hi);
-      if (!y) continue;
-      arrive = *y + (goal_ - n.p).norm() / speed_;
-    }
-    if (!validator_.arrival_valid(arrive, h)) continue;
-    if (!best || arrive < best->second) best = std::make_pair(id, arrive);
+    if (best && n.arrive + to_goal(n.p) >= best->second) break;
+    const std::optional<double> arrive = goal_arrival(id);
+    if (arrive && (!best || *arrive < best->second)) best = std::make_pair(id, *arrive);
   }
+  if (best) best_arrival_ = std::min(best_arrival_, best->second);
   return best;
+}
+
+std::optional<double> SiSearch::goal_arrival(std::uint32_t id) const {
+  if (goal_windows_.empty()) return std::nullopt;
+  // Parked for good: the goal's last interval, which must stay open.
+  const TimeInterval last = goal_windows_.back();
+  if (park_ && last.hi < kInf) return std::nullopt;
+  const SiNode& n = nodes_[id];
+  double arrive = n.arrive;
+  double h = n.heading;
+  if (n.p == goal_) {
+    if (park_ && n.window.hi < kInf) return std::nullopt;
+  } else {
+    h = validator_.edge_heading(n.p, goal_);
+    if (!turn_free(id, h)) return std::nullopt;
+    const TimeInterval target = park_ ? last : TimeInterval{0.0, kInf};
+    const std::optional<double> y =
+        timing_.earliest_departure({n.p, h}, {goal_, h}, n.arrive, n.window.hi, target.lo, target.hi);
+    if (!y) return std::nullopt;
+    arrive = *y + to_goal(n.p);
+  }
+  if (!validator_.arrival_valid(arrive, h)) return std::nullopt;
+  return arrive;
 }
 
 RrtResult SiSearch::run() {
@@ -290,9 +321,10 @@ RrtResult SiSearch::run() {
     return done(Status::Solved);
   seed();
   const std::uint64_t max_iterations = kIterationsPerNode * eta_max_;
-  while (nodes_.size() < eta_max_ && iterations_ < max_iterations) {
+  while (nodes_.size() + spent_ < eta_max_ && iterations_ < max_iterations) {
     if (iterations_ % kStopCheckEvery == 0 && stop_.should_stop())
       return done(stop_.reason().value_or(Status::Timeout));
+    if (iterations_ % kRefreshEvery == 0) best_goal();
     ++iterations_;
     iterate();
   }

@@ -15,10 +15,17 @@
 //    clear (propagated down the subtree);
 //  - goal: reached in its last safe interval, which must stay open
 //    (AtGoal::Park); any interval with AtGoal::Vanish.
+//  - bound (as SI-RRT*'s pruning, with the distance to the goal added): once
+//    the goal is reached at time T, no vertex, parent or rewiring is tried
+//    whose arrival plus the straight-line time to the goal is T or more. No
+//    path through such a vertex can reach the goal before T, since arrivals
+//    only fall and the straight line is the fastest way on, so only work that
+//    cannot improve the result is skipped.
 // The iteration count, node budget and stop checks are those of the search
 // without waits (rrt_star.hpp).
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -68,8 +75,12 @@ class SiSearch {
   // Puts the guide's points into the tree (RrtStar's constructor states how).
   void seed();
   void gather(const Vec2& x, std::uint32_t nearest);
-  // The earliest arrival at x inside `window` leaving node `from` (nullopt if none).
-  std::optional<Arrival> arrival_from(std::uint32_t from, const Vec2& x, const TimeInterval& window);
+  // The earliest arrival at x inside `window` leaving node `from`, if one
+  // arrives no later than `cap` (nullopt if none). A caller that keeps only an
+  // arrival earlier than one it has passes that one as the cap, so the search
+  // for a departure ends there instead of scanning the window's later ones.
+  std::optional<Arrival> arrival_from(std::uint32_t from, const Vec2& x, const TimeInterval& window,
+                                      double cap = std::numeric_limits<double>::infinity());
   bool edge_free(Near& c, const Vec2& x);
   std::uint32_t add_node(const Vec2& x, const TimeInterval& window, std::uint32_t parent, const Arrival& a,
                          double edge);
@@ -79,7 +90,12 @@ class SiSearch {
   bool turn_free(std::uint32_t at, double heading) const;
   bool children_turns_free(std::uint32_t j, double heading) const;
   void note_goal_connection(std::uint32_t id);
+  // The goal's arrival through vertex id (the final edge timed into the
+  // goal's last interval when parking), if it can reach the goal.
+  std::optional<double> goal_arrival(std::uint32_t id) const;
   std::optional<std::pair<std::uint32_t, double>> best_goal();
+  // The straight-line time from p to the goal: no path from p arrives sooner.
+  double to_goal(const Vec2& p) const { return (p - goal_).norm() / speed_; }
   RrtResult finish(Status status);
 
   const MotionValidator& validator_;
@@ -106,6 +122,11 @@ class SiSearch {
   std::vector<std::uint32_t> stack_;
   std::vector<std::uint32_t> goal_nodes_;
   std::vector<TimeInterval> goal_windows_;
+  // The earliest goal arrival found so far (an upper bound on the result:
+  // arrivals only fall); refreshed when a vertex connects to the goal and
+  // every kRefreshEvery iterations, as rewiring lowers it unseen.
+  double best_arrival_ = std::numeric_limits<double>::infinity();
+  std::size_t spent_ = 0;  // samples after the goal was reached that added no vertex
   std::uint64_t iterations_ = 0;
 };
 

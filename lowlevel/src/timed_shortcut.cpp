@@ -21,7 +21,9 @@ class TimedShortcutter {
   TimedShortcutter(const MotionValidator& free, const WaitTiming& timing, double min_angle_deg)
       : free_(free), timing_(timing), alpha_(min_angle_deg) {}
 
-  std::optional<double> arrival(const std::vector<Vec2>& path) const {
+  // The arrival of the path's fastest timing, if it arrives by `deadline`.
+  std::optional<double> arrival(const std::vector<Vec2>& path,
+                                double deadline = std::numeric_limits<double>::infinity()) const {
     std::vector<Pose> poses(path.size());
     for (std::size_t k = 0; k < path.size(); ++k) {
       poses[k].p = path[k];
@@ -29,14 +31,14 @@ class TimedShortcutter {
       poses[k].theta =
           k + 1 < path.size() ? free_.edge_heading(path[k], path[k + 1]) : free_.final_heading(path);
     }
-    const std::optional<Trajectory> tr = fastest_timing(poses, timing_);
+    const std::optional<Trajectory> tr = fastest_timing(poses, timing_, kTimingIntervals, deadline);
     if (!tr) return std::nullopt;
     return tr->end_time();
   }
 
   // Keeps `candidate` when it can be timed no later than `cur` (ties: shorter).
   bool accept(Timed& cur, std::vector<Vec2> candidate) const {
-    const std::optional<double> t = arrival(candidate);
+    const std::optional<double> t = arrival(candidate, cur.arrival);
     if (!t || *t > cur.arrival) return false;
     if (*t == cur.arrival && !(path_length(candidate) < path_length(cur.path))) return false;
     cur = {std::move(candidate), *t};

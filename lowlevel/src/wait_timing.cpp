@@ -103,9 +103,18 @@ std::optional<double> WaitTiming::earliest_departure(const Pose& a, const Pose& 
 }
 
 std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const WaitTiming& timing,
-                                         std::size_t max_intervals) {
+                                         std::size_t max_intervals, double deadline) {
   if (path.empty()) return std::nullopt;
   const MotionValidator& v = timing.validator();
+  // latest[k]: the latest arrival at vertex k from which the last pose is
+  // reached by the deadline (the rest at full speed, no waits). The slack
+  // keeps a timing that arrives exactly at the deadline despite rounding.
+  std::vector<double> latest(path.size(), kInf);
+  if (deadline < kInf) {
+    latest.back() = deadline + 1e-12 * std::max(1.0, std::abs(deadline));
+    for (std::size_t k = path.size() - 1; k-- > 0;)
+      latest[k] = latest[k + 1] - (path[k + 1].p - path[k].p).norm() / v.speed();
+  }
   const bool park = v.at_goal() == AtGoal::Park && v.is_goal(path.back().p);
   struct State {
     TimeInterval window;
@@ -128,8 +137,11 @@ std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const Wa
       if (!(s.arrive < kInf)) continue;
       for (State& next : states[k + 1]) {
         if (!(next.window.hi >= s.arrive)) continue;
-        const std::optional<double> y = timing.earliest_departure(path[k], path[k + 1], s.arrive, s.window.hi,
-                                                                  next.window.lo, next.window.hi);
+        // Only an earlier arrival than next's replaces it, so none later is searched for.
+        const double arrive_hi = std::min({next.window.hi, next.arrive, latest[k + 1]});
+        if (!(next.window.lo <= arrive_hi)) continue;
+        const std::optional<double> y =
+            timing.earliest_departure(path[k], path[k + 1], s.arrive, s.window.hi, next.window.lo, arrive_hi);
         if (!y) continue;
         const double arrive = *y + (path[k + 1].p - path[k].p).norm() / v.speed();
         if (arrive < next.arrive) next = {next.window, arrive, j, *y};
@@ -140,7 +152,7 @@ std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const Wa
   const std::vector<State>& last = states.back();
   std::optional<std::size_t> end;
   for (std::size_t j = 0; j < last.size(); ++j) {
-    if (!(last[j].arrive < kInf)) continue;
+    if (!(last[j].arrive < kInf && last[j].arrive <= latest.back())) continue;
     if (park && last[j].window.hi < kInf) continue;
     if (!end || last[j].arrive < last[*end].arrive) end = j;
   }

@@ -59,6 +59,19 @@ void check_waiting_plan(const LowLevelResult& res, const Agent& agent, const std
   for (const Constraint& c : cs) CHECK_FALSE(violates(tr, c));
 }
 
+// Six disks of radius 8 crossing the middle of a 200 x 200 room in straight
+// lines at speed 1, each setting off at a uniform time in [0, t_max].
+std::vector<Constraint> crossing_disks(Rng& scene, double t_max) {
+  std::vector<Constraint> cs;
+  for (int k = 0; k < 6; ++k) {
+    const Vec2 p0(uniform(scene, 40, 160), uniform(scene, 20, 180));
+    const Vec2 p1(uniform(scene, 40, 160), uniform(scene, 20, 180));
+    const double t0 = uniform(scene, 0, t_max);
+    cs.push_back(moving_disk({{p0, t0}, {p1, t0 + (p1 - p0).norm()}}, t0, t0 + (p1 - p0).norm(), 8.0));
+  }
+  return cs;
+}
+
 }  // namespace
 
 // A disk parked on p from t = 5 to t = 10:
@@ -154,6 +167,39 @@ TEST_CASE("the fastest timing of a fixed path waits for a crossing disk", "[wait
   CHECK_FALSE(v.motion_constraint_free(a.start, (*tr)[1].t - 1e-3, a.goal, (*tr)[1].t - 1e-3 + 80.0));
 }
 
+// Property: a deadline only drops timings that arrive after it. With the
+// fastest arrival as the deadline the same trajectory comes back; a deadline
+// just before it gives none. Paths of 2-6 vertices among random moving disks.
+TEST_CASE("fastest_timing with a deadline returns the fastest timing exactly when it is met",
+          "[wait_timing][property]") {
+  const CollisionWorld world(room(200, 200));
+  const Agent a = test::disk_agent("a0", {20, 100}, {180, 100}, 4.0);
+  int timed = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    Rng scene(300 + seed);
+    const std::vector<Constraint> cs = crossing_disks(scene, 60.0);
+    const MotionValidator v(world, a, cs, 1e-6);
+    const WaitTiming timing(v);
+    std::vector<Pose> path{{a.start, 0.0}};
+    const int inner = static_cast<int>(seed % 5);
+    for (int k = 0; k < inner; ++k) path.push_back({{uniform(scene, 30, 170), uniform(scene, 30, 170)}, 0.0});
+    path.push_back({a.goal, 0.0});
+    const std::optional<Trajectory> free = fastest_timing(path, timing);
+    if (!free) {
+      CHECK_FALSE(fastest_timing(path, timing, kTimingIntervals, 1e6));
+      continue;
+    }
+    ++timed;
+    const double t = free->end_time();
+    const std::optional<Trajectory> met = fastest_timing(path, timing, kTimingIntervals, t);
+    REQUIRE(met);
+    CHECK(met->end_time() == t);
+    CHECK(met->size() == free->size());
+    CHECK_FALSE(fastest_timing(path, timing, kTimingIntervals, t * (1.0 - 1e-6)));
+  }
+  CHECK(timed >= 6);
+}
+
 TEST_CASE("no timing exists when the goal is blocked for ever", "[wait_timing]") {
   const CollisionWorld world(room(100, 100));
   const Constraint c = moving_disk({{{90, 50}, 0.0}}, 20.0, kInf, 10.0);
@@ -187,13 +233,7 @@ TEST_CASE("every plan with waits keeps every constraint", "[wait_timing][propert
   int solved = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     Rng scene(100 + seed);
-    std::vector<Constraint> cs;
-    for (int k = 0; k < 6; ++k) {
-      const Vec2 p0(uniform(scene, 40, 160), uniform(scene, 20, 180));
-      const Vec2 p1(uniform(scene, 40, 160), uniform(scene, 20, 180));
-      const double t0 = uniform(scene, 0, 100);
-      cs.push_back(moving_disk({{p0, t0}, {p1, t0 + (p1 - p0).norm()}}, t0, t0 + (p1 - p0).norm(), 8.0));
-    }
+    const std::vector<Constraint> cs = crossing_disks(scene, 100.0);
     LowLevelSettings s;
     s.eta_max = 2000;
     const LowLevelPlanner planner(world, s, SmoothingSettings{});

@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -73,7 +74,13 @@ class WaitTiming {
 // waits. Every wait and motion is checked exactly (constraints only: the
 // caller has checked the path against obstacles). nullopt if no timing exists
 // (or the states exceed max_intervals per vertex, the later ones then unused).
+// A caller that only wants a timing arriving by `deadline` passes it: states
+// that cannot reach the last pose by then at full speed are not expanded, and
+// nullopt is returned when the fastest timing arrives later (it is then not
+// computed).
+constexpr std::size_t kTimingIntervals = 16;  // fastest_timing's default max_intervals
 std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const WaitTiming& timing,
-                                         std::size_t max_intervals = 16);
+                                         std::size_t max_intervals = kTimingIntervals,
+                                         double deadline = std::numeric_limits<double>::infinity());
 
 }  // namespace cecbs
