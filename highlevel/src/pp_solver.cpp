@@ -6,9 +6,11 @@
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "cecbs/collision/collision_world.hpp"
+#include "cecbs/core/geometry.hpp"
 #include "cecbs/core/logger.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario_io.hpp"
@@ -52,15 +54,49 @@ Order shuffled(Order order, std::uint64_t seed) {
   return order;
 }
 
-Order next_order(const Order& order, int failed, PriorityRestart rule, std::uint64_t seed,
-                 const std::set<Order>& tried) {
-  if (rule == PriorityRestart::FailedFirst) {
-    Order front = order;
-    const auto at = std::find(front.begin(), front.end(), failed);
-    std::rotate(front.begin(), at, at + 1);
-    if (!tried.count(front)) return front;
+// True if agent j's trajectory comes within reach of agent f standing at p:
+// closer than the sum of their covering radii at some point of it.
+bool passes(const Scenario& scenario, const PlannedPath& j_plan, int j, int f, const Vec2& p) {
+  const double reach = scenario.agents[static_cast<std::size_t>(j)].body.bounding_radius() +
+                       scenario.agents[static_cast<std::size_t>(f)].body.bounding_radius();
+  const Trajectory& tr = *j_plan.trajectory;
+  if (tr.size() == 1) return (tr.front().p - p).norm() < reach;
+  for (std::size_t k = 0; k + 1 < tr.size(); ++k)
+    if (point_segment_distance(p, tr[k].p, tr[k + 1].p) < reach) return true;
+  return false;
+}
+
+// Where the failed agent f goes in the FailedFirst order: the position of the
+// first agent before it whose trajectory passes f's start or goal (the likely
+// blocker: f must dodge it at the start or it parks across f's goal), else the
+// front. The agents before that position keep their plans.
+std::size_t failed_slot(const Scenario& scenario, const Order& order, std::size_t failed_at,
+                        const std::vector<std::shared_ptr<const PlannedPath>>& plans) {
+  const int f = order[failed_at];
+  const Agent& a = scenario.agents[static_cast<std::size_t>(f)];
+  for (std::size_t pos = 0; pos < failed_at; ++pos) {
+    const int j = order[pos];
+    const PlannedPath& plan = *plans[static_cast<std::size_t>(j)];
+    if (passes(scenario, plan, j, f, a.start) || passes(scenario, plan, j, f, a.goal)) return pos;
   }
-  return shuffled(order, seed);
+  return 0;
+}
+
+// The next order and how many of its first agents keep their plans.
+std::pair<Order, std::size_t> next_order(const Scenario& scenario, const Order& order,
+                                         const PriorityPlanner::Outcome& out, PriorityRestart rule,
+                                         std::uint64_t seed, const std::set<Order>& tried,
+                                         const std::vector<std::shared_ptr<const PlannedPath>>& plans) {
+  if (rule == PriorityRestart::FailedFirst) {
+    const auto failed_at = static_cast<std::size_t>(out.position);
+    const std::size_t slot = failed_slot(scenario, order, failed_at, plans);
+    Order moved = order;
+    const auto first = moved.begin() + static_cast<std::ptrdiff_t>(slot);
+    const auto at = moved.begin() + static_cast<std::ptrdiff_t>(failed_at);
+    std::rotate(first, at, at + 1);
+    if (!tried.count(moved)) return {std::move(moved), slot};
+  }
+  return {shuffled(order, seed), 0};
 }
 
 void fill_counters(Solution& solution, const HighLevelStats& s, std::uint64_t failed_calls) {
@@ -95,7 +131,8 @@ void search(const Scenario& scenario, const SolverSettings& settings, const PpSe
   const std::uint64_t seed = settings.high.seed;
   std::set<Order> tried;
   Order order = first_order(scenario, pp.order);
-  std::vector<std::shared_ptr<const PlannedPath>> plans;
+  std::size_t kept = 0;  // the first agents of the order that keep their plans
+  std::vector<std::shared_ptr<const PlannedPath>> plans(scenario.agents.size());
   for (std::uint64_t attempt = 0;; ++attempt) {
     if (attempt >= settings.high.node_limit) {
       sol.status = Status::NodeLimit;
@@ -104,9 +141,12 @@ void search(const Scenario& scenario, const SolverSettings& settings, const PpSe
       break;
     }
     tried.insert(order);
-    plans.assign(scenario.agents.size(), nullptr);
+    for (std::size_t pos = kept; pos < order.size(); ++pos)
+      plans[static_cast<std::size_t>(order[pos])].reset();
     ++result.stats.expanded;
-    const PriorityPlanner::Outcome out = sequence.plan_in_order(order, plans, derive_seed(seed, attempt));
+    const Order rest(order.begin() + static_cast<std::ptrdiff_t>(kept), order.end());
+    PriorityPlanner::Outcome out = sequence.plan_in_order(rest, plans, derive_seed(seed, attempt));
+    if (out.position >= 0) out.position += static_cast<int>(kept);
     failed_calls = sequence.failed_calls();
     if (out.status == Status::Solved) {
       sol.status = Status::Solved;
@@ -132,7 +172,8 @@ void search(const Scenario& scenario, const SolverSettings& settings, const PpSe
     note << "pp: order " << attempt + 1 << " failed at agent '" << name << "' (position " << out.position + 1
          << " of " << order.size() << ")";
     log(LogLevel::Debug, note.str());
-    order = next_order(order, out.failed, pp.restart, derive_seed(seed, kOrderStream + attempt), tried);
+    std::tie(order, kept) =
+        next_order(scenario, order, out, pp.restart, derive_seed(seed, kOrderStream + attempt), tried, plans);
   }
 }
 

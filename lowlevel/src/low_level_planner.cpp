@@ -53,6 +53,24 @@ std::vector<Vec2> resampled(const std::vector<Vec2>& path, double samples_per_un
   return out;
 }
 
+// The timed trajectory with points inserted on each motion, at the times the
+// motion passes them, so that consecutive points are at most
+// 1 / samples_per_unit apart: the same motion, densely sampled.
+Trajectory densified(const Trajectory& tr, double samples_per_unit) {
+  std::vector<TimedPoint> out{tr.front()};
+  for (std::size_t k = 1; k < tr.size(); ++k) {
+    const TimedPoint& a = tr[k - 1];
+    const TimedPoint& b = tr[k];
+    const double pieces = std::max(1.0, std::ceil((b.p - a.p).norm() * samples_per_unit));
+    for (double i = 1.0; i < pieces; i += 1.0) {
+      const double s = i / pieces;
+      out.push_back({a.p + s * (b.p - a.p), a.t + s * (b.t - a.t), a.theta});
+    }
+    out.push_back(b);
+  }
+  return Trajectory(std::move(out));
+}
+
 // The dense polyline time-stamped at `speed`, with headings for an agent that
 // has one: the smoothed curve's tangent headings (HeadingMode::Tangent, when
 // given) or the agent's fixed theta. Disks keep theta = 0.
@@ -158,8 +176,14 @@ std::optional<std::vector<Vec2>> repaired_path(const Call& call, const std::vect
 // valid with at least the safety margin; the check guards the time stamps'
 // rounding).
 std::optional<Candidate> raw_candidate(const Call& call, const std::vector<Vec2>& raw) {
-  std::optional<Trajectory> tr = schedule(call, call.exact, call.exact_timing,
-                                          resampled(raw, *call.smoothing.samples_per_unit), nullptr);
+  const double density = *call.smoothing.samples_per_unit;
+  // With waits the path itself is timed and its motions then sampled densely:
+  // timing the dense polyline instead would need a safe interval at every
+  // sample, and a point crossed by many trajectories has more than any cap.
+  std::optional<Trajectory> tr =
+      call.waits ? fastest_timing(poses_of(call.exact, raw, nullptr), call.exact_timing)
+                 : schedule(call, call.exact, call.exact_timing, resampled(raw, density), nullptr);
+  if (tr && call.waits) tr = densified(*tr, density);
   if (!tr || !call.exact.trajectory_valid(*tr)) return std::nullopt;
   return Candidate{raw, std::move(*tr), std::nullopt};
 }

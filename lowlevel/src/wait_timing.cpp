@@ -123,9 +123,22 @@ std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const Wa
     double depart = 0.0;   // departure from the previous vertex
   };
   std::vector<std::vector<State>> states(path.size());
+  double earliest = 0.0;  // the arrival at vertex k at full speed without waits
   for (std::size_t k = 0; k < path.size(); ++k) {
+    if (k > 0) earliest += (path[k].p - path[k - 1].p).norm() / v.speed();
     std::vector<TimeInterval> w = timing.safe_intervals(path[k].p);
-    if (w.size() > max_intervals) w.resize(max_intervals);
+    // Intervals over before the vertex can be reached, or opening after the
+    // deadline allows, hold no state.
+    w.erase(std::remove_if(w.begin(), w.end(),
+                           [&](const TimeInterval& i) { return i.hi < earliest || i.lo > latest[k]; }),
+            w.end());
+    // The earliest intervals and the last, which stays open: a goal is parked
+    // in it, and a point crossed by many trajectories is free again there.
+    if (w.size() > max_intervals && max_intervals > 0) {
+      const TimeInterval last = w.back();
+      w.resize(max_intervals - 1);
+      w.push_back(last);
+    }
     for (const TimeInterval& i : w) states[k].push_back({i});
   }
   // The agent is at its first pose at t = 0: the interval that contains 0.

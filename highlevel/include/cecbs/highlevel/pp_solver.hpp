@@ -45,8 +45,11 @@ enum class PriorityOrder {
 
 // How the next order is made when agent f found no plan in the current one.
 enum class PriorityRestart {
-  // f moves to the front, the others keep their order; an order that was
-  // already tried is replaced by a random one.
+  // f moves ahead of the first agent before it whose trajectory passes f's
+  // start or goal (to the front when none does); the others keep their order,
+  // and the agents ahead of f's new place keep their plans (they are planned
+  // against the same agents as before). An order that was already tried is
+  // replaced by a random one.
   FailedFirst,
   Random  // a uniformly random permutation
 };

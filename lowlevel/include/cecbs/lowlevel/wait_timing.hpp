@@ -73,12 +73,16 @@ class WaitTiming {
 // otherwise. The trajectory repeats a point with a later time where the agent
 // waits. Every wait and motion is checked exactly (constraints only: the
 // caller has checked the path against obstacles). nullopt if no timing exists
-// (or the states exceed max_intervals per vertex, the later ones then unused).
+// (or the states exceed max_intervals per vertex: the earliest ones and the
+// last, open one are used).
 // A caller that only wants a timing arriving by `deadline` passes it: states
 // that cannot reach the last pose by then at full speed are not expanded, and
 // nullopt is returned when the fastest timing arrives later (it is then not
 // computed).
-constexpr std::size_t kTimingIntervals = 16;  // fastest_timing's default max_intervals
+// fastest_timing's default max_intervals: a point of a dense path in a crowd
+// of 160 agents is crossed by tens of trajectories over the plan's time, and a
+// timing found on the coarse path must not be lost on the dense one.
+constexpr std::size_t kTimingIntervals = 256;
 std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const WaitTiming& timing,
                                          std::size_t max_intervals = kTimingIntervals,
                                          double deadline = std::numeric_limits<double>::infinity());
