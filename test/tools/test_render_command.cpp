@@ -53,3 +53,20 @@ TEST_CASE("cecbs render: empty paths and folders are refused, devices are writte
   CHECK(fs::is_character_file("/dev/null"));
   CHECK(fs::is_empty(dir));
 }
+
+TEST_CASE("cecbs render --title '' --no-status: a picture with no title and no status line",
+          "[render][cli]") {
+  const fs::path dir = scratch_dir("bare");
+  const std::string scenario = std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml";
+  const std::string with = (dir / "with.svg").string(), bare = (dir / "bare.svg").string();
+  REQUIRE(cecbs_run("render " + scenario + " -q -o " + with).status == 0);
+  CHECK(cecbs::test::file_text(with).find("<title>swap_gap.yaml") != std::string::npos);
+  REQUIRE(cecbs_run("render " + scenario + " -q --title '' --no-status --instants 0 -o " + bare).status == 0);
+  const std::string text = cecbs::test::file_text(bare);
+  CHECK(text.find("<title>") == std::string::npos);
+  CHECK(text.find("class=\"title\"") == std::string::npos);
+  CHECK(text.find("class=\"status\"") == std::string::npos);
+  auto r = cecbs_run("render " + scenario + " -q --instants 51 -o " + bare);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--instants") != std::string::npos);
+}

@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/tools/svg_render.hpp"
+#include "svg_time_marks.hpp"
 
 using namespace cecbs;
 using namespace cecbs::tools;
@@ -360,4 +362,155 @@ TEST_CASE("svg draws a shaped body as its outline at the plan's poses", "[svg][s
   CHECK(poses.size() == static_cast<std::size_t>(kDrawnPoses));
   CHECK(agents_of(poses) == std::set<std::string>{"a1"});
   CHECK(p.all("g", "conflict").empty());
+}
+
+TEST_CASE("svg draws every body at the evenly spaced instants, fainter the earlier", "[svg][time]") {
+  const Scenario sc = two_lanes();
+  const Solution sol = lanes_plan(sc);
+  RenderOptions opt;
+  opt.instants = 5;
+  const Parsed p(render_svg(sc, &sol, opt));
+  const auto instants = p.all("circle", "instant");
+  REQUIRE(instants.size() == 2 * 5);
+  const PixelFrame f = pixel_frame(sc, opt);
+  const double end = std::max(sol.agents[0].trajectory.end_time(), sol.agents[1].trajectory.end_time());
+  std::set<std::string> times;
+  for (const auto* e : instants) {
+    const double t = e->DoubleAttribute("data-t");
+    times.insert(e->Attribute("data-t"));
+    const int k = sol.find_agent(e->Attribute("data-agent"));
+    REQUIRE(k >= 0);
+    // Parked at the goal once arrived, else on the schedule.
+    CHECK((centre(e) - f.to_px(sol.agents[static_cast<std::size_t>(k)].trajectory.position_at(t))).norm() <
+          0.01);
+  }
+  REQUIRE(times.size() == 5);
+  std::size_t i = 1;
+  double last_opacity = 0.0;
+  for (const auto* e : instants) {
+    if (std::string(e->Attribute("data-agent")) != "a0") continue;
+    CHECK(e->DoubleAttribute("data-t") == Approx(end * static_cast<double>(i) / 6.0).margin(1e-3));
+    CHECK(e->DoubleAttribute("fill-opacity") > last_opacity);
+    last_opacity = e->DoubleAttribute("fill-opacity");
+    ++i;
+  }
+  opt.instants = 0;
+  CHECK(Parsed(render_svg(sc, &sol, opt)).all("circle", "instant").empty());
+  opt.instants = 51;
+  CHECK_THROWS_WITH(render_svg(sc, &sol, opt), "RenderOptions: instants must be in [0, 50] (got 51)");
+}
+
+TEST_CASE("svg turns a polygon body to its heading at every instant", "[svg][time][shapes]") {
+  const Scenario sc = box_lanes();
+  const Solution sol = box_plan(sc);
+  RenderOptions opt;
+  opt.instants = 3;
+  const PixelFrame f = pixel_frame(sc, opt);
+  const Parsed p(render_svg(sc, &sol, opt));
+  const auto boxes = p.all("polygon", "instant");
+  REQUIRE(boxes.size() == 3);
+  const Trajectory& tr = sol.agents[1].trajectory;
+  std::set<long> headings_mrad;
+  for (const auto* e : boxes) {
+    const double t = e->DoubleAttribute("data-t");
+    const std::vector<Vec2> corners = polygon_points(e);
+    const std::vector<Vec2> world = sc.agents[1].body.outline(tr.position_at(t), tr.heading_at(t));
+    REQUIRE(corners.size() == world.size());
+    for (std::size_t k = 0; k < world.size(); ++k) CHECK((corners[k] - f.to_px(world[k])).norm() < 0.01);
+    headings_mrad.insert(std::lround(1000 * tr.heading_at(t)));
+  }
+  CHECK(headings_mrad.size() >= 2);               // it turns between the instants
+  CHECK(p.all("circle", "instant").size() == 3);  // the disk a0 too
+}
+
+TEST_CASE("svg tells 25 agents apart: distinct colours, and dashes past the palette", "[svg]") {
+  Scenario sc;
+  sc.map.bounds = {{0, 0}, {260, 30}};
+  Solution sol;
+  sol.status = Status::Solved;
+  for (int k = 0; k < 25; ++k) {
+    const double x = 5.0 + 10.0 * k;
+    sc.agents.push_back({"r" + std::to_string(k), {x, 5}, {x, 25}, Body::disk(2), 1.0});
+    sol.agents.push_back({sc.agents.back().name, Trajectory::from_polyline({{x, 5}, {x, 25}}, 1.0), {}, {}});
+  }
+  sol.update_costs();
+  const Parsed p(render_svg(sc, &sol, RenderOptions{}));
+  const auto paths = p.all("polyline", "path");
+  REQUIRE(paths.size() == 25);
+  std::set<std::string> strokes;
+  for (const auto* e : paths) strokes.insert(e->Attribute("stroke"));
+  CHECK(strokes.size() == 25);
+  std::set<std::string> starts;
+  for (const auto* e : p.all("circle", "start")) starts.insert(e->Attribute("stroke"));
+  CHECK(starts == strokes);  // start (and goal) in the agent's own colour
+  CHECK(paths[23]->Attribute("stroke-dasharray") == nullptr);
+  REQUIRE(paths[24]->Attribute("stroke-dasharray") != nullptr);
+  CHECK(agent_dash(kPaletteSize) != agent_dash(2 * kPaletteSize));
+}
+
+TEST_CASE("svg without a title or a status line: --title '' draws no title at all", "[svg]") {
+  const Scenario sc = two_lanes();
+  const Solution sol = lanes_plan(sc);
+  RenderOptions opt;
+  const Parsed with(render_svg(sc, &sol, opt));
+  CHECK(with.all("title").size() == 1);
+  CHECK(with.all("text", "title").size() == 1);
+  opt.title = "";
+  opt.show_status = false;
+  const Parsed bare(render_svg(sc, &sol, opt));
+  CHECK(bare.all("title").empty());
+  CHECK(bare.all("text", "title").empty());
+  CHECK(bare.all("text", "status").empty());
+  // The map moves up into the freed band.
+  CHECK(pixel_frame(sc, opt).height < pixel_frame(sc, RenderOptions{}).height);
+  CHECK(bare.all("rect", "bounds").front()->DoubleAttribute("y") < 20.0);
+}
+
+TEST_CASE("svg of an invalid plan marks every violation, obstacle contacts included", "[svg]") {
+  // a0 cuts through obstacle 0 (x in [30,40], y in [25,35]) on its way:
+  //   (10,50) -> (35,30) -> (90,50)
+  const Scenario sc = two_lanes();
+  Solution sol = lanes_plan(sc);
+  sol.agents[0].trajectory = Trajectory::from_polyline({{10, 50}, {35, 30}, {90, 50}}, 1.0);
+  sol.update_costs();
+  const ValidationReport report = validate_plan(sc, sol);
+  REQUIRE_FALSE(report.valid());
+  const Parsed p(render_svg(sc, &sol, RenderOptions{}));
+  const auto rings = p.all("circle", "violation");
+  CHECK(rings.size() == report.violations.size());  // each of these has an agent and a place
+  std::size_t contacts = 0;
+  for (const auto* r : rings) {
+    CHECK(std::string(r->Attribute("data-agent")) == "a0");
+    if (std::string(r->Attribute("data-kind")) == "obstacle_contact") ++contacts;
+    REQUIRE(r->FirstChildElement("title") != nullptr);  // the validator's message on hover
+  }
+  CHECK(contacts >= 1);
+  const auto outlined = p.all("rect", "violation-obstacle");
+  REQUIRE(outlined.size() == 1);
+  CHECK(std::string(outlined[0]->Attribute("data-obstacle")) == "0");
+  std::string legend;
+  for (const auto* t : p.all("text", "legend-text")) legend += std::string(t->GetText()) + ";";
+  CHECK(legend.find("violation (" + std::to_string(rings.size()) + ")") != std::string::npos);
+  const Solution valid = lanes_plan(sc);
+  CHECK(Parsed(render_svg(sc, &valid, RenderOptions{})).all("circle", "violation").empty());
+}
+
+TEST_CASE("svg has a scale bar of a round length in world units", "[svg]") {
+  CHECK(nice_length(37.0) == 20.0);
+  CHECK(nice_length(100.0) == 100.0);
+  CHECK(nice_length(0.3) == Approx(0.2));
+  CHECK(nice_length(5.5) == 5.0);
+  const Scenario sc = two_lanes();  // 100 wide: a quarter is 25, so 20 units
+  RenderOptions opt;
+  opt.scale_px = 500;
+  const Parsed p(render_svg(sc, nullptr, opt));
+  const auto bars = p.all("polyline", "scale-bar");
+  REQUIRE(bars.size() == 1);
+  CHECK(bars[0]->DoubleAttribute("data-length") == 20.0);
+  std::istringstream pts(bars[0]->Attribute("points"));
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0, x2 = 0, y2 = 0;
+  char comma = 0;
+  pts >> x0 >> comma >> y0 >> x1 >> comma >> y1 >> x2 >> comma >> y2;
+  CHECK(x2 - x1 == Approx(20.0 * 5.0).margin(0.01));  // 5 px per unit
+  CHECK(p.text_of("scale-label") == "20 units");
 }

@@ -326,7 +326,7 @@ std::string render_html(const Scenario& scenario, const Solution& solution, cons
   for (const Animated& a : agents) end = std::max(end, solution.agents[a.plan].trajectory.end_time());
   const std::string svg =
       render_svg_element(scenario, &solution, options, nullptr, false, bodies_overlay(solution, agents, f));
-  std::string title = options.title;
+  std::string title = options.title.value_or("");
   if (title.empty()) title = scenario.source.empty() ? "scenario" : scenario.source;
 
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n";

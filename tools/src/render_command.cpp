@@ -30,6 +30,9 @@ struct RenderCommandOptions {
   std::string html;
   std::string at_goal;  // "" = from the solution's settings, else park | vanish
   RenderOptions render;
+  std::string title;  // --title, when given ("" = no title)
+  const CLI::Option* title_option = nullptr;
+  bool no_status = false;
   bool quiet = false;
 };
 
@@ -42,6 +45,8 @@ int run_render(RenderCommandOptions& opt) {
     std::cerr << "error: render: --html needs a SOLUTION to animate\n";
     return 2;
   }
+  if (opt.title_option->count() > 0) opt.render.title = opt.title;
+  opt.render.show_status = !opt.no_status;
   try {
     std::vector<NamedPath> outputs;
     if (!opt.svg.empty()) outputs.push_back({"-o", opt.svg});
@@ -94,7 +99,12 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--scale", opt->render.scale_px, "Pixels along the map's longer side")
       ->capture_default_str()
       ->check(CLI::Range(16.0, 20000.0));
-  sub->add_option("--title", opt->render.title, "Title (default: the scenario's file name)");
+  opt->title_option =
+      sub->add_option("--title", opt->title, "Title (default: the scenario's file name; '' for none)");
+  sub->add_flag("--no-status", opt->no_status, "Leave out the status line (status, costs, validity)");
+  sub->add_option("--instants", opt->render.instants, "Draw the bodies at this many instants in the SVG")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 50));
   sub->add_option("--at-goal", opt->at_goal,
                   "park | vanish (default: the solution's at_goal setting, else park)")
       ->check(CLI::IsMember({"park", "vanish"}));

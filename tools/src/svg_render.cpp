@@ -9,21 +9,28 @@
 
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/atomic_write.hpp"
+#include "svg_time_marks.hpp"
 
 namespace cecbs::tools {
 
 namespace {
 
-// Picture layout [px]: a title band above the map, a legend band below it, and
+// Picture layout [px]: a title band above the map (a line for the title and
+// one for the status, each optional), a legend band of two rows below it, and
 // side margins; the picture is at least kMinWidth wide so the legend fits.
 constexpr double kMargin = 20.0;
-constexpr double kTitleBand = 54.0;
-constexpr double kLegendBand = 34.0;
+constexpr double kTitleLine = 22.0;
+constexpr double kLegendRow = 24.0;
 constexpr double kMinWidth = 600.0;
 
-constexpr const char* kStartColour = "#1f77b4";  // blue
-constexpr const char* kGoalColour = "#2ca02c";   // green
-constexpr const char* kRedColour = "#d62728";    // trees and conflicts
+bool has_title(const RenderOptions& opt) {
+  return !opt.title || !opt.title->empty();
+}
+
+double title_band(const RenderOptions& opt) {
+  const int lines = (has_title(opt) ? 1 : 0) + (opt.show_status ? 1 : 0);
+  return lines == 0 ? 10.0 : 10.0 + kTitleLine * lines;
+}
 
 std::string px(double v) {
   return format_fixed(v, 2);
@@ -116,7 +123,9 @@ bool draw_paths(std::string& out, const Scenario& sc, const Solution& sol, const
   bool any_raw = false;
   for (std::size_t k = 0; k < sol.agents.size(); ++k) {
     const AgentPlan& plan = sol.agents[k];
-    const std::string colour = agent_colour(colour_slot(sc, sol, k));
+    const std::size_t slot = colour_slot(sc, sol, k);
+    const std::string colour = agent_colour(slot);
+    const std::string dash = agent_dash(slot);
     const std::string who = " data-agent=\"" + xml_escape(plan.name) + "\"";
     if (show_raw && plan.raw_path.size() >= 2) {
       std::vector<Vec2> pts;
@@ -129,8 +138,9 @@ bool draw_paths(std::string& out, const Scenario& sc, const Solution& sol, const
     std::vector<Vec2> pts;
     for (const TimedPoint& q : plan.trajectory.points()) pts.push_back(f.to_px(q.p));
     if (pts.size() == 1) pts.push_back(pts.front());
-    out +=
-        polyline("path", pts, "stroke=\"" + colour + "\" stroke-width=\"2\" stroke-linejoin=\"round\"" + who);
+    out += polyline("path", pts,
+                    "stroke=\"" + colour + "\" stroke-width=\"2\" stroke-linejoin=\"round\"" +
+                        (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") + who);
     const int idx = sc.find_agent(plan.name);
     if (idx >= 0 && sc.agents[static_cast<std::size_t>(idx)].has_heading())
       out += svg_poses(sc.agents[static_cast<std::size_t>(idx)].body, plan.trajectory, f, colour, who);
@@ -152,19 +162,22 @@ std::string agent_label(const char* cls, const PixelFrame& f, const Vec2& c_px, 
 }
 
 void draw_agents(std::string& out, const Scenario& sc, const Solution* sol, const PixelFrame& f) {
-  auto body_style = [](const char* colour) {
-    return std::string("fill=\"") + colour + "\" fill-opacity=\"0.3\" stroke=\"" + colour +
-           "\" stroke-width=\"1.5\"";
+  // The start filled, the goal a dashed outline, both in the agent's colour.
+  auto start_style = [](const std::string& colour) {
+    return "fill=\"" + colour + "\" fill-opacity=\"0.3\" stroke=\"" + colour + "\" stroke-width=\"1.5\"";
+  };
+  auto goal_style = [](const std::string& colour) {
+    return "fill=\"" + colour + "\" fill-opacity=\"0.06\" stroke=\"" + colour +
+           "\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"";
   };
   for (std::size_t k = 0; k < sc.agents.size(); ++k) {
     const Agent& ag = sc.agents[k];
     const AgentPlan* plan = plan_of(sol, ag);
     const double r_px = ag.radius() * f.scale;
     const std::string who = "data-agent=\"" + xml_escape(ag.name) + "\" ";
-    out += svg_body("start", ag.body, ag.start, drawn_heading(ag, plan, false), f,
-                    who + body_style(kStartColour));
-    out +=
-        svg_body("goal", ag.body, ag.goal, drawn_heading(ag, plan, true), f, who + body_style(kGoalColour));
+    const std::string colour = agent_colour(k);
+    out += svg_body("start", ag.body, ag.start, drawn_heading(ag, plan, false), f, who + start_style(colour));
+    out += svg_body("goal", ag.body, ag.goal, drawn_heading(ag, plan, true), f, who + goal_style(colour));
     out += agent_label("label", f, f.to_px(ag.start), r_px, ag.name,
                        "fill=\"" + agent_colour(k) + "\" font-size=\"12\" font-weight=\"bold\" ");
     out += agent_label("goal-label", f, f.to_px(ag.goal), r_px, ag.name,
@@ -197,8 +210,8 @@ void draw_conflict(std::string& out, const Scenario& sc, const Solution& sol, co
 }
 
 std::string title_line(const Scenario& sc, const RenderOptions& opt) {
-  std::string name = opt.title;
-  if (name.empty())
+  std::string name = opt.title.value_or("");
+  if (!opt.title)
     name = sc.source.empty() ? "scenario" : std::filesystem::path(sc.source).filename().string();
   auto count = [](std::size_t n, const char* what) {
     return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
@@ -222,18 +235,21 @@ struct LegendItems {
   bool raw = false;
   bool tree = false;
   bool conflict = false;
+  int violations = 0;
+  std::vector<double> instants;
 };
 
+// Row one: the marks; row two: the instants' times and, on the right, the scale bar.
 void draw_legend(std::string& out, const PixelFrame& f, const LegendItems& items) {
   double x = kMargin;
-  const double y = f.height - kLegendBand / 2.0;
+  const double y = f.height - 1.5 * kLegendRow;
   auto label = [&](std::string_view s) {
     out += text("legend-text", {x + 18.0, y + 4.0}, s, "fill=\"#222222\" font-size=\"12\"");
     x += 18.0 + 7.0 * static_cast<double>(s.size()) + 16.0;
   };
-  auto disk = [&](const char* colour, std::string_view s) {
+  auto disk = [&](const char* fill, const char* stroke, const char* extra, std::string_view s) {
     out += svg_circle("legend-mark", {x + 7.0, y}, 6.0,
-                      std::string("fill=\"") + colour + "\" fill-opacity=\"0.3\" stroke=\"" + colour + "\"");
+                      std::string("fill=\"") + fill + "\" stroke=\"" + stroke + "\" " + extra);
     label(s);
   };
   auto line = [&](const char* colour, const char* extra, std::string_view s) {
@@ -242,21 +258,24 @@ void draw_legend(std::string& out, const PixelFrame& f, const LegendItems& items
     label(s);
   };
   out += "<g class=\"legend\">\n";
-  disk(kStartColour, "start");
-  disk(kGoalColour, "goal");
+  disk("#444444", "#444444", "fill-opacity=\"0.3\"", "start");
+  disk("#444444", "#444444", "fill-opacity=\"0.06\" stroke-dasharray=\"3 2\"", "goal");
   if (items.path) line("#444444", "", "path (colour per agent)");
   if (items.raw) line("#444444", "stroke-dasharray=\"5 3\"", "raw RRT* path");
   if (items.tree) line(kRedColour, "stroke-opacity=\"0.6\"", "RRT* tree");
-  if (items.conflict) disk(kRedColour, "first conflict");
+  if (items.conflict) disk(kRedColour, kRedColour, "fill-opacity=\"0.45\"", "first conflict");
+  if (items.violations > 0)
+    disk("none", kRedColour, "stroke-width=\"2\" stroke-dasharray=\"4 2\"",
+         "violation (" + std::to_string(items.violations) + ")");
+  if (!items.instants.empty()) {
+    std::string times = "bodies at t =";
+    for (std::size_t k = 0; k < items.instants.size(); ++k)
+      times += (k == 0 ? " " : ", ") + format_fixed(items.instants[k], 2);
+    out += text("legend-text", {kMargin, y + kLegendRow + 4.0}, times + " (fainter = earlier)",
+                "fill=\"#222222\" font-size=\"12\"");
+  }
+  out += svg_scale_bar(f, {f.width - kMargin, y + kLegendRow + 4.0});
   out += "</g>\n";
-}
-
-double hue_to_channel(double p, double q, double t) {
-  t -= std::floor(t);
-  if (t < 1.0 / 6.0) return p + (q - p) * 6.0 * t;
-  if (t < 0.5) return q;
-  if (t < 2.0 / 3.0) return p + (q - p) * (2.0 / 3.0 - t) * 6.0;
-  return p;
 }
 
 }  // namespace
@@ -265,6 +284,9 @@ void RenderOptions::validate() const {
   if (!std::isfinite(scale_px) || scale_px < 16.0 || scale_px > 20000.0)
     throw std::invalid_argument("RenderOptions: scale_px must be in [16, 20000] pixels (got " +
                                 format_fixed(scale_px, 3) + ")");
+  if (instants < 0 || instants > 50)
+    throw std::invalid_argument("RenderOptions: instants must be in [0, 50] (got " +
+                                std::to_string(instants) + ")");
 }
 
 std::string format_fixed(double value, int decimals) {
@@ -303,24 +325,6 @@ std::string xml_escape(std::string_view in) {
   return out;
 }
 
-std::string agent_colour(std::size_t k) {
-  static const char* const palette[] = {"#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22",
-                                        "#393b79", "#843c39", "#637939", "#ce6dbd", "#8c6d31", "#5254a3"};
-  constexpr std::size_t n = sizeof palette / sizeof palette[0];
-  if (k < n) return palette[k];
-  // Golden-angle hues (137.5 degrees apart) never repeat and stay well spread;
-  // HSL to RGB as in CSS Color 3, section 4.2.4.
-  const double h = std::fmod(30.0 + 137.508 * static_cast<double>(k - n), 360.0) / 360.0;
-  const double l = (k % 2 == 0) ? 0.38 : 0.50, s = 0.65;
-  const double q = l < 0.5 ? l * (1.0 + s) : l + s - l * s, p = 2.0 * l - q;
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x",
-                static_cast<int>(std::lround(255 * hue_to_channel(p, q, h + 1.0 / 3))),
-                static_cast<int>(std::lround(255 * hue_to_channel(p, q, h))),
-                static_cast<int>(std::lround(255 * hue_to_channel(p, q, h - 1.0 / 3))));
-  return buf;
-}
-
 AtGoal resolve_at_goal(const Solution& solution, const RenderOptions& options) {
   if (options.at_goal) return *options.at_goal;
   return solution_at_goal(solution, "solution");
@@ -338,8 +342,8 @@ PixelFrame pixel_frame(const Scenario& scenario, const RenderOptions& options) {
   f.scale = options.scale_px / span;
   const double map_w = b.width() * f.scale, map_h = b.height() * f.scale;
   f.width = std::max(map_w + 2.0 * kMargin, kMinWidth);
-  f.height = kTitleBand + map_h + kLegendBand;
-  f.origin = Vec2((f.width - map_w) / 2.0, kTitleBand);
+  f.height = title_band(options) + map_h + 2.0 * kLegendRow + 6.0;
+  f.origin = Vec2((f.width - map_w) / 2.0, title_band(options));
   return f;
 }
 
@@ -360,18 +364,27 @@ std::string render_svg_element(const Scenario& scenario, const Solution* solutio
   out += " width=\"" + px(f.width) + "\" height=\"" + px(f.height) + "\" viewBox=\"0 0 " + px(f.width) + " " +
          px(f.height) + "\" font-family=\"sans-serif\">\n";
   const std::string title = title_line(scenario, options);
-  out += "<title>" + xml_escape(title) + "</title>\n";
+  if (has_title(options)) out += "<title>" + xml_escape(title) + "</title>\n";
   out += "<rect class=\"background\" x=\"0\" y=\"0\" width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  out += text("title", {kMargin, 22.0}, title, "fill=\"#111111\" font-size=\"15\" font-weight=\"bold\"");
-  out += text("status", {kMargin, 42.0}, status_line(solution, report), "fill=\"#333333\" font-size=\"13\"");
+  double line_y = 22.0;
+  if (has_title(options)) {
+    out += text("title", {kMargin, line_y}, title, "fill=\"#111111\" font-size=\"15\" font-weight=\"bold\"");
+    line_y += kTitleLine - 2.0;
+  }
+  if (options.show_status)
+    out +=
+        text("status", {kMargin, line_y}, status_line(solution, report), "fill=\"#333333\" font-size=\"13\"");
   draw_map(out, scenario, f);
   LegendItems legend;
   if (options.show_tree && tree_edges) legend.tree = draw_trees(out, scenario, f, *tree_edges);
   if (solution) {
     legend.path = !solution->agents.empty();
     legend.raw = draw_paths(out, scenario, *solution, f, options.show_raw);
+    legend.instants = drawn_instants(*solution, options.instants);
+    out += svg_instants(scenario, *solution, f, legend.instants, resolve_at_goal(*solution, options));
   }
   draw_agents(out, scenario, solution, f);
+  if (report) legend.violations = svg_violations(out, scenario, *report, f);
   if (report && report->first_conflict) {
     draw_conflict(out, scenario, *solution, f, *report->first_conflict);
     legend.conflict = true;

@@ -4,13 +4,18 @@
 // The picture shows, in this order from bottom to top: the bounds, the obstacles
 // (one <rect class="obstacle"> each), the sampled RRT* trees (red, optional), the
 // raw RRT* paths (dashed, optional), each agent's smoothed path (its schedule as a
-// polyline, one colour per agent), its start (blue) and goal (green) drawn as its
-// body, its name as a label, and -- when the plan has agents that overlap -- the
-// first conflict found by the independent validator (validate_plan): the two
-// bodies at t_enter in red with a label. A title gives the status, the sum of
-// costs and the makespan, a legend explains the marks. A body that is not a disk
-// is drawn as its outline, at the plan's first and last headings for its start
-// and goal, and outlined at kDrawnPoses instants along its path.
+// polyline, one colour per agent), its body at RenderOptions::instants evenly
+// spaced instants (class "instant", fainter the earlier, so the still picture
+// carries time), its start (filled) and goal (dashed outline) drawn as its body in
+// its colour, its name as a label, and -- when the plan is invalid -- every
+// violation the independent validator (validate_plan) reports with a position,
+// ringed in red (class "violation", obstacle contacts also outline the obstacle),
+// with the first agent-agent conflict drawn as the two red bodies at t_enter. A
+// title and a status line (status, sum of costs, makespan, validity) sit above
+// the map, each optional; a legend and a scale bar below it. A body that is not
+// a disk is drawn as its outline, turned to its heading at every instant, at the
+// plan's first and last headings for its start and goal, and outlined at
+// kDrawnPoses instants along its path.
 //
 // Coordinates: world units are mapped to pixels with one scale on both axes and
 // the y axis flipped (world y up, SVG y down). All text (agent names, file names)
@@ -38,7 +43,14 @@ struct RenderOptions {
   // How agents behave after arrival (validation and animation). Unset: the
   // solution's `at_goal` setting ("park" | "vanish"), else park.
   std::optional<AtGoal> at_goal;
-  std::string title;  // first title line; "" = the scenario's file name (or "scenario")
+  // The title line. Unset: the scenario's file name (or "scenario"); "": no title
+  // at all (no title line and no <title> element), for figures captioned elsewhere.
+  std::optional<std::string> title;
+  bool show_status = true;  // the status line under the title (status, costs, validity)
+  // Bodies are drawn at this many instants t_k = k T / (n + 1), k = 1..n, where T
+  // is the latest schedule time; 0 draws none. In [0, 50]; default 4, enough to
+  // read the order of passing without hiding the paths.
+  int instants = 4;
 
   // Throws std::invalid_argument naming the bad value.
   void validate() const;
@@ -81,9 +93,15 @@ struct PixelFrame {
 // Throws as render_svg does for bad options or empty bounds.
 PixelFrame pixel_frame(const Scenario& scenario, const RenderOptions& options);
 
-// The colour of scenario agent k as "#rrggbb": a fixed palette that avoids the
-// blue, green and red of the start, goal and conflict marks, then golden-angle hues.
+// The colour of scenario agent k as "#rrggbb": a fixed palette of kPaletteSize
+// colours that avoids the red of conflict marks, then golden-angle hues.
+inline constexpr std::size_t kPaletteSize = 24;
 std::string agent_colour(std::size_t k);
+
+// The stroke-dasharray of agent k's path: "" (solid) for the first kPaletteSize
+// agents, then one of three dash patterns, so agents past the palette differ in
+// pattern as well as in hue.
+std::string agent_dash(std::size_t k);
 
 // Text with & < > " ' replaced by entities and control characters other than tab,
 // newline and carriage return (not allowed in XML 1.0) replaced by '?'.
