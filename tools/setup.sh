@@ -14,8 +14,9 @@ build_dir=${BUILD_DIR:-build}
 build_type=${BUILD_TYPE:-Release}
 jobs=${JOBS:-$(nproc)}
 
-packages=(build-essential cmake git libfcl-dev libccd-dev libeigen3-dev libyaml-cpp-dev catch2
-          libnanoflann-dev libcli11-dev libtinyxml2-dev)
+# libcairo2-dev draws the frames of `--video`, ffmpeg encodes them (and its ffprobe checks them in the tests).
+packages=(build-essential cmake git pkg-config libfcl-dev libccd-dev libeigen3-dev libyaml-cpp-dev catch2
+          libnanoflann-dev libcli11-dev libtinyxml2-dev libcairo2-dev ffmpeg)
 
 install_deps() {
   local missing=()

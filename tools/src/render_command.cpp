@@ -1,7 +1,7 @@
-// `cecbs render SCENARIO [SOLUTION] -o FILE.svg [--html FILE.html]`: pictures of
-// a scenario and, when a solution is given, of its plan (svg_render.hpp,
-// html_render.hpp). Exit status: 0 written, 2 unreadable input, bad options or
-// an output that cannot be written.
+// `cecbs render SCENARIO [SOLUTION] -o FILE.svg [--html FILE.html] [--video FILE]`:
+// pictures of a scenario and, when a solution is given, of its plan
+// (svg_render.hpp, html_render.hpp, video_render.hpp). Exit status: 0 written, 2 unreadable input, bad
+// options or an output that cannot be written.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -17,8 +17,10 @@
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/html_render.hpp"
 #include "cecbs/tools/svg_render.hpp"
+#include "cecbs/tools/video_render.hpp"
 #include "option_checks.hpp"
 #include "output_check.hpp"
+#include "video_options.hpp"
 
 namespace cecbs::tools {
 
@@ -33,16 +35,18 @@ struct RenderCommandOptions {
   std::string title;  // --title, when given ("" = no title)
   const CLI::Option* title_option = nullptr;
   bool no_status = false;
+  VideoRequest video;
   bool quiet = false;
 };
 
 int run_render(RenderCommandOptions& opt) {
-  if (opt.svg.empty() && opt.html.empty()) {
-    std::cerr << "error: render: nothing to write: give -o FILE.svg and/or --html FILE.html\n";
+  if (opt.svg.empty() && opt.html.empty() && opt.video.path.empty()) {
+    std::cerr << "error: render: nothing to write: give -o FILE.svg, --html FILE.html and/or --video FILE\n";
     return 2;
   }
-  if (!opt.html.empty() && opt.solution.empty()) {
-    std::cerr << "error: render: --html needs a SOLUTION to animate\n";
+  if ((!opt.html.empty() || !opt.video.path.empty()) && opt.solution.empty()) {
+    std::cerr << "error: render: " << (opt.html.empty() ? "--video" : "--html")
+              << " needs a SOLUTION to animate\n";
     return 2;
   }
   if (opt.title_option->count() > 0) opt.render.title = opt.title;
@@ -51,6 +55,10 @@ int run_render(RenderCommandOptions& opt) {
     std::vector<NamedPath> outputs;
     if (!opt.svg.empty()) outputs.push_back({"-o", opt.svg});
     if (!opt.html.empty()) outputs.push_back({"--html", opt.html});
+    if (!opt.video.path.empty()) {
+      check_video_output(opt.video.path);
+      outputs.push_back({"--video", opt.video.path});
+    }
     std::vector<NamedPath> inputs{{"the scenario", opt.scenario}};
     if (!opt.solution.empty()) inputs.push_back({"the solution", opt.solution});
     check_outputs(outputs, inputs);
@@ -74,6 +82,8 @@ int run_render(RenderCommandOptions& opt) {
   try {
     if (!opt.svg.empty()) write_svg(opt.svg, scenario, plan, opt.render);
     if (!opt.html.empty()) write_html(opt.html, scenario, *solution, opt.render);
+    if (!opt.video.path.empty())
+      write_video(opt.video.path, scenario, *solution, opt.render, opt.video.resolved(opt.quiet));
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
@@ -81,6 +91,7 @@ int run_render(RenderCommandOptions& opt) {
   if (!opt.quiet) {
     if (!opt.svg.empty()) std::cout << "wrote " << opt.svg << '\n';
     if (!opt.html.empty()) std::cout << "wrote " << opt.html << '\n';
+    if (!opt.video.path.empty()) std::cout << "wrote " << opt.video.path << '\n';
   }
   return 0;
 }
@@ -88,8 +99,8 @@ int run_render(RenderCommandOptions& opt) {
 
 Command add_render_command(CLI::App& app) {
   auto opt = std::make_shared<RenderCommandOptions>();
-  CLI::App* sub =
-      app.add_subcommand("render", "Draw a scenario and its plan as SVG, or animate the plan as HTML");
+  CLI::App* sub = app.add_subcommand(
+      "render", "Draw a scenario and its plan as SVG, or animate the plan as HTML or video");
   sub->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
   sub->add_option("solution", opt->solution, "Solution YAML file (optional for the SVG)");
   sub->add_option("-o,--output", opt->svg, "SVG file to write")->check(output_path_check());
@@ -105,6 +116,7 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--instants", opt->render.instants, "Draw the bodies at this many instants in the SVG")
       ->capture_default_str()
       ->check(CLI::Range(0, 50));
+  add_video_options(*sub, opt->video);
   sub->add_option("--at-goal", opt->at_goal,
                   "park | vanish (default: the solution's at_goal setting, else park)")
       ->check(CLI::IsMember({"park", "vanish"}));

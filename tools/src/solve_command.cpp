@@ -16,8 +16,10 @@
 #include "cecbs/tools/interrupt.hpp"
 #include "cecbs/tools/svg_render.hpp"
 #include "cecbs/tools/user_error.hpp"
+#include "cecbs/tools/video_render.hpp"
 #include "option_checks.hpp"
 #include "output_check.hpp"
+#include "video_options.hpp"
 
 namespace cecbs::tools {
 
@@ -27,6 +29,7 @@ struct SolveOptions {
   std::string output;
   std::string svg;
   std::string html;
+  VideoRequest video;
   bool raw = false;
   bool quiet = false;
   SettingOverrides overrides;
@@ -52,6 +55,8 @@ void write_pictures(const SolveOptions& opt, const Scenario& sc, const CheckedSo
   if (!opt.svg.empty()) write_svg(opt.svg, sc, &run.result.solution, ropt, &run.result.trees);
   if (!opt.html.empty() && run.result.solution.status != Status::InvalidInput)
     write_html(opt.html, sc, run.result.solution, ropt);
+  if (!opt.video.path.empty() && run.result.solution.status != Status::InvalidInput)
+    write_video(opt.video.path, sc, run.result.solution, ropt, opt.video.resolved(opt.quiet));
 }
 
 void print_summary(const Solution& sol, const HighLevelStats& st) {
@@ -73,12 +78,14 @@ std::vector<NamedPath> outputs(const SolveOptions& opt) {
   if (!opt.output.empty()) out.push_back({"-o", opt.output});
   if (!opt.svg.empty()) out.push_back({"--svg", opt.svg});
   if (!opt.html.empty()) out.push_back({"--html", opt.html});
+  if (!opt.video.path.empty()) out.push_back({"--video", opt.video.path});
   return out;
 }
 
 int run_solve(SolveOptions& opt) {
   const auto t0 = TerminationCondition::Clock::now();
   try {
+    if (!opt.video.path.empty()) check_video_output(opt.video.path);
     check_outputs(outputs(opt), {{"the scenario", opt.scenario}});
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: solve: " << e.what() << '\n';  // nothing written: the output may be the input
@@ -126,6 +133,7 @@ Command add_solve_command(CLI::App& app) {
   sub->add_option("--svg", opt->svg, "Write a picture of the plan (SVG)")->check(output_path_check());
   sub->add_option("--html", opt->html, "Write an animation of the plan (self-contained HTML)")
       ->check(output_path_check());
+  add_video_options(*sub, opt->video);
   sub->add_flag("--raw", opt->raw, "Draw the raw RRT* paths in the SVG");
   sub->add_flag("--tree", opt->overrides.keep_tree, "Keep and draw the final RRT* trees in the SVG");
   sub->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
