@@ -308,3 +308,74 @@ TEST_CASE("html turns a shaped body with its heading", "[html][shapes]") {
   CHECK(pts_numbers(html, 0).size() % 3 == 0);
   CHECK(html.find("headingAt") != std::string::npos);
 }
+
+namespace {
+
+// Runs the page's player under node with a small stand-in for the DOM: the
+// page opened at `hash`, then keys pressed and the fragment changed; prints
+// the time readout (or the play button's text) after each step.
+constexpr const char* kPlayerHarness = R"JS(
+const fs = require('fs');
+const page = fs.readFileSync(process.argv[2], 'utf8');
+const data = page.match(/<script type="application\/json" id="plan-data">([\s\S]*?)<\/script>/)[1];
+const script = page.match(/<script>\/\/<!\[CDATA\[([\s\S]*?)\/\/\]\]><\/script>/)[1];
+const els = {};
+function element(id) {
+  return { id: id, textContent: id === 'plan-data' ? data : '', value: '1',
+           setAttribute: function () {}, addEventListener: function () {} };
+}
+const listeners = {};
+const doc = { getElementById: function (id) { return els[id] || (els[id] = element(id)); },
+              addEventListener: function (k, f) { listeners[k] = f; } };
+const win = { location: { hash: process.argv[3] }, requestAnimationFrame: function () {},
+              addEventListener: function (k, f) { listeners['window-' + k] = f; } };
+new Function('document', 'window', script)(doc, win);
+const out = [els.time.textContent];
+function key(k, shift) {
+  listeners.keydown({ key: k, shiftKey: shift, target: {}, preventDefault: function () {} });
+}
+key('ArrowRight', false); out.push(els.time.textContent);
+key('ArrowLeft', true); out.push(els.time.textContent);
+key(' ', false); out.push(els.play.textContent);
+key(' ', false); out.push(els.play.textContent);
+key('End', false); out.push(els.time.textContent);
+win.location.hash = '#t=1.25'; listeners['window-hashchange'](); out.push(els.time.textContent);
+console.log(out.join('\n'));
+)JS";
+
+}  // namespace
+
+TEST_CASE("html: #t= opens the page at that time, space plays, arrows step", "[html]") {
+  if (std::system("node --version > /dev/null 2>&1") != 0) {
+    WARN("node is not on PATH: the player's keys and #t= are not run");
+    return;
+  }
+  const Scenario sc = two_lanes();
+  const Solution sol = lanes_plan(sc);
+  const double end = std::max(sol.agents[0].trajectory.end_time(), sol.agents[1].trajectory.end_time());
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "cecbs_test_html_player";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_html((dir / "page.html").string(), sc, sol, RenderOptions{});
+  {
+    std::ofstream js(dir / "harness.js");
+    js << kPlayerHarness;
+  }
+  const std::string cmd = "node '" + (dir / "harness.js").string() + "' '" + (dir / "page.html").string() +
+                          "' '#t=3.5' > '" + (dir / "out.txt").string() + "'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::ifstream in(dir / "out.txt");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 7);
+  auto at = [&](double t) { return "t = " + format_fixed(t, 2) + " / " + format_fixed(end, 2); };
+  CHECK(lines[0].rfind(at(3.5), 0) == 0);              // opened at #t=3.5, paused
+  CHECK(lines[1].rfind(at(3.5 + end / 100), 0) == 0);  // right: a hundredth on
+  CHECK(lines[2].rfind(at(0.0), 0) == 0);              // shift+left: a tenth back, not below 0
+  CHECK(lines[3] == "Pause");                          // space plays
+  CHECK(lines[4] == "Play");                           // and pauses
+  CHECK(lines[5].rfind(at(end), 0) == 0);              // End
+  CHECK(lines[6].rfind(at(1.25), 0) == 0);             // a new fragment seeks
+  fs::remove_all(dir);
+}

@@ -138,13 +138,44 @@ constexpr const char* kPlayerScript = R"JS(
     if (on) window.requestAnimationFrame(frame);
   }
 
-  play.addEventListener('click', function () { setPlaying(!playing); });
-  slider.addEventListener('input', function () { t = Number(slider.value); last = null; draw(); });
-  var m = /t=([0-9.eE+-]+)/.exec(window.location.hash);
-  if (m) {
-    t = Math.min(Math.max(parseFloat(m[1]) || 0, 0), data.end);
+  function seek(to) {
+    t = Math.min(Math.max(to, 0), data.end);
+    last = null;
     draw();
-  } else {
+  }
+
+  play.addEventListener('click', function () { setPlaying(!playing); });
+  slider.addEventListener('input', function () { seek(Number(slider.value)); });
+  // Space plays or pauses; the arrows pause and step a hundredth of the plan
+  // (a tenth with Shift); Home and End go to its start and end. A focused
+  // button handles its own space, and the speed list its own arrows.
+  document.addEventListener('keydown', function (e) {
+    if (e.ctrlKey || e.metaKey || e.altKey || e.target === speed) return;
+    var step = data.end / (e.shiftKey ? 10 : 100);
+    if (e.key === ' ' || e.key === 'Spacebar') {
+      if (e.target === play) return;
+      setPlaying(!playing);
+    } else if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') {
+      setPlaying(false);
+      seek(t + (e.key === 'ArrowLeft' ? -step : step));
+    } else if (e.key === 'Home' || e.key === 'End') {
+      setPlaying(false);
+      seek(e.key === 'Home' ? 0 : data.end);
+    } else {
+      return;
+    }
+    e.preventDefault();
+  });
+  // "#t=3.5" in the address shows that time, paused; read again when it changes.
+  function fromHash() {
+    var m = /(?:^#|&)t=([0-9.eE+-]+)/.exec(window.location.hash);
+    if (!m) return false;
+    setPlaying(false);
+    seek(parseFloat(m[1]) || 0);
+    return true;
+  }
+  window.addEventListener('hashchange', fromHash);
+  if (!fromHash()) {
     draw();
     setPlaying(true);
   }
@@ -152,11 +183,14 @@ constexpr const char* kPlayerScript = R"JS(
 )JS";
 
 constexpr const char* kStyle = R"CSS(
-body { font-family: sans-serif; margin: 16px; color: #222222; background: #f2f2ef; }
-.controls { display: flex; align-items: center; gap: 10px; margin-bottom: 8px; }
-#slider { flex: 1; }
+body { font-family: sans-serif; margin: 8px 16px; color: #222222; background: #f2f2ef; }
+.controls { display: flex; flex-wrap: wrap; align-items: center; gap: 10px; margin-bottom: 8px; }
+#slider { flex: 1; min-width: 8em; }
 #time { font-variant-numeric: tabular-nums; min-width: 17em; }
-svg { display: block; border: 1px solid #c8c8c8; }
+.keys { color: #666666; font-size: 12px; }
+/* The picture fills the window below the controls; its viewBox keeps the
+   proportions (the whole map stays visible, centred). */
+svg { display: block; width: 100%; height: calc(100vh - 64px); min-height: 240px; }
 .body.overlap circle, .body.overlap polygon { stroke: #d62728; stroke-width: 3; }
 )CSS";
 
@@ -331,12 +365,15 @@ std::string render_html(const Scenario& scenario, const Solution& solution, cons
 
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n";
   out += "<title>cecbs: " + xml_escape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
-  out += "<div class=\"controls\" style=\"width: " + format_fixed(f.width, 0) + "px\">\n";
+  out += "<div class=\"controls\">\n";
   out += "<button id=\"play\" type=\"button\">Play</button>\n";
   out += "<input id=\"slider\" type=\"range\" min=\"0\" max=\"" + json_number(end) +
          "\" step=\"any\" value=\"0\" aria-label=\"time\"/>\n";
   out += "<label for=\"speed\">speed</label>\n<select id=\"speed\">" + speed_options(end) + "</select>\n";
-  out += "<span id=\"time\">t = 0.00 / " + format_fixed(end, 2) + "</span>\n</div>\n";
+  out += "<span id=\"time\">t = 0.00 / " + format_fixed(end, 2) + "</span>\n";
+  out +=
+      "<span class=\"keys\">space: play/pause \xc2\xb7 \xe2\x86\x90 \xe2\x86\x92: step (shift: \xc3\x97"
+      "10)</span>\n</div>\n";
   out += svg;
   out += "<script type=\"application/json\" id=\"plan-data\">" +
          plan_json(solution, agents, f, resolve_at_goal(solution, options), end) + "</script>\n";

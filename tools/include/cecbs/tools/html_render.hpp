@@ -15,7 +15,10 @@
 // shown time are outlined in red. A body that is not a disk is drawn as its
 // polygon and turned with its heading, interpolated as Trajectory::heading_at
 // does; its overlaps are tested with separating axes. A URL fragment "#t=12.5" opens the page paused
-// at that time; otherwise it starts playing from t = 0.
+// at that time (and changing it later seeks there); otherwise it starts playing from t = 0.
+// Keys: space plays or pauses; left and right arrows pause and step a hundredth of
+// the plan (a tenth with Shift); Home and End go to its start and end. The
+// picture fills the window below the controls, keeping its proportions.
 //
 // The page is written as XHTML-compatible markup (every element closed, the
 // script in a CDATA section, the JSON free of '<' and '&'), so XML parsers such as
