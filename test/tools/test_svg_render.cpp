@@ -245,7 +245,7 @@ TEST_CASE("svg draws raw paths and trees only when asked and given", "[svg]") {
   CHECK(Parsed(render_svg(sc, &sol, opt, nullptr)).all("path", "tree").empty());
 }
 
-TEST_CASE("svg agent colours are distinct and avoid the start, goal and conflict colours", "[svg]") {
+TEST_CASE("svg agent colours are distinct and avoid the conflict red and plain blue and green", "[svg]") {
   std::set<std::string> seen;
   for (std::size_t k = 0; k < 60; ++k) {
     const std::string c = agent_colour(k);

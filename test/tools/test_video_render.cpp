@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -209,4 +210,26 @@ TEST_CASE("cecbs solve --video writes the plan's video beside the solution", "[v
   const Probe p = probe(mp4);
   CHECK(p.frames == 10);
   CHECK(p.duration == Approx(2.0).margin(0.11));
+}
+
+TEST_CASE("video: an ffmpeg that fails is reported with its exit status, and nothing is written",
+          "[video][errors]") {
+  if (!video_supported()) return;
+  const fs::path dir = cecbs::test::scratch_dir("test_video_render", "failing_ffmpeg");
+  {
+    std::ofstream fake(dir / "ffmpeg");
+    fake << "#!/bin/sh\nexit 3\n";
+  }
+  fs::permissions(dir / "ffmpeg", fs::perms::owner_all);
+  const std::string out = (dir / "v.mp4").string();
+  RenderOptions render;
+  render.scale_px = 64;
+  VideoOptions opt;
+  opt.duration = 1;
+  {
+    const PathOverride path(dir.string());
+    CHECK_THROWS_WITH(write_video(out, scene(), plan(), render, opt),
+                      "video: ffmpeg failed with exit status 3 writing '" + out + "'");
+  }
+  CHECK_FALSE(fs::exists(out));
 }

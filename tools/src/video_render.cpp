@@ -156,7 +156,10 @@ void write_video(const std::string& path, const Scenario& scenario, const Soluti
   const std::size_t frame_bytes = 4 * static_cast<std::size_t>(frames.width()) * frames.height();
   for (std::size_t i = 0; i < n; ++i) {
     const double t = end * static_cast<double>(i) / static_cast<double>(n - 1);
-    if (!ffmpeg.write(frames.draw(t), frame_bytes)) break;  // ffmpeg stopped; finish() says why
+    if (!ffmpeg.write(frames.draw(t), frame_bytes)) {  // ffmpeg stopped; finish() says why
+      if (options.progress) std::cerr << '\n';
+      break;
+    }
     if (options.progress) show_progress(i + 1, n);
   }
   if (const int status = ffmpeg.finish(); status != 0)
