@@ -12,10 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "cecbs/core/scenario_generator.hpp"
 #include "cecbs/core/scenario_io.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/tools/commands.hpp"
+#include "cecbs/tools/reachable_scenario.hpp"
 #include "cecbs/tools/user_error.hpp"
 #include "option_checks.hpp"
 #include "output_check.hpp"
@@ -48,12 +47,6 @@ std::string command_line(const GenerateOptions& o) {
          std::to_string(s.max_attempts);
 }
 
-// Every agent's goal is checked with the lower bound's reachability test
-// (highlevel/lower_bound.hpp), whose tangent graph grows with the square of the
-// obstacles' corners: past this many rectangles a run would take minutes to
-// hours, so more are refused rather than left to run.
-constexpr int kMaxReachableObstacles = 4000;
-
 int run_generate(GenerateOptions& opt) {
   GeneratorSettings& s = opt.settings;
   s.width = opt.size[0];
@@ -64,15 +57,7 @@ int run_generate(GenerateOptions& opt) {
   s.radius_max = opt.radius_range.empty() ? opt.radius : opt.radius_range[1];
   try {
     check_outputs({{"-o", opt.output}}, {});
-    s.validate();
-    if (s.obstacles > kMaxReachableObstacles)
-      throw std::invalid_argument("generate: obstacles must be at most " +
-                                  std::to_string(kMaxReachableObstacles) +
-                                  " (each goal is checked reachable on a tangent graph that grows with the "
-                                  "square of the obstacles) (got " +
-                                  std::to_string(s.obstacles) + ")");
-    Rng rng(opt.seed);
-    const Scenario scenario = generate_scenario(s, rng, make_reachability_check());
+    const Scenario scenario = generate_reachable_scenario(s, opt.seed);
     write_text_file(opt.output, "# " + command_line(opt) + "\n" + scenario_to_yaml(scenario));
     if (!opt.quiet && opt.output != "-")
       std::cout << "wrote " << opt.output << ": " << scenario.map.obstacles.size() << " obstacles, "
