@@ -33,6 +33,28 @@ find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The Python module `cecbs` (tools/python): built when pybind11 and Python's development files
+# are found. Not with the sanitizers: an ASan-instrumented extension loads into python only with
+# LD_PRELOAD=libasan.so, which neither its tests nor its users set.
+option(CECBS_PYTHON "Build the Python module when pybind11 is found" ON)
+if(CECBS_PYTHON AND NOT CECBS_SANITIZE)
+  # Debian's python3-numpy, python3-matplotlib and python3-pytest serve /usr/bin/python3; another
+  # python3 earlier on PATH (pyenv, a virtualenv) would get a module it cannot use with them.
+  # -DPython3_EXECUTABLE=... picks another interpreter.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+endif()
+if(pybind11_FOUND)
+  message(STATUS "Python module: for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
+elseif(CECBS_PYTHON AND NOT CECBS_SANITIZE)
+  message(STATUS "Python module: not built (needs pybind11-dev and python3-dev)")
+endif()
+
 if(CECBS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -22,6 +22,10 @@ function(cecbs_module name)
   # Public headers need C++20 (std::span, defaulted operator==); consumers get it too.
   target_compile_features(cecbs_${name} PUBLIC cxx_std_20)
   set_target_properties(cecbs_${name} PROPERTIES EXPORT_NAME ${name})
+  # The Python module (tools/python) links the module libraries into a shared object.
+  if(pybind11_FOUND)
+    set_target_properties(cecbs_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
   cecbs_warnings(cecbs_${name})
   install(TARGETS cecbs_${name} EXPORT cecbsTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

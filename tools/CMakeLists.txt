@@ -27,3 +27,7 @@ endif()
 add_executable(cecbs cli/main.cpp)
 target_link_libraries(cecbs PRIVATE cecbs_tools CLI11::CLI11)
 cecbs_warnings(cecbs)
+
+if(pybind11_FOUND)
+  add_subdirectory(python)
+endif()

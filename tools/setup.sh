@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One-command set-up on a fresh Debian 12 machine (see README.md):
 #   bash tools/setup.sh demo   install, build, solve a bundled example (solution + SVG + HTML in out/)
-#   bash tools/setup.sh test   install, build, run the whole test suite
+#   bash tools/setup.sh test   install, build, run the whole test suite (the Python module's pytest too)
 # Other modes: deps (install only), build (install + build), example (install + build, then
 # `cmake --install` into a fresh temporary prefix, check the installed headers, and build and run
 # tools/examples/consumer against that prefix, as another project would use the library).
@@ -15,8 +15,10 @@ build_type=${BUILD_TYPE:-Release}
 jobs=${JOBS:-$(nproc)}
 
 # libcairo2-dev draws the frames of `--video`, ffmpeg encodes them (and its ffprobe checks them in the tests).
+# The third line is the Python module (tools/python) and its tests.
 packages=(build-essential cmake git pkg-config libfcl-dev libccd-dev libeigen3-dev libyaml-cpp-dev catch2
-          libnanoflann-dev libcli11-dev libtinyxml2-dev libcairo2-dev ffmpeg)
+          libnanoflann-dev libcli11-dev libtinyxml2-dev libcairo2-dev ffmpeg
+          pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest)
 
 install_deps() {
   local missing=()

@@ -1,0 +1,32 @@
+#pragma once
+// Private to the Python module: the parts of `cecbs._cecbs`, each registered on
+// the module by its own function, and the conversions they share.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+#include "cecbs/core/geometry.hpp"
+
+namespace cecbs::python {
+
+namespace py = pybind11;
+
+void bind_scenario(py::module_& m);  // Scenario, load_scenario, generate, bound
+void bind_solution(py::module_& m);  // Solution, read_solution, write_solution, validate
+void bind_solve(py::module_& m);     // solve
+
+// A Python value as the YAML text of a `planner:` entry: booleans as true /
+// false, integers in decimal, floats in their shortest exact form (.inf, .nan),
+// strings as they are, sequences as a flow list. Throws std::invalid_argument,
+// naming `field`, for anything else.
+std::string yaml_text(const py::handle& value, const std::string& field);
+
+// [x, y] from any sequence of two numbers; throws std::invalid_argument naming `field`.
+Vec2 to_point(const py::handle& value, const std::string& field);
+// An (n, 2) float array of points.
+py::array_t<double> points_array(const std::vector<Vec2>& points);
+
+}  // namespace cecbs::python

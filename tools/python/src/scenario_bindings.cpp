@@ -1,0 +1,284 @@
+// cecbs.Scenario (built from dicts and arrays, or read by load_scenario),
+// cecbs.generate and cecbs.bound.
+
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/core/suggest.hpp"
+#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/tools/reachable_scenario.hpp"
+
+namespace cecbs::python {
+
+namespace {
+
+// The keys of a Python agent or shape dict: those of the scenario format, and
+// the reader's message for another ("agents[0].raduis: unknown key ...").
+void check_keys(const py::dict& d, const std::vector<std::string>& known, const std::string& field) {
+  for (const auto& [key, value] : d) {
+    const std::string name = py::str(key);
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw std::invalid_argument(field + "." + name + ": " + unknown_key_message(name, known));
+  }
+}
+
+py::handle required(const py::dict& d, const char* key, const std::string& field) {
+  if (!d.contains(key)) throw std::invalid_argument(field + ": missing key '" + key + "'");
+  return d[key];
+}
+
+double number(const py::handle& value, const std::string& field) {
+  try {
+    if (py::isinstance<py::str>(value)) throw py::cast_error();
+    return value.cast<double>();
+  } catch (const py::cast_error&) {
+    throw std::invalid_argument(field + ": expected a number, got " + py::repr(value).cast<std::string>());
+  }
+}
+
+// Runs `make` and prefixes what it throws with the field it was making.
+template <class F>
+auto in_field(const std::string& field, F make) {
+  try {
+    return make();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(field + ": " + e.what());
+  }
+}
+
+std::vector<Vec2> point_list(const py::handle& value, const std::string& field) {
+  std::vector<Vec2> out;
+  std::size_t k = 0;
+  for (const py::handle p : value) out.push_back(to_point(p, field + "[" + std::to_string(k++) + "]"));
+  return out;
+}
+
+// {type: disk, radius} | {type: box, size: [l, w]} | {type: polygon, vertices: [[x, y], ...]}.
+Body body_from_shape(const py::dict& shape, const std::string& field) {
+  const std::string type = py::str(required(shape, "type", field));
+  if (type == "disk") {
+    check_keys(shape, {"type", "radius"}, field);
+    return in_field(field + ".radius",
+                    [&] { return Body::disk(number(required(shape, "radius", field), field + ".radius")); });
+  }
+  if (type == "box") {
+    check_keys(shape, {"type", "size"}, field);
+    const Vec2 size = to_point(required(shape, "size", field), field + ".size");
+    return in_field(field + ".size", [&] { return Body::box(size.x(), size.y()); });
+  }
+  if (type == "polygon") {
+    check_keys(shape, {"type", "vertices"}, field);
+    std::vector<Vec2> vertices = point_list(required(shape, "vertices", field), field + ".vertices");
+    return in_field(field + ".vertices", [&] { return Body::polygon(std::move(vertices)); });
+  }
+  throw std::invalid_argument(field + ".type: " + unknown_key_message(type, {"disk", "box", "polygon"}));
+}
+
+Agent agent_from_dict(const py::handle& item, std::size_t i) {
+  const std::string field = "agents[" + std::to_string(i) + "]";
+  if (!py::isinstance<py::dict>(item)) throw std::invalid_argument(field + ": expected a dict");
+  const py::dict d = py::reinterpret_borrow<py::dict>(item);
+  check_keys(d, {"name", "start", "goal", "radius", "shape", "speed", "heading", "theta"}, field);
+  Agent a;
+  a.name = d.contains("name") ? std::string(py::str(d["name"])) : "a" + std::to_string(i);
+  a.start = to_point(required(d, "start", field), field + ".start");
+  a.goal = to_point(required(d, "goal", field), field + ".goal");
+  if (d.contains("radius") == d.contains("shape"))
+    throw std::invalid_argument(field + ": give exactly one of 'radius' and 'shape'");
+  if (d.contains("radius"))
+    a.body = in_field(field + ".radius", [&] { return Body::disk(number(d["radius"], field + ".radius")); });
+  else if (py::isinstance<py::dict>(d["shape"]))
+    a.body = body_from_shape(py::reinterpret_borrow<py::dict>(d["shape"]), field + ".shape");
+  else
+    throw std::invalid_argument(field + ".shape: expected a dict such as {'type': 'box', 'size': [4, 2]}");
+  if (d.contains("speed")) a.speed = number(d["speed"], field + ".speed");
+  if (a.body.is_disk() && (d.contains("heading") || d.contains("theta")))
+    throw std::invalid_argument(field + ": a disk has no heading");
+  const std::string heading = d.contains("heading") ? std::string(py::str(d["heading"])) : "tangent";
+  if (heading != "tangent" && heading != "fixed")
+    throw std::invalid_argument(field + ".heading: expected 'tangent' or 'fixed', got '" + heading + "'");
+  a.heading = heading == "fixed" ? HeadingMode::Fixed : HeadingMode::Tangent;
+  if (d.contains("theta")) {
+    if (a.heading != HeadingMode::Fixed)
+      throw std::invalid_argument(field + ".theta: theta requires heading 'fixed'");
+    a.theta = number(d["theta"], field + ".theta") * std::numbers::pi / 180.0;  // degrees, as in YAML
+  }
+  return a;
+}
+
+std::vector<Rect> obstacles_from(const py::handle& value) {
+  std::vector<Rect> out;
+  if (value.is_none()) return out;
+  std::size_t k = 0;
+  for (const py::handle row : value) {
+    const std::string field = "map.obstacles[" + std::to_string(k++) + "]";
+    if (py::isinstance<py::str>(row) || !py::hasattr(row, "__len__") || py::len(row) != 4)
+      throw std::invalid_argument(field + ": expected [x0, y0, x1, y1]");
+    const py::sequence s = py::reinterpret_borrow<py::sequence>(row);
+    out.push_back({{number(s[0], field), number(s[1], field)}, {number(s[2], field), number(s[3], field)}});
+  }
+  return out;
+}
+
+Scenario make_scenario(const py::handle& agents, const py::object& width, const py::object& height,
+                       const py::object& bounds, const py::object& obstacles, const py::object& planner) {
+  Scenario sc;
+  if (bounds.is_none() == (width.is_none() || height.is_none()))
+    throw std::invalid_argument("map: give bounds=((x0, y0), (x1, y1)) or width= and height=, not both");
+  if (bounds.is_none()) {
+    sc.map.bounds = {{0.0, 0.0}, {number(width, "map.width"), number(height, "map.height")}};
+  } else {
+    if (py::isinstance<py::str>(bounds) || py::len(bounds) != 2)
+      throw std::invalid_argument("map.bounds: expected ((x0, y0), (x1, y1))");
+    const py::sequence b = py::reinterpret_borrow<py::sequence>(bounds);
+    sc.map.bounds = {to_point(b[0], "map.bounds[0]"), to_point(b[1], "map.bounds[1]")};
+  }
+  sc.map.obstacles = obstacles_from(obstacles);
+  std::size_t i = 0;
+  for (const py::handle a : agents) sc.agents.push_back(agent_from_dict(a, i++));
+  if (!planner.is_none())
+    for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(planner)) {
+      const std::string name = py::str(key);
+      sc.planner[name] = RawSetting{yaml_text(value, "planner." + name), SourceMark{"cecbs.Scenario"}};
+    }
+  check_scenario(sc);
+  return sc;
+}
+
+// An agent as the dict make_scenario takes (a box reads back as its polygon).
+py::dict agent_dict(const Agent& a) {
+  py::dict d;
+  d["name"] = a.name;
+  d["start"] = py::make_tuple(a.start.x(), a.start.y());
+  d["goal"] = py::make_tuple(a.goal.x(), a.goal.y());
+  if (a.body.is_disk()) {
+    d["radius"] = a.body.radius();
+  } else {
+    d["shape"] = py::dict(py::arg("type") = "polygon", py::arg("vertices") = points_array(a.body.vertices()));
+    d["heading"] = a.heading == HeadingMode::Fixed ? "fixed" : "tangent";
+    if (a.heading == HeadingMode::Fixed) d["theta"] = a.theta * 180.0 / std::numbers::pi;
+  }
+  d["speed"] = a.speed;
+  return d;
+}
+
+py::array_t<double> obstacles_array(const Map& map) {
+  py::array_t<double> out({static_cast<py::ssize_t>(map.obstacles.size()), py::ssize_t{4}});
+  auto a = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < map.obstacles.size(); ++k) {
+    const Rect& r = map.obstacles[k];
+    a(k, 0) = r.min.x();
+    a(k, 1) = r.min.y();
+    a(k, 2) = r.max.x();
+    a(k, 3) = r.max.y();
+  }
+  return out;
+}
+
+const Agent& agent_at(const Scenario& sc, py::ssize_t i) {
+  if (i < 0 || i >= static_cast<py::ssize_t>(sc.agents.size()))
+    throw py::index_error("agent index " + std::to_string(i) + " out of range");
+  return sc.agents[static_cast<std::size_t>(i)];
+}
+
+py::dict bound_dict(const Scenario& sc) {
+  const LowerBound b = lower_bound(sc);
+  py::list agents;
+  bool all = true;
+  for (std::size_t i = 0; i < b.agents.size(); ++i) {
+    all = all && b.agents[i].reachable;
+    agents.append(py::dict(py::arg("name") = sc.agents[i].name, py::arg("lower_bound") = b.agents[i].length,
+                           py::arg("reachable") = b.agents[i].reachable));
+  }
+  return py::dict(py::arg("lower_bound") = b.sum, py::arg("all_reachable") = all, py::arg("agents") = agents);
+}
+
+Scenario generate(std::uint64_t seed, std::pair<double, double> size, int obstacles,
+                  std::pair<double, double> obstacle_size, int agents, double radius,
+                  std::optional<std::pair<double, double>> radius_range, double speed, int max_attempts) {
+  GeneratorSettings s;
+  s.width = size.first;
+  s.height = size.second;
+  s.obstacles = obstacles;
+  s.obstacle_min = obstacle_size.first;
+  s.obstacle_max = obstacle_size.second;
+  s.agents = agents;
+  s.radius_min = radius_range ? radius_range->first : radius;
+  s.radius_max = radius_range ? radius_range->second : radius;
+  s.speed = speed;
+  s.max_attempts = max_attempts;
+  return tools::generate_reachable_scenario(s, seed);
+}
+
+}  // namespace
+
+void bind_scenario(py::module_& m) {
+  py::class_<Scenario>(m, "Scenario", "A map (bounds, rectangular obstacles) and the agents that cross it.")
+      .def(py::init(&make_scenario), py::arg("agents"), py::kw_only(), py::arg("width") = py::none(),
+           py::arg("height") = py::none(), py::arg("bounds") = py::none(), py::arg("obstacles") = py::none(),
+           py::arg("planner") = py::none(),
+           "agents: dicts with start, goal, radius or shape, speed (default 1), name (default a<i>),\n"
+           "heading ('tangent' | 'fixed') and theta (degrees) for shapes; obstacles: rows x0, y0, x1, y1.\n"
+           "Raises ValueError naming the field on bad input, as the scenario reader does.")
+      .def_property_readonly("bounds",
+                             [](const Scenario& s) {
+                               const Rect& b = s.map.bounds;
+                               return py::make_tuple(py::make_tuple(b.min.x(), b.min.y()),
+                                                     py::make_tuple(b.max.x(), b.max.y()));
+                             })
+      .def_property_readonly(
+          "obstacles", [](const Scenario& s) { return obstacles_array(s.map); },
+          "(k, 4) array of x0, y0, x1, y1")
+      .def_property_readonly("agents",
+                             [](const Scenario& s) {
+                               py::list out;
+                               for (const Agent& a : s.agents) out.append(agent_dict(a));
+                               return out;
+                             })
+      .def_property_readonly("planner",
+                             [](const Scenario& s) {
+                               py::dict out;
+                               for (const auto& [key, raw] : s.planner) out[py::str(key)] = raw.yaml;
+                               return out;
+                             })
+      .def_readonly("source", &Scenario::source)
+      .def(
+          "outline",
+          [](const Scenario& s, py::ssize_t i, double x, double y, double theta) {
+            return points_array(agent_at(s, i).body.outline({x, y}, theta));
+          },
+          py::arg("agent"), py::arg("x"), py::arg("y"), py::arg("theta") = 0.0,
+          "Agent i's body outline at pose (x, y, theta [rad]) as a (k, 2) array (a disk: a circumscribed "
+          "32-gon)")
+      .def("to_yaml", &scenario_to_yaml, "The scenario in the YAML format cecbs reads")
+      .def("__len__", [](const Scenario& s) { return s.agents.size(); })
+      .def("__repr__", [](const Scenario& s) {
+        return "<cecbs.Scenario: " + std::to_string(s.agents.size()) + " agents, " +
+               std::to_string(s.map.obstacles.size()) + " obstacles" +
+               (s.source.empty() ? std::string() : ", from " + s.source) + ">";
+      });
+
+  m.def("load_scenario", &load_scenario, py::arg("path"),
+        "Reads a scenario YAML file; ValueError (file:line:column: field: message) on bad input.");
+  const GeneratorSettings d;  // the generator's defaults, also those of `cecbs generate`
+  m.def("generate", &generate, py::kw_only(), py::arg("seed") = std::uint64_t{1},
+        py::arg("size") = std::pair{d.width, d.height}, py::arg("obstacles") = d.obstacles,
+        py::arg("obstacle_size") = std::pair{d.obstacle_min, d.obstacle_max}, py::arg("agents") = d.agents,
+        py::arg("radius") = d.radius_min, py::arg("radius_range") = py::none(), py::arg("speed") = d.speed,
+        py::arg("max_attempts") = d.max_attempts,
+        "A random scenario, as `cecbs generate` with the same options and seed writes it.");
+  m.def("bound", &bound_dict, py::arg("scenario"),
+        "The lower bound of `cecbs bound`: {'lower_bound', 'all_reachable', 'agents': [{'name', "
+        "'lower_bound', 'reachable'}]}");
+}
+
+}  // namespace cecbs::python
