@@ -46,3 +46,13 @@ cecbs_tests(highlevel)
 cecbs_tests(tools tinyxml2)
 
 add_subdirectory(bench)
+
+# The Python module's tests (tools/python/tests), run by pytest with the
+# module of this build and its `cecbs` program (they compare plans with it).
+if(TARGET _cecbs)
+  get_property(python_path GLOBAL PROPERTY CECBS_PYTHON_PATH)
+  add_test(NAME python/pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tools/python/tests)
+  set_tests_properties(python/pytest PROPERTIES TIMEOUT ${CECBS_TEST_TIMEOUT}
+    ENVIRONMENT "PYTHONPATH=${python_path};CECBS_BIN=$<TARGET_FILE:cecbs>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+endif()

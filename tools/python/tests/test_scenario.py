@@ -1,0 +1,113 @@
+"""Scenarios, files, the validator, the bound, the generator and plot from Python."""
+
+import io
+import subprocess
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+import cecbs
+
+
+def disk(start, goal, **more):
+    return {"start": start, "goal": goal, "radius": 2, **more}
+
+
+def test_load_scenario_reads_the_bundled_scenes(data):
+    scenario = cecbs.load_scenario(str(data / "boxes_crossing.yaml"))
+    assert len(scenario) == 3 and scenario.bounds == ((0, 0), (200, 200))
+    assert scenario.obstacles.shape == (2, 4)
+    b2 = scenario.agents[2]
+    assert b2["shape"]["type"] == "polygon" and b2["shape"]["vertices"].shape == (4, 2)
+    assert b2["heading"] == "tangent"
+    assert scenario.source == str(data / "boxes_crossing.yaml")
+
+
+def test_bad_input_raises_value_error_with_the_cli_message(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("map: {dimensions: [10, 10]}\nagents:\n  - {name: a, start: [1, 1], goal: [5, 5], raduis: 1}\n")
+    with pytest.raises(ValueError, match=r"bad.yaml:3:\d+: agents\[0\].raduis: unknown key 'raduis' \(did you mean 'radius'\?\)"):
+        cecbs.load_scenario(str(bad))
+    with pytest.raises(ValueError, match=r"^agents\[0\].raduis: unknown key 'raduis' \(did you mean 'radius'\?\)$"):
+        cecbs.Scenario(width=10, height=10, agents=[{"start": (1, 1), "goal": (5, 5), "raduis": 1}])
+    with pytest.raises(ValueError, match=r"agents\[0\].radius: .*radius"):
+        cecbs.Scenario(width=10, height=10, agents=[disk((1, 1), (5, 5), radius=-1)])
+    with pytest.raises(ValueError, match=r"agents\[0\].start"):
+        cecbs.Scenario(width=10, height=10, agents=[disk((1, 1, 1), (5, 5))])
+    with pytest.raises(ValueError, match=r"check_scenario: .*agents\[1\].start"):
+        cecbs.Scenario(width=10, height=10, agents=[disk((3, 3), (7, 7)), disk((4, 3), (3, 7))])
+    with pytest.raises(ValueError, match=r"vertices: .*clockwise"):
+        cecbs.Scenario(width=10, height=10,
+                       agents=[{"start": (5, 5), "goal": (6, 6),
+                                "shape": {"type": "polygon", "vertices": [[-1, -1], [-1, 1], [1, 0]]}}])
+    with pytest.raises(ValueError, match=r"a disk has no heading"):
+        cecbs.Scenario(width=10, height=10, agents=[disk((3, 3), (7, 7), heading="fixed")])
+
+
+def test_plot_draws_without_a_display(data):
+    scenario = cecbs.load_scenario(str(data / "boxes_crossing.yaml"))
+    fig, ax = plt.subplots()
+    cecbs.plot(ax, scenario)  # no plan: the bodies at their starts
+    assert len(ax.patches) == 1 + 2 + 3  # bounds, obstacles, bodies
+    solution = cecbs.solve(scenario, seed=1, time_limit=60)
+    assert solution.status == "solved"
+    fig, ax = plt.subplots()
+    cecbs.plot(ax, scenario, solution, t=solution.makespan / 2)
+    assert len(ax.lines) == 3 * 3  # per agent: path, start, goal
+    x, y, theta = solution.pose_at("b0", solution.makespan / 2)
+    body = ax.patches[-3].get_xy()
+    assert np.allclose(body[:-1], scenario.outline(0, x, y, theta))
+    png = io.BytesIO()
+    fig.savefig(png, format="png")
+    assert png.getvalue()[:8] == b"\x89PNG\r\n\x1a\n"
+    plt.close("all")
+
+
+def test_solutions_round_trip_and_never_replace_the_scenario(data, tmp_path):
+    scenario = cecbs.load_scenario(str(data / "star3.yaml"))
+    solution = cecbs.solve(scenario, seed=2)
+    path = tmp_path / "plan.yaml"
+    cecbs.write_solution(str(path), scenario, solution)
+    back = cecbs.read_solution(str(path))
+    assert back.status == "solved" and back.sum_of_costs == solution.sum_of_costs
+    for name in solution.agents:
+        assert np.array_equal(back.paths[name], solution.paths[name])
+    assert cecbs.validate(scenario, back).valid
+    with pytest.raises(ValueError, match="the scenario"):
+        cecbs.write_solution(scenario.source, scenario, solution)
+
+
+def test_validate_reports_violations(tmp_path):
+    scenario = cecbs.Scenario(width=20, height=20, agents=[disk((2, 10), (18, 10)), disk((18, 10), (2, 10))])
+    head_on = tmp_path / "head_on.yaml"
+    head_on.write_text(
+        "status: solved\nstatistics: {sum_of_costs: 32, makespan: 16}\nschedule:\n"
+        "  a0: [{x: 2, y: 10, t: 0}, {x: 18, y: 10, t: 16}]\n"
+        "  a1: [{x: 18, y: 10, t: 0}, {x: 2, y: 10, t: 16}]\n")
+    report = cecbs.validate(scenario, cecbs.read_solution(str(head_on)))
+    assert not report and report.summary.startswith("invalid")
+    overlap = [v for v in report.violations if v.kind == "agent_overlap"]
+    assert overlap and {overlap[0].agent, overlap[0].other} == {"a0", "a1"}
+    assert 0 < overlap[0].t < 16
+    timeout = tmp_path / "timeout.yaml"
+    timeout.write_text("status: timeout\n")
+    report = cecbs.validate(scenario, cecbs.read_solution(str(timeout)))
+    assert report.summary == "invalid: status 'timeout' is not a solved plan (nothing to check)"
+
+
+def test_bound_and_generate_match_the_cli(data, cli):
+    scene = str(data / "star3.yaml")
+    by_cli = subprocess.run([cli, "bound", scene, "--yaml"], check=True, capture_output=True, text=True).stdout
+    bound = cecbs.bound(cecbs.load_scenario(scene))
+    assert f"lower_bound: {bound['lower_bound']!r}" in by_cli
+    assert bound["all_reachable"] and [a["name"] for a in bound["agents"]] == ["a0", "a1", "a2"]
+
+    args = ["--seed", "7", "--size", "300", "200", "--obstacles", "6", "--obstacle-size", "10", "40",
+            "--agents", "4", "--radius-range", "2", "5", "--speed", "1.5"]
+    text = subprocess.run([cli, "generate", *args, "-o", "-"], check=True, capture_output=True, text=True).stdout
+    generated = cecbs.generate(seed=7, size=(300, 200), obstacles=6, obstacle_size=(10, 40), agents=4,
+                               radius_range=(2, 5), speed=1.5)
+    assert text.split("\n", 1)[1] == generated.to_yaml()  # after the comment line
+    with pytest.raises(ValueError, match="generate: obstacles must be at most 4000"):
+        cecbs.generate(obstacles=4001)
