@@ -24,7 +24,7 @@ def plot(ax, scenario, solution=None, t=None, *, colors=None, show_paths=True):
     (cross) markers, its path when `solution` holds a plan, and its body: at
     time `t` on the plan when both are given, else at its start (polygon bodies
     turned to their heading). Agents keep one colour each (matplotlib's tab20
-    cycle unless `colors` is given). Returns `ax`."""
+    colours, the ten dark ones first, unless `colors` is given). Returns `ax`."""
     import matplotlib.patches as patches
     import matplotlib.pyplot as plt
 
@@ -32,7 +32,8 @@ def plot(ax, scenario, solution=None, t=None, *, colors=None, show_paths=True):
     ax.add_patch(patches.Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, edgecolor="black", lw=1.0))
     for ox0, oy0, ox1, oy1 in scenario.obstacles:
         ax.add_patch(patches.Rectangle((ox0, oy0), ox1 - ox0, oy1 - oy0, facecolor="0.55", edgecolor="0.3"))
-    palette = colors or [plt.cm.tab20(k % 20) for k in range(len(scenario))]
+    # tab20's dark shades first (ten distinct hues), then its light ones.
+    palette = colors or [plt.cm.tab20((2 * k) % 20 + (k // 10) % 2) for k in range(len(scenario))]
     has_plan = solution is not None and solution.status in ("solved", "solved_on_grid")
     for i, agent in enumerate(scenario.agents):
         color = palette[i % len(palette)]
