@@ -20,7 +20,7 @@ namespace cecbs::python {
 
 namespace {
 
-// How often the waiting thread looks for a pending signal [s]: short enough
+// How often the waiting thread looks for a pending signal: short enough
 // that Ctrl-C feels immediate, long enough to cost nothing.
 constexpr auto kSignalPoll = std::chrono::milliseconds(50);
 
