@@ -31,6 +31,7 @@ find_package(fcl 0.7 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
 
 # The Python module `cecbs` (tools/python): built when pybind11 and Python's development files

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cecbs/core/errors.hpp"
+#include "cecbs/core/grid_instance.hpp"
 #include "cecbs/core/input_limits.hpp"
 #include "cecbs/core/movingai.hpp"
 #include "cecbs/core/scenario_io.hpp"
@@ -124,7 +125,12 @@ Scenario grid_to_scenario(const GridMap& grid, const GridImportSettings& setting
   return out;
 }
 
-Scenario import_movingai_scen(const GridMap& grid, const ScenFile& scen, const GridImportSettings& settings) {
+namespace {
+
+// The first settings.agents entries of `scen` (all if 0) on `grid`, named after
+// `names` (a0, a1, ... where it has no entry), each problem at its entry's line.
+Scenario import_entries(const GridMap& grid, const ScenFile& scen, const std::vector<std::string>& names,
+                        const GridImportSettings& settings) {
   Scenario out = grid_to_scenario(grid, settings);
   const std::size_t n =
       settings.agents == 0 ? scen.entries.size() : static_cast<std::size_t>(settings.agents);
@@ -136,13 +142,24 @@ Scenario import_movingai_scen(const GridMap& grid, const ScenFile& scen, const G
     const ScenEntry& e = scen.entries[i];
     check_entry(grid, settings, scen.source, e);
     out.agents.push_back(cell_agent(grid, settings, i, e.start_x, e.start_y, e.goal_x, e.goal_y));
+    if (i < names.size() && !names[i].empty()) out.agents.back().name = names[i];
   }
-  // Two entries on one cell are the only way left to break a scenario check.
+  // Two entries on one cell, and bad names, are the only ways left to break a scenario check.
   for (const ScenarioProblem& p : find_scenario_problems(out)) {
     const int line = p.agent >= 0 ? scen.entries[static_cast<std::size_t>(p.agent)].line : 0;
     throw InputError({scen.source, line, 0}, p.field, p.message);
   }
   return out;
+}
+
+}  // namespace
+
+Scenario import_movingai_scen(const GridMap& grid, const ScenFile& scen, const GridImportSettings& settings) {
+  return import_entries(grid, scen, {}, settings);
+}
+
+Scenario import_grid_instance(const GridInstance& instance, const GridImportSettings& settings) {
+  return import_entries(instance.grid, instance.tasks, instance.names, settings);
 }
 
 Scenario import_movingai_random(const GridMap& grid, const GridImportSettings& settings, Rng& rng) {

@@ -78,6 +78,18 @@ Rect read_bounds(const YamlContext& ctx, const MapView& map, MarkTable& marks) {
   return rect;
 }
 
+// An obstacle written as a list: a grid cell [x, y] (libMultiRobotPlanning's
+// maps, which `cecbs import` converts) or corners [x0, y0, x1, y1].
+[[noreturn]] void fail_listed_obstacle(const YamlContext& ctx, const YAML::Node& item,
+                                       const std::string& field) {
+  std::string message = "expected a rectangle {min: [x0, y0], max: [x1, y1]}, got " + yaml_io::describe(item);
+  if (item.size() == 2)
+    message +=
+        " (a grid cell [x, y]? a grid map such as libMultiRobotPlanning's is converted by "
+        "`cecbs import FILE -o scenario.yaml`)";
+  ctx.fail(item, field, message);
+}
+
 std::vector<Rect> read_obstacles(const YamlContext& ctx, const MapView& map, MarkTable& marks) {
   std::vector<Rect> out;
   const YAML::Node* list = map.find("obstacles");
@@ -87,6 +99,7 @@ std::vector<Rect> read_obstacles(const YamlContext& ctx, const MapView& map, Mar
   out.reserve(list->size());
   for (std::size_t k = 0; k < list->size(); ++k) {
     const YAML::Node item = (*list)[k];
+    if (item.IsSequence()) fail_listed_obstacle(ctx, item, yaml_io::field_index(field, k));
     const MapView obstacle(ctx, item, yaml_io::field_index(field, k), &kObstacleKeys);
     Rect rect;
     rect.min = yaml_io::read_point(ctx, obstacle.require("min"), obstacle.field("min"));

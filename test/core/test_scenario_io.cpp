@@ -183,6 +183,19 @@ TEST_CASE("rejected: obstacle min > max, bounds min >= max, bad dimensions", "[s
         "s.yaml:1:45: map.dimensions: give either 'bounds' or 'dimensions', not both");
 }
 
+TEST_CASE("rejected: obstacles given as grid cells or corner lists name the rectangle form",
+          "[scenario_io][reject]") {
+  const std::string agents = "agents: [{name: a, start: [5, 5], goal: [8, 8], radius: 1, speed: 1}]\n";
+  const std::string map = "map:\n  dimensions: [10, 10]\n  obstacles:\n";
+  CHECK(test::scenario_error(map + "    - [2, 1]\n" + agents) ==
+        "s.yaml:4:7: map.obstacles[0]: expected a rectangle {min: [x0, y0], max: [x1, y1]}, got a list of 2 "
+        "items (a grid cell [x, y]? a grid map such as libMultiRobotPlanning's is converted by `cecbs import "
+        "FILE -o scenario.yaml`)");
+  CHECK(test::scenario_error(map + "    - {min: [0, 0], max: [1, 1]}\n    - [0, 0, 1, 1]\n" + agents) ==
+        "s.yaml:5:7: map.obstacles[1]: expected a rectangle {min: [x0, y0], max: [x1, y1]}, got a list of 4 "
+        "items");
+}
+
 // Bounds [[0,0],[100,100]]: an obstacle right of x = 100 blocks nothing (rejected);
 // one that only touches the side x = 0 from outside still meets a body touching it.
 TEST_CASE("rejected: an obstacle wholly outside the bounds", "[scenario_io][reject]") {

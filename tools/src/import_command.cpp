@@ -1,9 +1,12 @@
-// `cecbs import MAP.map [SCEN.scen] --cell C --radius R --agents N --seed S
-// [-o FILE.yaml]`: a MovingAI grid map as a continuous scenario
-// (core/movingai.hpp): blocked cells merged into rectangles, agents at cell
-// centres, from the first N entries of SCEN or on N random free cells whose
-// goals lie in their start's 4-connected free component (exact reachability).
-// Exit status: 0 written, 2 an invalid map or .scen (file and line named), bad
+// `cecbs import MAP [AGENTS] --cell C --radius R --agents N --seed S
+// [-o FILE.yaml]`: a grid MAPF instance as a continuous scenario, blocked cells
+// merged into rectangles, agents at cell centres (core/movingai.hpp). MAP is a
+// MovingAI .map (AGENTS its .scen), a Continuous-CBS map.xml (AGENTS its
+// task.xml; ccbs_reader.hpp) or a libMultiRobotPlanning .yaml with its agents
+// (core/grid_instance.hpp), told apart by the extension, else by the content.
+// Without AGENTS a MovingAI or CCBS map gets N random free cells whose goals
+// lie in their start's 4-connected free component (exact reachability).
+// Exit status: 0 written, 2 an invalid input (file and line named), bad
 // options, agents that cannot be placed, or an output that cannot be written.
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -12,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "ccbs_reader.hpp"
+#include "cecbs/core/errors.hpp"
+#include "cecbs/core/grid_instance.hpp"
 #include "cecbs/core/movingai.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/tools/commands.hpp"
@@ -24,9 +30,41 @@ namespace cecbs::tools {
 
 namespace {
 
+enum class GridFormat { MovingAI, Ccbs, Libmrp };
+
+// The format's name and where its cell lands, for the comment at the top of the output.
+struct FormatNote {
+  const char* name;
+  const char* frame;
+};
+
+FormatNote format_note(GridFormat f) {
+  if (f == GridFormat::Ccbs)
+    return {"CCBS", "cell (i, j) of the map (row i, column j) is [j C, (j+1) C] x [(H-1-i) C, (H-i) C]"};
+  if (f == GridFormat::Libmrp)
+    return {"libMultiRobotPlanning", "cell [x, y] of the map is [x C, (x+1) C] x [y C, (y+1) C]"};
+  return {"MovingAI", "cell (x, y) of the map is [x C, (x+1) C] x [(H-1-y) C, (H-y) C]"};
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// By extension (.map, .xml, .yaml / .yml), else by the first word: '<' is
+// XML, "type" a MovingAI header, anything else YAML.
+GridFormat detect_format(const std::string& path, const std::string& text) {
+  if (ends_with(path, ".map")) return GridFormat::MovingAI;
+  if (ends_with(path, ".xml")) return GridFormat::Ccbs;
+  if (ends_with(path, ".yaml") || ends_with(path, ".yml")) return GridFormat::Libmrp;
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '<') return GridFormat::Ccbs;
+  if (text.compare(first == std::string::npos ? 0 : first, 5, "type ") == 0) return GridFormat::MovingAI;
+  return GridFormat::Libmrp;
+}
+
 struct ImportOptions {
   std::string map;
-  std::string scen;  // "" = random agents
+  std::string scen;  // the agents' file; "" = random agents (or those of a libMultiRobotPlanning file)
   std::uint64_t seed = 1;
   GridImportSettings settings;
   std::string output = "-";
@@ -34,35 +72,55 @@ struct ImportOptions {
 };
 
 // The inputs and options in a fixed order, for the comment at the top of the file.
-std::string command_line(const ImportOptions& o) {
+std::string command_line(const ImportOptions& o, GridFormat format) {
   const GridImportSettings& s = o.settings;
   std::string out = "cecbs import " + o.map;
   if (!o.scen.empty()) out += " " + o.scen;
   out += " --cell " + shortest_number(s.cell) + " --radius " + shortest_number(s.agent_radius()) +
          " --speed " + shortest_number(s.speed) + " --agents " + std::to_string(s.agents);
-  if (o.scen.empty())
+  if (o.scen.empty() && format != GridFormat::Libmrp)
     out += " --seed " + std::to_string(o.seed) + " --max-attempts " + std::to_string(s.max_attempts);
   if (s.sw_passable) out += " --sw-passable";
   return out;
 }
 
+// The agents of a libMultiRobotPlanning file, or those of AGENTS, or random ones.
+Scenario import_scenario(const ImportOptions& opt, GridFormat format, const std::string& map_text,
+                         GridMap& grid) {
+  if (format == GridFormat::Libmrp) {
+    if (!opt.scen.empty())
+      throw InputError({opt.scen, 0, 0}, "agents",
+                       "a libMultiRobotPlanning file holds its own agents; give it alone");
+    const GridInstance instance = parse_libmrp_instance(map_text, opt.map);
+    grid = instance.grid;
+    return import_grid_instance(instance, opt.settings);
+  }
+  grid =
+      format == GridFormat::Ccbs ? parse_ccbs_map(map_text, opt.map) : parse_movingai_map(map_text, opt.map);
+  if (opt.scen.empty()) {
+    Rng rng(opt.seed);
+    return import_movingai_random(grid, opt.settings, rng);
+  }
+  const std::string agents_text = read_input_file(opt.scen);
+  const ScenFile tasks = format == GridFormat::Ccbs ? parse_ccbs_task(agents_text, opt.scen, grid)
+                                                    : parse_movingai_scen(agents_text, opt.scen);
+  return import_movingai_scen(grid, tasks, opt.settings);
+}
+
 int run_import(const ImportOptions& opt) {
   try {
     std::vector<NamedPath> inputs{{"the map", opt.map}};
-    if (!opt.scen.empty()) inputs.push_back({"the .scen file", opt.scen});
+    if (!opt.scen.empty()) inputs.push_back({"the agents' file", opt.scen});
     check_outputs({{"-o", opt.output}}, inputs);
-    const GridMap grid = load_movingai_map(opt.map);
-    Scenario scenario;
-    if (!opt.scen.empty()) {
-      scenario = import_movingai_scen(grid, load_movingai_scen(opt.scen), opt.settings);
-    } else {
-      Rng rng(opt.seed);
-      scenario = import_movingai_random(grid, opt.settings, rng);
-    }
-    const std::string header = "# " + command_line(opt) + "\n# " + std::to_string(grid.width) + " x " +
-                               std::to_string(grid.height) + " cells of side " +
-                               shortest_number(opt.settings.cell) +
-                               "; cell (x, y) of the map is [x C, (x+1) C] x [(H-1-y) C, (H-y) C]\n";
+    const std::string map_text = read_input_file(opt.map);
+    const GridFormat format = detect_format(opt.map, map_text);
+    GridMap grid;
+    const Scenario scenario = import_scenario(opt, format, map_text, grid);
+    const std::string header =
+        "# " + command_line(opt, format) + "\n# " + format_note(format).name + " grid of " +
+        std::to_string(grid.width) + " x " + std::to_string(grid.height) +
+        " cells of side C = " + shortest_number(opt.settings.cell) + ", H = " + std::to_string(grid.height) +
+        "; " + format_note(format).frame + "\n";
     write_text_file(opt.output, header + scenario_to_yaml(scenario));
     if (!opt.quiet && opt.output != "-")
       std::cout << "wrote " << opt.output << ": " << scenario.map.obstacles.size() << " obstacles, "
@@ -79,10 +137,14 @@ int run_import(const ImportOptions& opt) {
 Command add_import_command(CLI::App& app) {
   auto opt = std::make_shared<ImportOptions>();
   GridImportSettings& s = opt->settings;
-  CLI::App* sub =
-      app.add_subcommand("import", "Convert a MovingAI grid map (and .scen agents) into a scenario");
-  sub->add_option("map", opt->map, "MovingAI .map file")->required();
-  sub->add_option("scen", opt->scen, "MovingAI .scen file (omit for random agents)");
+  CLI::App* sub = app.add_subcommand("import",
+                                     "Convert a grid instance (MovingAI .map/.scen, CCBS map.xml/task.xml, "
+                                     "libMultiRobotPlanning .yaml) into a scenario");
+  sub->add_option("map", opt->map, "MovingAI .map, CCBS map .xml or libMultiRobotPlanning .yaml file")
+      ->required();
+  sub->add_option("agents", opt->scen,
+                  "MovingAI .scen or CCBS task .xml file (omit for random agents; none for a "
+                  "libMultiRobotPlanning file)");
   sub->add_option("--cell", s.cell, "Side of one grid cell [length units]")->capture_default_str();
   sub->add_option("--radius", s.radius, "Agent radius (default sqrt(2)/4 x cell, as CCBS)");
   sub->add_option("--agents", s.agents, "Agents: the first N .scen entries (0 = all), or N random ones")

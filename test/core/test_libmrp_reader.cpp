@@ -1,0 +1,88 @@
+// libMultiRobotPlanning's grid YAML (grid_instance.hpp): the frame (y up), the
+// agents' names and cells, and the errors for malformed files.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "cecbs/core/errors.hpp"
+#include "cecbs/core/grid_instance.hpp"
+#include "cecbs/core/scenario_io.hpp"
+
+using namespace cecbs;
+
+namespace {
+
+std::string libmrp_error(const std::string& text) {
+  try {
+    parse_libmrp_instance(text, "m.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  FAIL("parse_libmrp_instance accepted:\n" << text);
+  return "";
+}
+
+}  // namespace
+
+// dimensions [3, 2], y up:     y=1 | . @ . |     file frame: row 0 = y 1
+//                              y=0 | s . g |                 row 1 = y 0
+TEST_CASE("libMRP: cells are y up, agents keep their names", "[libmrp]") {
+  const GridInstance in = parse_libmrp_instance(
+      "map:\n  dimensions: [3, 2]\n  obstacles:\n    - [1, 1]\n    - !!python/tuple [1, 1]\n"
+      "agents:\n  - name: r1\n    start: [0, 0]\n    goal: [2, 0]\n",
+      "m.yaml");
+  CHECK(in.grid.width == 3);
+  CHECK(in.grid.height == 2);
+  CHECK(in.grid.rows == std::vector<std::string>{".@.", "..."});
+  REQUIRE(in.tasks.entries.size() == 1);
+  CHECK(in.tasks.entries[0].start_y == 1);  // file frame
+  CHECK(in.tasks.entries[0].line == 7);
+  const Scenario s = import_grid_instance(in, GridImportSettings{});
+  REQUIRE(s.agents.size() == 1);
+  CHECK(s.agents[0].name == "r1");
+  CHECK(s.agents[0].start == Vec2(0.5, 0.5));
+  CHECK(s.agents[0].goal == Vec2(2.5, 0.5));
+  REQUIRE(s.map.obstacles.size() == 1);
+  CHECK(s.map.obstacles[0].min == Vec2(1, 1));
+  CHECK(s.map.obstacles[0].max == Vec2(2, 2));
+}
+
+TEST_CASE("libMRP: malformed files name file, line and field", "[libmrp][reject]") {
+  const std::string agents = "agents:\n  - {name: a, start: [0, 0], goal: [1, 0]}\n";
+  CHECK(libmrp_error("map: {dimensions: [3, 2], obstacles: [[3, 0]]}\n" + agents) ==
+        "m.yaml:1:40: map.obstacles[0][0]: expected an integer column 0..2 of the 3 x 2 grid, got 3");
+  CHECK(libmrp_error("map: {dimensions: [3, 2], obstacles: [[0, 0.5]]}\n" + agents) ==
+        "m.yaml:1:43: map.obstacles[0][1]: expected an integer row 0..1 of the 3 x 2 grid, got 0.5");
+  CHECK(libmrp_error("map: {dimensions: [3, 2], obstacles: [{min: [0, 0], max: [1, 1]}]}\n" + agents) ==
+        "m.yaml:1:39: map.obstacles[0]: expected a cell [x, y], got a map");
+  CHECK(libmrp_error("map: {dimensions: [3]}\n" + agents) ==
+        "m.yaml:1:19: map.dimensions: expected [width, height] in cells, got a list of 1 item");
+  CHECK(libmrp_error("map: {dimensions: [100000, 100000]}\n" + agents) ==
+        "m.yaml:1:19: map.dimensions: a grid of 100000 x 100000 cells is more than the limit of 67108864 "
+        "cells");
+  CHECK(libmrp_error("map: {dimensions: [3, 2]}\nagents:\n  - {name: a, start: [0, 0]}\n") ==
+        "m.yaml:3:5: agents[0]: missing key 'goal'");
+  CHECK(libmrp_error("map: {dimensions: [3, 2]}\nagents:\n  - {name: a, start: [0, 0], potentialGoals: "
+                     "[[1, 0]]}\n") ==
+        "m.yaml:3:46: agents[0].potentialGoals: task assignment (potentialGoals) is not supported: give each "
+        "agent one goal");
+  CHECK(libmrp_error("map: {dimensions: [3, 2]}\n") == "m.yaml:1:1: missing key 'agents'");
+}
+
+TEST_CASE("libMRP: two agents on one cell, or one name twice, are errors at their line", "[libmrp][reject]") {
+  const std::string map = "map: {dimensions: [3, 2]}\nagents:\n";
+  const auto import_error = [&](const std::string& agents) -> std::string {
+    try {
+      import_grid_instance(parse_libmrp_instance(map + agents, "m.yaml"), GridImportSettings{});
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  CHECK(import_error(
+            "  - {name: a, start: [0, 0], goal: [1, 0]}\n  - {name: a, start: [0, 1], goal: [1, 1]}\n") ==
+        "m.yaml:4: agents[1].name: duplicate agent name 'a' (also agents[0])");
+  CHECK(
+      import_error("  - {name: a, start: [0, 0], goal: [1, 0]}\n  - {name: b, start: [0, 1], goal: [1, 1]}\n")
+          .empty());
+}
