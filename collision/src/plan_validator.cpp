@@ -268,15 +268,18 @@ class Checker {
     std::optional<std::string> waiting;
     for (const auto& [key, value] : sol_.settings)
       if (key == "waiting") waiting = value;
-    const double reported = sol_.sum_of_costs;
-    if (waiting == "allowed") {
-      if (!same(reported, measured.arrivals))
-        mismatch("sum_of_costs", reported, "arrival times", measured.arrivals);
-    } else if (waiting == "never") {
-      if (!same(reported, measured.lengths))
-        mismatch("sum_of_costs", reported, "path lengths", measured.lengths);
-    } else if (!same(reported, measured.lengths) && !same(reported, measured.arrivals)) {
-      mismatch("sum_of_costs", reported, "path lengths (or arrival times)", measured.lengths);
+    // A plan that reports no sum_of_costs (another planner's) has none to compare.
+    if (sol_.sum_of_costs) {
+      const double reported = *sol_.sum_of_costs;
+      if (waiting == "allowed") {
+        if (!same(reported, measured.arrivals))
+          mismatch("sum_of_costs", reported, "arrival times", measured.arrivals);
+      } else if (waiting == "never") {
+        if (!same(reported, measured.lengths))
+          mismatch("sum_of_costs", reported, "path lengths", measured.lengths);
+      } else if (!same(reported, measured.lengths) && !same(reported, measured.arrivals)) {
+        mismatch("sum_of_costs", reported, "path lengths (or arrival times)", measured.lengths);
+      }
     }
     if (sol_.flowtime && !same(*sol_.flowtime, measured.arrivals))
       mismatch("flowtime", *sol_.flowtime, "arrival times", measured.arrivals);

@@ -27,15 +27,16 @@ void Solution::update_costs(Objective objective) {
   double lengths = 0.0;
   double arrivals = 0.0;
   double wait = 0.0;
-  makespan = 0.0;
+  double latest = 0.0;
   for (const AgentPlan& plan : agents) {
     if (plan.trajectory.empty()) continue;
     lengths += plan.trajectory.length();
     arrivals += plan.trajectory.end_time();
     wait += standing_time(plan.trajectory);
-    makespan = std::max(makespan, plan.trajectory.end_time());
+    latest = std::max(latest, plan.trajectory.end_time());
   }
   sum_of_costs = objective == Objective::Flowtime ? arrivals : lengths;
+  makespan = latest;
   flowtime = arrivals;
   sum_of_lengths = lengths;
   total_wait = wait;

@@ -79,11 +79,13 @@ void check_writable(const Solution& s) {
 
 std::string statistics_yaml(const Solution& s) {
   std::string out = "statistics:\n";
-  out += "  sum_of_costs: " + format_number(s.sum_of_costs) + "\n";
-  out += "  makespan: " + format_number(s.makespan) + "\n";
-  if (s.flowtime) out += "  flowtime: " + format_number(*s.flowtime) + "\n";
-  if (s.sum_of_lengths) out += "  sum_of_lengths: " + format_number(*s.sum_of_lengths) + "\n";
-  if (s.total_wait) out += "  total_wait: " + format_number(*s.total_wait) + "\n";
+  // A solution without a plan has no costs: they are left out, never written as 0.
+  const bool plan = has_plan(s.status);
+  if (plan && s.sum_of_costs) out += "  sum_of_costs: " + format_number(*s.sum_of_costs) + "\n";
+  if (plan && s.makespan) out += "  makespan: " + format_number(*s.makespan) + "\n";
+  if (plan && s.flowtime) out += "  flowtime: " + format_number(*s.flowtime) + "\n";
+  if (plan && s.sum_of_lengths) out += "  sum_of_lengths: " + format_number(*s.sum_of_lengths) + "\n";
+  if (plan && s.total_wait) out += "  total_wait: " + format_number(*s.total_wait) + "\n";
   out += "  runtime_s: " + format_number(s.runtime_s) + "\n";
   if (s.seed) out += "  seed: " + std::to_string(*s.seed) + "\n";
   for (const auto& [name, value] : s.counters)

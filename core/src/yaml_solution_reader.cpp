@@ -166,10 +166,11 @@ void read_splines_and_paths(const YamlContext& ctx, const MapView& top, Solution
 Solution parse_solution(const std::string& yaml_text, const std::string& source_name) {
   const YamlContext ctx(source_name);
   const YAML::Node root = yaml_io::load_document(yaml_text, ctx);
-  if (root.IsNull()) ctx.fail(root, "", "the document is empty (expected a map with 'status')");
+  if (root.IsNull()) ctx.fail(root, "", "the document is empty (expected a map with 'status' or 'schedule')");
   const MapView top(ctx, root, "", &kTopKeys);
   Solution out;
-  out.status = read_status(ctx, top);
+  // A file with a schedule and no status (a plan from another planner) claims a solution.
+  out.status = top.find("status") || !top.find("schedule") ? read_status(ctx, top) : Status::Solved;
   if (const YAML::Node* message = top.find("message")) {
     if (!message->IsScalar())
       ctx.fail(*message, "message", "expected text, got " + yaml_io::describe(*message));

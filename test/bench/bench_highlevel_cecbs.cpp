@@ -150,12 +150,12 @@ void run_case(const std::string& name, const Options& o, auto make_scenario) {
     solved += ok;
     times.push_back(r.solution.runtime_s);
     expanded.push_back(static_cast<double>(r.stats.expanded));
-    if (ok) costs.push_back(r.solution.sum_of_costs);
+    if (ok) costs.push_back(r.solution.sum_of_costs.value());
     std::printf(
         "%-10s seed %2d  %-10s %8.3f s (cpu %8.3f s)  expanded %6llu  low-level calls %6llu  cost %9.1f\n",
         name.c_str(), seed, std::string(to_string(r.solution.status)).c_str(), r.solution.runtime_s,
         cpu.back(), static_cast<unsigned long long>(r.stats.expanded),
-        static_cast<unsigned long long>(r.stats.low_level_calls), ok ? r.solution.sum_of_costs : 0.0);
+        static_cast<unsigned long long>(r.stats.low_level_calls), ok ? r.solution.sum_of_costs.value() : 0.0);
     std::fflush(stdout);
   }
   std::printf(

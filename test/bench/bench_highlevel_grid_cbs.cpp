@@ -92,7 +92,7 @@ void run_case(const std::string& name, const Options& o, double cell) {
       "expanded %6.0f  "
       "generated %6.0f  A* states %10.0f  grid %.0f x %.0f\n",
       name.c_str(), cell, o.inflate ? "inflate" : "plain", std::string(to_string(sol.status)).c_str(),
-      times[times.size() / 2], cpu[cpu.size() / 2], ok ? sol.sum_of_costs : 0.0,
+      times[times.size() / 2], cpu[cpu.size() / 2], ok ? sol.sum_of_costs.value() : 0.0,
       ok ? counter(sol, "grid_cbs_objective") : 0.0, counter(sol, "high_level_expanded"),
       counter(sol, "high_level_generated"), counter(sol, "low_level_expanded"), counter(sol, "grid_cols"),
       counter(sol, "grid_rows"));

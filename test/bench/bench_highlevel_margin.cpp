@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
         expanded.push_back(static_cast<double>(r.stats.expanded));
         if (r.solution.status == Status::Solved) {
           ++solved;
-          costs.push_back(r.solution.sum_of_costs);
+          costs.push_back(r.solution.sum_of_costs.value());
         }
       }
       const std::string name = file.substr(file.find_last_of('/') + 1);

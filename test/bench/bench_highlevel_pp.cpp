@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
         runtime.push_back(r.solution.runtime_s);
         if (r.solution.status != Status::Solved) continue;
         ++solved;
-        ratio.push_back(r.solution.sum_of_costs / objective_bound(s, lower_bound(s), Objective::Flowtime));
+        ratio.push_back(r.solution.sum_of_costs.value() /
+                        objective_bound(s, lower_bound(s), Objective::Flowtime));
       }
       std::printf("%-15s %-12s %4d/%-2d %7.1f %9.1f %7.3f\n", name(order),
                   restart == PriorityRestart::FailedFirst ? "failed_first" : "random", solved, scenes,

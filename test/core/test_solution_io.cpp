@@ -87,8 +87,16 @@ Solution random_solution(Rng& rng) {
 void require_same(const Solution& a, const Solution& b) {
   CHECK(a.status == b.status);
   CHECK(a.message == b.message);
-  CHECK(same_bits(a.sum_of_costs, b.sum_of_costs));
-  CHECK(same_bits(a.makespan, b.makespan));
+  // The costs are written for a status with a plan only, never as 0 for the others.
+  if (has_plan(a.status)) {
+    REQUIRE(b.sum_of_costs);
+    REQUIRE(b.makespan);
+    CHECK(same_bits(*a.sum_of_costs, *b.sum_of_costs));
+    CHECK(same_bits(*a.makespan, *b.makespan));
+  } else {
+    CHECK(!b.sum_of_costs);
+    CHECK(!b.makespan);
+  }
   CHECK(same_bits(a.runtime_s, b.runtime_s));
   CHECK(a.seed == b.seed);
   REQUIRE(a.counters.size() == b.counters.size());
@@ -162,6 +170,35 @@ TEST_CASE("statistics keep NaN and infinities - an unset seed stays unset", "[so
   CHECK(std::isnan(back.counters[1].second));
   CHECK_FALSE(back.seed.has_value());
   CHECK(back.agents.empty());
+}
+
+TEST_CASE("a solution without a plan leaves its costs out instead of writing 0", "[solution_io]") {
+  Solution s;
+  s.status = Status::Timeout;
+  s.sum_of_costs = 12.5;  // e.g. of a partial plan: not a cost of any solution
+  s.makespan = 3.0;
+  s.flowtime = 12.5;
+  const std::string text = solution_to_yaml(s);
+  CHECK(text.find("sum_of_costs") == std::string::npos);
+  CHECK(text.find("makespan") == std::string::npos);
+  CHECK(text.find("flowtime") == std::string::npos);
+  const Solution back = parse_solution(text, "");
+  CHECK_FALSE(back.sum_of_costs.has_value());
+  CHECK_FALSE(back.makespan.has_value());
+}
+
+TEST_CASE("a schedule alone reads as a claimed solution whose costs are unknown", "[solution_io]") {
+  const Solution s = parse_solution("schedule:\n  a: [{x: 1, y: 1, t: 0}, {x: 3, y: 1, t: 2}]\n", "p.yaml");
+  CHECK(s.status == Status::Solved);
+  CHECK_FALSE(s.sum_of_costs.has_value());
+  CHECK_FALSE(s.makespan.has_value());
+  CHECK_FALSE(s.flowtime.has_value());
+  REQUIRE(s.agents.size() == 1);
+  CHECK(s.agents[0].trajectory.size() == 2);
+  // Statistics that are given are read, those that are not stay unknown.
+  const Solution partial = parse_solution("statistics: {makespan: 2}\nschedule: {a: []}\n", "p.yaml");
+  CHECK(partial.makespan == 2.0);
+  CHECK_FALSE(partial.sum_of_costs.has_value());
 }
 
 TEST_CASE("the written text has the documented shape", "[solution_io]") {
@@ -289,7 +326,7 @@ TEST_CASE("rejected solutions: file, syntax, status, unknown keys", "[solution_i
   CHECK_THROWS_WITH(read_solution("/nonexistent/p.yaml"),
                     "/nonexistent/p.yaml: cannot read file: No such file or directory");
   CHECK(read_error("status: [solved\n") == "p.yaml:2:1: YAML syntax error: end of sequence flow not found");
-  CHECK(read_error("schedule: {}\n") == "p.yaml:1:1: missing key 'status'");
+  CHECK(read_error("message: hi\n") == "p.yaml:1:1: missing key 'status'");
   CHECK(read_error("status: sovled\n") ==
         "p.yaml:1:9: status: unknown status 'sovled' (did you mean 'solved'?)");
   CHECK(

@@ -152,7 +152,8 @@ inline std::vector<std::string> plan_problems(const Scenario& scenario, const So
   });
   Solution measured = solution;
   measured.update_costs(never ? Objective::SumOfLengths : Objective::Flowtime);
-  if (std::abs(measured.sum_of_costs - solution.sum_of_costs) > 1e-6 * (1.0 + measured.sum_of_costs))
+  if (!solution.sum_of_costs ||
+      std::abs(*measured.sum_of_costs - *solution.sum_of_costs) > 1e-6 * (1.0 + *measured.sum_of_costs))
     say("plan", "sum_of_costs differs from the objective measured on the schedules");
   // And the product's own validator agrees.
   for (const Violation& v : validate_plan(scenario, solution, at_goal).violations)

@@ -48,7 +48,7 @@ TEST_CASE("cecbs.hpp: a scenario built in code is solved, read at any time and v
     const Agent& agent = scenario.agents[k];
     const Trajectory& trajectory = plan.agents[plan.find_agent(agent.name)].trajectory;
     CHECK((trajectory.position_at(0.0) - agent.start).norm() < 1e-9);
-    CHECK((trajectory.position_at(plan.makespan + 1.0) - agent.goal).norm() < 1e-9);
+    CHECK((trajectory.position_at(plan.makespan.value() + 1.0) - agent.goal).norm() < 1e-9);
     // At its speed the agent never gets further from its start than speed * t.
     const double t_mid = 0.5 * trajectory.end_time();
     CHECK((trajectory.position_at(t_mid) - agent.start).norm() <= agent.speed * t_mid + 1e-9);

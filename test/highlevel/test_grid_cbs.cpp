@@ -105,7 +105,7 @@ TEST_CASE("solve_grid_cbs: the corridor with a side pocket", "[grid_cbs]") {
   const SolveResult r = solve_grid_cbs(s, GridCbsSettings{});
   REQUIRE(r.solution.status == Status::Solved);
   CHECK(counter(r.solution, "grid_cbs_objective") == Approx(11.0));
-  CHECK(r.solution.sum_of_costs == Approx(10.0));
+  CHECK(r.solution.sum_of_costs.value() == Approx(10.0));
   check_grid_timeline(r.solution);
   // All moves are straight and speed 1, so the written timeline is the grid clock:
   // the validator accepts the plan as it is (bodies of radius 0.25 never meet).
@@ -130,7 +130,7 @@ TEST_CASE("solve_grid_cbs: two agents crossing - one agent around a wall", "[gri
   const SolveResult rc = solve_grid_cbs(cross, GridCbsSettings{});
   REQUIRE(rc.solution.status == Status::Solved);
   CHECK(counter(rc.solution, "grid_cbs_objective") == Approx(6 + 2 * std::numbers::sqrt2));
-  CHECK(rc.solution.sum_of_costs == Approx(6 + 2 * std::numbers::sqrt2));
+  CHECK(rc.solution.sum_of_costs.value() == Approx(6 + 2 * std::numbers::sqrt2));
   check_grid_timeline(rc.solution);
   // Around the wall [3, 4] x [0, 4] of a 7 x 5 room (see test_grid_cbs_astar.cpp):
   // octile legs (1 diag + 2) + 2 + (1 diag + 2), in length units of cell 1.
@@ -143,7 +143,7 @@ TEST_CASE("solve_grid_cbs: two agents crossing - one agent around a wall", "[gri
   const Scenario wall = scene(7, 5, {{Vec2(3, 0), Vec2(4, 4)}}, {agent("A", {1.5, 1.5}, {5.5, 1.5})});
   const SolveResult rw = solve_grid_cbs(wall, GridCbsSettings{});
   REQUIRE(rw.solution.status == Status::Solved);
-  CHECK(rw.solution.sum_of_costs == Approx(6 + 2 * std::numbers::sqrt2));
+  CHECK(rw.solution.sum_of_costs.value() == Approx(6 + 2 * std::numbers::sqrt2));
   CHECK(validate_plan(wall, rw.solution).valid());
 }
 
@@ -180,7 +180,7 @@ TEST_CASE("solve_grid_cbs: output conversion at the agent's speed", "[grid_cbs]"
     CHECK(pts[1].p == Vec2(1, 1));
     CHECK(pts[3].p == Vec2(5, 1));
     CHECK(pts[4].p == Vec2(5.1, 0.4));
-    CHECK(r.solution.sum_of_costs ==
+    CHECK(r.solution.sum_of_costs.value() ==
           Approx((Vec2(1, 1) - Vec2(0.3, 1.6)).norm() + 4.0 + (Vec2(5.1, 0.4) - Vec2(5, 1)).norm()));
     CHECK(counter(r.solution, "grid_cbs_objective") == Approx(4.0));
     CHECK(validate_plan(s, r.solution).valid());
@@ -241,7 +241,7 @@ TEST_CASE("solve_grid_cbs: inflate keeps bodies off the obstacles", "[grid_cbs]"
   SECTION("a body that fits goes through, clear of the wall") {
     const SolveResult r = solve_grid_cbs(gap(0.4), inflate);
     REQUIRE(r.solution.status == Status::Solved);
-    CHECK(r.solution.sum_of_costs == Approx(4.0));
+    CHECK(r.solution.sum_of_costs.value() == Approx(4.0));
     CHECK(validate_plan(gap(0.4), r.solution).valid());
     CHECK(setting(r.solution, "inflate") == "true");
   }

@@ -56,7 +56,7 @@ TEST_CASE("scale invariance: a scenario scaled by 2^-10 or 2^10 gets the same pl
       const SolveResult r = solve_cecbs(scaled(base, f), settings);
       REQUIRE(r.solution.status == Status::Solved);
       // Times are unchanged (speeds scale too), lengths scale by f.
-      CHECK(r.solution.sum_of_costs == Approx(ref.solution.sum_of_costs).epsilon(1e-6));
+      CHECK(r.solution.sum_of_costs.value() == Approx(ref.solution.sum_of_costs.value()).epsilon(1e-6));
       REQUIRE(r.solution.agents.size() == ref.solution.agents.size());
       for (std::size_t k = 0; k < ref.solution.agents.size(); ++k) {
         const Trajectory& a = ref.solution.agents[k].trajectory;

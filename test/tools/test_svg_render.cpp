@@ -182,7 +182,7 @@ TEST_CASE("svg of a valid plan: a path per agent, status and costs, no conflict"
   CHECK(p.all("polyline", "raw-path").empty());  // not asked for
   const std::string status = p.text_of("status");
   CHECK(status.find("status: solved") != std::string::npos);
-  CHECK(status.find("sum of costs " + format_fixed(sol.sum_of_costs, 2)) != std::string::npos);
+  CHECK(status.find("sum of costs " + format_fixed(sol.sum_of_costs.value(), 2)) != std::string::npos);
   CHECK(status.find("plan valid") != std::string::npos);
 }
 

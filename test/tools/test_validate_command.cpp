@@ -45,6 +45,26 @@ TEST_CASE("validate: a solved, valid plan passes", "[validate][cli]") {
   CHECK(r.out == "valid: 1 agents, sum_of_costs 2, makespan 2\n");
 }
 
+TEST_CASE("validate: another planner's schedule alone is checked as a claimed solution", "[validate][cli]") {
+  const std::string schedule = "schedule:\n  a:\n    - {x: 1, y: 1, t: 0}\n    - {x: 3, y: 1, t: 2}\n";
+  Files f = write_files("schedule_only", schedule);
+  auto r = cecbs_run("validate " + f.scenario + " " + f.solution);
+  CHECK(r.status == 0);
+  CHECK(r.out ==
+        "valid: 1 agents, flowtime 2, sum_of_lengths 2, makespan 2 (measured: the plan reports no costs)\n");
+  // Missing statistics are not read as 0: no cost mismatch is invented.
+  f = write_files("schedule_makespan", "statistics: {flowtime: 2}\n" + schedule);
+  CHECK(cecbs_run("validate " + f.scenario + " " + f.solution).status == 0);
+  // Statistics that are given are checked.
+  f = write_files("schedule_wrong_cost", "statistics: {sum_of_costs: 5}\n" + schedule);
+  r = cecbs_run("validate " + f.scenario + " " + f.solution);
+  CHECK(r.status == 1);
+  CHECK(r.out.find("reported sum_of_costs 5 differs") != std::string::npos);
+  // A schedule that is too fast fails like any plan.
+  f = write_files("schedule_fast", "schedule:\n  a:\n    - {x: 1, y: 1, t: 0}\n    - {x: 3, y: 1, t: 1}\n");
+  CHECK(cecbs_run("validate " + f.scenario + " " + f.solution).status == 1);
+}
+
 TEST_CASE("validate: a plan whose status is not solved never passes", "[validate][cli]") {
   for (const std::string status : {"timeout", "infeasible", "failed", "node_limit", "error"}) {
     const Files f = write_files(status, plan(status));

@@ -127,7 +127,8 @@ void add_lower_bound(const Scenario& scenario, Solution& sol, Objective objectiv
   }
   const double bound = objective_bound(scenario, lower_bound(scenario), objective);
   sol.counters.emplace_back("lower_bound", bound);
-  if (has_plan(sol.status) && bound > 0.0) sol.counters.emplace_back("ratio", sol.sum_of_costs / bound);
+  if (has_plan(sol.status) && sol.sum_of_costs && bound > 0.0)
+    sol.counters.emplace_back("ratio", *sol.sum_of_costs / bound);
 }
 
 void mark_as_bug(CheckedSolve& out, const std::vector<Violation>& violations) {

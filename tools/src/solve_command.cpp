@@ -61,8 +61,8 @@ void write_pictures(const SolveOptions& opt, const Scenario& sc, const CheckedSo
 
 void print_summary(const Solution& sol, const HighLevelStats& st) {
   std::cerr << "status: " << to_string(sol.status);
-  if (has_plan(sol.status))
-    std::cerr << ", sum_of_costs " << sol.sum_of_costs << ", makespan " << sol.makespan;
+  if (has_plan(sol.status) && sol.sum_of_costs && sol.makespan)
+    std::cerr << ", sum_of_costs " << *sol.sum_of_costs << ", makespan " << *sol.makespan;
   std::cerr << ", runtime " << sol.runtime_s << " s";
   if (const std::optional<double> orders = sol.counter("pp_orders"))
     std::cerr << ", priority orders " << *orders;

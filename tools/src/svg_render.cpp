@@ -222,9 +222,11 @@ std::string title_line(const Scenario& sc, const RenderOptions& opt) {
 
 std::string status_line(const Solution* sol, const std::optional<ValidationReport>& report) {
   if (!sol) return "scenario only (no solution)";
-  std::string line = "status: " + std::string(to_string(sol->status)) + " \xc2\xb7 sum of costs " +
-                     format_fixed(sol->sum_of_costs, 2) + " \xc2\xb7 makespan " +
-                     format_fixed(sol->makespan, 2);
+  std::string line = "status: " + std::string(to_string(sol->status));
+  // A solution without a plan, or a plan that reports no costs, shows none (never 0).
+  const bool plan = has_plan(sol->status);
+  if (plan && sol->sum_of_costs) line += " \xc2\xb7 sum of costs " + format_fixed(*sol->sum_of_costs, 2);
+  if (plan && sol->makespan) line += " \xc2\xb7 makespan " + format_fixed(*sol->makespan, 2);
   if (!report) return line + " \xc2\xb7 no plans";
   if (report->valid()) return line + " \xc2\xb7 plan valid";
   return line + " \xc2\xb7 plan INVALID (" + std::to_string(report->violations.size()) + " violations)";

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "cecbs/collision/plan_validator.hpp"
@@ -23,6 +24,21 @@ struct ValidateOptions {
 AtGoal at_goal_mode(const ValidateOptions& opt, const Solution& sol) {
   if (opt.at_goal.empty()) return solution_at_goal(sol, opt.solution);
   return opt.at_goal == "vanish" ? AtGoal::Vanish : AtGoal::Park;
+}
+
+// The reported costs, or the measured ones for a plan that reports none (another
+// planner's schedule): its objective is not known, so both sums are given.
+std::string costs_text(const Solution& solution) {
+  std::ostringstream out;
+  if (solution.sum_of_costs && solution.makespan) {
+    out << "sum_of_costs " << *solution.sum_of_costs << ", makespan " << *solution.makespan;
+    return out.str();
+  }
+  Solution measured = solution;
+  measured.update_costs(Objective::Flowtime);
+  out << "flowtime " << *measured.flowtime << ", sum_of_lengths " << *measured.sum_of_lengths << ", makespan "
+      << *measured.makespan << " (measured: the plan reports no costs)";
+  return out.str();
 }
 
 // Exit 0 only for a solved plan without violations. A plan of another status
@@ -54,8 +70,7 @@ int run_validate(const ValidateOptions& opt) {
   }
   if (report.valid()) {
     if (!opt.quiet)
-      std::cout << "valid: " << scenario.agents.size() << " agents, sum_of_costs " << solution.sum_of_costs
-                << ", makespan " << solution.makespan << '\n';
+      std::cout << "valid: " << scenario.agents.size() << " agents, " << costs_text(solution) << '\n';
     return 0;
   }
   std::cout << "invalid: " << report.violations.size() << " violation(s)\n";

@@ -70,15 +70,18 @@ int main() {
     // shortest paths' driving times); no valid plan is below it.
     const double bound = cecbs::objective_bound(scenario, cecbs::lower_bound(scenario),
                                                 cecbs::objective_of(settings.low.waiting));
-    std::cout << "sum of costs " << plan.sum_of_costs << ", lower bound " << bound << ", makespan "
-              << plan.makespan << ", total wait " << plan.total_wait.value_or(0.0) << ", high-level nodes "
+    // A solved plan always carries its costs (they are empty only without a plan).
+    const double sum_of_costs = plan.sum_of_costs.value();
+    const double makespan = plan.makespan.value();
+    std::cout << "sum of costs " << sum_of_costs << ", lower bound " << bound << ", makespan " << makespan
+              << ", total wait " << plan.total_wait.value_or(0.0) << ", high-level nodes "
               << result.stats.expanded << '\n';
-    if (plan.sum_of_costs < bound * (1.0 - 1e-9)) {
+    if (sum_of_costs < bound * (1.0 - 1e-9)) {
       std::cout << "sum of costs below the lower bound\n";
       return 1;
     }
     for (const double frac : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-      const double t = frac * plan.makespan;
+      const double t = frac * makespan;
       std::cout << "t = " << t << ':';
       for (const cecbs::AgentPlan& agent : plan.agents) {
         const cecbs::Vec2 p = agent.trajectory.position_at(t);

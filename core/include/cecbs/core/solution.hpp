@@ -47,8 +47,11 @@ double standing_time(const Trajectory& trajectory);
 struct Solution {
   Status status = Status::InvalidInput;
   std::string message;        // human-readable detail (why not solved), may be empty
-  double sum_of_costs = 0.0;  // the objective (Objective): sum of lengths or of arrival times
-  double makespan = 0.0;      // latest arrival time
+  // The objective (Objective): sum of lengths or of arrival times, and the
+  // latest arrival time. Empty when unknown: a plan read from a file that
+  // gives none (another planner's), or a solution without a plan (update_costs fills them).
+  std::optional<double> sum_of_costs;
+  std::optional<double> makespan;
   // The parts of the cost, when known (update_costs fills them; a file may omit them):
   std::optional<double> flowtime;        // sum of arrival times
   std::optional<double> sum_of_lengths;  // sum of path lengths

@@ -4,8 +4,8 @@
 //   status: solved                 # solved|timeout|node_limit|infeasible|cancelled|invalid_input
 //   message: "..."                 # only when Solution::message is not empty
 //   statistics:
-//     sum_of_costs: 1523.4
-//     makespan: 540.2
+//     sum_of_costs: 1523.4         # the costs only for a status with a plan (has_plan),
+//     makespan: 540.2              # and only those that are known
 //     runtime_s: 0.83
 //     seed: 1                      # only when Solution::seed is set
 //     high_level_expanded: 12      # then Solution::counters, in order
@@ -59,7 +59,9 @@ void write_solution(const std::string& path, const Solution& solution);
 // agent whose points carry theta reads with has_heading = true; whether the
 // agent needs one is the validator's check, which knows the scenario); a seed that is not a non-negative
 // integer; an invalid spline (as above); a spline or raw path for an agent that is not in `schedule`. Only
-// `status` is required; absent sections read as empty. The agents keep the order of `schedule`; settings
+// `status` is required, and not even that when `schedule` is given: a plan written by another planner
+// (a schedule alone) reads as Status::Solved, the solution it claims to be. Absent sections read as
+// empty, absent statistics as unknown (sum_of_costs, makespan, ... empty; never 0). The agents keep the order of `schedule`; settings
 // values are re-emitted as one line of flow YAML. Time order and the plan's validity are not checked here
 // (that is the validator's job; Trajectory::check finds malformed points).
 Solution read_solution(const std::string& path);
