@@ -225,8 +225,8 @@ TEST_CASE("batch: rows record their overrides - a batch with other settings will
   const auto rows = read_rows(d / "results.csv");
   REQUIRE(rows.size() == 2);
   CHECK(rows[0] == batch_csv_columns());
-  REQUIRE(rows[0].back() == "settings");  // appended after the older columns
-  CHECK(rows[1].back() == "time_limit=60 eta_max=3000 fit=smoothing");
+  REQUIRE(rows[0][13] == "settings");
+  CHECK(rows[1][13] == "time_limit=60 eta_max=3000 fit=smoothing");
   // the same settings resume (nothing left to do); others are refused, naming both
   CHECK(run_batch(spec, TerminationCondition()).skipped == 1);
   spec.overrides.time_limit_s = 30.0;
@@ -240,6 +240,48 @@ TEST_CASE("batch: rows record their overrides - a batch with other settings will
   spec.overrides = {};
   CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()), Catch::Contains("this batch runs with 'none'"));
   CHECK(read_rows(d / "results.csv").size() == 2);  // nothing was run or appended
+  fs::remove_all(d);
+}
+
+TEST_CASE("batch: rows record the agents and every setting they ran with - resume refuses a changed problem",
+          "[batch]") {
+  const fs::path d = fresh_dir("planner");
+  const fs::path scenario = d / "swap.yaml";
+  const std::string original = [] {
+    std::ifstream in(std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml");
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }();
+  std::ofstream(scenario) << original << "planner: {eta_max: 4000}\n";
+  BatchSpec spec = small_batch(d / "out", 1);
+  spec.inputs = {scenario.string()};
+  spec.seeds = parse_seeds("1");
+  CHECK(run_batch(spec, TerminationCondition()).run == 1);
+  auto rows = read_rows(d / "out" / "results.csv");
+  REQUIRE(rows.size() == 2);
+  REQUIRE(rows[0][14] == "agents");
+  REQUIRE(rows[0][15] == "planner");
+  CHECK(rows[1][14] == "2");
+  // The scenario's own planner block is recorded, with the defaults and the flags.
+  const std::string& planner = rows[1][15];
+  CHECK(planner.find("eta_max=4000") != std::string::npos);
+  CHECK(planner.find("time_limit=60") != std::string::npos);
+  CHECK(planner.find("waiting=allowed") != std::string::npos);
+  CHECK(planner.find("suboptimality=1") != std::string::npos);
+  CHECK(planner.find("seed=") == std::string::npos);            // the seed has its own column
+  CHECK(run_batch(spec, TerminationCondition()).skipped == 1);  // unchanged: nothing to do
+  // An edited planner block makes the recorded row another experiment: refused, naming the setting.
+  std::ofstream(scenario) << original << "planner: {eta_max: 3000}\n";
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    "CSV '" + (d / "out" / "results.csv").string() + "' holds the run of '" +
+                        scenario.lexically_normal().string() +
+                        "' seed 1, which ran with other settings than it would now: eta_max=4000 (now "
+                        "eta_max=3000): give the batch a new --csv, or restore the scenario");
+  // So does another agent list.
+  std::ofstream(scenario) << original << "  - {name: a2, start: [100, 440], goal: [440, 100]}\n"
+                          << "planner: {eta_max: 4000}\n";
+  CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
+                    Catch::Contains("seed 1, which ran with 2 agents, and the scenario now has 3"));
+  CHECK(read_rows(d / "out" / "results.csv").size() == 2);  // nothing was run or appended
   fs::remove_all(d);
 }
 

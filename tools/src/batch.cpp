@@ -26,6 +26,7 @@
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution_io.hpp"
+#include "cecbs/highlevel/settings_io.hpp"
 #include "cecbs/tools/csv.hpp"
 #include "output_check.hpp"
 
@@ -137,13 +138,66 @@ std::string overrides_text(const SettingOverrides& o) {
   return out.empty() ? "none" : out;
 }
 
+// Every setting a run solves with, whichever gave it (flag, the scenario's
+// planner block, the default), as "key=value" in settings_to_pairs order, for
+// the CSV column `planner`. The seed has its own column; threads (always 1 in
+// a batch) and keep_tree (drawing only) change no result.
+std::string planner_text(const SolveRequest& request) {
+  std::string out;
+  const auto add = [&out](const std::string& key, const std::string& value) {
+    out += (out.empty() ? "" : " ") + key + "=" + value;
+  };
+  for (const auto& [key, value] : settings_to_pairs(request.settings))
+    if (key != "seed" && key != "threads" && key != "keep_tree") add(key, value);
+  if (request.algorithm == Algorithm::GridCbs) {
+    add("cell", shortest(request.grid.cell));
+    add("inflate", request.grid.inflate ? "true" : "false");
+  }
+  return out;
+}
+
+// What one run's row records about its problem: the agents and `planner`
+// (both empty for a scenario that cannot be read or resolved).
+struct RunSetup {
+  std::string agents;
+  std::string planner;
+};
+
+RunSetup setup_of(const Scenario& scenario, const SolveRequest& request) {
+  return {std::to_string(scenario.agents.size()), planner_text(request)};
+}
+
+// The setup a run would have now, for comparing with a recorded row.
+RunSetup current_setup(const std::string& scenario_path, const SettingOverrides& overrides) {
+  try {
+    const Scenario scenario = load_scenario(scenario_path);
+    return setup_of(scenario, resolve_request(scenario, overrides));
+  } catch (const std::exception&) {
+    return {};  // recorded as invalid_input, with nothing to compare
+  }
+}
+
+// "eta_max=5000 (now eta_max=3000)": the first setting in which two planner texts differ.
+std::string first_difference(const std::string& recorded, const std::string& now) {
+  std::istringstream a(recorded), b(now);
+  std::string x, y;
+  while (true) {
+    const bool more_a = static_cast<bool>(a >> x);
+    const bool more_b = static_cast<bool>(b >> y);
+    if (!more_a && !more_b) return "";
+    if (!more_a) x = "(nothing)";
+    if (!more_b) y = "(nothing)";
+    if (x != y || !more_a || !more_b) return x + " (now " + y + ")";
+  }
+}
+
 std::size_t column_of(const std::string& name) {
   const auto& cols = batch_csv_columns();
   return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
 }
 
 std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std::string& file,
-                                 const RowKind& kind) {
+                                 const RowKind& kind, const RunSetup& setup) {
   // A grid CBS plan with bodies in contact still has its costs (for comparison).
   const bool solved = has_plan(sol.status);
   return {run.scenario,
@@ -159,7 +213,9 @@ std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std:
           solved ? fmt(sol.counter("ratio").value_or(0.0)) : "",
           file,
           kind.algorithm,
-          kind.settings};
+          kind.settings,
+          setup.agents,
+          setup.planner};
 }
 
 // Appends whole lines to the CSV: one write(2) per line on an O_APPEND
@@ -199,8 +255,10 @@ class CsvAppender {
 // short by a kill (no newline) is ignored, and the file is truncated before it.
 // A CSV with other columns, or with rows of another algorithm or other
 // settings, is refused: resuming into it would mix runs that are not comparable.
-std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string& path, const RowKind& kind) {
-  std::set<std::pair<std::string, std::uint64_t>> done;
+using RecordedRuns = std::map<std::pair<std::string, std::uint64_t>, RunSetup>;
+
+RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
+  RecordedRuns done;
   if (!fs::exists(path) || is_stream(path)) return done;
   std::ifstream in(path, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -215,6 +273,8 @@ std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string&
   bool header = true;
   const std::size_t algorithm_col = column_of("algorithm");
   const std::size_t settings_col = column_of("settings");
+  const std::size_t agents_col = column_of("agents");
+  const std::size_t planner_col = column_of("planner");
   while (std::getline(lines, line)) {
     const std::vector<std::string> fields = parse_csv_line(line);
     if (header) {
@@ -231,14 +291,33 @@ std::set<std::pair<std::string, std::uint64_t>> recorded_runs(const std::string&
       throw std::invalid_argument("CSV '" + path + "' holds runs made with the settings '" +
                                   fields[settings_col] + "'; this batch runs with '" + kind.settings +
                                   "': give the same settings to resume it, or use another --csv");
-    if (fields.size() < 2) continue;
+    if (fields.size() <= planner_col) continue;  // not a row of ours
     try {
-      done.insert({fields[0], std::stoull(fields[1])});
+      done[{fields[0], std::stoull(fields[1])}] = {fields[agents_col], fields[planner_col]};
     } catch (const std::exception&) {
       continue;  // not a row of ours
     }
   }
   return done;
+}
+
+// A recorded row is a result of this batch only if its run would solve the same
+// problem with the same settings now; else resuming would mix runs that are not
+// comparable (the scenario's planner block, its agents or cecbs's defaults changed).
+void check_same_setup(const std::string& csv, const Run& run, const RunSetup& recorded, const RunSetup& now) {
+  const std::string row = "CSV '" + csv + "' holds the run of '" + run.scenario + "' seed " +
+                          std::to_string(run.seed) + ", which";
+  const std::string fix = ": give the batch a new --csv, or restore the scenario";
+  if (recorded.agents != now.agents) {
+    const std::string why = recorded.agents.empty() ? " could not be read when it ran, and now can"
+                            : now.agents.empty()    ? " ran, and the scenario can no longer be read"
+                                                    : " ran with " + recorded.agents +
+                                                       " agents, and the scenario now has " + now.agents;
+    throw std::invalid_argument(row + why + fix);
+  }
+  if (recorded.planner != now.planner)
+    throw std::invalid_argument(row + " ran with other settings than it would now: " +
+                                first_difference(recorded.planner, now.planner) + fix);
 }
 
 // Before any run: the CSV and every solution file can be written, and none of
@@ -368,7 +447,9 @@ const std::vector<std::string>& batch_csv_columns() {
                                              "ratio",
                                              "solution",
                                              "algorithm",
-                                             "settings"};
+                                             "settings",
+                                             "agents",
+                                             "planner"};
   return cols;
 }
 
@@ -393,13 +474,16 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   BatchSummary summary;
   summary.total = mine.size();
   const RowKind kind{spec.overrides.algorithm.value_or("cecbs"), overrides_text(spec.overrides)};
-  const auto done = recorded_runs(csv_path, kind);
+  const RecordedRuns done = recorded_runs(csv_path, kind);
   std::vector<Run> todo;
   for (const Run& r : mine) {
-    if (done.count({r.scenario, r.seed}))
-      ++summary.skipped;
-    else
+    const auto it = done.find({r.scenario, r.seed});
+    if (it == done.end()) {
       todo.push_back(r);
+      continue;
+    }
+    check_same_setup(csv_path, r, it->second, current_setup(r.scenario, spec.overrides));
+    ++summary.skipped;
   }
 
   CsvAppender csv(csv_path);
@@ -412,6 +496,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
 
   auto run_one = [&](const Run& run) {
     Solution sol;
+    RunSetup setup;
     try {
       const auto t0 = TerminationCondition::Clock::now();  // the run's time limit covers reading
       const Scenario sc = load_scenario(run.scenario);
@@ -419,6 +504,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
       o.seed = run.seed;
       o.threads = 1;  // parallelism is across runs
       const SolveRequest request = resolve_request(sc, o);
+      setup = setup_of(sc, request);
       sol = solve_checked(sc, request, stop_from(request, t0, stop)).result.solution;
     } catch (const InputError& e) {
       sol.status = Status::InvalidInput;
@@ -432,7 +518,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     if (sol.status == Status::Cancelled) return;  // in flight when interrupted: not recorded
     const std::string name = solution_name(run.scenario, run.seed);
     write_solution((fs::path(spec.out_dir) / name).string(), sol);
-    csv.append(csv_row(run, sol, name, kind));
+    csv.append(csv_row(run, sol, name, kind, setup));
     ++recorded;
     progress.done(sol.status == Status::Solved);
   };
