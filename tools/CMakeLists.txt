@@ -24,6 +24,8 @@ cecbs_module(tools
 if(CAIRO_FOUND)
   target_compile_definitions(cecbs_tools PRIVATE CECBS_HAVE_CAIRO)
 endif()
+# `cecbs --version` (tools::version()) reports the project's version, from one place.
+target_compile_definitions(cecbs_tools PRIVATE CECBS_VERSION_STRING="${PROJECT_VERSION}")
 
 add_executable(cecbs cli/main.cpp)
 target_link_libraries(cecbs PRIVATE cecbs_tools CLI11::CLI11)

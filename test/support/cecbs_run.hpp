@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,17 +51,16 @@ inline std::vector<std::string> shell_words(const std::string& line) {
 inline CommandRun cecbs_run(const std::string& command_line) {
   CLI::App app{"cecbs"};
   app.require_subcommand(1);
-  std::vector<tools::Command> commands{tools::add_solve_command(app),    tools::add_batch_command(app),
-                                       tools::add_validate_command(app), tools::add_render_command(app),
-                                       tools::add_bound_command(app),    tools::add_generate_command(app),
-                                       tools::add_import_command(app)};
+  std::vector<tools::Command> commands = tools::add_all_commands(app);
   std::ostringstream out, err;
   std::streambuf* old_out = std::cout.rdbuf(out.rdbuf());
   std::streambuf* old_err = std::cerr.rdbuf(err.rdbuf());
   CommandRun run;
   try {
     std::vector<std::string> args = shell_words(command_line);
-    std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
+    const auto unknown = args.empty() ? std::nullopt : tools::unknown_command_message(app, args[0]);
+    if (unknown) throw std::invalid_argument(*unknown);  // as main: exit status 2
+    std::reverse(args.begin(), args.end());              // CLI11 takes the arguments last first
     app.parse(args);
     for (auto& c : commands)
       if ((run.status = c()) >= 0) break;

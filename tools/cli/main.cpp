@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "cecbs/tools/commands.hpp"
@@ -12,17 +13,19 @@
 int main(int argc, char** argv) {
   CLI::App app{"cecbs: multi-agent path finding in continuous environments (CE-CBS)"};
   app.require_subcommand(1);
-  std::vector<cecbs::tools::Command> commands;
-  commands.push_back(cecbs::tools::add_solve_command(app));
-  commands.push_back(cecbs::tools::add_batch_command(app));
-  commands.push_back(cecbs::tools::add_validate_command(app));
-  commands.push_back(cecbs::tools::add_render_command(app));
-  commands.push_back(cecbs::tools::add_bound_command(app));
-  commands.push_back(cecbs::tools::add_generate_command(app));
-  commands.push_back(cecbs::tools::add_import_command(app));
+  app.set_version_flag("--version", "cecbs " + std::string(cecbs::tools::version()));
+  std::vector<cecbs::tools::Command> commands = cecbs::tools::add_all_commands(app);
+  if (argc > 1) {
+    if (const auto unknown = cecbs::tools::unknown_command_message(app, argv[1])) {
+      std::cerr << "error: " << *unknown << "\nRun with --help for more information.\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

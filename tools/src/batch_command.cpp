@@ -55,18 +55,22 @@ Command add_batch_command(CLI::App& app) {
                                      "per run, one CSV row per run");
   sub->add_option("inputs", opt->inputs, "Scenario files, folders (their *.yaml) or glob patterns")
       ->required();
-  sub->add_option("--seeds", opt->seeds, "Seeds: 1..10, 3, 1,2,7 (default 1)");
-  sub->add_option("-o,--out", opt->out_dir, "Output folder for solutions (default batch_out)")
+  sub->add_option("--seeds", opt->seeds, "Seeds of the runs: 1..10, 3, 1,2,7 (each run's seed)")
+      ->capture_default_str();
+  sub->add_option("-o,--out", opt->out_dir, "Output folder for solutions")
+      ->capture_default_str()
       ->check(output_path_check());
   sub->add_option("--csv", opt->csv,
                   "CSV file (default OUT/results.csv); rows already in it are "
                   "not run again")
       ->check(output_path_check());
-  sub->add_option("-j,--jobs", opt->jobs, "Worker threads (default: every core)")
+  sub->add_option("-j,--jobs", opt->jobs, "Worker threads (0 = every core)")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--shard", opt->shard, "Run the K-th of N deterministic slices: K/N (default 1/1)");
+  sub->add_option("--shard", opt->shard, "Run the K-th of N deterministic slices: K/N")
+      ->capture_default_str();
   sub->add_flag("-q,--quiet", opt->quiet, "No progress lines");
-  add_setting_overrides(*sub, opt->overrides);
+  add_setting_overrides(*sub, opt->overrides, /*for_batch=*/true);
   return [sub, opt]() -> int { return sub->parsed() ? run_batch_command(*opt) : -1; };
 }
 

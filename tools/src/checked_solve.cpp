@@ -14,34 +14,75 @@
 
 namespace cecbs::tools {
 
-void add_setting_overrides(CLI::App& cmd, SettingOverrides& o) {
-  cmd.add_option("--seed", o.seed, "Random seed (overrides planner.seed)")
-      ->transform(unsigned_check<std::uint64_t>());
-  cmd.add_option("--time-limit", o.time_limit_s, "Time limit in seconds (overrides planner.time_limit)")
+namespace {
+
+// A default for the help text, from the settings structs themselves (they hold the only copy).
+std::string shown(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+std::string with_default(const std::string& help, const std::string& value) {
+  return help + " [default: " + value + "]";
+}
+
+}  // namespace
+
+void add_setting_overrides(CLI::App& cmd, SettingOverrides& o, bool for_batch) {
+  const SolverSettings d;
+  const GridCbsSettings g;
+  if (!for_batch)
+    cmd.add_option("--seed", o.seed,
+                   with_default("Random seed (overrides planner.seed)", std::to_string(d.high.seed)))
+        ->transform(unsigned_check<std::uint64_t>());
+  cmd.add_option(
+         "--time-limit", o.time_limit_s,
+         with_default("Time limit in seconds (overrides planner.time_limit)", shown(d.high.time_limit_s)))
       ->check(CLI::PositiveNumber);
-  cmd.add_option("--node-limit", o.node_limit, "High-level node limit (overrides planner.node_limit)")
+  cmd.add_option("--node-limit", o.node_limit,
+                 with_default("High-level node limit (overrides planner.node_limit)",
+                              std::to_string(d.high.node_limit)))
       ->transform(unsigned_check<std::uint64_t>());
-  cmd.add_option("--eta-max", o.eta_max, "RRT* node budget (overrides planner.eta_max)")
+  cmd.add_option("--eta-max", o.eta_max,
+                 with_default("RRT* node budget (overrides planner.eta_max)", std::to_string(d.low.eta_max)))
       ->transform(unsigned_check<std::size_t>());
-  cmd.add_option("--eta-min", o.eta_min, "Smallest RRT* node budget on replanning (planner.eta_min)")
+  cmd.add_option("--eta-min", o.eta_min,
+                 with_default("Smallest RRT* node budget on replanning (planner.eta_min)",
+                              std::to_string(d.low.eta_min)))
       ->transform(unsigned_check<std::size_t>());
-  cmd.add_option("--min-angle", o.min_angle_deg, "Minimum angle between raw path segments, degrees");
-  cmd.add_option("--fit", o.fit, "Spline fit: control_points | smoothing")
+  cmd.add_option(
+      "--min-angle", o.min_angle_deg,
+      with_default("Minimum angle between raw path segments, degrees", shown(d.low.min_angle_deg)));
+  cmd.add_option("--fit", o.fit,
+                 with_default("Spline fit: control_points | smoothing",
+                              d.smoothing.fit == SplineFit::Smoothing ? "smoothing" : "control_points"))
       ->check(CLI::IsMember({"control_points", "smoothing"}));
-  cmd.add_option("--at-goal", o.at_goal, "park | vanish")->check(CLI::IsMember({"park", "vanish"}));
+  cmd.add_option("--at-goal", o.at_goal,
+                 with_default("park | vanish", d.high.at_goal == AtGoal::Vanish ? "vanish" : "park"))
+      ->check(CLI::IsMember({"park", "vanish"}));
   cmd.add_option("--waiting", o.waiting,
-                 "allowed (default: agents may stand still) | never (the paper's model)")
+                 with_default("allowed (agents may stand still) | never (the paper's model)",
+                              d.low.waiting == Waiting::Never ? "never" : "allowed"))
       ->check(CLI::IsMember({"allowed", "never"}));
   cmd.add_option(
       "--suboptimality", o.suboptimality,
-      "Focal search: cost <= W x the lowest open cost, W >= 1 (planner.suboptimality; 1 = best-first)");
-  cmd.add_option("--threads", o.threads, "Threads for the two children of a node (1 or 2)")
-      ->check(CLI::Range(1, 2));
-  cmd.add_option("--algorithm", o.algorithm,
-                 "cecbs (default) | pp (prioritized planning, for many agents) | grid-cbs (the discrete CBS "
-                 "baseline)")
+      with_default("Focal search: cost <= W x the lowest open cost, W >= 1 (planner.suboptimality; 1 = "
+                   "best-first)",
+                   shown(d.high.suboptimality)));
+  if (!for_batch)
+    cmd.add_option(
+           "--threads", o.threads,
+           with_default("Threads for the two children of a node (1 or 2)", std::to_string(d.high.threads)))
+        ->check(CLI::Range(1, 2));
+  cmd.add_option(
+         "--algorithm", o.algorithm,
+         with_default("cecbs | pp (prioritized planning, for many agents) | grid-cbs (the discrete CBS "
+                      "baseline)",
+                      "cecbs"))
       ->check(CLI::IsMember({"cecbs", "pp", "grid-cbs"}));
-  cmd.add_option("--cell", o.cell, "grid-cbs: side of a grid cell (default 1)")->check(CLI::PositiveNumber);
+  cmd.add_option("--cell", o.cell, with_default("grid-cbs: side of a grid cell", shown(g.cell)))
+      ->check(CLI::PositiveNumber);
   cmd.add_flag("--inflate", o.inflate, "grid-cbs: inflate obstacles and bounds by each agent's radius");
 }
 

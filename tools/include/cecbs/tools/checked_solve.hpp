@@ -54,9 +54,12 @@ struct SolveRequest {
   GridCbsSettings grid;     // used when algorithm == GridCbs
 };
 
-// Registers --seed, --time-limit, --node-limit, --eta-max, --eta-min, --min-angle,
-// --fit, --at-goal, --waiting, --suboptimality, --threads, --algorithm, --cell, --inflate on `cmd`.
-void add_setting_overrides(CLI::App& cmd, SettingOverrides& overrides);
+// Registers --seed, --time-limit, --node-limit, --eta-max, --eta-min, --min-angle, --fit,
+// --at-goal, --waiting, --suboptimality, --threads, --algorithm, --cell, --inflate on `cmd`;
+// for_batch leaves out --seed (a batch seeds its runs with --seeds) and --threads (a batch
+// runs one thread per run). The help of each shows the default that applies when neither
+// the flag nor the scenario's planner block sets it.
+void add_setting_overrides(CLI::App& cmd, SettingOverrides& overrides, bool for_batch = false);
 
 // The scenario's planner settings with the overrides applied. Throws InputError
 // for bad `planner:` entries and std::invalid_argument for bad values.

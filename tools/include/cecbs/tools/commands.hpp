@@ -4,6 +4,10 @@
 // the callback that runs it; the callback returns the process exit status.
 
 #include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -37,8 +41,21 @@ Command add_bound_command(CLI::App& app);
 // 0 written, 2 bad options or a scenario that cannot be placed.
 Command add_generate_command(CLI::App& app);
 
-// `cecbs import MAP.map [SCEN.scen] --cell C --radius R --agents N --seed S
-// -o FILE.yaml`: 0 written, 2 invalid map, .scen or options.
+// `cecbs import MAP [AGENTS] --cell C --radius R --agents N --seed S -o FILE.yaml`
+// (MovingAI, CCBS or libMultiRobotPlanning grid instances): 0 written, 2 invalid
+// input or options.
 Command add_import_command(CLI::App& app);
+
+// Every subcommand above on `app`, in the order `cecbs --help` lists them.
+std::vector<Command> add_all_commands(CLI::App& app);
+
+// For a first argument that is meant as a subcommand (it does not start with
+// '-') but names none of `app`'s: "unknown command 'slove' (did you mean
+// 'solve'?)" with the nearest name by edit distance (core/suggest.hpp), else
+// the list of commands. Empty when `word` is a subcommand or an option.
+std::optional<std::string> unknown_command_message(const CLI::App& app, const std::string& word);
+
+// The version of cecbs: the VERSION of CMake's project().
+std::string_view version();
 
 }  // namespace cecbs::tools
