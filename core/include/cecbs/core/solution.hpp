@@ -46,7 +46,7 @@ double standing_time(const Trajectory& trajectory);
 
 struct Solution {
   Status status = Status::InvalidInput;
-  std::string message;        // human-readable detail (why not solved), may be empty
+  std::string message;  // human-readable detail (why not solved), may be empty
   // The objective (Objective): sum of lengths or of arrival times, and the
   // latest arrival time. Empty when unknown: a plan read from a file that
   // gives none (another planner's), or a solution without a plan (update_costs fills them).

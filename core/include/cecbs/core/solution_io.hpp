@@ -61,9 +61,9 @@ void write_solution(const std::string& path, const Solution& solution);
 // integer; an invalid spline (as above); a spline or raw path for an agent that is not in `schedule`. Only
 // `status` is required, and not even that when `schedule` is given: a plan written by another planner
 // (a schedule alone) reads as Status::Solved, the solution it claims to be. Absent sections read as
-// empty, absent statistics as unknown (sum_of_costs, makespan, ... empty; never 0). The agents keep the order of `schedule`; settings
-// values are re-emitted as one line of flow YAML. Time order and the plan's validity are not checked here
-// (that is the validator's job; Trajectory::check finds malformed points).
+// empty, absent statistics as unknown (sum_of_costs, makespan, ... empty; never 0). The agents keep the order
+// of `schedule`; settings values are re-emitted as one line of flow YAML. Time order and the plan's validity
+// are not checked here (that is the validator's job; Trajectory::check finds malformed points).
 Solution read_solution(const std::string& path);
 Solution parse_solution(const std::string& yaml_text, const std::string& source_name);
 
