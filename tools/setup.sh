@@ -68,7 +68,9 @@ example() {
   cmake -S tools/examples/consumer -B "$consumer_build" -DCMAKE_BUILD_TYPE="$build_type" \
         -DCMAKE_PREFIX_PATH="$example_prefix"
   cmake --build "$consumer_build" -j "$jobs"
-  "$consumer_build/cecbs_consumer"
+  # It also writes its plan as YAML, SVG and HTML, as the cecbs program would.
+  "$consumer_build/cecbs_consumer" "$consumer_build"
+  for f in plan.yaml plan.svg plan.html; do [ -s "$consumer_build/$f" ]; done
 }
 
 case "$mode" in

@@ -33,6 +33,14 @@
 //    solve_cecbs's plans are meant to pass it, and a program should still check.
 //  - logging (core/logger.hpp): the library never prints; warnings and errors go to
 //    stderr unless set_log_sink / set_log_level say otherwise.
+//  - files, as `cecbs solve` writes them: the solution YAML with
+//    write_solution(path, solution) (core/solution_io.hpp; read_solution reads it
+//    back, and that of another planner); a picture and an animation with
+//    cecbs::tools::write_svg(path, scenario, &solution, RenderOptions{}) and
+//    cecbs::tools::write_html(path, scenario, solution, RenderOptions{})
+//    (<cecbs/tools/svg_render.hpp>, <cecbs/tools/html_render.hpp>: the tools module,
+//    which cecbs::cecbs links too; this header does not include it, as highlevel
+//    never includes a higher module). Each writes atomically and throws naming the path.
 //
 // Sketch (tools/examples/consumer/main.cpp is a complete program):
 //   cecbs::Scenario s;
@@ -45,6 +53,9 @@
 //   if (r.solution.status == cecbs::Status::Solved &&
 //       cecbs::validate_plan(s, r.solution, settings.high.at_goal).valid())
 //     use(r.solution.agents[0].trajectory.position_at(12.5));
+//   cecbs::write_solution("plan.yaml", r.solution);
+//   cecbs::tools::write_svg("plan.svg", s, &r.solution, cecbs::tools::RenderOptions{});
+//   cecbs::tools::write_html("plan.html", s, r.solution, cecbs::tools::RenderOptions{});
 
 #include "cecbs/collision/conflict.hpp"
 #include "cecbs/collision/plan_validator.hpp"

@@ -3,6 +3,9 @@
 // 100 x 100 room around a square pillar. Solves under a time limit, prints
 // where each robot is (and where the pentagon points) at a few times, and
 // re-checks the plan, real shapes included, with the independent validator.
+// Then writes what the command-line program writes: the solution YAML (read
+// back and validated again), a picture (SVG) and an animation (HTML), into the
+// folder given as the first argument (default: the current folder).
 // Exit status: 0 solved and valid, 1 not solved or not valid, 2 an error.
 //
 //   100 +------------------------+
@@ -18,9 +21,12 @@
 //   c is the pentagon (6, 0), (2, 4), (-4, 4), (-4, -4), (2, -4) in its own frame
 //   (x forward), counter-clockwise around its reference point.
 #include <cecbs/cecbs.hpp>
+#include <cecbs/tools/html_render.hpp>
+#include <cecbs/tools/svg_render.hpp>
 #include <exception>
 #include <iostream>
 #include <numbers>
+#include <string>
 
 namespace {
 
@@ -48,9 +54,24 @@ cecbs::Scenario crossing_scenario() {
   return scenario;
 }
 
+// plan.yaml, plan.svg and plan.html in `dir`; 0 when the plan read back from
+// plan.yaml is still valid.
+int write_files(const std::string& dir, const cecbs::Scenario& scenario, const cecbs::Solution& plan,
+                cecbs::AtGoal at_goal) {
+  cecbs::write_solution(dir + "/plan.yaml", plan);  // core/solution_io.hpp
+  cecbs::tools::RenderOptions pictures;             // tools/svg_render.hpp: size, raw paths, ...
+  cecbs::tools::write_svg(dir + "/plan.svg", scenario, &plan, pictures);
+  cecbs::tools::write_html(dir + "/plan.html", scenario, plan, pictures);  // tools/html_render.hpp
+  const cecbs::Solution back = cecbs::read_solution(dir + "/plan.yaml");
+  const bool valid = cecbs::validate_plan(scenario, back, at_goal).valid();
+  std::cout << "wrote " << dir << "/plan.yaml (read back: " << (valid ? "valid" : "NOT VALID") << "), " << dir
+            << "/plan.svg, " << dir << "/plan.html\n";
+  return valid ? 0 : 1;
+}
+
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   try {
     const cecbs::Scenario scenario = crossing_scenario();
     cecbs::check_scenario(scenario);  // throws, naming each problem, if the problem is malformed
@@ -98,7 +119,8 @@ int main() {
     const cecbs::ValidationReport report = cecbs::validate_plan(scenario, plan, settings.high.at_goal);
     for (const cecbs::Violation& v : report.violations) std::cout << "violation: " << v.message << '\n';
     std::cout << (report.valid() ? "valid" : "NOT VALID") << '\n';
-    return report.valid() ? 0 : 1;
+    if (!report.valid()) return 1;
+    return write_files(argc > 1 ? argv[1] : ".", scenario, plan, settings.high.at_goal);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
