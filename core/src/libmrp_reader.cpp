@@ -77,6 +77,16 @@ void read_obstacles(const YamlContext& ctx, const MapView& map, GridMap& grid) {
   }
 }
 
+// An agent's start or goal, which must be a free cell (said in the file's own [x, y]).
+Cell read_free_cell(const YamlContext& ctx, const MapView& agent, const char* key, const GridMap& grid) {
+  const YAML::Node& node = agent.require(key);
+  const Cell c = read_cell(ctx, node, agent.field(key), grid.width, grid.height);
+  if (grid.rows[static_cast<std::size_t>(grid.height - 1 - c.y)][static_cast<std::size_t>(c.x)] == '@')
+    ctx.fail(node, agent.field(key),
+             "cell [" + std::to_string(c.x) + ", " + std::to_string(c.y) + "] is an obstacle");
+  return c;
+}
+
 void read_agents(const YamlContext& ctx, const MapView& top, GridInstance& out) {
   const YAML::Node& list = top.require("agents");
   yaml_io::expect_list_of_at_most(ctx, list, "agents", limits::kMaxAgents, "agents");
@@ -87,8 +97,8 @@ void read_agents(const YamlContext& ctx, const MapView& top, GridInstance& out) 
       ctx.fail(list[k]["potentialGoals"], field + ".potentialGoals",
                "task assignment (potentialGoals) is not supported: give each agent one goal");
     const MapView agent(ctx, list[k], field, &kAgentKeys);
-    const Cell s = read_cell(ctx, agent.require("start"), agent.field("start"), grid.width, grid.height);
-    const Cell g = read_cell(ctx, agent.require("goal"), agent.field("goal"), grid.width, grid.height);
+    const Cell s = read_free_cell(ctx, agent, "start", grid);
+    const Cell g = read_free_cell(ctx, agent, "goal", grid);
     ScenEntry e;
     e.map = ctx.source();
     e.map_width = grid.width;

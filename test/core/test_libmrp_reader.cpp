@@ -67,6 +67,8 @@ TEST_CASE("libMRP: malformed files name file, line and field", "[libmrp][reject]
         "m.yaml:3:46: agents[0].potentialGoals: task assignment (potentialGoals) is not supported: give each "
         "agent one goal");
   CHECK(libmrp_error("map: {dimensions: [3, 2]}\n") == "m.yaml:1:1: missing key 'agents'");
+  CHECK(libmrp_error("map: {dimensions: [3, 2], obstacles: [[1, 0]]}\n" + agents) ==
+        "m.yaml:3:36: agents[0].goal: cell [1, 0] is an obstacle");
 }
 
 TEST_CASE("libMRP: two agents on one cell, or one name twice, are errors at their line", "[libmrp][reject]") {

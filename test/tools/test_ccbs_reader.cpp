@@ -90,6 +90,8 @@ TEST_CASE("CCBS: malformed maps and tasks name file, line and field", "[ccbs][re
   CHECK(task_error("<root>\n<agent start_id=\"0\" goal_id=\"1\"/>\n</root>") ==
         "t.xml:2: agent[0].start_i: missing (start_id and goal_id name roadmap vertices; a grid task gives "
         "start_i, start_j, goal_i and goal_j)");
+  CHECK(task_error("<root>\n<agent start_i=\"0\" start_j=\"0\" goal_i=\"1\" goal_j=\"2\"/>\n</root>") ==
+        "t.xml:2: agent[0].goal: cell (i=1, j=2) is blocked (1 in the map)");
   CHECK(task_error("<root>\n<task/>\n</root>") ==
         "t.xml:2: agent[0]: expected only <agent> elements in <root>, got <task>");
 }

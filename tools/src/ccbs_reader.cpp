@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cecbs/core/errors.hpp"
@@ -195,6 +196,12 @@ ScenFile parse_ccbs_task(const std::string& xml_text, const std::string& source_
     e.start_x = read_index(src, agent, field, "start_j", grid.width, "columns");
     e.goal_y = read_index(src, agent, field, "goal_i", grid.height, "rows");
     e.goal_x = read_index(src, agent, field, "goal_j", grid.width, "columns");
+    // Said in CCBS's own (i, j), before the import would say it in MovingAI's (x, y).
+    for (const auto& [what, i, j] :
+         {std::tuple{"start", e.start_y, e.start_x}, std::tuple{"goal", e.goal_y, e.goal_x}})
+      if (grid.terrain(j, i) == '@')
+        src.fail(agent, field + "." + what,
+                 "cell (i=" + std::to_string(i) + ", j=" + std::to_string(j) + ") is blocked (1 in the map)");
     e.line = agent->GetLineNum();
     out.entries.push_back(e);
   }

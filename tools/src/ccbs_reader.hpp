@@ -37,7 +37,8 @@ GridMap parse_ccbs_map(const std::string& xml_text, const std::string& source_na
 // XML syntax errors; a missing <root>; a child other than <agent>; a missing
 // start_i, start_j, goal_i or goal_j (start_id / goal_id, CCBS's roadmap
 // vertices, are refused by name); a value that is not a non-negative integer
-// or lies outside the grid; more than limits::kMaxAgents agents.
+// or lies outside the grid; a start or goal on a blocked cell; more than
+// limits::kMaxAgents agents.
 ScenFile parse_ccbs_task(const std::string& xml_text, const std::string& source_name, const GridMap& grid);
 
 }  // namespace cecbs::tools

@@ -51,7 +51,7 @@ inline constexpr std::size_t kMaxGridCells = std::size_t{64} << 20;
 // `potentialGoals`, libMultiRobotPlanning's task assignment, is refused by
 // name); dimensions that are not two positive integers or exceed kMaxGridCells;
 // a cell that is not [x, y] of integers inside the grid; an agent without a
-// start or goal. Repeated obstacle cells are allowed (they block one cell).
+// start or goal, or with one on an obstacle cell. Repeated obstacle cells are allowed (they block one cell).
 GridInstance load_libmrp_instance(const std::string& path);
 GridInstance parse_libmrp_instance(const std::string& yaml_text, const std::string& source_name);
 
