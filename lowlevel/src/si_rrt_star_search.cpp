@@ -208,11 +208,22 @@ bool SiSearch::iterate() {
 void SiSearch::seed() {
   const Guide* guide = sampler_.guide();
   if (!guide) return;
+  // The guide's segments are cut into steps of at most the steering length:
+  // among moving bodies a long edge is blocked at almost every departure (and
+  // costly to time), where short ones let the agent wait part of the way.
+  const double step = settings_.step_length();
   std::uint32_t last = 0;  // the latest guide vertex in the tree (the root at first)
   for (std::size_t k = 1; k < guide->points.size() && nodes_.size() < eta_max_; ++k) {
-    const Vec2& x = guide->points[k];
-    if (x == nodes_[last].p || !validator_.point_clear(x)) continue;
-    if (const std::optional<std::uint32_t> id = insert(x, last)) last = *id;
+    const Vec2 a = guide->points[k - 1];
+    const Vec2 b = guide->points[k];
+    const double pieces = std::max(1.0, std::ceil((b - a).norm() / step));
+    for (double i = 1.0; i <= pieces && nodes_.size() < eta_max_; i += 1.0) {
+      // Among many moving bodies one insertion can take milliseconds.
+      if (stop_.should_stop()) return;
+      const Vec2 x = i < pieces ? Vec2(a + (i / pieces) * (b - a)) : b;
+      if (x == nodes_[last].p || !validator_.point_clear(x)) continue;
+      if (const std::optional<std::uint32_t> id = insert(x, last)) last = *id;
+    }
   }
 }
 
@@ -320,6 +331,7 @@ RrtResult SiSearch::run() {
   if (start_ == goal_ && (!park_ || root.window.hi == kInf) && validator_.arrival_valid(0.0))
     return done(Status::Solved);
   seed();
+  if (stop_.should_stop()) return done(stop_.reason().value_or(Status::Timeout));
   const std::uint64_t max_iterations = kIterationsPerNode * eta_max_;
   while (nodes_.size() + spent_ < eta_max_ && iterations_ < max_iterations) {
     if (iterations_ % kStopCheckEvery == 0 && stop_.should_stop())

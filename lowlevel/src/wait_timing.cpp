@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <queue>
 
 namespace cecbs {
 
@@ -106,85 +108,110 @@ std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const Wa
                                          std::size_t max_intervals, double deadline) {
   if (path.empty()) return std::nullopt;
   const MotionValidator& v = timing.validator();
-  // latest[k]: the latest arrival at vertex k from which the last pose is
-  // reached by the deadline (the rest at full speed, no waits). The slack
-  // keeps a timing that arrives exactly at the deadline despite rounding.
-  std::vector<double> latest(path.size(), kInf);
-  if (deadline < kInf) {
-    latest.back() = deadline + 1e-12 * std::max(1.0, std::abs(deadline));
-    for (std::size_t k = path.size() - 1; k-- > 0;)
-      latest[k] = latest[k + 1] - (path[k + 1].p - path[k].p).norm() / v.speed();
-  }
+  const std::size_t n = path.size();
+  // rest[k]: the time from vertex k to the last at full speed without waits,
+  // a lower bound on what is left (it orders the search and, with the
+  // deadline, gives the latest useful arrival at k). The slack keeps a timing
+  // that arrives exactly at the deadline despite rounding.
+  std::vector<double> rest(n, 0.0);
+  for (std::size_t k = n - 1; k-- > 0;)
+    rest[k] = rest[k + 1] + (path[k + 1].p - path[k].p).norm() / v.speed();
+  const double limit = deadline < kInf ? deadline + 1e-12 * std::max(1.0, std::abs(deadline)) : kInf;
   const bool park = v.at_goal() == AtGoal::Park && v.is_goal(path.back().p);
   struct State {
     TimeInterval window;
     double arrive = kInf;
     std::size_t from = 0;  // state index at the previous vertex
     double depart = 0.0;   // departure from the previous vertex
+    bool done = false;     // expanded with its earliest arrival
   };
-  std::vector<std::vector<State>> states(path.size());
-  double earliest = 0.0;  // the arrival at vertex k at full speed without waits
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    if (k > 0) earliest += (path[k].p - path[k - 1].p).norm() / v.speed();
+  // A vertex's states are made when the search first reaches it: the safe
+  // intervals that do not end before the vertex can be reached nor open
+  // after the deadline allows, the earliest ones and the last (which stays
+  // open: a goal is parked in it, and a point crossed by many trajectories is
+  // free again there).
+  std::vector<std::vector<State>> states(n);
+  std::vector<bool> made(n, false);
+  const auto make = [&](std::size_t k) {
+    if (made[k]) return;
+    made[k] = true;
+    const double earliest = rest[0] - rest[k];
     std::vector<TimeInterval> w = timing.safe_intervals(path[k].p);
-    // Intervals over before the vertex can be reached, or opening after the
-    // deadline allows, hold no state.
     w.erase(std::remove_if(w.begin(), w.end(),
-                           [&](const TimeInterval& i) { return i.hi < earliest || i.lo > latest[k]; }),
+                           [&](const TimeInterval& i) { return i.hi < earliest || i.lo > limit - rest[k]; }),
             w.end());
-    // The earliest intervals and the last, which stays open: a goal is parked
-    // in it, and a point crossed by many trajectories is free again there.
     if (w.size() > max_intervals && max_intervals > 0) {
       const TimeInterval last = w.back();
       w.resize(max_intervals - 1);
       w.push_back(last);
     }
     for (const TimeInterval& i : w) states[k].push_back({i});
-  }
+  };
+  // Best first by arrival + rest (a consistent bound), so the first end state
+  // taken is the fastest timing and no state arriving later is expanded.
+  struct Open {
+    double key;
+    std::size_t k;
+    std::size_t j;
+    bool operator>(const Open& o) const {
+      return key > o.key || (key == o.key && (k < o.k || (k == o.k && j > o.j)));
+    }
+  };
+  std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
+  make(0);
   // The agent is at its first pose at t = 0: the interval that contains 0.
   if (states[0].empty() || states[0][0].window.lo > 0.0) return std::nullopt;
   states[0][0].arrive = 0.0;
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    for (std::size_t j = 0; j < states[k].size(); ++j) {
-      const State& s = states[k][j];
-      if (!(s.arrive < kInf)) continue;
-      for (State& next : states[k + 1]) {
-        if (!(next.window.hi >= s.arrive)) continue;
-        // Only an earlier arrival than next's replaces it, so none later is searched for.
-        const double arrive_hi = std::min({next.window.hi, next.arrive, latest[k + 1]});
-        if (!(next.window.lo <= arrive_hi)) continue;
-        const std::optional<double> y =
-            timing.earliest_departure(path[k], path[k + 1], s.arrive, s.window.hi, next.window.lo, arrive_hi);
-        if (!y) continue;
-        const double arrive = *y + (path[k + 1].p - path[k].p).norm() / v.speed();
-        if (arrive < next.arrive) next = {next.window, arrive, j, *y};
-      }
-    }
-  }
-  // The end state: the open interval when parking at the goal, else the earliest.
-  const std::vector<State>& last = states.back();
+  open.push({rest[0], 0, 0});
   std::optional<std::size_t> end;
-  for (std::size_t j = 0; j < last.size(); ++j) {
-    if (!(last[j].arrive < kInf && last[j].arrive <= latest.back())) continue;
-    if (park && last[j].window.hi < kInf) continue;
-    if (!end || last[j].arrive < last[*end].arrive) end = j;
+  while (!open.empty()) {
+    const Open top = open.top();
+    open.pop();
+    State& s = states[top.k][top.j];
+    if (s.done || top.key > s.arrive + rest[top.k]) continue;  // already expanded, or a stale entry
+    s.done = true;
+    if (top.k + 1 == n) {
+      // The end state: the open interval when parking at the goal, else any.
+      if (park && s.window.hi < kInf) continue;
+      end = top.j;
+      break;
+    }
+    const std::size_t k = top.k;
+    make(k + 1);
+    const double duration = (path[k + 1].p - path[k].p).norm() / v.speed();
+    for (std::size_t j = 0; j < states[k + 1].size(); ++j) {
+      State& next = states[k + 1][j];
+      if (next.done || !(next.window.hi >= s.arrive)) continue;
+      // Only an earlier arrival than next's replaces it, so none later is searched for.
+      const double arrive_hi = std::min({next.window.hi, next.arrive, limit - rest[k + 1]});
+      if (!(next.window.lo <= arrive_hi)) continue;
+      const std::optional<double> y =
+          timing.earliest_departure(path[k], path[k + 1], s.arrive, s.window.hi, next.window.lo, arrive_hi);
+      if (!y) continue;
+      const double arrive = *y + duration;
+      if (!(arrive < next.arrive)) continue;
+      next.arrive = arrive;
+      next.from = top.j;
+      next.depart = *y;
+      open.push({arrive + rest[k + 1], k + 1, j});
+    }
   }
   if (!end) return std::nullopt;
   // The chosen state at each vertex, back from the end; then forward: each
   // vertex's arrival, and a second point where the agent stands until it departs.
-  std::vector<std::size_t> chosen(path.size());
-  for (std::size_t k = path.size(), j = *end; k-- > 0;) {
+  std::vector<std::size_t> chosen(n);
+  for (std::size_t k = n, j = *end; k-- > 0;) {
     chosen[k] = j;
     j = states[k][j].from;
   }
   std::vector<TimedPoint> pts;
-  pts.reserve(path.size() + 8);
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    const State& s = states[k][chosen[k]];
-    pts.push_back({path[k].p, s.arrive, path[k].theta});
-    if (k + 1 < path.size()) {
+  pts.reserve(n + 8);
+  for (std::size_t k = 0; k < n; ++k) {
+    const State& st = states[k][chosen[k]];
+    pts.push_back({path[k].p, st.arrive, path[k].theta});
+    if (k + 1 < n) {
       const double depart = states[k + 1][chosen[k + 1]].depart;
-      if (depart > s.arrive) pts.push_back({path[k].p, depart, path[k].theta});
+      if (depart > st.arrive) pts.push_back({path[k].p, depart, path[k].theta});
     }
   }
   return Trajectory(std::move(pts));

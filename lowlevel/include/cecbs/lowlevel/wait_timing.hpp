@@ -66,22 +66,24 @@ class WaitTiming {
 // The fastest timing of a fixed path with waits allowed at its vertices: the
 // poses (positions, and headings for an agent with one) are visited in order at
 // the agent's speed, standing still at a vertex when that lets a later motion
-// pass (a search over (vertex, safe interval) states, optimal for the path:
-// every state keeps its earliest arrival, which dominates later ones in the same
-// interval). The first pose is left at t >= 0; the last is reached in a safe
-// interval that stays open (AtGoal::Park at the goal), or in any safe interval
-// otherwise. The trajectory repeats a point with a later time where the agent
-// waits. Every wait and motion is checked exactly (constraints only: the
-// caller has checked the path against obstacles). nullopt if no timing exists
-// (or the states exceed max_intervals per vertex: the earliest ones and the
-// last, open one are used).
-// A caller that only wants a timing arriving by `deadline` passes it: states
-// that cannot reach the last pose by then at full speed are not expanded, and
-// nullopt is returned when the fastest timing arrives later (it is then not
-// computed).
-// fastest_timing's default max_intervals: a point of a dense path in a crowd
-// of 160 agents is crossed by tens of trajectories over the plan's time, and a
-// timing found on the coarse path must not be lost on the dense one.
+// pass. A best-first search over (vertex, safe interval) states, ordered by
+// arrival plus the rest of the path at full speed, optimal for the path: every
+// state keeps its earliest arrival, which dominates later ones in the same
+// interval, and no state arriving after the answer is expanded. A vertex's
+// safe intervals are computed when the search first reaches it. The first pose
+// is left at t >= 0; the last is reached in a safe interval that stays open
+// (AtGoal::Park at the goal), or in any safe interval otherwise. The
+// trajectory repeats a point with a later time where the agent waits. Every
+// wait and motion is checked exactly (constraints only: the caller has checked
+// the path against obstacles). nullopt if no timing exists (or the intervals
+// exceed max_intervals at a vertex: the earliest ones and the last, open one
+// are used). A caller that only wants a timing arriving by `deadline` passes
+// it: nothing that cannot reach the last pose by then is searched, and nullopt
+// is returned when the fastest timing arrives later.
+//
+// kTimingIntervals, the default cap, is high: a point of a dense path in a
+// crowd is crossed by tens of trajectories over a long plan, and a cap that
+// drops the interval the timing needs loses the plan.
 constexpr std::size_t kTimingIntervals = 256;
 std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const WaitTiming& timing,
                                          std::size_t max_intervals = kTimingIntervals,
