@@ -210,9 +210,8 @@ void bind_solution(py::module_& m) {
       .def("to_yaml", &solution_to_yaml, "The solution in the YAML format the CLI writes")
       .def("__repr__", [](const Solution& s) {
         std::string out = "<cecbs.Solution: " + std::string(to_string(s.status));
-        if (has_plan(s.status))
-          out +=
-              ", sum_of_costs " + std::to_string(s.sum_of_costs) + ", makespan " + std::to_string(s.makespan);
+        if (s.sum_of_costs) out += ", sum_of_costs " + std::to_string(*s.sum_of_costs);
+        if (s.makespan) out += ", makespan " + std::to_string(*s.makespan);
         return out + ">";
       });
 
