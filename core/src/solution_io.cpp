@@ -90,6 +90,13 @@ std::string statistics_yaml(const Solution& s) {
   if (s.seed) out += "  seed: " + std::to_string(*s.seed) + "\n";
   for (const auto& [name, value] : s.counters)
     out += "  " + format_string(name) + ": " + format_number(value) + "\n";
+  if (!s.cost_curve.empty()) {
+    out += "  cost_curve: [";
+    for (std::size_t k = 0; k < s.cost_curve.size(); ++k)
+      out += std::string(k ? ", " : "") + "[" + format_number(s.cost_curve[k].time_s) + ", " +
+             format_number(s.cost_curve[k].sum_of_costs) + "]";
+    out += "]\n";
+  }
   if (s.settings.empty()) return out;
   out += "settings:\n";
   for (const auto& [key, text] : s.settings)

@@ -63,6 +63,10 @@ void read_statistics(const YamlContext& ctx, const MapView& top, Solution& out) 
       out.total_wait = yaml_io::read_any_number(ctx, e.value, field);
     else if (e.key == "runtime_s")
       out.runtime_s = yaml_io::read_any_number(ctx, e.value, field);
+    else if (e.key == "cost_curve")
+      for (const Vec2& p :
+           yaml_io::read_point_list(ctx, e.value, field, limits::kMaxPathPoints, "curve points"))
+        out.cost_curve.push_back({p.x(), p.y()});
     else
       out.counters.emplace_back(e.key, yaml_io::read_any_number(ctx, e.value, field));
   }

@@ -52,6 +52,8 @@ Solution random_solution(Rng& rng) {
   s.runtime_s = uniform01(rng);
   s.seed = rng();
   s.counters = {{"high_level_expanded", std::floor(uniform(rng, 0, 1e6))}, {"time low", any_finite(rng)}};
+  for (std::uint64_t k = 0, n = uniform_index(rng, 4); k < n; ++k)
+    s.cost_curve.push_back({uniform(rng, 0, 60), uniform(rng, 0, 5000)});
   s.settings = {
       {"eta_max", "5000"}, {"fit", "smoothing"}, {"s_schedule", "[0, 0.5, 2]"}, {"note", "\"a: b\""}};
   for (const char* name : {"zeta", "alpha", "agent 7", "true"}) {
@@ -103,6 +105,11 @@ void require_same(const Solution& a, const Solution& b) {
   for (std::size_t k = 0; k < a.counters.size(); ++k) {
     CHECK(a.counters[k].first == b.counters[k].first);
     CHECK(same_bits(a.counters[k].second, b.counters[k].second));
+  }
+  REQUIRE(a.cost_curve.size() == b.cost_curve.size());
+  for (std::size_t k = 0; k < a.cost_curve.size(); ++k) {
+    CHECK(same_bits(a.cost_curve[k].time_s, b.cost_curve[k].time_s));
+    CHECK(same_bits(a.cost_curve[k].sum_of_costs, b.cost_curve[k].sum_of_costs));
   }
   CHECK(a.settings == b.settings);
   REQUIRE(a.agents.size() == b.agents.size());

@@ -50,6 +50,11 @@ py::dict statistics(const Solution& s) {
   d["runtime_s"] = s.runtime_s;
   if (s.seed) d["seed"] = *s.seed;
   for (const auto& [key, value] : s.counters) d[py::str(key)] = value;
+  if (!s.cost_curve.empty()) {
+    py::list curve;
+    for (const CostPoint& p : s.cost_curve) curve.append(py::make_tuple(p.time_s, p.sum_of_costs));
+    d["cost_curve"] = curve;
+  }
   return d;
 }
 

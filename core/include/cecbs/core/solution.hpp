@@ -44,6 +44,13 @@ enum class Objective {
 // two points are at one position (turns in place included).
 double standing_time(const Trajectory& trajectory);
 
+// One point of an anytime solver's improvement curve: the plan's sum of costs
+// from `time_s` seconds after the solve began.
+struct CostPoint {
+  double time_s = 0.0;
+  double sum_of_costs = 0.0;
+};
+
 struct Solution {
   Status status = Status::InvalidInput;
   std::string message;  // human-readable detail (why not solved), may be empty
@@ -60,6 +67,10 @@ struct Solution {
   std::optional<std::uint64_t> seed;
   // Further statistics in the order they are written (counters, timings, bounds).
   std::vector<std::pair<std::string, double>> counters;
+  // An anytime solver's improvement curve: the first solution and every
+  // improvement, in time order, each cost lower than the one before (empty for
+  // the other solvers). Written as statistics.cost_curve, [[time_s, cost], ...].
+  std::vector<CostPoint> cost_curve;
   // The settings used, as key -> YAML scalar text, in the order they are written.
   std::vector<std::pair<std::string, std::string>> settings;
   std::vector<AgentPlan> agents;
