@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <sstream>
+#include <stdexcept>
 
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/logger.hpp"
@@ -44,6 +45,8 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
                         const TerminationCondition& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   settings.validate();
+  if (settings.lns.anytime)
+    throw std::invalid_argument("anytime improvement is a mode of solve_pp; solve_cecbs has none");
   check_scenario(scenario);
   // The time limit runs from here: reachability and the root plans count.
   const SearchLimits limits = SearchLimits::make(stop, settings.high);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -17,6 +18,7 @@
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/highlevel/reachability.hpp"
 #include "cecbs/highlevel/settings_io.hpp"
+#include "lns_improver.hpp"
 #include "priority_planner.hpp"
 #include "solver_parts.hpp"
 
@@ -121,9 +123,20 @@ std::string stop_message(Status reason, std::uint64_t orders) {
   return msg.str();
 }
 
-// The restarts of one solve: orders are tried until one plans every agent.
+// The statistics of the anytime improvement: its curve and counters.
+void add_lns_statistics(Solution& sol, const LnsReport& lns) {
+  sol.cost_curve = lns.curve;
+  sol.counters.emplace_back("lns_iterations", static_cast<double>(lns.iterations));
+  sol.counters.emplace_back("lns_improvements", static_cast<double>(lns.improvements));
+  sol.counters.emplace_back("first_solution_time_s", lns.curve.front().time_s);
+  sol.counters.emplace_back("first_sum_of_costs", lns.curve.front().sum_of_costs);
+}
+
+// The restarts of one solve: orders are tried until one plans every agent;
+// with settings.lns.anytime that first plan is then improved (lns_improver.hpp).
 void search(const Scenario& scenario, const SolverSettings& settings, const PpSettings& pp,
-            const TerminationCondition& stop, SolveResult& result, std::uint64_t& failed_calls) {
+            const TerminationCondition& stop, SolveResult& result, std::uint64_t& failed_calls,
+            std::optional<LnsReport>& lns, Clock::time_point t0) {
   const CollisionWorld world(scenario.map);
   const LowLevelPlanner planner(world, settings.low, settings.smoothing, settings.high.at_goal);
   PriorityPlanner sequence(scenario, settings, planner, stop, result.stats);
@@ -150,6 +163,10 @@ void search(const Scenario& scenario, const SolverSettings& settings, const PpSe
     failed_calls = sequence.failed_calls();
     if (out.status == Status::Solved) {
       sol.status = Status::Solved;
+      if (settings.lns.anytime) {
+        lns = improve_by_lns(scenario, settings, sequence, stop, plans, t0);
+        failed_calls = sequence.failed_calls();
+      }
       fill_plans(result, scenario, plans, settings);
       break;
     }
@@ -197,16 +214,18 @@ SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,
   sol.settings = {{"algorithm", "pp"}};
   for (auto& kv : settings_to_pairs(settings)) sol.settings.push_back(std::move(kv));
   std::uint64_t failed_calls = 0;
+  std::optional<LnsReport> lns;
   const std::vector<int> unreachable = unreachable_agents(scenario);
   if (!unreachable.empty()) {
     sol.status = Status::Infeasible;
     sol.message = unreachable_message(scenario, unreachable);
   } else {
-    search(scenario, used, pp, limits, result, failed_calls);
+    search(scenario, used, pp, limits, result, failed_calls, lns, t0);
   }
   sol.runtime_s = std::chrono::duration<double>(Clock::now() - t0).count();
   result.stats.high_level_time_s = std::max(0.0, sol.runtime_s - result.stats.low_level_time_s);
   fill_counters(sol, result.stats, failed_calls);
+  if (lns) add_lns_statistics(sol, *lns);
   std::ostringstream note;
   note << "PP " << to_string(sol.status) << " in " << sol.runtime_s << " s, " << result.stats.expanded
        << " order(s), " << result.stats.low_level_calls << " low-level calls";

@@ -211,6 +211,12 @@ const std::vector<KeySpec>& key_specs() {
        [](const S& s) { return number_text(s.high.suboptimality); }},
       {"threads", [](S& s, const N& n) { s.high.threads = read_int(n); },
        [](const S& s) { return std::to_string(s.high.threads); }},
+      {"anytime", [](S& s, const N& n) { s.lns.anytime = read_bool(n); },
+       [](const S& s) { return bool_text(s.lns.anytime); }},
+      {"lns_neighbourhood", [](S& s, const N& n) { s.lns.neighbourhood = read_count(n); },
+       [=](const S& s) { return count(s.lns.neighbourhood); }},
+      {"lns_iterations", [](S& s, const N& n) { s.lns.iterations = read_count(n); },
+       [=](const S& s) { return count(s.lns.iterations); }},
       // One key for the two flags: the high level asks the low level for the trees it keeps.
       {"keep_tree", [](S& s, const N& n) { s.high.keep_tree = s.low.keep_tree = read_bool(n); },
        [](const S& s) { return bool_text(s.high.keep_tree || s.low.keep_tree); }},

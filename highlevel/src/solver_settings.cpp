@@ -29,8 +29,16 @@ void HighLevelSettings::validate() const {
   if (threads != 1 && threads != 2) bad("threads", "must be 1 or 2", threads);
 }
 
+void LnsSettings::validate() const {
+  if (neighbourhood < 1) bad("lns_neighbourhood", "must be at least 1", neighbourhood);
+}
+
 void SolverSettings::validate() const {
   high.validate();
+  lns.validate();
+  if (lns.anytime && lns.iterations == 0 && !std::isfinite(high.time_limit_s))
+    throw std::invalid_argument(
+        "anytime needs a finite time_limit or lns_iterations > 0, else it would never stop");
   low.validate();
   smoothing.validate();
 }

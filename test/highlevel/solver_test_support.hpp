@@ -12,9 +12,12 @@
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/collision/conflict.hpp"
 #include "cecbs/collision/plan_validator.hpp"
+#include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario.hpp"
+#include "cecbs/core/scenario_generator.hpp"
 #include "cecbs/core/solution.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
 
 #include "../support/disk_agent.hpp"
@@ -94,6 +97,20 @@ inline Scenario corridor() {
   s.map.obstacles = {{Vec2(70, 0), Vec2(230, 38.75)}, {Vec2(70, 61.25), Vec2(230, 100)}};
   s.agents = {make_agent("a0", {20, 50}, {280, 50}), make_agent("a1", {280, 50}, {20, 50})};
   return s;
+}
+
+// A generated 200 x 200 room with 4 boxes (sides 10-40) and `agents` disks of
+// radius 5, for the prioritized planner's tests.
+inline Scenario generated_room(std::uint64_t seed, int agents) {
+  GeneratorSettings g;
+  g.width = 200;
+  g.height = 200;
+  g.obstacles = 4;
+  g.obstacle_min = 10;
+  g.obstacle_max = 40;
+  g.agents = agents;
+  Rng rng(seed);
+  return generate_scenario(g, rng, make_reachability_check());
 }
 
 inline SolverSettings quick_settings(std::uint64_t seed) {

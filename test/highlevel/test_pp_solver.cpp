@@ -50,18 +50,6 @@ PpSettings scenario_order() {
   return pp;
 }
 
-Scenario generated(std::uint64_t seed, int agents) {
-  GeneratorSettings g;
-  g.width = 200;
-  g.height = 200;
-  g.obstacles = 4;
-  g.obstacle_min = 10;
-  g.obstacle_max = 40;
-  g.agents = agents;
-  Rng rng(seed);
-  return generate_scenario(g, rng, make_reachability_check());
-}
-
 void require_valid(const Scenario& s, const SolveResult& r) {
   REQUIRE(r.solution.status == Status::Solved);
   const ValidationReport report = validate_plan(s, r.solution, AtGoal::Park);
@@ -98,7 +86,7 @@ TEST_CASE("pp: the order that parks a0 on a1's path fails, and a restart repairs
 TEST_CASE("pp: plans of generated scenes are valid and no cheaper than the lower bound", "[pp]") {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     INFO("seed " << seed);
-    const Scenario s = generated(seed, 8);
+    const Scenario s = generated_room(seed, 8);
     const SolveResult r = solve_pp(s, quick_settings(seed));
     require_valid(s, r);
     const double bound = objective_bound(s, lower_bound(s), Objective::Flowtime);
@@ -110,7 +98,7 @@ TEST_CASE("pp: plans of generated scenes are valid and no cheaper than the lower
 }
 
 TEST_CASE("pp: the same seed gives the same plan, another seed another", "[pp]") {
-  const Scenario s = generated(7, 6);
+  const Scenario s = generated_room(7, 6);
   const SolveResult a = solve_pp(s, quick_settings(3));
   const SolveResult b = solve_pp(s, quick_settings(3));
   const SolveResult c = solve_pp(s, quick_settings(4));

@@ -47,6 +47,9 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
                                    {"relax_on_failure", "false"},
                                    {"suboptimality", "1.25"},
                                    {"threads", "2"},
+                                   {"anytime", "true"},
+                                   {"lns_neighbourhood", "5"},
+                                   {"lns_iterations", "12"},
                                    {"keep_tree", "true"},
                                    {"waiting", "never"},
                                    {"eta_max", "8000"},
@@ -83,6 +86,13 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
   CHECK(p.high.suboptimality == 1.25);
   CHECK(SolverSettings{}.high.suboptimality == 1.0);  // best-first by default
   CHECK(p.high.threads == 2);
+  CHECK(p.lns.anytime);
+  CHECK(p.lns.neighbourhood == 5);
+  CHECK(p.lns.iterations == 12);
+  CHECK_FALSE(SolverSettings{}.lns.anytime);
+  // time_limit .inf is fine with an iteration cap; without one anytime would never stop.
+  CHECK_THROWS_WITH(settings_from_scenario(with_planner({{"time_limit", ".inf"}, {"anytime", "true"}})),
+                    Catch::Contains("anytime needs a finite time_limit or lns_iterations > 0"));
   CHECK(p.high.keep_tree);
   CHECK(p.low.keep_tree);
   CHECK_FALSE(p.low.accept_raw_fallback);

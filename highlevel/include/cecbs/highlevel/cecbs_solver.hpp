@@ -82,10 +82,30 @@ struct HighLevelSettings {
   void validate() const;
 };
 
+// Anytime improvement of a first plan by large neighbourhood search (MAPF-LNS,
+// Li et al. 2021), used by solve_pp (pp_solver.hpp); the other solvers refuse
+// anytime = true.
+struct LnsSettings {
+  // Keep improving the first solution until the time limit or the iteration
+  // cap (YAML `anytime`). Default false: a plain solve returns its first plan.
+  bool anytime = false;
+  // Agents replanned per iteration (YAML `lns_neighbourhood`), >= 1, capped at
+  // the agent count. Default 8: MAPF-LNS found 8 the best fixed size on its
+  // grid benchmarks; large enough to untangle a few interacting agents, small
+  // enough that one iteration costs a handful of low-level calls.
+  std::uint64_t neighbourhood = 8;
+  // Iterations before stopping (YAML `lns_iterations`); 0 (the default) means
+  // until the time limit, which must then be finite.
+  std::uint64_t iterations = 0;
+
+  void validate() const;
+};
+
 // All settings of one solve: one struct per module, filled from the scenario's
 // `planner:` block and the CLI.
 struct SolverSettings {
   HighLevelSettings high;
+  LnsSettings lns;
   LowLevelSettings low;
   SmoothingSettings smoothing;
 

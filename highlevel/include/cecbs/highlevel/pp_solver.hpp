@@ -15,6 +15,15 @@
 // order and every low-level call draws its randomness from settings.high.seed
 // (derive_seed), so the same scenario and settings give the same plan.
 //
+// Anytime (settings.lns.anytime): the first solution is then improved by
+// large neighbourhood search until the termination condition fires or
+// settings.lns.iterations iterations have run (lns_improver.hpp: neighbourhoods
+// of settings.lns.neighbourhood agents replanned in a random order against the
+// others, kept when the sum of costs falls). The time limit, the stop condition
+// or the cap end it with status Solved and the best plan found; the cost never
+// rises between improvements. Deterministic with an iteration cap and no limit
+// firing; a run cut by the time limit depends on the machine's speed.
+//
 // Outcomes (Solution::status): Solved; Infeasible when an agent's goal is
 // certainly unreachable in the static map (reachability.hpp); Failed when an
 // agent planned first (no constraints) has no path within the low level's
@@ -72,7 +81,9 @@ struct PpSettings {
 // Solution::settings is `algorithm: pp` followed by settings_to_pairs(settings);
 // counters: pp_orders (orders tried), pp_restarts (orders - 1), pp_failed_calls
 // (low-level calls that found no plan), low_level_calls, rrt_nodes, replans,
-// smoothing_tries, raw_fallbacks, budget_growths, high_level_time_s, low_level_time_s.
+// smoothing_tries, raw_fallbacks, budget_growths, high_level_time_s, low_level_time_s;
+// when anytime and solved also lns_iterations, lns_improvements,
+// first_solution_time_s, first_sum_of_costs and Solution::cost_curve.
 // SolveResult::final_node is null (no constraint tree); stats.expanded counts
 // the orders tried. Logs one Info line.
 SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,

@@ -9,6 +9,8 @@
 //   at_goal -> high.at_goal (park | vanish)
 //   relax_on_failure -> high.relax_on_failure (true | false)
 //   threads -> high.threads (1 | 2)
+//   anytime -> lns.anytime (true | false)
+//   lns_neighbourhood -> lns.neighbourhood  lns_iterations -> lns.iterations
 //   keep_tree -> high.keep_tree and low.keep_tree (true | false; written as their "or")
 //   eta_max, eta_min, eta_step, max_replans, step, goal_bias, gamma, radius_cap,
 //   min_angle [deg], shortcut_tries, corner_cut_passes, safety_margin,

@@ -1,0 +1,50 @@
+#pragma once
+// Anytime improvement of a complete plan by large neighbourhood search
+// (MAPF-LNS, Li, Chen, Harabor, Stuckey & Koenig 2021), over the prioritized
+// planner's primitive (internal to cecbs_highlevel; the anytime part of
+// solve_pp, pp_solver.hpp).
+//
+// Each iteration picks a neighbourhood of LnsSettings::neighbourhood agents
+// (capped at the agent count) by one of three rules, chosen by adaptive
+// weights (ALNS: a rule's weight moves towards the cost its neighbourhoods
+// saved): random agents; agents drawn with probability growing with their
+// delay (cost minus their own shortest-path cost, lower_bound.hpp); or the
+// agents whose trajectories pass nearest to a random point of a random agent's
+// trajectory. Their plans are removed and the agents replanned in a random
+// order against everybody else's trajectories (PriorityPlanner::plan_in_order);
+// the new plans are kept only if the sum of costs falls, else the old ones are
+// restored. So `plans` is complete and valid (as valid as the first plan) at
+// every moment, and its cost never rises.
+//
+// Stops when `stop` fires or after LnsSettings::iterations iterations (when
+// > 0). Every random choice draws from settings.high.seed (derive_seed): with
+// an iteration cap and no stop firing the result is deterministic.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cecbs/core/scenario.hpp"
+#include "cecbs/core/solution.hpp"
+#include "cecbs/core/termination.hpp"
+#include "cecbs/highlevel/cecbs_solver.hpp"
+#include "priority_planner.hpp"
+
+namespace cecbs {
+
+struct LnsReport {
+  // The first plan's point and one per improvement [s from t0, objective].
+  std::vector<CostPoint> curve;
+  std::uint64_t iterations = 0;    // neighbourhoods replanned (the last one may be cut short by `stop`)
+  std::uint64_t improvements = 0;  // iterations whose plans were kept
+};
+
+// Improves `plans` (one per agent, none null, a solution) in place. t0 is the
+// moment the solve began, the origin of the curve's times.
+LnsReport improve_by_lns(const Scenario& scenario, const SolverSettings& settings, PriorityPlanner& sequence,
+                         const TerminationCondition& stop,
+                         std::vector<std::shared_ptr<const PlannedPath>>& plans,
+                         std::chrono::steady_clock::time_point t0);
+
+}  // namespace cecbs
