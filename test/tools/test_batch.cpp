@@ -41,6 +41,12 @@ std::vector<std::vector<std::string>> read_rows(const fs::path& csv) {
   return rows;
 }
 
+// The index of the named CSV column.
+std::size_t column(const std::string& name) {
+  const auto& cols = batch_csv_columns();
+  return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+}
+
 // Rows without the columns that depend on the machine's speed (runtime, file name order).
 std::multiset<std::string> stable_rows(const fs::path& csv) {
   std::multiset<std::string> out;
@@ -182,8 +188,9 @@ TEST_CASE("batch: grid CBS rows name their algorithm - a CE-CBS batch will not r
   CHECK(s.run == 1);
   const auto rows = read_rows(d / "results.csv");
   REQUIRE(rows.size() == 2);
-  REQUIRE(rows[0][12] == "algorithm");
-  CHECK(rows[1][12] == "grid-cbs");
+  const std::size_t algorithm = column("algorithm");
+  REQUIRE(rows[0][algorithm] == "algorithm");
+  CHECK(rows[1][algorithm] == "grid-cbs");
   CHECK((rows[1][2] == "solved" || rows[1][2] == "solved_on_grid"));
   CHECK_FALSE(rows[1][3].empty());  // sum_of_costs is reported either way
   spec.overrides.algorithm.reset();
@@ -205,11 +212,33 @@ TEST_CASE("batch: pp rows name their algorithm and hold checked plans", "[batch]
   REQUIRE(rows.size() == 3);
   for (std::size_t r = 1; r < rows.size(); ++r) {
     CHECK(rows[r][2] == "solved");
-    CHECK(rows[r][12] == "pp");
+    CHECK(rows[r][column("algorithm")] == "pp");
+    CHECK(rows[r][column("first_sum_of_costs")].empty());  // not an anytime run
   }
   spec.overrides.algorithm.reset();
   CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
                     Catch::Contains("holds pp runs; this batch runs cecbs: use another --csv"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("batch: anytime rows carry the first and the final cost and when each was found", "[batch][lns]") {
+  const fs::path d = fresh_dir("anytime");
+  BatchSpec spec = small_batch(d, 1);
+  spec.inputs = {std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml"};
+  spec.seeds = parse_seeds("1");
+  spec.overrides.algorithm = "pp";
+  spec.overrides.anytime = true;
+  spec.overrides.lns_iterations = 3;
+  CHECK(run_batch(spec, TerminationCondition()).solved == 1);
+  const auto rows = read_rows(d / "results.csv");
+  REQUIRE(rows.size() == 2);
+  const auto& row = rows[1];
+  CHECK(row[column("settings")] == "time_limit=60 anytime=true lns_iterations=3");
+  const double first = std::stod(row[column("first_sum_of_costs")]);
+  const double last = std::stod(row[column("final_sum_of_costs")]);
+  CHECK(last <= first);
+  CHECK(last == Approx(std::stod(row[column("sum_of_costs")])));
+  CHECK(std::stod(row[column("final_solution_time_s")]) >= std::stod(row[column("first_solution_time_s")]));
   fs::remove_all(d);
 }
 

@@ -316,3 +316,44 @@ TEST_CASE("cecbs solve --algorithm pp: a valid plan, its settings say pp, the va
   // grid CBS's options mean nothing to pp.
   CHECK(run_cli("solve " + scenario + " --algorithm pp --cell 2") == 2);
 }
+
+TEST_CASE("cecbs solve --anytime: the curve and the lower bound are written and read back",
+          "[solve][cli][lns]") {
+  const std::filesystem::path dir = cecbs::test::scratch_dir("test_solve", "anytime");
+  const std::string scenario = kSrc + "/data/star3.yaml";
+  const std::string out = (dir / "sol.yaml").string();
+  const auto r = cecbs::test::cecbs_run("solve " + scenario +
+                                        " --algorithm pp --anytime --lns-iterations 5 "
+                                        "--lns-neighbourhood 2 --seed 3 -o " +
+                                        out);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err, Catch::Contains("anytime: first sum_of_costs"));
+  const Solution sol = read_solution(out);
+  REQUIRE(sol.status == Status::Solved);
+  REQUIRE(!sol.cost_curve.empty());
+  CHECK(sol.cost_curve.back().sum_of_costs == Approx(sol.sum_of_costs));
+  CHECK(sol.counter("lns_iterations").value_or(0) == 5);
+  CHECK(sol.counter("lower_bound").value_or(0) > 0);
+  CHECK(sol.counter("first_sum_of_costs").value_or(0) >= sol.sum_of_costs);
+  CHECK(validate_plan(load_scenario(scenario), sol).valid());
+}
+
+TEST_CASE("cecbs solve --anytime is refused without a limit and outside pp", "[solve][cli][lns]") {
+  const std::filesystem::path dir = cecbs::test::scratch_dir("test_solve", "anytime_refused");
+  const std::string scenario = (dir / "unlimited.yaml").string();
+  {
+    std::ofstream f(scenario);
+    f << "map: {bounds: [[0, 0], [100, 100]]}\n"
+         "agents: [{name: a0, start: [10, 10], goal: [90, 90], radius: 5, speed: 1}]\n"
+         "planner: {time_limit: .inf}\n";
+  }
+  auto r = cecbs::test::cecbs_run("solve " + scenario + " --algorithm pp --anytime");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("anytime needs a finite time_limit or lns_iterations > 0"));
+  CHECK(cecbs::test::cecbs_run("solve " + scenario + " --algorithm pp --anytime --lns-iterations 2").status ==
+        0);
+  CHECK(cecbs::test::cecbs_run("solve " + scenario + " --algorithm pp --anytime --time-limit 1").status == 0);
+  r = cecbs::test::cecbs_run("solve " + scenario + " --anytime --lns-iterations 2");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("--anytime (planner.anytime) applies only to --algorithm pp"));
+}

@@ -131,6 +131,9 @@ std::string overrides_text(const SettingOverrides& o) {
   if (o.waiting) parts.push_back("waiting=" + *o.waiting);
   if (o.suboptimality) parts.push_back("suboptimality=" + shortest(*o.suboptimality));
   if (o.keep_tree) parts.push_back("keep_tree=true");
+  if (o.anytime) parts.push_back("anytime=true");
+  if (o.lns_neighbourhood) parts.push_back("lns_neighbourhood=" + std::to_string(*o.lns_neighbourhood));
+  if (o.lns_iterations) parts.push_back("lns_iterations=" + std::to_string(*o.lns_iterations));
   if (o.cell) parts.push_back("cell=" + shortest(*o.cell));
   if (o.inflate) parts.push_back("inflate=true");
   std::string out;
@@ -200,6 +203,8 @@ std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std:
                                  const RowKind& kind, const RunSetup& setup) {
   // A grid CBS plan with bodies in contact still has its costs (for comparison).
   const bool solved = has_plan(sol.status);
+  // An anytime run's first plan and its last improvement (empty for the other runs).
+  const bool curve = solved && !sol.cost_curve.empty();
   return {run.scenario,
           std::to_string(run.seed),
           std::string(to_string(sol.status)),
@@ -211,6 +216,10 @@ std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std:
           fmt(sol.counter("rrt_nodes").value_or(0.0)),
           fmt(sol.counter("lower_bound").value_or(0.0)),
           solved ? fmt(sol.counter("ratio").value_or(0.0)) : "",
+          curve ? fmt(sol.cost_curve.front().sum_of_costs) : "",
+          curve ? fmt(sol.cost_curve.front().time_s) : "",
+          curve ? fmt(sol.cost_curve.back().sum_of_costs) : "",
+          curve ? fmt(sol.cost_curve.back().time_s) : "",
           file,
           kind.algorithm,
           kind.settings,
@@ -445,6 +454,10 @@ const std::vector<std::string>& batch_csv_columns() {
                                              "rrt_nodes",
                                              "lower_bound",
                                              "ratio",
+                                             "first_sum_of_costs",
+                                             "first_solution_time_s",
+                                             "final_sum_of_costs",
+                                             "final_solution_time_s",
                                              "solution",
                                              "algorithm",
                                              "settings",

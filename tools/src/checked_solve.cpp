@@ -81,6 +81,18 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o, bool for_batch) {
                       "baseline)",
                       "cecbs"))
       ->check(CLI::IsMember({"cecbs", "pp", "grid-cbs"}));
+  cmd.add_flag("--anytime", o.anytime,
+               "pp: improve the first plan by large neighbourhood search until the time limit or "
+               "--lns-iterations (planner.anytime)");
+  cmd.add_option("--lns-neighbourhood", o.lns_neighbourhood,
+                 with_default("anytime: agents replanned per iteration (planner.lns_neighbourhood)",
+                              std::to_string(d.lns.neighbourhood)))
+      ->transform(unsigned_check<std::uint64_t>());
+  cmd.add_option("--lns-iterations", o.lns_iterations,
+                 with_default("anytime: iterations before stopping, 0 = until the time limit "
+                              "(planner.lns_iterations)",
+                              std::to_string(d.lns.iterations)))
+      ->transform(unsigned_check<std::uint64_t>());
   cmd.add_option("--cell", o.cell, with_default("grid-cbs: side of a grid cell", shown(g.cell)))
       ->check(CLI::PositiveNumber);
   cmd.add_flag("--inflate", o.inflate, "grid-cbs: inflate obstacles and bounds by each agent's radius");
@@ -115,6 +127,9 @@ SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides
     s.high.keep_tree = true;
     s.low.keep_tree = true;
   }
+  if (o.anytime) s.lns.anytime = true;
+  if (o.lns_neighbourhood) s.lns.neighbourhood = *o.lns_neighbourhood;
+  if (o.lns_iterations) s.lns.iterations = *o.lns_iterations;
   s.validate();
   return s;
 }
@@ -128,6 +143,8 @@ SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& o
                                          : Algorithm::Cecbs;
   if (o.suboptimality && request.algorithm != Algorithm::Cecbs)
     throw std::invalid_argument("--suboptimality applies only to --algorithm cecbs");
+  if (request.settings.lns.anytime && request.algorithm != Algorithm::Pp)
+    throw std::invalid_argument("--anytime (planner.anytime) applies only to --algorithm pp");
   if (request.algorithm != Algorithm::GridCbs) {
     if (o.cell) throw std::invalid_argument("--cell applies only to --algorithm grid-cbs");
     if (o.inflate) throw std::invalid_argument("--inflate applies only to --algorithm grid-cbs");
@@ -156,13 +173,14 @@ TerminationCondition stop_from(const SolveRequest& request, TerminationCondition
 namespace {
 
 void add_lower_bound(const Scenario& scenario, Solution& sol, Objective objective,
-                     const TerminationCondition& stop) {
+                     const TerminationCondition& stop, bool anytime = false) {
   // The yardstick of every plan: the sum of each agent's shortest path around
   // the inflated obstacles, other agents ignored (highlevel/lower_bound.hpp),
   // in the objective's terms (lengths, or the times to drive them). Its
   // tangent graphs grow with the square of the obstacle corners, so it is left
-  // out once the caller's time is up.
-  if (stop.should_stop()) {
+  // out once the caller's time is up, except after an anytime run, which
+  // always ends so and whose improvement is judged against the bound.
+  if (stop.should_stop() && !anytime) {
     log(LogLevel::Info, "lower bound not computed: the time limit or an interrupt ended the run");
     return;
   }
@@ -215,7 +233,7 @@ void classify_grid_plan(CheckedSolve& out, const std::vector<Violation>& violati
 void check_continuous(const Scenario& scenario, const SolverSettings& settings,
                       const TerminationCondition& stop, CheckedSolve& out) {
   Solution& sol = out.result.solution;
-  add_lower_bound(scenario, sol, objective_of(settings.low.waiting), stop);
+  add_lower_bound(scenario, sol, objective_of(settings.low.waiting), stop, settings.lns.anytime);
   if (sol.status != Status::Solved) return;
   const ValidationReport report = validate_plan(scenario, sol, settings.high.at_goal);
   if (!report.valid()) mark_as_bug(out, report.violations);

@@ -69,6 +69,11 @@ void print_summary(const Solution& sol, const HighLevelStats& st) {
   else
     std::cerr << ", high-level expanded " << st.expanded;
   std::cerr << ", low-level calls " << st.low_level_calls << '\n';
+  if (!sol.cost_curve.empty())
+    std::cerr << "anytime: first sum_of_costs " << sol.cost_curve.front().sum_of_costs << " at "
+              << sol.cost_curve.front().time_s << " s, best " << sol.cost_curve.back().sum_of_costs << " at "
+              << sol.cost_curve.back().time_s << " s, " << sol.counter("lns_improvements").value_or(0)
+              << " improvement(s) in " << sol.counter("lns_iterations").value_or(0) << " iteration(s)\n";
   if (!sol.message.empty()) std::cerr << "message: " << sol.message << '\n';
 }
 

@@ -37,9 +37,12 @@ struct SettingOverrides {
   std::optional<double> suboptimality;  // cecbs only
   std::optional<int> threads;
   bool keep_tree = false;
-  std::optional<std::string> algorithm;  // cecbs | pp | grid-cbs
-  std::optional<double> cell;            // grid-cbs only
-  bool inflate = false;                  // grid-cbs only
+  bool anytime = false;                            // pp only
+  std::optional<std::uint64_t> lns_neighbourhood;  // anytime only
+  std::optional<std::uint64_t> lns_iterations;     // anytime only
+  std::optional<std::string> algorithm;            // cecbs | pp | grid-cbs
+  std::optional<double> cell;                      // grid-cbs only
+  bool inflate = false;                            // grid-cbs only
 };
 
 enum class Algorithm { Cecbs, GridCbs, Pp };
@@ -55,18 +58,20 @@ struct SolveRequest {
 };
 
 // Registers --seed, --time-limit, --node-limit, --eta-max, --eta-min, --min-angle, --fit,
-// --at-goal, --waiting, --suboptimality, --threads, --algorithm, --cell, --inflate on `cmd`;
-// for_batch leaves out --seed (a batch seeds its runs with --seeds) and --threads (a batch
-// runs one thread per run). The help of each shows the default that applies when neither
-// the flag nor the scenario's planner block sets it.
+// --at-goal, --waiting, --suboptimality, --threads, --anytime, --lns-neighbourhood,
+// --lns-iterations, --algorithm, --cell, --inflate on `cmd`; for_batch leaves out --seed (a
+// batch seeds its runs with --seeds) and --threads (a batch runs one thread per run). The help
+// of each shows the default that applies when neither the flag nor the scenario's planner block
+// sets it.
 void add_setting_overrides(CLI::App& cmd, SettingOverrides& overrides, bool for_batch = false);
 
 // The scenario's planner settings with the overrides applied. Throws InputError
 // for bad `planner:` entries and std::invalid_argument for bad values.
 SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides& overrides);
 // As resolve_settings, plus the algorithm. Throws std::invalid_argument for
-// --cell or --inflate without --algorithm grid-cbs (they would be ignored), and
-// for grid-cbs with AtGoal::Vanish (grid CBS plans park at goals).
+// --cell or --inflate without --algorithm grid-cbs (they would be ignored), for
+// anytime without --algorithm pp, and for grid-cbs with AtGoal::Vanish (grid
+// CBS plans park at goals).
 SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& overrides);
 
 // `outer` (an interrupt flag, say), and the request's time limit counted from
