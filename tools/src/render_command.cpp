@@ -1,6 +1,7 @@
-// `cecbs render SCENARIO [SOLUTION] -o FILE.svg [--html FILE.html] [--video FILE]`:
-// pictures of a scenario and, when a solution is given, of its plan
-// (svg_render.hpp, html_render.hpp, video_render.hpp). Exit status: 0 written, 2 unreadable input, bad
+// `cecbs render SCENARIO [SOLUTION] -o FILE.svg [--html FILE.html] [--video FILE]
+// [--curve FILE.svg]`: pictures of a scenario and, when a solution is given, of
+// its plan (svg_render.hpp, html_render.hpp, video_render.hpp) and of an
+// anytime solve's improvement curve (curve_svg.hpp). Exit status: 0 written, 2 unreadable input, bad
 // options or an output that cannot be written.
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution_io.hpp"
 #include "cecbs/tools/commands.hpp"
+#include "cecbs/tools/curve_svg.hpp"
 #include "cecbs/tools/html_render.hpp"
 #include "cecbs/tools/svg_render.hpp"
 #include "cecbs/tools/video_render.hpp"
@@ -30,6 +32,7 @@ struct RenderCommandOptions {
   std::string solution;  // "" = the scenario alone
   std::string svg;
   std::string html;
+  std::string curve;    // --curve: the improvement curve's SVG
   std::string at_goal;  // "" = from the solution's settings, else park | vanish
   RenderOptions render;
   std::string title;  // --title, when given ("" = no title)
@@ -40,8 +43,13 @@ struct RenderCommandOptions {
 };
 
 int run_render(RenderCommandOptions& opt) {
-  if (opt.svg.empty() && opt.html.empty() && opt.video.path.empty()) {
-    std::cerr << "error: render: nothing to write: give -o FILE.svg, --html FILE.html and/or --video FILE\n";
+  if (opt.svg.empty() && opt.html.empty() && opt.video.path.empty() && opt.curve.empty()) {
+    std::cerr << "error: render: nothing to write: give -o FILE.svg, --html FILE.html, --video FILE and/or "
+                 "--curve FILE.svg\n";
+    return 2;
+  }
+  if (!opt.curve.empty() && opt.solution.empty()) {
+    std::cerr << "error: render: --curve needs a SOLUTION of an anytime solve\n";
     return 2;
   }
   if ((!opt.html.empty() || !opt.video.path.empty()) && opt.solution.empty()) {
@@ -55,6 +63,7 @@ int run_render(RenderCommandOptions& opt) {
     std::vector<NamedPath> outputs;
     if (!opt.svg.empty()) outputs.push_back({"-o", opt.svg});
     if (!opt.html.empty()) outputs.push_back({"--html", opt.html});
+    if (!opt.curve.empty()) outputs.push_back({"--curve", opt.curve});
     if (!opt.video.path.empty()) {
       check_video_output(opt.video.path);
       outputs.push_back({"--video", opt.video.path});
@@ -81,6 +90,7 @@ int run_render(RenderCommandOptions& opt) {
   const Solution* plan = solution ? &*solution : nullptr;
   try {
     if (!opt.svg.empty()) write_svg(opt.svg, scenario, plan, opt.render);
+    if (!opt.curve.empty()) write_curve_svg(opt.curve, *solution);
     if (!opt.html.empty()) write_html(opt.html, scenario, *solution, opt.render);
     if (!opt.video.path.empty())
       write_video(opt.video.path, scenario, *solution, opt.render, opt.video.resolved(opt.quiet));
@@ -91,6 +101,7 @@ int run_render(RenderCommandOptions& opt) {
   if (!opt.quiet) {
     if (!opt.svg.empty()) std::cout << "wrote " << opt.svg << '\n';
     if (!opt.html.empty()) std::cout << "wrote " << opt.html << '\n';
+    if (!opt.curve.empty()) std::cout << "wrote " << opt.curve << '\n';
     if (!opt.video.path.empty()) std::cout << "wrote " << opt.video.path << '\n';
   }
   return 0;
@@ -105,6 +116,10 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("solution", opt->solution, "Solution YAML file (optional for the SVG)");
   sub->add_option("-o,--output", opt->svg, "SVG file to write")->check(output_path_check());
   sub->add_option("--html", opt->html, "Self-contained animated HTML page to write (needs SOLUTION)")
+      ->check(output_path_check());
+  sub->add_option(
+         "--curve", opt->curve,
+         "SVG chart of an anytime solve's sum of costs over time, with the lower bound (needs SOLUTION)")
       ->check(output_path_check());
   sub->add_flag("--raw", opt->render.show_raw, "Also draw each agent's raw RRT* path (dashed)");
   sub->add_option("--scale", opt->render.scale_px, "Pixels along the map's longer side")
