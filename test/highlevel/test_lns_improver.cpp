@@ -94,6 +94,23 @@ TEST_CASE("lns: stopping at any moment returns a valid plan or none", "[lns]") {
   CHECK(late.solution.status == Status::Solved);
 }
 
+TEST_CASE("lns: a short time limit returns a valid plan or none", "[lns]") {
+  const Scenario s = generated_room(4, 12);
+  for (double seconds : {0.02, 0.1, 0.3, 0.6}) {
+    INFO("time limit " << seconds << " s");
+    SolverSettings settings = anytime_settings(4, 0);
+    settings.high.time_limit_s = seconds;
+    const SolveResult r = solve_pp(s, settings);
+    if (r.solution.status == Status::Solved) {
+      require_valid(s, r.solution);
+      CHECK(r.solution.cost_curve.back().sum_of_costs == Approx(r.solution.sum_of_costs));
+    } else {
+      CHECK(r.solution.status == Status::Timeout);
+      CHECK(r.solution.agents.empty());
+    }
+  }
+}
+
 TEST_CASE("lns: a cancel flag ends the improvement with the best plan, status solved", "[lns]") {
   const Scenario s = generated_room(5, 10);
   auto flag = std::make_shared<std::atomic<bool>>(false);
