@@ -55,13 +55,13 @@ TEST_CASE("lns: the curve falls strictly and ends at the plan's cost", "[lns]") 
       CHECK(curve[k].sum_of_costs < curve[k - 1].sum_of_costs);
       CHECK(curve[k].time_s >= curve[k - 1].time_s);
     }
-    CHECK(curve.back().sum_of_costs == Approx(r.solution.sum_of_costs).epsilon(1e-9));
+    CHECK(curve.back().sum_of_costs == Approx(r.solution.sum_of_costs.value()).epsilon(1e-9));
     CHECK(r.solution.counter("lns_iterations").value_or(0) == 12);
     CHECK(r.solution.counter("lns_improvements").value_or(-1) == static_cast<double>(curve.size() - 1));
     CHECK(r.solution.counter("first_sum_of_costs").value_or(0) == curve.front().sum_of_costs);
     CHECK(r.solution.counter("first_solution_time_s").value_or(-1) == curve.front().time_s);
     const double bound = objective_bound(s, lower_bound(s), Objective::Flowtime);
-    CHECK(r.solution.sum_of_costs >= bound * (1.0 - 1e-9));
+    CHECK(r.solution.sum_of_costs.value() >= bound * (1.0 - 1e-9));
   }
 }
 
@@ -71,8 +71,8 @@ TEST_CASE("lns: the improved plan is never worse than the first plan of the same
   const SolveResult improved = solve_pp(s, anytime_settings(3, 10));
   REQUIRE(first.solution.status == Status::Solved);
   require_valid(s, improved.solution);
-  CHECK(improved.solution.cost_curve.front().sum_of_costs == Approx(first.solution.sum_of_costs));
-  CHECK(improved.solution.sum_of_costs <= first.solution.sum_of_costs + 1e-9);
+  CHECK(improved.solution.cost_curve.front().sum_of_costs == Approx(first.solution.sum_of_costs.value()));
+  CHECK(improved.solution.sum_of_costs.value() <= first.solution.sum_of_costs.value() + 1e-9);
 }
 
 TEST_CASE("lns: stopping at any moment returns a valid plan or none", "[lns]") {
@@ -103,7 +103,7 @@ TEST_CASE("lns: a short time limit returns a valid plan or none", "[lns]") {
     const SolveResult r = solve_pp(s, settings);
     if (r.solution.status == Status::Solved) {
       require_valid(s, r.solution);
-      CHECK(r.solution.cost_curve.back().sum_of_costs == Approx(r.solution.sum_of_costs));
+      CHECK(r.solution.cost_curve.back().sum_of_costs == Approx(r.solution.sum_of_costs.value()));
     } else {
       CHECK(r.solution.status == Status::Timeout);
       CHECK(r.solution.agents.empty());

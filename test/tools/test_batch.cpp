@@ -254,8 +254,8 @@ TEST_CASE("batch: rows record their overrides - a batch with other settings will
   const auto rows = read_rows(d / "results.csv");
   REQUIRE(rows.size() == 2);
   CHECK(rows[0] == batch_csv_columns());
-  REQUIRE(rows[0][13] == "settings");
-  CHECK(rows[1][13] == "time_limit=60 eta_max=3000 fit=smoothing");
+  REQUIRE(rows[0][column("settings")] == "settings");
+  CHECK(rows[1][column("settings")] == "time_limit=60 eta_max=3000 fit=smoothing");
   // the same settings resume (nothing left to do); others are refused, naming both
   CHECK(run_batch(spec, TerminationCondition()).skipped == 1);
   spec.overrides.time_limit_s = 30.0;
@@ -287,11 +287,11 @@ TEST_CASE("batch: rows record the agents and every setting they ran with - resum
   CHECK(run_batch(spec, TerminationCondition()).run == 1);
   auto rows = read_rows(d / "out" / "results.csv");
   REQUIRE(rows.size() == 2);
-  REQUIRE(rows[0][14] == "agents");
-  REQUIRE(rows[0][15] == "planner");
-  CHECK(rows[1][14] == "2");
+  REQUIRE(rows[0][column("agents")] == "agents");
+  REQUIRE(rows[0][column("planner")] == "planner");
+  CHECK(rows[1][column("agents")] == "2");
   // The scenario's own planner block is recorded, with the defaults and the flags.
-  const std::string& planner = rows[1][15];
+  const std::string& planner = rows[1][column("planner")];
   CHECK(planner.find("eta_max=4000") != std::string::npos);
   CHECK(planner.find("time_limit=60") != std::string::npos);
   CHECK(planner.find("waiting=allowed") != std::string::npos);

@@ -331,7 +331,7 @@ TEST_CASE("cecbs solve --anytime: the curve and the lower bound are written and 
   const Solution sol = read_solution(out);
   REQUIRE(sol.status == Status::Solved);
   REQUIRE(!sol.cost_curve.empty());
-  CHECK(sol.cost_curve.back().sum_of_costs == Approx(sol.sum_of_costs));
+  CHECK(sol.cost_curve.back().sum_of_costs == Approx(sol.sum_of_costs.value()));
   CHECK(sol.counter("lns_iterations").value_or(0) == 5);
   CHECK(sol.counter("lower_bound").value_or(0) > 0);
   CHECK(sol.counter("first_sum_of_costs").value_or(0) >= sol.sum_of_costs);
