@@ -316,4 +316,32 @@ AtGoal solution_at_goal(const Solution& solution, const std::string& source) {
   return AtGoal::Park;
 }
 
+const char* to_string(Violation::Kind kind) {
+  switch (kind) {
+    case Violation::Kind::MissingAgent:
+      return "missing_agent";
+    case Violation::Kind::UnknownAgent:
+      return "unknown_agent";
+    case Violation::Kind::MalformedSchedule:
+      return "malformed_schedule";
+    case Violation::Kind::WrongStart:
+      return "wrong_start";
+    case Violation::Kind::WrongGoal:
+      return "wrong_goal";
+    case Violation::Kind::TooFast:
+      return "too_fast";
+    case Violation::Kind::OutOfBounds:
+      return "out_of_bounds";
+    case Violation::Kind::ObstacleContact:
+      return "obstacle_contact";
+    case Violation::Kind::AgentOverlap:
+      return "agent_overlap";
+    case Violation::Kind::CostMismatch:
+      return "cost_mismatch";
+    case Violation::Kind::WrongHeading:
+      break;
+  }
+  return "wrong_heading";
+}
+
 }  // namespace cecbs

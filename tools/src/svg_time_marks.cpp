@@ -8,24 +8,20 @@ namespace cecbs::tools {
 
 namespace {
 
-const char* kind_name(Violation::Kind kind) {
+// A violation with a place in the picture: one agent's problem at a point
+// (missing agents, malformed schedules and cost mismatches have none).
+bool has_place(Violation::Kind kind) {
   switch (kind) {
     case Violation::Kind::WrongStart:
-      return "wrong_start";
     case Violation::Kind::WrongGoal:
-      return "wrong_goal";
     case Violation::Kind::TooFast:
-      return "too_fast";
     case Violation::Kind::OutOfBounds:
-      return "out_of_bounds";
     case Violation::Kind::ObstacleContact:
-      return "obstacle_contact";
     case Violation::Kind::AgentOverlap:
-      return "agent_overlap";
     case Violation::Kind::WrongHeading:
-      return "wrong_heading";
+      return true;
     default:
-      return nullptr;  // no place to mark
+      return false;
   }
 }
 
@@ -77,9 +73,10 @@ int svg_violations(std::string& out, const Scenario& scenario, const ValidationR
   std::set<int> outlined;
   int drawn = 0;
   for (const Violation& v : report.violations) {
-    const char* kind = kind_name(v.kind);
+    const char* kind = to_string(v.kind);
     const int idx = scenario.find_agent(v.agent);
-    if (!kind || idx < 0 || !std::isfinite(v.position.x()) || !std::isfinite(v.position.y())) continue;
+    if (!has_place(v.kind) || idx < 0 || !std::isfinite(v.position.x()) || !std::isfinite(v.position.y()))
+      continue;
     const double r_px = scenario.agents[static_cast<std::size_t>(idx)].radius() * f.scale + 4.0;
     const Vec2 c = f.to_px(v.position);
     rings += "<circle class=\"violation\" data-kind=\"" + std::string(kind) + "\" data-agent=\"" +

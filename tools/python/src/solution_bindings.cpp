@@ -74,34 +74,6 @@ py::object spline_dict(const AgentPlan& plan) {
                   py::arg("control_points") = points_array(sp.control_points));
 }
 
-std::string kind_name(Violation::Kind k) {
-  switch (k) {
-    case Violation::Kind::MissingAgent:
-      return "missing_agent";
-    case Violation::Kind::UnknownAgent:
-      return "unknown_agent";
-    case Violation::Kind::MalformedSchedule:
-      return "malformed_schedule";
-    case Violation::Kind::WrongStart:
-      return "wrong_start";
-    case Violation::Kind::WrongGoal:
-      return "wrong_goal";
-    case Violation::Kind::TooFast:
-      return "too_fast";
-    case Violation::Kind::OutOfBounds:
-      return "out_of_bounds";
-    case Violation::Kind::ObstacleContact:
-      return "obstacle_contact";
-    case Violation::Kind::AgentOverlap:
-      return "agent_overlap";
-    case Violation::Kind::CostMismatch:
-      return "cost_mismatch";
-    case Violation::Kind::WrongHeading:
-      break;
-  }
-  return "wrong_heading";
-}
-
 // What `cecbs validate` decides, as an object: only a solved plan without
 // violations is valid; a solved_on_grid plan is checked and its violations
 // listed; any other status carries no plan to check.
@@ -148,7 +120,7 @@ void write(const std::string& path, const Scenario& scenario, const Solution& so
 
 void bind_solution(py::module_& m) {
   py::class_<Violation>(m, "Violation", "One problem the validator found")
-      .def_property_readonly("kind", [](const Violation& v) { return kind_name(v.kind); })
+      .def_property_readonly("kind", [](const Violation& v) { return std::string(to_string(v.kind)); })
       .def_readonly("agent", &Violation::agent)
       .def_readonly("other", &Violation::other)
       .def_readonly("t", &Violation::t)

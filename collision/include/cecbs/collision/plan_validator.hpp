@@ -75,6 +75,9 @@ struct Violation {
   std::string message;  // one line, complete (names agents, time, position, obstacle)
 };
 
+// The kind's snake_case name (as the validator's reports and pictures name it).
+const char* to_string(Violation::Kind kind);
+
 struct ValidationReport {
   std::vector<Violation> violations;
   std::optional<Conflict> first_conflict;  // earliest agent overlap, indices into scenario agents
