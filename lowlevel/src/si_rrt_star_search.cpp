@@ -19,15 +19,6 @@ constexpr std::size_t kMaxWindows = 8;
 // Iterations between two refreshes of the best goal arrival.
 constexpr std::uint64_t kRefreshEvery = 256;
 
-std::vector<TimeInterval> capped(std::vector<TimeInterval> w) {
-  if (w.size() > kMaxWindows) {
-    const TimeInterval last = w.back();
-    w.resize(kMaxWindows - 1);
-    w.push_back(last);
-  }
-  return w;
-}
-
 }  // namespace
 
 SiSearch::SiSearch(const MotionValidator& validator, const LowLevelSettings& settings,
@@ -228,7 +219,8 @@ void SiSearch::seed() {
 }
 
 std::optional<std::uint32_t> SiSearch::insert(const Vec2& x, std::uint32_t nearest) {
-  const std::vector<TimeInterval> windows = capped(timing_.safe_intervals(x));
+  std::vector<TimeInterval> windows = timing_.safe_intervals(x);
+  keep_earliest_and_last(windows, kMaxWindows);
   if (windows.empty()) return std::nullopt;
   gather(x, nearest);
   std::vector<std::uint32_t> added;

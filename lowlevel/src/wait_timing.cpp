@@ -104,6 +104,13 @@ std::optional<double> WaitTiming::earliest_departure(const Pose& a, const Pose& 
   return std::nullopt;
 }
 
+void keep_earliest_and_last(std::vector<TimeInterval>& intervals, std::size_t max) {
+  if (max == 0 || intervals.size() <= max) return;
+  const TimeInterval last = intervals.back();
+  intervals.resize(max - 1);
+  intervals.push_back(last);
+}
+
 std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const WaitTiming& timing,
                                          std::size_t max_intervals, double deadline) {
   if (path.empty()) return std::nullopt;
@@ -127,9 +134,7 @@ std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const Wa
   };
   // A vertex's states are made when the search first reaches it: the safe
   // intervals that do not end before the vertex can be reached nor open
-  // after the deadline allows, the earliest ones and the last (which stays
-  // open: a goal is parked in it, and a point crossed by many trajectories is
-  // free again there).
+  // after the deadline allows, cut to max_intervals (keep_earliest_and_last).
   std::vector<std::vector<State>> states(n);
   std::vector<bool> made(n, false);
   const auto make = [&](std::size_t k) {
@@ -140,11 +145,7 @@ std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const Wa
     w.erase(std::remove_if(w.begin(), w.end(),
                            [&](const TimeInterval& i) { return i.hi < earliest || i.lo > limit - rest[k]; }),
             w.end());
-    if (w.size() > max_intervals && max_intervals > 0) {
-      const TimeInterval last = w.back();
-      w.resize(max_intervals - 1);
-      w.push_back(last);
-    }
+    keep_earliest_and_last(w, max_intervals);
     for (const TimeInterval& i : w) states[k].push_back({i});
   };
   // Best first by arrival + rest (a consistent bound), so the first end state

@@ -63,6 +63,11 @@ class WaitTiming {
   mutable std::vector<std::uint32_t> near_;  // the disks near a point or motion (constraint_disks_near)
 };
 
+// Safe intervals (in time order) cut to at most `max` (>= 1): the earliest
+// ones and the last, which stays open (a goal is parked in it, and a point
+// crossed by many trajectories is free again there).
+void keep_earliest_and_last(std::vector<TimeInterval>& intervals, std::size_t max);
+
 // The fastest timing of a fixed path with waits allowed at its vertices: the
 // poses (positions, and headings for an agent with one) are visited in order at
 // the agent's speed, standing still at a vertex when that lets a later motion
