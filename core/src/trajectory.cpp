@@ -118,4 +118,71 @@ std::optional<std::string> Trajectory::check() const {
   return std::nullopt;
 }
 
+namespace {
+
+// Whether the chord from a to b points within max_turn of every heading of pts[i..j].
+bool chord_follows_headings(const std::vector<TimedPoint>& pts, std::size_t i, std::size_t j,
+                            double max_turn) {
+  if (!std::isfinite(max_turn)) return true;
+  const Vec2 d = pts[j].p - pts[i].p;
+  const double direction = std::atan2(d.y(), d.x());
+  for (std::size_t m = i; m <= j; ++m) {
+    const double off = std::remainder(pts[m].theta - direction, 2.0 * std::numbers::pi);
+    if (!(std::abs(off) <= max_turn)) return false;
+  }
+  return true;
+}
+
+// Marks in `keep` the points of pts[first..last] (one run of motion) that the
+// chords between kept points need (Douglas-Peucker, without recursion).
+void mark_needed(const std::vector<TimedPoint>& pts, std::size_t first, std::size_t last, double tolerance,
+                 double max_turn, const std::function<bool(const TimedPoint&, const TimedPoint&)>& keep_chord,
+                 std::vector<char>& keep) {
+  std::vector<std::pair<std::size_t, std::size_t>> spans{{first, last}};
+  while (!spans.empty()) {
+    const auto [i, j] = spans.back();
+    spans.pop_back();
+    if (j - i < 2) continue;
+    std::size_t worst = i + 1;
+    double worst_d = -1.0;
+    for (std::size_t m = i + 1; m < j; ++m) {
+      const double d = point_segment_distance(pts[m].p, pts[i].p, pts[j].p);
+      if (d > worst_d) {
+        worst_d = d;
+        worst = m;
+      }
+    }
+    if (worst_d <= tolerance && chord_follows_headings(pts, i, j, max_turn) &&
+        (!keep_chord || keep_chord(pts[i], pts[j])))
+      continue;
+    keep[worst] = 1;
+    spans.emplace_back(i, worst);
+    spans.emplace_back(worst, j);
+  }
+}
+
+}  // namespace
+
+Trajectory thinned(const Trajectory& tr, double tolerance, double max_turn,
+                   const std::function<bool(const TimedPoint&, const TimedPoint&)>& keep_chord) {
+  const std::vector<TimedPoint>& pts = tr.points();
+  if (pts.size() < 3) return tr;
+  // Runs of motion end at waits; their ends are kept.
+  std::vector<char> keep(pts.size(), 0);
+  keep.front() = keep.back() = 1;
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+    if (pts[k].p == pts[k + 1].p) keep[k] = keep[k + 1] = 1;
+  for (std::size_t first = 0; first + 1 < pts.size();) {
+    std::size_t last = first + 1;
+    while (!keep[last]) ++last;
+    mark_needed(pts, first, last, tolerance, max_turn, keep_chord, keep);
+    first = last;
+  }
+  std::vector<TimedPoint> out;
+  out.reserve(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    if (keep[k]) out.push_back(pts[k]);
+  return Trajectory(std::move(out));
+}
+
 }  // namespace cecbs

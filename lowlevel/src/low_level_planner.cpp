@@ -87,6 +87,14 @@ Trajectory timed(const MotionValidator& v, const std::vector<Vec2>& polyline,
   return Trajectory(std::move(pts));
 }
 
+// The same points and headings, timed at `speed` from the first point's time.
+Trajectory at_speed(const Trajectory& tr, double speed) {
+  std::vector<TimedPoint> pts = tr.points();
+  for (std::size_t k = 1; k < pts.size(); ++k)
+    pts[k].t = pts[k - 1].t + (pts[k].p - pts[k - 1].p).norm() / speed;
+  return Trajectory(std::move(pts));
+}
+
 // One accepted plan: the raw path, its dense trajectory and the spline (if smoothed).
 struct Candidate {
   std::vector<Vec2> raw;
@@ -262,6 +270,32 @@ std::optional<Candidate> smoothed(const Call& call, const std::vector<Vec2>& raw
   return found;
 }
 
+// The accepted plan with the points its curve needs (thinned, trajectory.hpp),
+// within the dense sampling's own chord error of it, so that the schedule keeps
+// the curve's accuracy but not the unit's density. With waits the kept points
+// keep their times (a departure after a wait is often timed to the instant) and
+// a chord that is not clear keeps the points it would replace. Without waits
+// the agent moves at its speed throughout, so the thinned path is timed anew;
+// it arrives a little earlier, and is kept only if it still validates.
+Candidate with_needed_points(const Call& call, Candidate plan) {
+  const MotionValidator& v = call.exact;
+  const double tolerance = kChordDeviationShare / *call.smoothing.samples_per_unit;
+  const double max_turn = v.turns() ? kHeadingTurnPerChord : std::numeric_limits<double>::infinity();
+  const auto pose = [](const TimedPoint& q) { return Pose{q.p, q.theta}; };
+  Trajectory thin = call.waits ? thinned(plan.trajectory, tolerance, max_turn,
+                                         [&](const TimedPoint& a, const TimedPoint& b) {
+                                           return v.motion_obstacle_free(pose(a), pose(b)) &&
+                                                  v.motion_constraint_free(pose(a), a.t, pose(b), b.t);
+                                         })
+                               : at_speed(thinned(plan.trajectory, tolerance, max_turn), v.speed());
+  if (thin.size() == plan.trajectory.size()) return plan;
+  if (!thin.check() && v.trajectory_valid(thin))
+    plan.trajectory = std::move(thin);
+  else
+    log(LogLevel::Debug, "low level: the thinned schedule does not validate; the dense one is kept");
+  return plan;
+}
+
 LowLevelResult finish(Status status, std::optional<Candidate> plan, const LowLevelStats& stats,
                       std::vector<std::pair<Vec2, Vec2>> tree) {
   LowLevelResult res;
@@ -355,7 +389,7 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
           call.waits ? repaired_timed_path(call, r.path, rng) : repaired_path(call, r.path, rng);
       if (raw) {
         if (std::optional<Candidate> done = smoothed(call, *raw))
-          return finish(Status::Solved, std::move(done), stats, std::move(tree));
+          return finish(Status::Solved, with_needed_points(call, std::move(*done)), stats, std::move(tree));
       }
     } else if (r.status != Status::Infeasible || stop.should_stop()) {
       break;  // stop fired inside the search
@@ -381,7 +415,7 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
     ++stats.raw_fallbacks;
     log(LogLevel::Debug,
         "low level: no smoothing attempt validated; agent '" + agent.name + "' gets its raw path");
-    return finish(Status::Solved, std::move(fallback), stats, std::move(tree));
+    return finish(Status::Solved, with_needed_points(call, std::move(*fallback)), stats, std::move(tree));
   }
   return finish(Status::Infeasible, std::nullopt, stats, std::move(tree));
 }

@@ -19,10 +19,6 @@ namespace {
 // point are duplicates: they carry no direction and would give equal chord
 // parameters (hence repeated knots).
 constexpr double kDuplicateShare = 1e-12;
-// Bound on the curve's distance from the dense polyline's chords, as a share of
-// the spacing: small against the distance budgets, and only tight turns (radius
-// below ~2.5 spacings) need extra samples for it.
-constexpr double kChordDeviationShare = 0.05;
 
 std::vector<Vec2> checked_distinct(const std::vector<Vec2>& raw) {
   if (raw.size() < 2) {

@@ -1,5 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "cecbs/core/random.hpp"
 #include "cecbs/core/trajectory.hpp"
 
 using namespace cecbs;
@@ -49,4 +55,108 @@ TEST_CASE("trajectory check wants finite, unwrapped thetas", "[trajectory]") {
   CHECK(*nan.check() == "point 0 is not finite");
   // A turn in place (same time, same position) is well formed.
   CHECK_FALSE(Trajectory({{{0, 0}, 0.0, 0.0}, {{0, 0}, 0.0, 1.0}}).check().has_value());
+}
+
+namespace {
+
+// Distance from p to the nearest segment of tr's polyline.
+double distance_to(const Trajectory& tr, const Vec2& p) {
+  double best = (p - tr.front().p).norm();
+  for (std::size_t k = 0; k + 1 < tr.size(); ++k)
+    best = std::min(best, point_segment_distance(p, tr[k].p, tr[k + 1].p));
+  return best;
+}
+
+// A plan at `speed` along random arcs and straight legs, with waits between
+// some of them; theta is the direction of the step that arrives.
+Trajectory random_plan(Rng& rng, double speed) {
+  double heading = uniform(rng, -3.0, 3.0);
+  std::vector<TimedPoint> pts{{{0.0, 0.0}, 0.0, heading}};
+  for (int leg = 0; leg < 6; ++leg) {
+    // Turns below 0.05 a step: each chord points within that of its ends' headings.
+    const double turn = uniform01(rng) < 0.3 ? 0.0 : uniform(rng, -0.04, 0.04);
+    const int steps = 5 + static_cast<int>(uniform_index(rng, 40));
+    const double step = uniform(rng, 0.1, 2.0);
+    for (int s = 0; s < steps; ++s) {
+      heading += turn;
+      const TimedPoint& b = pts.back();
+      const Vec2 p = b.p + step * Vec2(std::cos(heading), std::sin(heading));
+      pts.push_back({p, b.t + (p - b.p).norm() / speed, heading});
+    }
+    if (uniform01(rng) < 0.4) pts.push_back({pts.back().p, pts.back().t + uniform(rng, 0.5, 5.0), heading});
+  }
+  return Trajectory(std::move(pts));
+}
+
+}  // namespace
+
+TEST_CASE("thinned keeps a straight stretch as one segment", "[trajectory]") {
+  std::vector<Vec2> line;
+  for (int k = 0; k <= 100; ++k) line.emplace_back(0.3 * k, 0.1 * k);
+  const Trajectory dense = Trajectory::from_polyline(line, 2.0);
+  const Trajectory thin = thinned(dense, 1e-9);
+  REQUIRE(thin.size() == 2);
+  CHECK(thin.front().p == dense.front().p);
+  CHECK(thin.back().p == dense.back().p);
+  CHECK(thin.end_time() == dense.end_time());
+  // A chord that is refused keeps the points it would replace, and no others.
+  const Trajectory split = thinned(dense, 1e-9, std::numeric_limits<double>::infinity(),
+                                   [](const TimedPoint& a, const TimedPoint& b) { return b.t - a.t < 1.0; });
+  CHECK(split.size() > 2);
+  for (std::size_t k = 0; k + 1 < split.size(); ++k) CHECK(split[k + 1].t - split[k].t < 1.0);
+}
+
+TEST_CASE("thinned plans stay within the tolerance, keep waits and never speed up",
+          "[trajectory][property]") {
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    Rng rng(seed);
+    const double speed = uniform(rng, 0.5, 3.0);
+    const double tol = uniform(rng, 1e-4, 0.05);
+    const bool follow = seed % 2 == 0;
+    const double max_turn = follow ? 0.05 : std::numeric_limits<double>::infinity();
+    const Trajectory dense = random_plan(rng, speed);
+    const Trajectory thin = thinned(dense, tol, max_turn);
+    INFO("seed " << seed);
+    REQUIRE_FALSE(thin.check().has_value());
+    CHECK(thin.size() <= dense.size());
+    CHECK(thin.front().p == dense.front().p);
+    CHECK(thin.front().t == dense.front().t);
+    CHECK(thin.back().p == dense.back().p);
+    CHECK(thin.end_time() == dense.end_time());
+    CHECK(thin.length() <= dense.length() * (1.0 + 1e-12));
+    // Every kept point is a point of the plan, at its time.
+    int moved = 0;
+    for (const TimedPoint& q : thin.points()) {
+      bool found = false;
+      for (const TimedPoint& d : dense.points()) found = found || (d.p == q.p && d.t == q.t);
+      moved += found ? 0 : 1;
+    }
+    CHECK(moved == 0);
+    int far = 0, fast = 0, turned = 0;
+    for (const TimedPoint& q : dense.points()) far += distance_to(thin, q.p) > tol * (1.0 + 1e-9) ? 1 : 0;
+    for (std::size_t k = 0; k + 1 < thin.size(); ++k) {
+      const double d = (thin[k + 1].p - thin[k].p).norm();
+      const double dt = thin[k + 1].t - thin[k].t;
+      if (d == 0.0) continue;  // a wait
+      fast += d > speed * dt * (1.0 + 1e-9) ? 1 : 0;
+      const Vec2 u = thin[k + 1].p - thin[k].p;
+      const double direction = std::atan2(u.y(), u.x());
+      for (const double theta : {thin[k].theta, thin[k + 1].theta})
+        turned +=
+            follow && std::abs(std::remainder(theta - direction, 2.0 * std::numbers::pi)) > 0.05 + 1e-12;
+    }
+    CHECK(far == 0);
+    CHECK(fast == 0);
+    CHECK(turned == 0);
+    // Every wait of the plan is kept, start and end.
+    int lost = 0;
+    for (std::size_t k = 0; k + 1 < dense.size(); ++k) {
+      if (dense[k].p != dense[k + 1].p) continue;
+      bool found = false;
+      for (std::size_t m = 0; m + 1 < thin.size(); ++m)
+        found = found || (thin[m].t == dense[k].t && thin[m + 1].t == dense[k + 1].t);
+      lost += found ? 0 : 1;
+    }
+    CHECK(lost == 0);
+  }
 }

@@ -14,6 +14,8 @@
 #include "cecbs/lowlevel/constraint.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "cecbs/lowlevel/motion_validator.hpp"
+#include "cecbs/smoothing/bspline_curve.hpp"
+#include "cecbs/smoothing/path_smoother.hpp"
 
 using namespace cecbs;
 using cecbs::test::square_map;
@@ -45,8 +47,18 @@ bool violates(const Trajectory& tr, const Constraint& c) {
   return parked_violates(c, tr.back().p, tr.back().t);
 }
 
+// Distance from p to the nearest segment of tr's polyline.
+double distance_to(const Trajectory& tr, const Vec2& p) {
+  double best = (p - tr.front().p).norm();
+  for (std::size_t k = 0; k + 1 < tr.size(); ++k)
+    best = std::min(best, point_segment_distance(p, tr[k].p, tr[k + 1].p));
+  return best;
+}
+
 // What every solved plan must be: from the start at t = 0 to the goal, at the
-// agent's speed, dense, clear of every obstacle with the body itself.
+// agent's speed, clear of every obstacle with the body itself, and (when
+// smoothed) within twice the dense sampling's chord error of its curve
+// everywhere: the points the curve needs, not the unit's.
 void check_plan(const LowLevelResult& res, const CollisionWorld& world, const Agent& agent,
                 const SmoothingSettings& smoothing = {}) {
   REQUIRE(res.status == Status::Solved);
@@ -58,10 +70,19 @@ void check_plan(const LowLevelResult& res, const CollisionWorld& world, const Ag
   CHECK(tr.back().p == agent.goal);
   CHECK(res.length == Approx(tr.length()));
   int too_far = 0, wrong_speed = 0, hits = 0;
+  if (res.spline) {
+    const BSplineCurve curve = BSplineCurve::from_data(*res.spline);
+    const double tol =
+        2.0 * kChordDeviationShare / *smoothing.resolved(agent.body.bounding_radius()).samples_per_unit;
+    const int samples = 4000;
+    for (int i = 0; i <= samples; ++i) {
+      const double u = curve.u_min() + (curve.u_max() - curve.u_min()) * i / samples;
+      too_far += distance_to(tr, curve.point(u)) > tol * (1.0 + 1e-6) ? 1 : 0;
+    }
+  }
   for (std::size_t k = 0; k + 1 < tr.size(); ++k) {
     const double d = (tr[k + 1].p - tr[k].p).norm();
     const double dt = tr[k + 1].t - tr[k].t;
-    too_far += d > (1.0 + 1e-9) / *smoothing.resolved(agent.body.bounding_radius()).samples_per_unit ? 1 : 0;
     wrong_speed += std::abs(d - agent.speed * dt) > 1e-9 * std::max(1.0, d) ? 1 : 0;
     hits += world.segment_clear(agent.body, tr[k].p, tr[k + 1].p) ? 0 : 1;
   }

@@ -81,11 +81,15 @@ TEST_CASE("shapes: a box longer than the gap is wide gets through only by turnin
   // Halfway up the gap the box points up it: only its middle is in the 10-thick
   // wall band, which leaves room for a tilt, but far less than across (0.7 rad
   // here; the test measured up to 0.53).
+  // The schedule has points only where the curve turns: sample its motion.
   int in_gap = 0;
-  for (const TimedPoint& q : res.trajectory.points()) {
-    if (q.p.y() < 48.0 || q.p.y() > 52.0) continue;
+  const Trajectory& tr = res.trajectory;
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = tr.start_time() + (tr.end_time() - tr.start_time()) * i / 2000.0;
+    const Vec2 p = tr.position_at(t);
+    if (p.y() < 48.0 || p.y() > 52.0) continue;
     ++in_gap;
-    CHECK(std::abs(std::remainder(q.theta - kPi / 2.0, 2.0 * kPi)) < 0.7);
+    CHECK(std::abs(std::remainder(tr.heading_at(t) - kPi / 2.0, 2.0 * kPi)) < 0.7);
   }
   CHECK(in_gap > 0);
   CHECK(MotionValidator(world, turning, {}, settings.resolved(turning.body.bounding_radius()).margin())

@@ -14,6 +14,8 @@
 // theirs, as the position is (so a segment turns the body by theta_b - theta_a,
 // the short way round).
 
+#include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,5 +71,21 @@ class Trajectory {
  private:
   std::vector<TimedPoint> points_;
 };
+
+// The same plan with fewer points: straight stretches become one segment and
+// curves keep the points where they turn. Within each run of motion between
+// two waits (consecutive points at one position), interior points are dropped
+// while every dropped point is within `tolerance` of the chord that replaces it
+// (Douglas-Peucker), and, with a finite `max_turn` [rad] (a heading that
+// follows the direction of motion), the chord points within max_turn of the
+// heading at every point it spans, and `keep_chord(a, b)` (when given) accepts
+// the straight motion from a to b; a span that fails is split at its point
+// farthest from the chord. The kept points keep their times, so a chord takes
+// the time of the points it replaces: on a plan at speed v it moves at most at
+// v (exactly on a straight stretch, slower by the chord's shortfall on an arc).
+// Waits, the first and the last point are kept.
+Trajectory thinned(const Trajectory& tr, double tolerance,
+                   double max_turn = std::numeric_limits<double>::infinity(),
+                   const std::function<bool(const TimedPoint&, const TimedPoint&)>& keep_chord = {});
 
 }  // namespace cecbs

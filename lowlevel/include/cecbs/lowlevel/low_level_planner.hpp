@@ -43,13 +43,21 @@
 // valid curve that arrives no later than its raw path wins, else the earliest
 // valid one. An agent without constraints is planned as without waits.
 //
-// Guarantee: a result with status Solved has a dense trajectory that starts at
+// Guarantee: a result with status Solved has a trajectory that starts at
 // the agent's start at t=0, ends at its goal, moves at exactly the agent's speed
-// (or, with waits, stands still between two points at one position),
+// (or, with waits, stands still between two points at one position, and see
+// below for the chords of a curve),
 // keeps the body (inflated by the safety margin) clear of obstacles and inside
 // the bounds, violates none of the given constraints, and (AtGoal::Park) its
 // parked tail violates none either. Its raw_path satisfies the minimum angle.
-// Consecutive trajectory points are at most 1 / samples_per_unit apart. When
+// Its points are those the curve needs: each plan is validated densely sampled
+// (points at most 1 / samples_per_unit apart) and then thinned (trajectory.hpp)
+// to the points where the curve turns, within 1 / (20 samples_per_unit) of the
+// dense sampling, and validated again (else the dense one is kept); straight
+// stretches are one segment, so the point count does not depend on the unit.
+// Without waits the thinned path is timed at the agent's speed; with waits its
+// points keep the dense plan's times, so a chord that replaces an arc takes the
+// arc's time and moves slower than the speed by the chord's shortfall. When
 // start == goal (and staying is valid) the trajectory is that one point, with
 // spline = nullopt.
 // The same settings, inputs and rng state give the same result bit for bit.

@@ -44,6 +44,11 @@ namespace cecbs {
 // tangent is defined, so each chord's direction is close to its ends' headings.
 inline constexpr double kHeadingTurnPerChord = 0.05;
 
+// Bound on the curve's distance from the dense polyline's chords, as a share of
+// the spacing: small against the distance budgets, and only tight turns (radius
+// below ~2.5 spacings) need extra samples for it.
+inline constexpr double kChordDeviationShare = 0.05;
+
 struct SmoothedPath {
   // Samples of the curve equally spaced in arc length, consecutive points at
   // most h = 1 / samples_per_unit apart, with extra samples in turns so tight

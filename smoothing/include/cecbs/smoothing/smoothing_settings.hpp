@@ -40,7 +40,9 @@ struct SmoothingSettings {
   // 1 and 0.32 units).
   std::optional<std::vector<double>> s_schedule;
   // Resampling density [points per length unit], finite and > 0: consecutive
-  // points of the smoothed polyline are at most 1 / samples_per_unit apart.
+  // points of the smoothed polyline are at most 1 / samples_per_unit apart (the
+  // low level then keeps only the points the curve needs, within
+  // 1 / (20 samples_per_unit) of these, low_level_planner.hpp).
   // nullopt (`auto`, the default): 1 / (0.2 R), one point per fifth of the radius.
   std::optional<double> samples_per_unit;
 
