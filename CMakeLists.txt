@@ -33,6 +33,10 @@ find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
+# libyaml (Debian's libyaml-dev) is private to cecbs_core: its event parser checks every YAML
+# text before yaml-cpp reads it and reads solution files, both in time and memory linear in the text.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET yaml-0.1)
 
 # The Python module `cecbs` (tools/python): built when pybind11 and Python's development files
 # are found. Not with the sanitizers: an ASan-instrumented extension loads into python only with

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "yaml_events_internal.hpp"
 #include "yaml_util_internal.hpp"
 
 namespace cecbs::yaml_io {
@@ -128,7 +129,9 @@ std::string format_raw_value(const std::string& text) {
   try {
     // The text must be one value on its own: as the value of a key it gives a
     // one-entry map, and nothing of it is lost ("x # y" would drop " # y").
-    const YAML::Node probe = YAML::Load("k: " + text);
+    const std::string line = "k: " + text;
+    scan_events(line, YamlContext(""));  // before yaml-cpp, as load_document does
+    const YAML::Node probe = YAML::Load(line);
     if (!probe.IsMap() || probe.size() != 1) return double_quoted(text);
     const YAML::Node value = (*probe.begin()).second;
     const char first = text.front();
@@ -148,6 +151,8 @@ std::string format_raw_value(const std::string& text) {
     }
   } catch (const YAML::Exception&) {
     // not YAML on its own: written as a string below
+  } catch (const InputError&) {
+    // refused by scan_events: written as a string below
   }
   return double_quoted(text);
 }

@@ -14,6 +14,7 @@
 
 #include "cecbs/core/input_limits.hpp"
 #include "cecbs/core/suggest.hpp"
+#include "yaml_events_internal.hpp"
 #include "yaml_util_internal.hpp"
 
 namespace cecbs::yaml_io {
@@ -64,57 +65,15 @@ std::string read_text_file(const std::string& path, std::uint64_t max_bytes) {
   return text;
 }
 
-namespace {
-
-// Whether the tree below `root` has at most `budget` nodes, each alias counted
-// as a copy of the node it names (an alias may even name a node that contains
-// it). Nodes are counted as they are queued, so the walk stops after at most
-// `budget` steps whatever the aliases make of the tree. `over` is then the
-// node at which the count ran out.
-bool within_node_budget(const YAML::Node& root, std::size_t budget, YAML::Node& over) {
-  std::vector<YAML::Node> queued{root};
-  std::size_t count = 1;
-  const auto queue = [&](const YAML::Node& n) {
-    queued.push_back(n);
-    return ++count <= budget;
-  };
-  while (!queued.empty()) {
-    const YAML::Node node = queued.back();
-    queued.pop_back();
-    bool ok = true;
-    if (node.IsSequence())
-      for (auto it = node.begin(); ok && it != node.end(); ++it) ok = queue(*it);
-    else if (node.IsMap())
-      for (auto it = node.begin(); ok && it != node.end(); ++it) ok = queue(it->first) && queue(it->second);
-    if (!ok) {
-      over = queued.back();
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
 YAML::Node load_document(const std::string& text, const YamlContext& ctx) {
-  std::vector<YAML::Node> documents;
+  // yaml-cpp only sees text libyaml has parsed: yaml-cpp's own parser has
+  // looped or grown without bound on some malformed input.
+  scan_events(text, ctx);
   try {
-    documents = YAML::LoadAll(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(ctx.mark(e.mark), "", "YAML syntax error: " + e.msg);
   }
-  // A second document would be ignored silently by YAML::Load.
-  if (documents.size() > 1)
-    ctx.fail(documents[1], "", "expected one YAML document, found " + std::to_string(documents.size()));
-  if (documents.empty()) return YAML::Node();
-  const std::size_t budget = text.size() + limits::kAliasNodeSlack;
-  YAML::Node over;
-  if (!within_node_budget(documents.front(), budget, over))
-    ctx.fail(over, "",
-             "YAML aliases expand the document to more than " + std::to_string(budget) +
-                 " nodes (its size in bytes plus " + std::to_string(limits::kAliasNodeSlack) +
-                 "); write repeated parts out instead of nesting aliases (*name)");
-  return documents.front();
 }
 
 std::string field_key(const std::string& parent, std::string_view key) {

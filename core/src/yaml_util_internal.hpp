@@ -41,9 +41,11 @@ class YamlContext {
 // The whole file as text. Throws InputError (no line) when it cannot be read or
 // holds more than max_bytes, of which at most max_bytes + 1 are read.
 std::string read_text_file(const std::string& path, std::uint64_t max_bytes = limits::kMaxInputBytes);
-// Parses one YAML document; a syntax error becomes an InputError at its mark,
-// and so does a document whose aliases expand it to more than its size in
-// bytes plus limits::kAliasNodeSlack nodes.
+// Parses one YAML document with yaml-cpp, after the checks of scan_events
+// (yaml_events_internal.hpp): a syntax error becomes an InputError at its mark,
+// and so do a second document, nesting deeper than limits::kMaxYamlDepth and a
+// document whose aliases expand it to more than its size in bytes plus
+// limits::kAliasNodeSlack nodes.
 YAML::Node load_document(const std::string& text, const YamlContext& ctx);
 
 // "agents" + "radius" -> "agents.radius"; "" + "map" -> "map".

@@ -14,6 +14,7 @@
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/suggest.hpp"
+#include "cecbs/core/yaml_check.hpp"
 
 namespace cecbs {
 
@@ -316,7 +317,10 @@ void apply_planner_setting(SolverSettings& settings, const std::string& key, con
   }
   YAML::Node node;
   try {
+    check_yaml_text(value.yaml, "");
     node = YAML::Load(value.yaml);
+  } catch (const InputError& e) {
+    throw InputError(value.mark, "planner." + key, "malformed value '" + value.yaml + "': " + e.message());
   } catch (const YAML::Exception& e) {
     throw InputError(value.mark, "planner." + key, "malformed value '" + value.yaml + "': " + e.msg);
   }

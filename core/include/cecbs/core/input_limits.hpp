@@ -29,6 +29,10 @@ inline constexpr double kMinPositive = 1e-12;
 // per byte of its text, which no alias-free document exceeds. Nested aliases
 // expand exponentially: this stops them before the readers walk the copies.
 inline constexpr std::size_t kAliasNodeSlack = 100000;
+// Lists and maps nested in one another in a YAML document. Readers of nested
+// nodes recurse; 1000 levels keep that far inside any thread's stack, and no
+// cecbs format nests deeper than 5.
+inline constexpr std::size_t kMaxYamlDepth = 1000;
 
 // Counts of list entries.
 inline constexpr std::size_t kMaxAgents = 100000;
