@@ -94,7 +94,8 @@ std::string format_string(std::string_view text) {
   return is_plain_safe(text) ? std::string(text) : double_quoted(text);
 }
 
-std::string flow_text(const YAML::Node& node) {
+template <class Node>
+std::string flow_text(const Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
       // Tag "?" marks a plain scalar, whose meaning (number, bool, string) the
@@ -156,5 +157,8 @@ std::string format_raw_value(const std::string& text) {
   }
   return double_quoted(text);
 }
+
+template std::string flow_text(const YAML::Node&);
+template std::string flow_text(const EventNode&);
 
 }  // namespace cecbs::yaml_io

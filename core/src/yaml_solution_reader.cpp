@@ -1,5 +1,7 @@
 // parse_solution / read_solution: the solution format of README.md
-// ("Solution format"), checked with yaml-cpp marks. The writer is solution_io.cpp.
+// ("Solution format"). Read through libyaml's events into an EventDocument
+// (yaml_events_internal.hpp), not yaml-cpp's nodes, which took seconds for a
+// plan of a few hundred thousand points. The writer is solution_io.cpp.
 
 #include <limits>
 #include <unordered_map>
@@ -9,13 +11,15 @@
 #include "cecbs/core/solution_io.hpp"
 #include "cecbs/core/suggest.hpp"
 #include "solution_format_internal.hpp"
+#include "yaml_events_internal.hpp"
 #include "yaml_util_internal.hpp"
 
 namespace cecbs {
 
 namespace {
 
-using yaml_io::MapView;
+using Node = yaml_io::EventNode;
+using MapView = yaml_io::BasicMapView<Node>;
 using yaml_io::YamlContext;
 
 const std::vector<std::string> kTopKeys{"status",   "message", "statistics", "settings",
@@ -24,7 +28,7 @@ const std::vector<std::string> kPointKeys{"x", "y", "t", "theta"};
 const std::vector<std::string> kSplineKeys{"degree", "knots", "control_points"};
 
 Status read_status(const YamlContext& ctx, const MapView& top) {
-  const YAML::Node& node = top.require("status");
+  const Node& node = top.require("status");
   const std::string text = yaml_io::read_text(ctx, node, "status");
   if (const auto status = status_from_string(text)) return *status;
   std::vector<std::string> names;
@@ -44,7 +48,7 @@ Status read_status(const YamlContext& ctx, const MapView& top) {
 }
 
 void read_statistics(const YamlContext& ctx, const MapView& top, Solution& out) {
-  const YAML::Node* node = top.find("statistics");
+  const Node* node = top.find("statistics");
   if (!node) return;
   const MapView stats(ctx, *node, "statistics", nullptr, true);
   for (const MapView::Entry& e : stats.entries()) {
@@ -73,7 +77,7 @@ void read_statistics(const YamlContext& ctx, const MapView& top, Solution& out) 
 }
 
 void read_settings(const YamlContext& ctx, const MapView& top, Solution& out) {
-  const YAML::Node* node = top.find("settings");
+  const Node* node = top.find("settings");
   if (!node) return;
   const MapView settings(ctx, *node, "settings", nullptr, true);
   for (const MapView::Entry& e : settings.entries())
@@ -81,7 +85,7 @@ void read_settings(const YamlContext& ctx, const MapView& top, Solution& out) {
 }
 
 // One agent's points; theta on all of them or on none (the first point decides).
-void read_schedule_entry(const YamlContext& ctx, const YAML::Node& list, const std::string& field,
+void read_schedule_entry(const YamlContext& ctx, const Node& list, const std::string& field,
                          AgentPlan& plan) {
   yaml_io::expect_list_of_at_most(ctx, list, field, limits::kMaxPathPoints, "points");
   std::vector<TimedPoint> points;
@@ -92,7 +96,7 @@ void read_schedule_entry(const YamlContext& ctx, const YAML::Node& list, const s
     q.p.x() = yaml_io::read_number(ctx, point.require("x"), point.field("x"));
     q.p.y() = yaml_io::read_number(ctx, point.require("y"), point.field("y"));
     q.t = yaml_io::read_number(ctx, point.require("t"), point.field("t"));
-    const YAML::Node* theta = point.find("theta");
+    const Node* theta = point.find("theta");
     if (k == 0) plan.has_heading = theta != nullptr;
     if (theta) {
       if (!plan.has_heading)
@@ -107,7 +111,7 @@ void read_schedule_entry(const YamlContext& ctx, const YAML::Node& list, const s
 }
 
 void read_schedule(const YamlContext& ctx, const MapView& top, Solution& out) {
-  const YAML::Node* node = top.find("schedule");
+  const Node* node = top.find("schedule");
   if (!node) return;
   if (node->size() > limits::kMaxAgents)
     ctx.fail(*node, "schedule",
@@ -132,10 +136,10 @@ AgentPlan& plan_of(const YamlContext& ctx, const MapView& section, const MapView
   return out.agents[it->second];
 }
 
-SplineData read_spline(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+SplineData read_spline(const YamlContext& ctx, const Node& node, const std::string& field) {
   const MapView view(ctx, node, field, &kSplineKeys);
   SplineData spline;
-  const YAML::Node& degree = view.require("degree");
+  const Node& degree = view.require("degree");
   const std::uint64_t p = yaml_io::read_unsigned(ctx, degree, view.field("degree"));
   if (p < 1 || p > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
     ctx.fail(degree, view.field("degree"), "degree must be >= 1 (got " + yaml_io::describe(degree) + ")");
@@ -152,12 +156,12 @@ SplineData read_spline(const YamlContext& ctx, const YAML::Node& node, const std
 void read_splines_and_paths(const YamlContext& ctx, const MapView& top, Solution& out) {
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t k = 0; k < out.agents.size(); ++k) index.emplace(out.agents[k].name, k);
-  if (const YAML::Node* node = top.find("splines")) {
+  if (const Node* node = top.find("splines")) {
     const MapView splines(ctx, *node, "splines", nullptr, true, "agent name");
     for (const MapView::Entry& e : splines.entries())
       plan_of(ctx, splines, e, index, out).spline = read_spline(ctx, e.value, splines.field(e.key));
   }
-  if (const YAML::Node* node = top.find("raw_paths")) {
+  if (const Node* node = top.find("raw_paths")) {
     const MapView paths(ctx, *node, "raw_paths", nullptr, true, "agent name");
     for (const MapView::Entry& e : paths.entries())
       plan_of(ctx, paths, e, index, out).raw_path =
@@ -169,13 +173,14 @@ void read_splines_and_paths(const YamlContext& ctx, const MapView& top, Solution
 
 Solution parse_solution(const std::string& yaml_text, const std::string& source_name) {
   const YamlContext ctx(source_name);
-  const YAML::Node root = yaml_io::load_document(yaml_text, ctx);
+  const yaml_io::EventDocument document(yaml_text, ctx);
+  const Node root = document.root();
   if (root.IsNull()) ctx.fail(root, "", "the document is empty (expected a map with 'status' or 'schedule')");
   const MapView top(ctx, root, "", &kTopKeys);
   Solution out;
   // A file with a schedule and no status (a plan from another planner) claims a solution.
   out.status = top.find("status") || !top.find("schedule") ? read_status(ctx, top) : Status::Solved;
-  if (const YAML::Node* message = top.find("message")) {
+  if (const Node* message = top.find("message")) {
     if (!message->IsScalar())
       ctx.fail(*message, "message", "expected text, got " + yaml_io::describe(*message));
     out.message = message->Scalar();

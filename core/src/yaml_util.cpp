@@ -27,15 +27,6 @@ SourceMark YamlContext::mark(const YAML::Mark& m) const {
   return out;
 }
 
-SourceMark YamlContext::mark(const YAML::Node& node) const {
-  if (!node.IsDefined()) return SourceMark{source_, 0, 0};
-  return mark(node.Mark());
-}
-
-void YamlContext::fail(const YAML::Node& at, const std::string& field, const std::string& message) const {
-  throw InputError(mark(at), field, message);
-}
-
 std::string read_text_file(const std::string& path, std::uint64_t max_bytes) {
   const SourceMark where{path, 0, 0};
   std::error_code ec;
@@ -84,7 +75,8 @@ std::string field_index(const std::string& parent, std::size_t index) {
   return parent + "[" + std::to_string(index) + "]";
 }
 
-std::string describe(const YAML::Node& node) {
+template <class Node>
+std::string describe(const Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
       return "'" + node.Scalar() + "'";
@@ -97,11 +89,13 @@ std::string describe(const YAML::Node& node) {
   }
 }
 
-void expect_map(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+template <class Node>
+void expect_map(const YamlContext& ctx, const Node& node, const std::string& field) {
   if (!node.IsMap()) ctx.fail(node, field, "expected a map, got " + describe(node));
 }
 
-void expect_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+template <class Node>
+void expect_list(const YamlContext& ctx, const Node& node, const std::string& field) {
   if (!node.IsSequence()) ctx.fail(node, field, "expected a list, got " + describe(node));
 }
 
@@ -140,7 +134,8 @@ ParsedNumber parse_number(std::string_view s) {
 
 // A number must be a plain scalar: a quoted "5" is a string, and a tagged
 // !meters 2 is whatever its tag says, neither of which the reader may guess at.
-void expect_plain(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+template <class Node>
+void expect_plain(const YamlContext& ctx, const Node& node, const std::string& field,
                   const std::string& expected) {
   if (!node.IsScalar()) ctx.fail(node, field, "expected " + expected + ", got " + describe(node));
   if (node.Tag() == "?") return;
@@ -152,7 +147,8 @@ void expect_plain(const YamlContext& ctx, const YAML::Node& node, const std::str
                "' (numbers carry no tag)");
 }
 
-ParsedNumber scalar_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+template <class Node>
+ParsedNumber scalar_number(const YamlContext& ctx, const Node& node, const std::string& field) {
   expect_plain(ctx, node, field, "a number");
   const ParsedNumber parsed = parse_number(node.Scalar());
   if (parsed.kind == NumberKind::Invalid) ctx.fail(node, field, "expected a number, got " + describe(node));
@@ -163,7 +159,8 @@ ParsedNumber scalar_number(const YamlContext& ctx, const YAML::Node& node, const
 
 }  // namespace
 
-double read_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+template <class Node>
+double read_number(const YamlContext& ctx, const Node& node, const std::string& field) {
   const ParsedNumber parsed = scalar_number(ctx, node, field);
   if (parsed.kind == NumberKind::NaN)
     ctx.fail(node, field, "expected a finite number, got NaN (" + describe(node) + ")");
@@ -176,7 +173,8 @@ double read_number(const YamlContext& ctx, const YAML::Node& node, const std::st
   return parsed.value;
 }
 
-double read_positive(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+template <class Node>
+double read_positive(const YamlContext& ctx, const Node& node, const std::string& field,
                      const std::string& name) {
   const double value = read_number(ctx, node, field);
   if (!(value > 0.0)) ctx.fail(node, field, name + " must be > 0 (got " + format_number(value) + ")");
@@ -187,7 +185,8 @@ double read_positive(const YamlContext& ctx, const YAML::Node& node, const std::
   return value;
 }
 
-void expect_list_of_at_most(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+template <class Node>
+void expect_list_of_at_most(const YamlContext& ctx, const Node& node, const std::string& field,
                             std::size_t max_items, const std::string& what) {
   expect_list(ctx, node, field);
   if (node.size() > max_items)
@@ -196,11 +195,13 @@ void expect_list_of_at_most(const YamlContext& ctx, const YAML::Node& node, cons
                  std::to_string(max_items));
 }
 
-double read_any_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+template <class Node>
+double read_any_number(const YamlContext& ctx, const Node& node, const std::string& field) {
   return scalar_number(ctx, node, field).value;
 }
 
-std::uint64_t read_unsigned(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+template <class Node>
+std::uint64_t read_unsigned(const YamlContext& ctx, const Node& node, const std::string& field) {
   expect_plain(ctx, node, field, "a non-negative integer below 2^64");
   const std::string text = node.Scalar();
   std::uint64_t value = 0;
@@ -210,13 +211,15 @@ std::uint64_t read_unsigned(const YamlContext& ctx, const YAML::Node& node, cons
   return value;
 }
 
-std::string read_text(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+template <class Node>
+std::string read_text(const YamlContext& ctx, const Node& node, const std::string& field) {
   if (!node.IsScalar() || node.Scalar().empty())
     ctx.fail(node, field, "expected a non-empty scalar, got " + describe(node));
   return node.Scalar();
 }
 
-Vec2 read_point(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+template <class Node>
+Vec2 read_point(const YamlContext& ctx, const Node& node, const std::string& field) {
   if (!node.IsSequence() || node.size() != 2)
     ctx.fail(node, field, "expected a point [x, y] of two numbers, got " + describe(node));
   // x first: the order of a constructor's arguments is unspecified, and the first bad number is reported.
@@ -225,7 +228,8 @@ Vec2 read_point(const YamlContext& ctx, const YAML::Node& node, const std::strin
   return Vec2(x, y);
 }
 
-std::vector<double> read_number_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+template <class Node>
+std::vector<double> read_number_list(const YamlContext& ctx, const Node& node, const std::string& field,
                                      std::size_t max_items, const std::string& what) {
   expect_list_of_at_most(ctx, node, field, max_items, what);
   std::vector<double> out;
@@ -235,7 +239,8 @@ std::vector<double> read_number_list(const YamlContext& ctx, const YAML::Node& n
   return out;
 }
 
-std::vector<Vec2> read_point_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+template <class Node>
+std::vector<Vec2> read_point_list(const YamlContext& ctx, const Node& node, const std::string& field,
                                   std::size_t max_items, const std::string& what) {
   expect_list_of_at_most(ctx, node, field, max_items, what);
   std::vector<Vec2> out;
@@ -245,13 +250,15 @@ std::vector<Vec2> read_point_list(const YamlContext& ctx, const YAML::Node& node
   return out;
 }
 
-MapView::MapView(const YamlContext& ctx, const YAML::Node& node, std::string field,
-                 const std::vector<std::string>* known, bool null_is_empty, std::string_view noun)
+template <class Node>
+BasicMapView<Node>::BasicMapView(const YamlContext& ctx, const Node& node, std::string field,
+                                 const std::vector<std::string>* known, bool null_is_empty,
+                                 std::string_view noun)
     : ctx_(ctx), node_(node), field_(std::move(field)) {
   if (null_is_empty && node.IsNull()) return;
   expect_map(ctx, node, field_);
   for (const auto& pair : node) {
-    const YAML::Node key_node = pair.first;
+    const Node key_node = pair.first;
     if (!key_node.IsScalar()) ctx.fail(key_node, field_, "keys must be scalars, got " + describe(key_node));
     const std::string key = key_node.Scalar();
     // yaml-cpp keeps repeated keys and answers lookups with the first: reject them instead.
@@ -271,15 +278,39 @@ MapView::MapView(const YamlContext& ctx, const YAML::Node& node, std::string fie
   }
 }
 
-const YAML::Node* MapView::find(std::string_view key) const {
+template <class Node>
+const Node* BasicMapView<Node>::find(std::string_view key) const {
   const auto it = index_.find(std::string(key));
   return it == index_.end() ? nullptr : &entries_[it->second].value;
 }
 
-const YAML::Node& MapView::require(std::string_view key) const {
-  const YAML::Node* value = find(key);
+template <class Node>
+const Node& BasicMapView<Node>::require(std::string_view key) const {
+  const Node* value = find(key);
   if (!value) ctx_.fail(node_, field_, "missing key '" + std::string(key) + "'");
   return *value;
 }
+
+// The readers' two kinds of node (yaml_util_internal.hpp).
+#define CECBS_YAML_READ_HELPERS(Node)                                                                     \
+  template std::string describe(const Node&);                                                             \
+  template void expect_map(const YamlContext&, const Node&, const std::string&);                          \
+  template void expect_list(const YamlContext&, const Node&, const std::string&);                         \
+  template void expect_list_of_at_most(const YamlContext&, const Node&, const std::string&, std::size_t,  \
+                                       const std::string&);                                               \
+  template double read_number(const YamlContext&, const Node&, const std::string&);                       \
+  template double read_positive(const YamlContext&, const Node&, const std::string&, const std::string&); \
+  template double read_any_number(const YamlContext&, const Node&, const std::string&);                   \
+  template std::uint64_t read_unsigned(const YamlContext&, const Node&, const std::string&);              \
+  template std::string read_text(const YamlContext&, const Node&, const std::string&);                    \
+  template Vec2 read_point(const YamlContext&, const Node&, const std::string&);                          \
+  template std::vector<double> read_number_list(const YamlContext&, const Node&, const std::string&,      \
+                                                std::size_t, const std::string&);                         \
+  template std::vector<Vec2> read_point_list(const YamlContext&, const Node&, const std::string&,         \
+                                             std::size_t, const std::string&);                            \
+  template class BasicMapView<Node>;
+
+CECBS_YAML_READ_HELPERS(YAML::Node)
+CECBS_YAML_READ_HELPERS(EventNode)
 
 }  // namespace cecbs::yaml_io

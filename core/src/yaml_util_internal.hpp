@@ -6,6 +6,11 @@
 // Every reading helper throws cecbs::InputError naming the source, the 1-based
 // line and column of the offending node (yaml-cpp marks are 0-based) and the
 // field path, e.g. "agents[2].radius".
+//
+// The helpers that take a node are templates over the node type: yaml-cpp's
+// YAML::Node or the EventNode of yaml_events_internal.hpp, with which the
+// solution reader reads large files; yaml_util.cpp and yaml_format.cpp
+// instantiate both.
 
 #include <yaml-cpp/yaml.h>
 
@@ -29,10 +34,17 @@ class YamlContext {
   explicit YamlContext(std::string source) : source_(std::move(source)) {}
 
   const std::string& source() const { return source_; }
-  // The node's place, 1-based; line and column 0 when yaml-cpp does not know it.
-  SourceMark mark(const YAML::Node& node) const;
+  // The node's place, 1-based; line and column 0 when the parser does not know it.
+  template <class Node>
+  SourceMark mark(const Node& node) const {
+    if (!node.IsDefined()) return SourceMark{source_, 0, 0};
+    return mark(node.Mark());
+  }
   SourceMark mark(const YAML::Mark& m) const;
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& message) const;
+  template <class Node>
+  [[noreturn]] void fail(const Node& at, const std::string& field, const std::string& message) const {
+    throw InputError(mark(at), field, message);
+  }
 
  private:
   std::string source_;
@@ -53,13 +65,17 @@ std::string field_key(const std::string& parent, std::string_view key);
 // "agents" + 2 -> "agents[2]".
 std::string field_index(const std::string& parent, std::size_t index);
 // How a node looks, for messages: "nothing", "'abc'", "a list of 3 items", "a map".
-std::string describe(const YAML::Node& node);
+template <class Node>
+std::string describe(const Node& node);
 
 // Throws "expected <what>, got <describe(node)>" unless the node has that type.
-void expect_map(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
-void expect_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
+template <class Node>
+void expect_map(const YamlContext& ctx, const Node& node, const std::string& field);
+template <class Node>
+void expect_list(const YamlContext& ctx, const Node& node, const std::string& field);
 // expect_list, and "a list of 1001 <what>, more than the limit of 1000" beyond max_items.
-void expect_list_of_at_most(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+template <class Node>
+void expect_list_of_at_most(const YamlContext& ctx, const Node& node, const std::string& field,
                             std::size_t max_items, const std::string& what);
 
 // Numbers are plain scalars: a quoted ("5") or tagged (!meters 2) one is refused
@@ -68,62 +84,74 @@ void expect_list_of_at_most(const YamlContext& ctx, const YAML::Node& node, cons
 // at most limits::kMaxMagnitude: every number read this way is a coordinate,
 // length, speed, time or angle. NaN (".nan"), infinities (".inf", "-.inf") and
 // larger numbers are rejected with their own messages.
-double read_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
+template <class Node>
+double read_number(const YamlContext& ctx, const Node& node, const std::string& field);
 // read_number, and > 0 and at least limits::kMinPositive ("<name> must be > 0 (got -1)").
-double read_positive(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+template <class Node>
+double read_positive(const YamlContext& ctx, const Node& node, const std::string& field,
                      const std::string& name);
 // A number that may also be ".nan", ".inf" or "-.inf" (statistics that round-trip).
-double read_any_number(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
+template <class Node>
+double read_any_number(const YamlContext& ctx, const Node& node, const std::string& field);
 // A non-negative integer that fits in 64 bits, written in decimal.
-std::uint64_t read_unsigned(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
+template <class Node>
+std::uint64_t read_unsigned(const YamlContext& ctx, const Node& node, const std::string& field);
 // A non-empty scalar, as written (quotes removed).
-std::string read_text(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
+template <class Node>
+std::string read_text(const YamlContext& ctx, const Node& node, const std::string& field);
 // A point [x, y]: a list of exactly two finite numbers.
-Vec2 read_point(const YamlContext& ctx, const YAML::Node& node, const std::string& field);
+template <class Node>
+Vec2 read_point(const YamlContext& ctx, const Node& node, const std::string& field);
 // Lists of at most max_items numbers or points (expect_list_of_at_most names them `what`).
-std::vector<double> read_number_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+template <class Node>
+std::vector<double> read_number_list(const YamlContext& ctx, const Node& node, const std::string& field,
                                      std::size_t max_items, const std::string& what);
-std::vector<Vec2> read_point_list(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+template <class Node>
+std::vector<Vec2> read_point_list(const YamlContext& ctx, const Node& node, const std::string& field,
                                   std::size_t max_items, const std::string& what);
 
 // The entries of one YAML map, checked once: keys are scalars, none repeats, and
 // (when `known` is given) every key is known, else "unknown key 'raduis' (did you
 // mean 'radius'?)" at the key. Entries keep the file's order.
-class MapView {
+template <class Node>
+class BasicMapView {
  public:
   struct Entry {
     std::string key;
-    YAML::Node key_node;
-    YAML::Node value;
+    Node key_node;
+    Node value;
   };
 
   // `node` must be a map (a null node is read as an empty map when
   // `null_is_empty`); `known` == nullptr accepts any key. `noun` names the keys
   // in the duplicate message ("duplicate agent name 'a0' ...").
-  MapView(const YamlContext& ctx, const YAML::Node& node, std::string field,
-          const std::vector<std::string>* known, bool null_is_empty = false, std::string_view noun = "key");
+  BasicMapView(const YamlContext& ctx, const Node& node, std::string field,
+               const std::vector<std::string>* known, bool null_is_empty = false,
+               std::string_view noun = "key");
 
   // The value of `key`, or nullptr when it is absent.
-  const YAML::Node* find(std::string_view key) const;
+  const Node* find(std::string_view key) const;
   // The value of `key`; throws "missing key '<key>'" at the map when absent.
-  const YAML::Node& require(std::string_view key) const;
+  const Node& require(std::string_view key) const;
   // The field path of a key of this map.
   std::string field(std::string_view key) const { return field_key(field_, key); }
   const std::string& field() const { return field_; }
-  const YAML::Node& node() const { return node_; }
+  const Node& node() const { return node_; }
   const std::vector<Entry>& entries() const { return entries_; }
 
  private:
   const YamlContext& ctx_;
-  YAML::Node node_;
+  Node node_;
   std::string field_;
   std::vector<Entry> entries_;
   std::unordered_map<std::string, std::size_t> index_;  // key -> entry, for maps with many agents
 };
+using MapView = BasicMapView<YAML::Node>;
 
 // Re-emits a node as one line of flow-style YAML: plain scalars as written,
 // quoted scalars double-quoted, tagged ones as !<tag> "text", [a, b] and {k: v} for collections.
-std::string flow_text(const YAML::Node& node);
+template <class Node>
+std::string flow_text(const Node& node);
 
 // Writing. Numbers: the shortest decimal form that reads back to the same
 // double (std::to_chars, at most 17 significant digits), with ".0" before an
