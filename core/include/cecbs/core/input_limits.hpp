@@ -31,7 +31,7 @@ inline constexpr double kMinPositive = 1e-12;
 inline constexpr std::size_t kAliasNodeSlack = 100000;
 // Lists and maps nested in one another in a YAML document. Readers of nested
 // nodes recurse; 1000 levels keep that far inside any thread's stack, and no
-// cecbs format nests deeper than 5.
+// cecbs format nests deeper than 6 (a polygon vertex: root, agents, agent, shape, vertices, point).
 inline constexpr std::size_t kMaxYamlDepth = 1000;
 
 // Counts of list entries.
