@@ -140,7 +140,10 @@ std::pair<double, std::vector<int>> astar(const QueryGraph& q) {
   dist[static_cast<std::size_t>(q.start())] = 0.0;
   open.push({(goal - q.node(q.start()).p).norm(), q.start()});
   while (!open.empty()) {
-    const auto [f, u] = open.top();
+    // Plain variables, not a structured binding: the lambda below captures u (clang 14
+    // does not capture structured bindings).
+    const double f = open.top().first;
+    const int u = open.top().second;
     open.pop();
     const double du = dist[static_cast<std::size_t>(u)];
     if (f > du + (goal - q.node(u).p).norm()) continue;  // stale entry

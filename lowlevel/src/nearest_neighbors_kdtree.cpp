@@ -5,9 +5,12 @@
 
 // nanoflann 1.4.3's dynamic adaptor copies trees whose root_bbox is not yet
 // set (KDTreeSingleIndexDynamicAdaptor::init), which GCC 12 flags once inlined
-// here; the copies are rebuilt before any query reads the box.
+// here; the copies are rebuilt before any query reads the box. (Clang has no
+// such warning and would warn about the unknown name.)
 #pragma GCC diagnostic push
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <nanoflann.hpp>
 #pragma GCC diagnostic pop
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -10,12 +9,6 @@
 #include "cecbs/core/logger.hpp"
 
 namespace cecbs::rrt_detail {
-
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-}  // namespace
 
 Rect sample_region(const MotionValidator& validator) {
   const Rect& bounds = validator.world().map().bounds;

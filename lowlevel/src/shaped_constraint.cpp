@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "cecbs/collision/relative_motion.hpp"
@@ -10,8 +9,6 @@
 namespace cecbs {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const Body& checked_body(const Constraint& c) {
   if (!c.body) throw std::invalid_argument("ShapedConstraintIndex: the constraint has no body");
