@@ -19,6 +19,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(CECBS_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(CECBS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets for the readers (test/fuzz): clang only; implies CECBS_SANITIZE.
+option(CECBS_FUZZ "Build the libFuzzer targets (clang, with the sanitizers)" OFF)
+if(CECBS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CECBS_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(CECBS_SANITIZE ON CACHE BOOL "Build with -fsanitize=address,undefined" FORCE)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)

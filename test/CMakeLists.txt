@@ -46,6 +46,9 @@ cecbs_tests(highlevel)
 cecbs_tests(tools tinyxml2)
 
 add_subdirectory(bench)
+if(CECBS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The Python module's tests (tools/python/tests), run by pytest with the
 # module of this build and its `cecbs` program (they compare plans with it).

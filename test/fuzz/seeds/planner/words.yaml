@@ -1,0 +1,9 @@
+at_goal: vanish
+relax_on_failure: true
+threads: 2
+anytime: true
+keep_tree: false
+fit: smoothing
+knots: chord_length
+unsafe_margin: auto
+time_limit: .inf
