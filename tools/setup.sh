@@ -5,7 +5,8 @@
 # Other modes: deps (install only), build (install + build), example (install + build, then
 # `cmake --install` into a fresh temporary prefix, check the installed headers, and build and run
 # tools/examples/consumer against that prefix, as another project would use the library).
-# Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), JOBS (default nproc).
+# Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), JOBS (default nproc),
+# EXTRA_PACKAGES (more packages to install, e.g. CI's clang-14).
 set -euo pipefail
 mode=${1:-test}
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,6 +21,8 @@ jobs=${JOBS:-$(nproc)}
 packages=(build-essential cmake git pkg-config libfcl-dev libccd-dev libeigen3-dev libyaml-cpp-dev libyaml-dev catch2
           libnanoflann-dev libcli11-dev libtinyxml2-dev libcairo2-dev ffmpeg
           pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest)
+read -r -a extra_packages <<<"${EXTRA_PACKAGES:-}"
+packages+=("${extra_packages[@]}")
 
 install_deps() {
   local missing=()
