@@ -32,6 +32,6 @@ for name in "${targets[@]}"; do
     echo "fuzz $name: finding, reproducer in $out/" >&2
     status=1
   fi
-  grep -E '^#[0-9]+ +DONE|stat::number_of_executed_units' "$out/log" || true
+  grep -E '^#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units' "$out/log" || true
 done
 exit $status
