@@ -121,8 +121,10 @@ int main(int argc, char** argv) {
   std::vector<double> times, cpu_times, ratios, raw_ratios, smoothed;
   Split split;
   int failures = 0;
-  std::printf("eta_max %zu, smoothing_clearance %g, %d maps x %d seeds, radius 5, (15,15) -> (525,525)\n",
-              settings.eta_max, settings.smoothing_clearance, maps, seeds);
+  const std::string clearance =
+      settings.smoothing_clearance ? std::to_string(*settings.smoothing_clearance) : std::string("auto");
+  std::printf("eta_max %zu, smoothing_clearance %s, %d maps x %d seeds, radius 5, (15,15) -> (525,525)\n",
+              settings.eta_max, clearance.c_str(), maps, seeds);
   std::printf("%4s %10s %10s %10s %10s %10s\n", "map", "shortest", "wall ms", "cpu ms", "med ratio",
               "max ratio");
   for (int m = 1; m <= maps; ++m) {
