@@ -40,6 +40,7 @@ foreach(name ${CECBS_FUZZ_TARGETS})
     endif()
   endforeach()
   # One pass over the seeds and regressions, no fuzzing (-runs=0): a fast regression test.
-  add_test(NAME fuzz/${name} COMMAND ${target} -runs=0 -rss_limit_mb=1024 -timeout=10 ${dirs})
+  add_test(NAME fuzz/${name} COMMAND ${target} -runs=0 -rss_limit_mb=1024 -timeout=10
+                                       -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- ${dirs})
   set_tests_properties(fuzz/${name} PROPERTIES TIMEOUT ${CECBS_TEST_TIMEOUT})
 endforeach()
