@@ -25,7 +25,9 @@ for name in "${targets[@]}"; do
   dict=()
   [ "$name" = movingai ] || dict=(-dict="$here/yaml.dict")
   echo "== fuzz $name (${seconds} s)"
-  if ! "$build/bin/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 \
+  # timeout: libFuzzer's own report of a hang can itself deadlock (seen in a local run, its
+  # alarm handler never returned), so the whole run is bounded from outside too.
+  if ! timeout -k 10 $((seconds + 120)) "$build/bin/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 \
         -print_final_stats=1 -artifact_prefix="$out/" "${dict[@]}" "$out/corpus" "${dirs[@]}" \
         >"$out/log" 2>&1; then
     tail -n 60 "$out/log"
