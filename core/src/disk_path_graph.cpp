@@ -168,6 +168,9 @@ void Graph::build_rails(EdgeList& edges) {
     rail[static_cast<std::size_t>(fill[rail_of(nodes[v])]++)] = static_cast<int>(v);
   for (std::size_t i = 0; i < rails; ++i) {
     const auto first = rail.begin() + rail_start[i], last = rail.begin() + rail_start[i + 1];
+    // Fewer than two nodes: no arc. (The loop's it + 1 would also step past the end of
+    // an empty rail, undefined behaviour.)
+    if (last - first < 2) continue;
     std::sort(first, last, [&](int x, int y) {
       return nodes[static_cast<std::size_t>(x)].angle < nodes[static_cast<std::size_t>(y)].angle;
     });
