@@ -47,11 +47,19 @@ Status read_status(const YamlContext& ctx, const MapView& top) {
   ctx.fail(node, "status", message);
 }
 
+// A statistic or setting needs a name: the writer refuses an empty one, so a
+// plan read with it could not be written back.
+void require_name(const YamlContext& ctx, const MapView::Entry& e, const std::string& section) {
+  if (e.key.empty())
+    ctx.fail(e.key_node, section, "a key is empty: every entry of " + section + " needs a name");
+}
+
 void read_statistics(const YamlContext& ctx, const MapView& top, Solution& out) {
   const Node* node = top.find("statistics");
   if (!node) return;
   const MapView stats(ctx, *node, "statistics", nullptr, true);
   for (const MapView::Entry& e : stats.entries()) {
+    require_name(ctx, e, "statistics");
     const std::string field = stats.field(e.key);
     if (e.key == "seed")
       out.seed = yaml_io::read_unsigned(ctx, e.value, field);
@@ -80,8 +88,10 @@ void read_settings(const YamlContext& ctx, const MapView& top, Solution& out) {
   const Node* node = top.find("settings");
   if (!node) return;
   const MapView settings(ctx, *node, "settings", nullptr, true);
-  for (const MapView::Entry& e : settings.entries())
+  for (const MapView::Entry& e : settings.entries()) {
+    require_name(ctx, e, "settings");
     out.settings.emplace_back(e.key, yaml_io::flow_text(e.value));
+  }
 }
 
 // One agent's points; theta on all of them or on none (the first point decides).

@@ -437,3 +437,12 @@ TEST_CASE("rejected solutions: beyond the limits of core/input_limits.hpp", "[so
                                                " nodes (its size in bytes plus 100000); write repeated parts "
                                                "out instead of nesting aliases (*name)"));
 }
+
+TEST_CASE("a statistic or setting without a name is refused where it stands", "[solution_io]") {
+  // The writer refuses empty names, so a plan read with one could not be written back (fuzzing).
+  const std::string head = "status: solved\nschedule:\n  a: [{x: 0, y: 0, t: 0}]\n";
+  CHECK_THAT(read_error(head + "settings:\n  \"\": b1\n"),
+             Catch::Contains("p.yaml:5:3: settings: a key is empty: every entry of settings needs a name"));
+  CHECK_THAT(read_error(head + "statistics:\n  '': 3\n"),
+             Catch::Contains("p.yaml:5:3: statistics: a key is empty"));
+}
