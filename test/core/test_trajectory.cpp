@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "../support/polyline_distance.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/trajectory.hpp"
 
@@ -58,14 +59,6 @@ TEST_CASE("trajectory check wants finite, unwrapped thetas", "[trajectory]") {
 }
 
 namespace {
-
-// Distance from p to the nearest segment of tr's polyline.
-double distance_to(const Trajectory& tr, const Vec2& p) {
-  double best = (p - tr.front().p).norm();
-  for (std::size_t k = 0; k + 1 < tr.size(); ++k)
-    best = std::min(best, point_segment_distance(p, tr[k].p, tr[k + 1].p));
-  return best;
-}
 
 // A plan at `speed` along random arcs and straight legs, with waits between
 // some of them; theta is the direction of the step that arrives.
@@ -133,7 +126,8 @@ TEST_CASE("thinned plans stay within the tolerance, keep waits and never speed u
     }
     CHECK(moved == 0);
     int far = 0, fast = 0, turned = 0;
-    for (const TimedPoint& q : dense.points()) far += distance_to(thin, q.p) > tol * (1.0 + 1e-9) ? 1 : 0;
+    for (const TimedPoint& q : dense.points())
+      far += test::distance_to(thin, q.p) > tol * (1.0 + 1e-9) ? 1 : 0;
     for (std::size_t k = 0; k + 1 < thin.size(); ++k) {
       const double d = (thin[k + 1].p - thin[k].p).norm();
       const double dt = thin[k + 1].t - thin[k].t;

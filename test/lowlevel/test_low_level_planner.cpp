@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "../support/polyline_distance.hpp"
 #include "../support/shortest_path_reference.hpp"
 #include "../support/square_map.hpp"
 #include "cecbs/collision/collision_world.hpp"
@@ -47,14 +48,6 @@ bool violates(const Trajectory& tr, const Constraint& c) {
   return parked_violates(c, tr.back().p, tr.back().t);
 }
 
-// Distance from p to the nearest segment of tr's polyline.
-double distance_to(const Trajectory& tr, const Vec2& p) {
-  double best = (p - tr.front().p).norm();
-  for (std::size_t k = 0; k + 1 < tr.size(); ++k)
-    best = std::min(best, point_segment_distance(p, tr[k].p, tr[k + 1].p));
-  return best;
-}
-
 // What every solved plan must be: from the start at t = 0 to the goal, at the
 // agent's speed, clear of every obstacle with the body itself, and (when
 // smoothed) within twice the dense sampling's chord error of its curve
@@ -77,7 +70,7 @@ void check_plan(const LowLevelResult& res, const CollisionWorld& world, const Ag
     const int samples = 4000;
     for (int i = 0; i <= samples; ++i) {
       const double u = curve.u_min() + (curve.u_max() - curve.u_min()) * i / samples;
-      too_far += distance_to(tr, curve.point(u)) > tol * (1.0 + 1e-6) ? 1 : 0;
+      too_far += test::distance_to(tr, curve.point(u)) > tol * (1.0 + 1e-6) ? 1 : 0;
     }
   }
   for (std::size_t k = 0; k + 1 < tr.size(); ++k) {
