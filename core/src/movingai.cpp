@@ -5,12 +5,14 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
 
 #include "cecbs/core/errors.hpp"
+#include "cell_components_internal.hpp"
 #include "yaml_util_internal.hpp"
 
 namespace cecbs {
@@ -241,34 +243,10 @@ std::vector<CellBlock> cover_blocked_cells(const GridMap& grid, bool sw_passable
 
 std::vector<int> free_cell_components(const GridMap& grid, bool sw_passable) {
   const std::size_t w = static_cast<std::size_t>(grid.width);
-  const std::size_t cells = w * static_cast<std::size_t>(grid.height);
-  std::vector<int> label(cells, -1);
-  std::vector<char> blocked(cells);
-  for (std::size_t c = 0; c < cells; ++c)
+  std::vector<std::uint8_t> blocked(w * static_cast<std::size_t>(grid.height));
+  for (std::size_t c = 0; c < blocked.size(); ++c)
     blocked[c] = terrain_blocked(grid.rows[c / w][c % w], sw_passable) ? 1 : 0;
-  std::vector<std::size_t> stack;
-  int next = 0;
-  for (std::size_t first = 0; first < cells; ++first) {
-    if (blocked[first] || label[first] >= 0) continue;
-    label[first] = next;
-    stack.push_back(first);
-    while (!stack.empty()) {
-      const std::size_t c = stack.back();
-      stack.pop_back();
-      const std::size_t x = c % w;
-      const auto visit = [&](std::size_t n) {
-        if (blocked[n] || label[n] >= 0) return;
-        label[n] = next;
-        stack.push_back(n);
-      };
-      if (x + 1 < w) visit(c + 1);
-      if (x > 0) visit(c - 1);
-      if (c + w < cells) visit(c + w);
-      if (c >= w) visit(c - w);
-    }
-    ++next;
-  }
-  return label;
+  return detail::free_cell_labels(blocked, w);
 }
 
 Rect block_rect(const GridMap& grid, double cell, const CellBlock& b) {

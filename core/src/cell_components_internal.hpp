@@ -1,0 +1,18 @@
+#pragma once
+// Private to core: the 4-connected components of the free cells of a grid, for
+// the MovingAI importer (movingai.cpp) and the reachable-cell grid
+// (disk_reachable_grid.cpp).
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace cecbs::detail {
+
+// Cells are row-major, `width` to a row (blocked.size() a multiple of it), a
+// non-zero byte marks a blocked cell. label[c] is the component of cell c,
+// numbered 0, 1, ... in row-major order of their first cell, or -1 for a blocked
+// cell. O(cells) time; the flood fill's stack holds at most every free cell once.
+std::vector<int> free_cell_labels(const std::vector<std::uint8_t>& blocked, std::size_t width);
+
+}  // namespace cecbs::detail
