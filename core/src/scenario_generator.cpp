@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cecbs/core/input_limits.hpp"
+#include "disk_free_space.hpp"
 #include "yaml_util_internal.hpp"
 
 namespace cecbs {
@@ -38,12 +39,17 @@ bool finite_positive(double v) {
 
 // The same test as find_scenario_problems (scenario_io.cpp): inside the bounds
 // with contact allowed, and strictly farther than r from every closed obstacle.
-bool body_clear(const Map& map, const Vec2& p, double r) {
+// `index` lists each obstacle in the cells it meets: one within r of p has its
+// nearest point in the box p +- r, and half a cell more covers the rounding of
+// that box's corners.
+bool body_clear(const Map& map, const disk_path::RectGrid& index, const Vec2& p, double r) {
   const Rect& b = map.bounds;
   if (p.x() - b.min.x() < r || b.max.x() - p.x() < r || p.y() - b.min.y() < r || b.max.y() - p.y() < r)
     return false;
-  return std::none_of(map.obstacles.begin(), map.obstacles.end(),
-                      [&](const Rect& o) { return o.distance(p) <= r; });
+  const Vec2 reach = Vec2::Constant(r + 0.5 * index.cell());
+  return !index.any_in_box(p - reach, p + reach, [&](int i) {
+    return map.obstacles[static_cast<std::size_t>(i)].distance(p) <= r;
+  });
 }
 
 // Clear of the same end (start or goal) of every earlier agent: not closer than r_i + r_j.
@@ -61,11 +67,12 @@ Rect random_obstacle(const GeneratorSettings& s, Rng& rng) {
 
 // A centre whose body is clear of the map and of the earlier agents' `end`
 // points, in at most `attempts` draws.
-std::optional<Vec2> draw_point(const Map& map, const std::vector<Agent>& placed, Vec2 Agent::*end, double r,
-                               int attempts, Rng& rng) {
+std::optional<Vec2> draw_point(const Map& map, const disk_path::RectGrid& index,
+                               const std::vector<Agent>& placed, Vec2 Agent::*end, double r, int attempts,
+                               Rng& rng) {
   for (int k = 0; k < attempts; ++k) {
     const Vec2 p(uniform(rng, r, map.bounds.max.x() - r), uniform(rng, r, map.bounds.max.y() - r));
-    if (body_clear(map, p, r) && apart(placed, end, p, r)) return p;
+    if (body_clear(map, index, p, r) && apart(placed, end, p, r)) return p;
   }
   return std::nullopt;
 }
@@ -76,23 +83,27 @@ std::optional<Vec2> draw_point(const Map& map, const std::vector<Agent>& placed,
                            "); use fewer or smaller obstacles or agents, or a larger map");
 }
 
-Agent place_agent(const GeneratorSettings& s, const Map& map, const std::vector<Agent>& placed, Rng& rng,
-                  const ReachabilityCheck& reachable) {
+Agent place_agent(const GeneratorSettings& s, const Map& map, const disk_path::RectGrid& index,
+                  const std::vector<Agent>& placed, Rng& rng, const ReachabilityCheck& reachable,
+                  ReachabilityRefusal refusal) {
   Agent a;
   a.name = agent_name(placed.size());
   a.speed = s.speed;
   const double r = s.radius_min == s.radius_max ? s.radius_min : uniform(rng, s.radius_min, s.radius_max);
   a.body = Body::disk(r);
   for (int k = 0; k < s.max_attempts; ++k) {
-    const std::optional<Vec2> start = draw_point(map, placed, &Agent::start, r, s.max_attempts, rng);
+    const std::optional<Vec2> start = draw_point(map, index, placed, &Agent::start, r, s.max_attempts, rng);
     if (!start) placement_failed(a, s.max_attempts, "no clear start position");
-    const std::optional<Vec2> goal = draw_point(map, placed, &Agent::goal, r, s.max_attempts, rng);
+    const std::optional<Vec2> goal = draw_point(map, index, placed, &Agent::goal, r, s.max_attempts, rng);
     if (!goal) placement_failed(a, s.max_attempts, "no clear goal position");
     a.start = *start;
     a.goal = *goal;
     if (reachable(map, a)) return a;
   }
-  placement_failed(a, s.max_attempts, "every goal drawn was unreachable from its start");
+  placement_failed(a, s.max_attempts,
+                   refusal == ReachabilityRefusal::Unreachable
+                       ? "every goal drawn was unreachable from its start"
+                       : "no goal drawn could be confirmed reachable from its start");
 }
 
 }  // namespace
@@ -123,14 +134,16 @@ void GeneratorSettings::validate() const {
   if (max_attempts < 1) bad("max_attempts", ">= 1", max_attempts);
 }
 
-Scenario generate_scenario(const GeneratorSettings& settings, Rng& rng, const ReachabilityCheck& reachable) {
+Scenario generate_scenario(const GeneratorSettings& settings, Rng& rng, const ReachabilityCheck& reachable,
+                           ReachabilityRefusal refusal) {
   settings.validate();
   if (!reachable) throw std::invalid_argument("generate: no reachability check given");
   Scenario out;
   out.map.bounds = {Vec2(0.0, 0.0), Vec2(settings.width, settings.height)};
   for (int k = 0; k < settings.obstacles; ++k) out.map.obstacles.push_back(random_obstacle(settings, rng));
+  const disk_path::RectGrid index(out.map.obstacles, out.map.bounds, 0.0);
   for (int i = 0; i < settings.agents; ++i)
-    out.agents.push_back(place_agent(settings, out.map, out.agents, rng, reachable));
+    out.agents.push_back(place_agent(settings, out.map, index, out.agents, rng, reachable, refusal));
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -71,6 +73,77 @@ TEST_CASE("the same seed gives the same file, another seed another one", "[gener
   CHECK(first != scenario_to_yaml(generate_scenario(s, c, kAlways)));
 }
 
+namespace {
+
+// The generator's draws as the header states them, each point tested against
+// every obstacle and every earlier agent: what the obstacle index must not change.
+Scenario scan_everything(const GeneratorSettings& s, Rng& rng) {
+  Scenario out;
+  out.map.bounds = {Vec2(0, 0), Vec2(s.width, s.height)};
+  for (int k = 0; k < s.obstacles; ++k) {
+    const double w = uniform(rng, s.obstacle_min, s.obstacle_max),
+                 h = uniform(rng, s.obstacle_min, s.obstacle_max);
+    const Vec2 lo(uniform(rng, 0.0, s.width - w), uniform(rng, 0.0, s.height - h));
+    out.map.obstacles.push_back({lo, lo + Vec2(w, h)});
+  }
+  for (int i = 0; i < s.agents; ++i) {
+    Agent a;
+    a.name = "a" + std::to_string(i);
+    a.speed = s.speed;
+    const double r = s.radius_min == s.radius_max ? s.radius_min : uniform(rng, s.radius_min, s.radius_max);
+    a.body = Body::disk(r);
+    auto draw = [&](Vec2 Agent::*end) {
+      for (int k = 0; k < s.max_attempts; ++k) {
+        const Vec2 p(uniform(rng, r, s.width - r), uniform(rng, r, s.height - r));
+        const bool clear = std::none_of(out.map.obstacles.begin(), out.map.obstacles.end(),
+                                        [&](const Rect& o) { return o.distance(p) <= r; }) &&
+                           std::none_of(out.agents.begin(), out.agents.end(),
+                                        [&](const Agent& b) { return (b.*end - p).norm() < b.radius() + r; });
+        if (clear) return p;
+      }
+      throw std::runtime_error("no clear point");
+    };
+    a.start = draw(&Agent::start);
+    a.goal = draw(&Agent::goal);
+    out.agents.push_back(a);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the obstacle index changes no draw", "[generator]") {
+  // Crowded maps of many sizes of obstacle and agent, where many draws land
+  // near obstacles (the bounds are in contact range of none: x and y start at r).
+  Rng settings_rng(8);
+  int placed = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    GeneratorSettings s;
+    s.width = uniform(settings_rng, 50.0, 400.0);
+    s.height = uniform(settings_rng, 50.0, 400.0);
+    s.obstacles = static_cast<int>(uniform_index(settings_rng, 400));
+    s.obstacle_min = uniform(settings_rng, 0.1, 5.0);
+    s.obstacle_max = s.obstacle_min + uniform(settings_rng, 0.0, 20.0);
+    s.agents = 1 + static_cast<int>(uniform_index(settings_rng, 15));
+    s.radius_min = uniform(settings_rng, 0.2, 3.0);
+    s.radius_max = s.radius_min + uniform(settings_rng, 0.0, 4.0);
+    s.max_attempts = 20000;
+    INFO("trial " << trial);
+    Rng a(static_cast<std::uint64_t>(trial)), b(static_cast<std::uint64_t>(trial));
+    auto yaml_or_failure = [](auto&& generate) {
+      try {
+        return scenario_to_yaml(generate());
+      } catch (const std::runtime_error&) {
+        return std::string("no placement");
+      }
+    };
+    const std::string indexed = yaml_or_failure([&] { return generate_scenario(s, a, kAlways); });
+    CHECK(indexed == yaml_or_failure([&] { return scan_everything(s, b); }));
+    placed += indexed != "no placement";
+  }
+  CHECK(placed >= 20);
+}
+
 TEST_CASE("a fixed radius is given to every agent", "[generator]") {
   GeneratorSettings s = crowded();
   s.radius_min = s.radius_max = 4.5;
@@ -109,6 +182,12 @@ TEST_CASE("an agent that cannot be placed is a clear error", "[generator][errors
       generate_scenario(s, rng, [](const Map&, const Agent&) { return false; }),
       "generate: agent a0 (radius 5): no start and goal found in 7 attempts (every goal drawn was "
       "unreachable from its start); use fewer or smaller obstacles or agents, or a larger map");
+  // A one-sided check's "no" is not "unreachable", and the message says so.
+  CHECK_THROWS_WITH(
+      generate_scenario(
+          s, rng, [](const Map&, const Agent&) { return false; }, ReachabilityRefusal::NotConfirmed),
+      "generate: agent a0 (radius 5): no start and goal found in 7 attempts (no goal drawn could be "
+      "confirmed reachable from its start); use fewer or smaller obstacles or agents, or a larger map");
   // One obstacle as large as the map leaves no clear point at all.
   s.width = s.height = s.obstacle_min = s.obstacle_max = 50;
   s.obstacles = 1;

@@ -22,6 +22,11 @@ namespace cecbs {
 // ignored). Called with maps and agents that already pass the scenario checks.
 using ReachabilityCheck = std::function<bool(const Map& map, const Agent& agent)>;
 
+// What a `false` from the check means, for the message of an agent that cannot
+// be placed: the goal is unreachable (an exact check), or the check could not
+// confirm that it is reachable (a one-sided check that may refuse reachable goals).
+enum class ReachabilityRefusal { Unreachable, NotConfirmed };
+
 // The generator's parameters. Lengths in map units, speed in length units per time unit.
 struct GeneratorSettings {
   double width = 540.0;  // bounds are [0, width] x [0, height]
@@ -60,7 +65,10 @@ struct GeneratorSettings {
 // `reachable`), and std::runtime_error when an agent cannot be placed ("generate:
 // agent a4 (radius 5): no start and goal found in 1000 attempts (every goal drawn
 // was unreachable from its start); use fewer or smaller obstacles or agents, or a
-// larger map").
-Scenario generate_scenario(const GeneratorSettings& settings, Rng& rng, const ReachabilityCheck& reachable);
+// larger map"; with ReachabilityRefusal::NotConfirmed the reason reads "no goal
+// drawn could be confirmed reachable from its start"). Each draw's clearance test
+// looks only at the obstacles near it (a uniform grid of them).
+Scenario generate_scenario(const GeneratorSettings& settings, Rng& rng, const ReachabilityCheck& reachable,
+                           ReachabilityRefusal refusal = ReachabilityRefusal::Unreachable);
 
 }  // namespace cecbs
