@@ -1,10 +1,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "cecbs/core/disk_shortest_path.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario_generator.hpp"
 #include "cecbs/core/scenario_io.hpp"
@@ -191,4 +194,96 @@ TEST_CASE("lower bound: a shaped body is bounded by its inscribed disk", "[lower
   CHECK(b.agents[0].reachable);
   CHECK(b.agents[0].length == Approx(wall_answer()).epsilon(1e-9));
   CHECK(make_reachability_check()(s.map, a));
+}
+
+namespace {
+
+// The bound's reachability with the tangent graphs alone (one per radius of the
+// one map a generator run uses): what make_reachability_check must agree with.
+ReachabilityCheck exact_reachability() {
+  auto graphs = std::make_shared<std::map<double, DiskShortestPaths>>();
+  return [graphs](const Map& map, const Agent& a) {
+    const double r = a.body.inscribed_radius();
+    auto it = graphs->find(r);
+    if (it == graphs->end()) it = graphs->emplace(r, DiskShortestPaths(map, r)).first;
+    return std::isfinite(it->second.shortest_path(a.start, a.goal).length);
+  };
+}
+
+}  // namespace
+
+TEST_CASE("the grid-first reachability generates what the exact one does", "[lower_bound][generator]") {
+  // Open and crowded maps, one radius and a range: the same draws and answers,
+  // so the same file. Some pairs must be refused (the crowded maps), or the
+  // comparison would not test the answers at all.
+  struct Case {
+    double size;
+    int obstacles;
+    double side_max, r_min, r_max;
+  };
+  int refused = 0;
+  for (const Case& c : {Case{300, 40, 40, 3, 3}, Case{200, 120, 25, 1, 4}, Case{150, 200, 12, 2, 2},
+                        Case{400, 300, 30, 1.5, 6}}) {
+    GeneratorSettings g;
+    g.width = g.height = c.size;
+    g.obstacles = c.obstacles;
+    g.obstacle_min = 2;
+    g.obstacle_max = c.side_max;
+    g.agents = 12;
+    g.radius_min = c.r_min;
+    g.radius_max = c.r_max;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      INFO("size " << c.size << " obstacles " << c.obstacles << " seed " << seed);
+      const ReachabilityCheck exact = exact_reachability();
+      const ReachabilityCheck counting = [&](const Map& m, const Agent& a) {
+        const bool ok = exact(m, a);
+        refused += ok ? 0 : 1;
+        return ok;
+      };
+      Rng rng_exact(seed), rng_fast(seed);
+      const Scenario by_exact = generate_scenario(g, rng_exact, counting);
+      const Scenario by_grid = generate_scenario(g, rng_fast, make_reachability_check());
+      CHECK(scenario_to_yaml(by_grid) == scenario_to_yaml(by_exact));
+    }
+  }
+  CHECK(refused > 0);
+}
+
+TEST_CASE("past the exact limit a pair the grid cannot confirm is refused", "[lower_bound]") {
+  // The wall up to y = 60 leaves a 30-wide way over it (r = 5), which the grid
+  // confirms; a gap of 11 in a full wall is open for r = 5 (the tangent graph
+  // finds it) but too narrow for the grid, so only the exact check says yes.
+  //
+  //   y 100 +----------+--+----------+
+  //         |          |  |          |
+  //    55.5 |          +--+          |    gap 44.5 .. 55.5 in the wall [45, 55]
+  //    44.5 |  a       +--+      b   |
+  //         |          |  |          |
+  //       0 +----------+--+----------+
+  Scenario open_top = wall_scene(60.0);
+  const Agent a = disk_agent("a", Vec2(20, 20), Vec2(80, 20), 5.0);
+  CHECK(make_reachability_check(0)(open_top.map, a));
+  Scenario gap = wall_scene(44.5);
+  gap.map.obstacles.push_back({Vec2(45, 55.5), Vec2(55, 100)});
+  const Agent b = disk_agent("b", Vec2(20, 50), Vec2(80, 50), 5.0);
+  CHECK(make_reachability_check()(gap.map, b));
+  CHECK(make_reachability_check(2)(gap.map, b));
+  CHECK_FALSE(make_reachability_check(1)(gap.map, b));
+}
+
+TEST_CASE("generate places agents among 100000 obstacles", "[lower_bound][generator]") {
+  // Far past the tangent graph's reach: only the grid and the obstacle index run.
+  GeneratorSettings g;
+  g.width = g.height = 20000;
+  g.obstacles = 100000;
+  g.obstacle_min = 2;
+  g.obstacle_max = 10;
+  g.agents = 10;
+  g.radius_min = 1;
+  g.radius_max = 3;
+  Rng rng(3);
+  const Scenario s =
+      generate_scenario(g, rng, make_reachability_check(4000), ReachabilityRefusal::NotConfirmed);
+  CHECK(s.agents.size() == 10);
+  CHECK(find_scenario_problems(s).empty());
 }

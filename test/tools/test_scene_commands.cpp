@@ -66,16 +66,20 @@ TEST_CASE("cecbs generate: impossible requests are errors with exit status 2",
   r = cecbs_run("generate --radius -1");
   CHECK(r.status == 2);
   CHECK(r.err == "error: generate: radius_min must be in [1.0e-12, 1.0e+12] (got -1)\n");
-  // Counts beyond the scenario reader's limit, and beyond what the reachability test can take.
+  // Counts beyond the scenario reader's limit.
   r = cecbs_run("generate --obstacles 100000000");
   CHECK(r.status == 2);
   CHECK(r.err ==
         "error: generate: obstacles must be in [0, 1000000] (the scenario reader's limit) (got 1.0e+08)\n");
-  r = cecbs_run("generate --obstacles 4001");
+  // Past 4000 obstacles only the grid judges reachability: 4001 specks 1 to 2 wide
+  // leave clear points for r = 5 but block every grid cell, so no goal is confirmed
+  // (which is not "unreachable").
+  r = cecbs_run("generate --obstacles 4001 --obstacle-size 1 2 --max-attempts 30");
   CHECK(r.status == 2);
-  CHECK(r.err ==
-        "error: generate: obstacles must be at most 4000 (each goal is checked reachable on a tangent graph "
-        "that grows with the square of the obstacles) (got 4001)\n");
+  CHECK(
+      r.err ==
+      "error: generate: agent a0 (radius 5): no start and goal found in 30 attempts (no goal drawn could be "
+      "confirmed reachable from its start); use fewer or smaller obstacles or agents, or a larger map\n");
   CHECK(cecbs_run("generate --radius 2 --radius-range 1 3").status == 2);  // one or the other
 }
 

@@ -1,7 +1,6 @@
 #include "cecbs/tools/reachable_scenario.hpp"
 
-#include <stdexcept>
-#include <string>
+#include <algorithm>
 
 #include "cecbs/core/random.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
@@ -9,15 +8,11 @@
 namespace cecbs::tools {
 
 Scenario generate_reachable_scenario(const GeneratorSettings& settings, std::uint64_t seed) {
-  settings.validate();
-  if (settings.obstacles > kMaxReachableObstacles)
-    throw std::invalid_argument("generate: obstacles must be at most " +
-                                std::to_string(kMaxReachableObstacles) +
-                                " (each goal is checked reachable on a tangent graph that grows with the "
-                                "square of the obstacles) (got " +
-                                std::to_string(settings.obstacles) + ")");
+  const bool exact =
+      static_cast<std::size_t>(std::max(settings.obstacles, 0)) <= kMaxExactReachabilityObstacles;
   Rng rng(seed);
-  return generate_scenario(settings, rng, make_reachability_check());
+  return generate_scenario(settings, rng, make_reachability_check(kMaxExactReachabilityObstacles),
+                           exact ? ReachabilityRefusal::Unreachable : ReachabilityRefusal::NotConfirmed);
 }
 
 }  // namespace cecbs::tools

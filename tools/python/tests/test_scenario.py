@@ -109,5 +109,5 @@ def test_bound_and_generate_match_the_cli(data, cli):
     generated = cecbs.generate(seed=7, size=(300, 200), obstacles=6, obstacle_size=(10, 40), agents=4,
                                radius_range=(2, 5), speed=1.5)
     assert text.split("\n", 1)[1] == generated.to_yaml()  # after the comment line
-    with pytest.raises(ValueError, match="generate: obstacles must be at most 4000"):
-        cecbs.generate(obstacles=4001)
+    with pytest.raises(ValueError, match=r"generate: obstacles must be in \[0, 1000000\]"):
+        cecbs.generate(obstacles=1000001)

@@ -3,6 +3,7 @@
 // module): a random scenario whose goals pass the lower bound's reachability
 // test (highlevel/lower_bound.hpp).
 
+#include <cstddef>
 #include <cstdint>
 
 #include "cecbs/core/scenario.hpp"
@@ -10,15 +11,16 @@
 
 namespace cecbs::tools {
 
-// Every goal is checked on a tangent graph that grows with the square of the
-// obstacles' corners: past this many rectangles a run would take minutes to
-// hours, so more are refused rather than left to run.
-inline constexpr int kMaxReachableObstacles = 4000;
+// Up to this many rectangles a goal that the reachable-cell grid cannot confirm
+// is decided by the lower bound's tangent graph, which grows with the square of
+// the obstacles' corners; past it the graph would take minutes to hours, so
+// such a goal is drawn again instead.
+inline constexpr std::size_t kMaxExactReachabilityObstacles = 4000;
 
-// generate_scenario(settings, Rng(seed), make_reachability_check()): the same
+// generate_scenario(settings, Rng(seed), make_reachability_check(kMaxExactReachabilityObstacles)),
+// with ReachabilityRefusal::NotConfirmed past that many obstacles: the same
 // settings and seed give the same scenario. Throws std::invalid_argument as
-// GeneratorSettings::validate() and for more than kMaxReachableObstacles
-// obstacles, std::runtime_error when an agent cannot be placed.
+// GeneratorSettings::validate(), std::runtime_error when an agent cannot be placed.
 Scenario generate_reachable_scenario(const GeneratorSettings& settings, std::uint64_t seed);
 
 }  // namespace cecbs::tools
