@@ -58,7 +58,7 @@ int run_generate(GenerateOptions& opt) {
   try {
     check_outputs({{"-o", opt.output}}, {});
     const Scenario scenario = generate_reachable_scenario(s, opt.seed);
-    write_text_file(opt.output, "# " + command_line(opt) + "\n" + scenario_to_yaml(scenario));
+    write_scenario_file(opt.output, "# " + command_line(opt) + "\n" + scenario_to_yaml(scenario));
     if (!opt.quiet && opt.output != "-")
       std::cout << "wrote " << opt.output << ": " << scenario.map.obstacles.size() << " obstacles, "
                 << scenario.agents.size() << " agents\n";

@@ -121,7 +121,7 @@ int run_import(const ImportOptions& opt) {
         std::to_string(grid.width) + " x " + std::to_string(grid.height) +
         " cells of side C = " + shortest_number(opt.settings.cell) + ", H = " + std::to_string(grid.height) +
         "; " + format_note(format).frame + "\n";
-    write_text_file(opt.output, header + scenario_to_yaml(scenario));
+    write_scenario_file(opt.output, header + scenario_to_yaml(scenario));
     if (!opt.quiet && opt.output != "-")
       std::cout << "wrote " << opt.output << ": " << scenario.map.obstacles.size() << " obstacles, "
                 << scenario.agents.size() << " agents\n";

@@ -15,4 +15,10 @@ std::string shortest_number(double value, bool yaml = false);
 // std::runtime_error naming the path and the reason.
 void write_text_file(const std::string& path, const std::string& text);
 
+// write_text_file for a scenario's YAML (generate, import), refusing with
+// std::runtime_error a text longer than the scenario reader accepts
+// (limits::kMaxInputBytes), so that no command writes a scenario cecbs cannot
+// read back.
+void write_scenario_file(const std::string& path, const std::string& yaml);
+
 }  // namespace cecbs::tools
