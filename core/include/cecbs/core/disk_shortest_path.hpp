@@ -1,8 +1,9 @@
 #pragma once
 // The shortest path of a disk's centre among axis-aligned rectangles, other
 // agents ignored: the yardstick of the lower bound (highlevel/lower_bound.hpp),
-// the reachability test of the generator and the importer, and the reference
-// of the planner's tests.
+// the exact reachability test of the generator (for the goals that
+// disk_reachable_grid.hpp cannot confirm), and the reference of the planner's
+// tests. (The MovingAI importer judges reachability on the grid's own free cells.)
 //
 // Free space. For a disk of radius r in map M, the centre may be anywhere in
 // F = { p : p in the bounds shrunk by r, dist(p, R) >= r for every obstacle R }
