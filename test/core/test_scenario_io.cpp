@@ -66,6 +66,27 @@ TEST_CASE("a valid scenario is read field by field", "[scenario_io]") {
   CHECK(s.planner.at("seed").mark.str() == "s.yaml:10:11");
 }
 
+// Names holding what YAML reads as a line break (U+0085, U+2028, U+2029) or
+// refuses in a file (C1 controls, U+FFFE): written escaped, read back the same.
+TEST_CASE("agent names with YAML's Unicode line breaks and non-printables round-trip", "[scenario_io]") {
+  for (const std::string odd : {"\u0085", "\u2028", "\u2029", "\u0090", "\uFFFE"}) {
+    Scenario s;
+    s.map.bounds = {Vec2(0.0, 0.0), Vec2(10.0, 10.0)};
+    Agent a;
+    a.name = "a" + odd + "b";
+    a.start = Vec2(2.0, 2.0);
+    a.goal = Vec2(8.0, 8.0);
+    a.body = Body::disk(1.0);
+    s.agents.push_back(a);
+    const std::string text = scenario_to_yaml(s);
+    INFO(text);
+    const Scenario back = parse_scenario(text, "odd.yaml");
+    REQUIRE(back.agents.size() == 1);
+    CHECK(back.agents[0].name == a.name);
+    CHECK(scenario_to_yaml(back) == text);
+  }
+}
+
 TEST_CASE("dimensions [w, h] mean bounds [[0, 0], [w, h]] - obstacles may be absent", "[scenario_io]") {
   const Scenario s = parse_scenario(
       "map: {dimensions: [540, 300]}\nagents: [{name: a, start: [5, 5], goal: [9, 9], radius: 1, speed: "

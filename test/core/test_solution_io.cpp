@@ -165,6 +165,24 @@ TEST_CASE("solutions round-trip exactly: random doubles, names, settings, spline
   }
 }
 
+// YAML reads U+0085, U+2028 and U+2029 as line breaks and refuses the other C1
+// controls and U+FFFE / U+FFFF in a file: the writer escapes them, so a message
+// holding them reads back the same and writes the same text again (a fuzz finding:
+// a raw U+0085 came back as a space).
+TEST_CASE("a message with YAML's Unicode line breaks and non-printables round-trips", "[solution_io]") {
+  for (const std::string odd : {"\u0085", "\u2028", "\u2029", "\u0080", "\u009f", "\uFFFE", "\uFFFF",
+                                "\\\u0085ULL", "\u00a0\u00e9"}) {
+    Solution s;
+    s.status = Status::Failed;
+    s.message = "a" + odd + "b";
+    const std::string text = solution_to_yaml(s);
+    INFO(text);
+    const Solution back = parse_solution(text, "odd.yaml");
+    CHECK(back.message == s.message);
+    CHECK(solution_to_yaml(back) == text);
+  }
+}
+
 TEST_CASE("statistics keep NaN and infinities - an unset seed stays unset", "[solution_io]") {
   Solution s;
   s.status = Status::Timeout;
