@@ -59,17 +59,20 @@ bool is_plain_safe(std::string_view text) {
   return true;
 }
 
+// YAML's \xHH escape of a code point below U+0100.
+std::string hex_escape(unsigned code) {
+  char esc[8];
+  std::snprintf(esc, sizeof esc, "\\x%02x", code);
+  return esc;
+}
+
 // The UTF-8 code point at text[i] that YAML reads as a line break (U+0085,
 // U+2028, U+2029) or does not allow in a file (the other C1 controls U+0080 to
 // U+009F, U+FFFE, U+FFFF): its escape, and the bytes it takes; else {"", 0}.
 std::pair<std::string, std::size_t> unprintable_escape(std::string_view text, std::size_t i) {
   const auto at = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
   const unsigned b0 = at(i), b1 = at(i + 1), b2 = at(i + 2);
-  if (b0 == 0xc2 && b1 >= 0x80 && b1 <= 0x9f) {
-    char esc[8];
-    std::snprintf(esc, sizeof esc, "\\x%02x", b1);
-    return {esc, 2};
-  }
+  if (b0 == 0xc2 && b1 >= 0x80 && b1 <= 0x9f) return {hex_escape(b1), 2};
   if (b0 == 0xe2 && b1 == 0x80 && (b2 == 0xa8 || b2 == 0xa9)) return {b2 == 0xa8 ? "\\L" : "\\P", 3};
   if (b0 == 0xef && b1 == 0xbf && (b2 == 0xbe || b2 == 0xbf)) return {b2 == 0xbe ? "\\uFFFE" : "\\uFFFF", 3};
   return {"", 0};
@@ -91,9 +94,7 @@ std::string double_quoted(std::string_view text) {
     } else if (c == '\t') {
       out += "\\t";
     } else if (u < 0x20 || u == 0x7f) {
-      char esc[8];
-      std::snprintf(esc, sizeof esc, "\\x%02x", u);
-      out += esc;
+      out += hex_escape(u);
     } else {
       out += c;  // other UTF-8 bytes pass through: YAML text is UTF-8
     }
