@@ -1,6 +1,7 @@
 #include "cecbs/highlevel/cecbs_solver.hpp"
 
 #include <chrono>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,13 +12,17 @@
 #include "cecbs/highlevel/settings_io.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "high_level_search.hpp"
+#include "lns_improver.hpp"
+#include "priority_planner.hpp"
 #include "solver_parts.hpp"
 
 namespace cecbs {
 
 namespace {
 
-void fill_counters(Solution& solution, const HighLevelStats& s, double suboptimality, const CtNode* solved) {
+// `cost`: the cost of the plan found, if one was.
+void fill_counters(Solution& solution, const HighLevelStats& s, double suboptimality,
+                   std::optional<double> cost) {
   auto count = [](std::uint64_t v) { return static_cast<double>(v); };
   solution.counters = {{"high_level_expanded", count(s.expanded)},
                        {"high_level_generated", count(s.generated)},
@@ -32,10 +37,10 @@ void fill_counters(Solution& solution, const HighLevelStats& s, double suboptima
                        {"high_level_time_s", s.high_level_time_s},
                        {"low_level_time_s", s.low_level_time_s},
                        {"suboptimality", suboptimality}};
-  if (!solved) return;
+  if (!cost) return;
   solution.counters.emplace_back("focal_lower_bound", s.focal_lower_bound);
   // A lowest open cost of 0 (every agent already at its goal) is met exactly.
-  const double achieved = s.focal_lower_bound > 0.0 ? solved->cost() / s.focal_lower_bound : 1.0;
+  const double achieved = s.focal_lower_bound > 0.0 ? *cost / s.focal_lower_bound : 1.0;
   solution.counters.emplace_back("achieved_bound", achieved);
 }
 
@@ -45,8 +50,6 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
                         const TerminationCondition& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   settings.validate();
-  if (settings.lns.anytime)
-    throw std::invalid_argument("anytime improvement is a mode of solve_pp; solve_cecbs has none");
   check_scenario(scenario);
   // The time limit runs from here: reachability and the root plans count.
   const SearchLimits limits = SearchLimits::make(stop, settings.high);
@@ -57,6 +60,7 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
   result.solution.seed = settings.high.seed;
   result.solution.settings = settings_to_pairs(settings);
   double low_wall_s = 0.0;
+  std::optional<LnsReport> lns;
   const std::vector<int> unreachable = unreachable_agents(scenario, limits.stop);
   if (limits.stop.should_stop()) {
     result.solution.status = limits.stop.reason().value_or(Status::Timeout);
@@ -78,15 +82,27 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
       std::vector<std::shared_ptr<const PlannedPath>> plans;
       for (std::size_t k = 0; k < scenario.agents.size(); ++k)
         plans.push_back(result.final_node->plan(static_cast<int>(k)));
+      if (settings.lns.anytime) {
+        // The constraint tree's plan is improved like prioritized planning's
+        // first plan; the tree's low-level seeds and LNS's streams are apart.
+        const auto before = std::chrono::steady_clock::now();
+        PriorityPlanner sequence(scenario, used, planner, limits.stop, result.stats);
+        lns = improve_by_lns(scenario, used, sequence, limits.stop, plans, t0);
+        low_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+      }
       fill_plans(result, scenario, plans, used);
     }
   }
   const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.stats.high_level_time_s = std::max(0.0, runtime - low_wall_s);
   result.solution.runtime_s = runtime;
-  const bool solved = result.solution.status == Status::Solved;
-  fill_counters(result.solution, result.stats, settings.high.suboptimality,
-                solved ? result.final_node.get() : nullptr);
+  std::optional<double> cost;
+  if (lns)
+    cost = lns->curve.back().sum_of_costs;
+  else if (result.solution.status == Status::Solved)
+    cost = result.final_node->cost();
+  fill_counters(result.solution, result.stats, settings.high.suboptimality, cost);
+  if (lns) add_lns_statistics(result.solution, *lns);
   std::ostringstream note;
   note << "CE-CBS " << to_string(result.solution.status) << " in " << runtime << " s, "
        << result.stats.expanded << " expansions, " << result.stats.low_level_calls << " low-level calls";

@@ -20,7 +20,8 @@ using Plans = std::vector<std::shared_ptr<const PlannedPath>>;
 
 // The choices draw from derive_seed(seed, kChoiceStream), iteration i's
 // low-level calls from derive_seed(seed, kReplanStream + i): apart from the
-// streams of the restarts (pp_solver.cpp).
+// streams of pp's restarts (pp_solver.cpp) and of the constraint tree
+// (high_level_search.cpp).
 constexpr std::uint64_t kChoiceStream = 0x6000'0000'0000'0000ULL;
 constexpr std::uint64_t kReplanStream = 0x7000'0000'0000'0000ULL;
 
@@ -117,8 +118,9 @@ LnsReport improve_by_lns(const Scenario& scenario, const SolverSettings& setting
   LnsReport report;
   double cost = total_cost(plans);
   report.curve.push_back({seconds(), cost});
-  const std::size_t k = static_cast<std::size_t>(
-      std::min<std::uint64_t>(settings.lns.neighbourhood, static_cast<std::uint64_t>(plans.size())));
+  const auto n = static_cast<std::uint64_t>(plans.size());
+  const std::size_t k =
+      static_cast<std::size_t>(std::min<std::uint64_t>(settings.lns.neighbourhood, n > 1 ? n - 1 : 1));
   const std::vector<double> own = own_costs(scenario, settings);
   const std::uint64_t seed = settings.high.seed;
   Rng rng(derive_seed(seed, kChoiceStream));
@@ -150,6 +152,14 @@ LnsReport improve_by_lns(const Scenario& scenario, const SolverSettings& setting
                                              kReaction * std::max(0.0, saved) / static_cast<double>(k));
   }
   return report;
+}
+
+void add_lns_statistics(Solution& solution, const LnsReport& lns) {
+  solution.cost_curve = lns.curve;
+  solution.counters.emplace_back("lns_iterations", static_cast<double>(lns.iterations));
+  solution.counters.emplace_back("lns_improvements", static_cast<double>(lns.improvements));
+  solution.counters.emplace_back("first_solution_time_s", lns.curve.front().time_s);
+  solution.counters.emplace_back("first_sum_of_costs", lns.curve.front().sum_of_costs);
 }
 
 }  // namespace cecbs

@@ -2,10 +2,12 @@
 // Anytime improvement of a complete plan by large neighbourhood search
 // (MAPF-LNS, Li, Chen, Harabor, Stuckey & Koenig 2021), over the prioritized
 // planner's primitive (internal to cecbs_highlevel; the anytime part of
-// solve_pp, pp_solver.hpp).
+// solve_pp and solve_cecbs, which differ only in how the first plan is found).
 //
 // Each iteration picks a neighbourhood of LnsSettings::neighbourhood agents
-// (capped at the agent count) by one of three rules, chosen by adaptive
+// (capped at one less than the agent count: a neighbourhood of everybody
+// would replan from scratch, keeping nothing of the plan it improves; one
+// agent alone is its own neighbourhood) by one of three rules, chosen by adaptive
 // weights (ALNS: a rule's weight moves towards the cost its neighbourhoods
 // saved): random agents; agents drawn with probability growing with their
 // delay (cost minus their own shortest-path cost, lower_bound.hpp); or the
@@ -46,5 +48,10 @@ LnsReport improve_by_lns(const Scenario& scenario, const SolverSettings& setting
                          const TerminationCondition& stop,
                          std::vector<std::shared_ptr<const PlannedPath>>& plans,
                          std::chrono::steady_clock::time_point t0);
+
+// Adds the improvement's statistics to a solved solution: its cost curve and
+// the counters lns_iterations, lns_improvements, first_solution_time_s and
+// first_sum_of_costs.
+void add_lns_statistics(Solution& solution, const LnsReport& lns);
 
 }  // namespace cecbs

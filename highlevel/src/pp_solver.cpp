@@ -123,15 +123,6 @@ std::string stop_message(Status reason, std::uint64_t orders) {
   return msg.str();
 }
 
-// The statistics of the anytime improvement: its curve and counters.
-void add_lns_statistics(Solution& sol, const LnsReport& lns) {
-  sol.cost_curve = lns.curve;
-  sol.counters.emplace_back("lns_iterations", static_cast<double>(lns.iterations));
-  sol.counters.emplace_back("lns_improvements", static_cast<double>(lns.improvements));
-  sol.counters.emplace_back("first_solution_time_s", lns.curve.front().time_s);
-  sol.counters.emplace_back("first_sum_of_costs", lns.curve.front().sum_of_costs);
-}
-
 // The restarts of one solve: orders are tried until one plans every agent;
 // with settings.lns.anytime that first plan is then improved (lns_improver.hpp).
 void search(const Scenario& scenario, const SolverSettings& settings, const PpSettings& pp,

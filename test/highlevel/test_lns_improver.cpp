@@ -1,7 +1,7 @@
 // Anytime improvement by large neighbourhood search (lns_improver.hpp, through
-// solve_pp with settings.lns.anytime): the curve only falls, the best plan is
-// always valid, stopping at any moment returns a valid plan, and an iteration
-// cap makes the run deterministic.
+// solve_pp and solve_cecbs with settings.lns.anytime): the curve only falls,
+// the best plan is always valid, stopping at any moment returns a valid plan,
+// and an iteration cap makes the run deterministic; each for both solvers.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -11,6 +11,7 @@
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario_generator.hpp"
+#include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/highlevel/pp_solver.hpp"
 #include "solver_test_support.hpp"
@@ -35,6 +36,16 @@ void require_valid(const Scenario& s, const Solution& sol) {
   CHECK(report.valid());
 }
 
+// The two solvers that find the first plan: 0 = prioritized planning, 1 = CE-CBS.
+SolveResult solve_with(int solver, const Scenario& s, const SolverSettings& settings,
+                       const TerminationCondition& stop = TerminationCondition()) {
+  return solver == 0 ? solve_pp(s, settings, stop) : solve_cecbs(s, settings, stop);
+}
+
+const char* solver_name(int solver) {
+  return solver == 0 ? "pp" : "cecbs";
+}
+
 // Fires on its n-th check: a stop at a moment that does not depend on the clock.
 TerminationCondition after_checks(std::uint64_t n) {
   auto checks = std::make_shared<std::uint64_t>(0);
@@ -44,10 +55,12 @@ TerminationCondition after_checks(std::uint64_t n) {
 }  // namespace
 
 TEST_CASE("lns: the curve falls strictly and ends at the plan's cost", "[lns]") {
+  const int solver = GENERATE(0, 1);
+  INFO("solver " << solver_name(solver));
   for (std::uint64_t seed = 1; seed <= 1; ++seed) {
     INFO("seed " << seed);
     const Scenario s = generated_room(seed, 10);
-    const SolveResult r = solve_pp(s, anytime_settings(seed, 12));
+    const SolveResult r = solve_with(solver, s, anytime_settings(seed, 12));
     require_valid(s, r.solution);
     const auto& curve = r.solution.cost_curve;
     REQUIRE(!curve.empty());
@@ -66,9 +79,11 @@ TEST_CASE("lns: the curve falls strictly and ends at the plan's cost", "[lns]") 
 }
 
 TEST_CASE("lns: the improved plan is never worse than the first plan of the same seed", "[lns]") {
+  const int solver = GENERATE(0, 1);
+  INFO("solver " << solver_name(solver));
   const Scenario s = generated_room(3, 10);
-  const SolveResult first = solve_pp(s, quick_settings(3));
-  const SolveResult improved = solve_pp(s, anytime_settings(3, 10));
+  const SolveResult first = solve_with(solver, s, quick_settings(3));
+  const SolveResult improved = solve_with(solver, s, anytime_settings(3, 10));
   REQUIRE(first.solution.status == Status::Solved);
   require_valid(s, improved.solution);
   CHECK(improved.solution.cost_curve.front().sum_of_costs == Approx(first.solution.sum_of_costs.value()));
@@ -76,12 +91,19 @@ TEST_CASE("lns: the improved plan is never worse than the first plan of the same
 }
 
 TEST_CASE("lns: stopping at any moment returns a valid plan or none", "[lns]") {
+  const int solver = GENERATE(0, 1);
+  INFO("solver " << solver_name(solver));
   const Scenario s = generated_room(4, 12);
-  // Without anytime, how many checks the first solution takes; stops before,
+  // How many checks the first solution takes without anytime; stops before,
   // around and after it.
-  for (std::uint64_t n : {1u, 50u, 400u, 2000u, 8000u, 30000u}) {
-    INFO("stop at check " << n);
-    const SolveResult r = solve_pp(s, anytime_settings(4, 0), after_checks(n));
+  auto checks = std::make_shared<std::uint64_t>(0);
+  const TerminationCondition count =
+      TerminationCondition::predicate([checks] { return ++*checks == 0; }, Status::Cancelled);
+  REQUIRE(solve_with(solver, s, quick_settings(4), count).solution.status == Status::Solved);
+  const std::uint64_t first = *checks;
+  for (std::uint64_t n : {std::uint64_t{1}, first / 20, first / 2, first, first + first / 2, 3 * first}) {
+    INFO("stop at check " << n << " of the " << first << " the first plan takes");
+    const SolveResult r = solve_with(solver, s, anytime_settings(4, 0), after_checks(n));
     if (r.solution.status == Status::Solved) {
       require_valid(s, r.solution);
       REQUIRE(!r.solution.cost_curve.empty());
@@ -90,17 +112,20 @@ TEST_CASE("lns: stopping at any moment returns a valid plan or none", "[lns]") {
       CHECK(r.solution.agents.empty());
     }
   }
-  const SolveResult late = solve_pp(s, anytime_settings(4, 0), after_checks(30000));
+  const SolveResult late = solve_with(solver, s, anytime_settings(4, 0), after_checks(3 * first));
   CHECK(late.solution.status == Status::Solved);
+  CHECK(late.solution.counter("lns_iterations").value_or(0) >= 1);
 }
 
 TEST_CASE("lns: a short time limit returns a valid plan or none", "[lns]") {
+  const int solver = GENERATE(0, 1);
+  INFO("solver " << solver_name(solver));
   const Scenario s = generated_room(4, 12);
   for (double seconds : {0.02, 0.1, 0.3, 0.6}) {
     INFO("time limit " << seconds << " s");
     SolverSettings settings = anytime_settings(4, 0);
     settings.high.time_limit_s = seconds;
-    const SolveResult r = solve_pp(s, settings);
+    const SolveResult r = solve_with(solver, s, settings);
     if (r.solution.status == Status::Solved) {
       require_valid(s, r.solution);
       CHECK(r.solution.cost_curve.back().sum_of_costs == Approx(r.solution.sum_of_costs.value()));
@@ -112,6 +137,8 @@ TEST_CASE("lns: a short time limit returns a valid plan or none", "[lns]") {
 }
 
 TEST_CASE("lns: a cancel flag ends the improvement with the best plan, status solved", "[lns]") {
+  const int solver = GENERATE(0, 1);
+  INFO("solver " << solver_name(solver));
   const Scenario s = generated_room(5, 10);
   auto flag = std::make_shared<std::atomic<bool>>(false);
   auto checks = std::make_shared<std::uint64_t>(0);
@@ -124,20 +151,34 @@ TEST_CASE("lns: a cancel flag ends the improvement with the best plan, status so
                                                                                    return false;
                                                                                  },
                                                                                  Status::Cancelled)});
-  const SolveResult r = solve_pp(s, anytime_settings(5, 0), stop);
+  const SolveResult r = solve_with(solver, s, anytime_settings(5, 0), stop);
   require_valid(s, r.solution);
   CHECK(r.solution.counter("lns_iterations").value_or(0) >= 1);
 }
 
 TEST_CASE("lns: the same seed and iteration cap give the same plan", "[lns]") {
+  const int solver = GENERATE(0, 1);
+  INFO("solver " << solver_name(solver));
   const Scenario s = generated_room(6, 10);
-  const SolveResult a = solve_pp(s, anytime_settings(2, 6));
-  const SolveResult b = solve_pp(s, anytime_settings(2, 6));
+  const SolveResult a = solve_with(solver, s, anytime_settings(2, 6));
+  const SolveResult b = solve_with(solver, s, anytime_settings(2, 6));
   require_valid(s, a.solution);
   CHECK(same_plans(a.solution, b.solution));
   REQUIRE(a.solution.cost_curve.size() == b.solution.cost_curve.size());
   for (std::size_t k = 0; k < a.solution.cost_curve.size(); ++k)
     CHECK(a.solution.cost_curve[k].sum_of_costs == b.solution.cost_curve[k].sum_of_costs);
+}
+
+TEST_CASE("lns: CE-CBS's improved plan is the same on 1 and 2 threads", "[lns]") {
+  const Scenario s = generated_room(7, 10);
+  SolverSettings one = anytime_settings(3, 6);
+  SolverSettings two = one;
+  two.high.threads = 2;
+  const SolveResult a = solve_cecbs(s, one);
+  const SolveResult b = solve_cecbs(s, two);
+  require_valid(s, a.solution);
+  CHECK(same_plans(a.solution, b.solution));
+  CHECK(a.solution.sum_of_costs == b.solution.sum_of_costs);
 }
 
 TEST_CASE("lns: anytime without a time limit or an iteration cap is refused", "[lns]") {
@@ -150,5 +191,8 @@ TEST_CASE("lns: anytime without a time limit or an iteration cap is refused", "[
   SolverSettings zero = anytime_settings(1, 5);
   zero.lns.neighbourhood = 0;
   CHECK_THROWS_WITH(solve_pp(generated_room(1, 3), zero), Catch::Contains("lns_neighbourhood"));
-  CHECK_THROWS_WITH(solve_cecbs(generated_room(1, 3), anytime_settings(1, 5)), Catch::Contains("solve_pp"));
+  CHECK_NOTHROW(solve_cecbs(generated_room(1, 3), bad));
+  bad.lns.iterations = 0;
+  CHECK_THROWS_WITH(solve_cecbs(generated_room(1, 3), bad),
+                    Catch::Contains("anytime needs a finite time_limit"));
 }

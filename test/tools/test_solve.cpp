@@ -319,11 +319,13 @@ TEST_CASE("cecbs solve --algorithm pp: a valid plan, its settings say pp, the va
 
 TEST_CASE("cecbs solve --anytime: the curve and the lower bound are written and read back",
           "[solve][cli][lns]") {
-  const std::filesystem::path dir = cecbs::test::scratch_dir("test_solve", "anytime");
+  const std::string algorithm = GENERATE(as<std::string>{}, "pp", "cecbs");
+  INFO("--algorithm " << algorithm);
+  const std::filesystem::path dir = cecbs::test::scratch_dir("test_solve", "anytime_" + algorithm);
   const std::string scenario = kSrc + "/data/star3.yaml";
   const std::string out = (dir / "sol.yaml").string();
-  const auto r = cecbs::test::cecbs_run("solve " + scenario +
-                                        " --algorithm pp --anytime --lns-iterations 5 "
+  const auto r = cecbs::test::cecbs_run("solve " + scenario + " --algorithm " + algorithm +
+                                        " --anytime --lns-iterations 5 "
                                         "--lns-neighbourhood 2 --seed 3 -o " +
                                         out);
   REQUIRE(r.status == 0);
@@ -338,7 +340,7 @@ TEST_CASE("cecbs solve --anytime: the curve and the lower bound are written and 
   CHECK(validate_plan(load_scenario(scenario), sol).valid());
 }
 
-TEST_CASE("cecbs solve --anytime is refused without a limit and outside pp", "[solve][cli][lns]") {
+TEST_CASE("cecbs solve --anytime is refused without a limit and with grid-cbs", "[solve][cli][lns]") {
   const std::filesystem::path dir = cecbs::test::scratch_dir("test_solve", "anytime_refused");
   const std::string scenario = (dir / "unlimited.yaml").string();
   {
@@ -353,7 +355,8 @@ TEST_CASE("cecbs solve --anytime is refused without a limit and outside pp", "[s
   CHECK(cecbs::test::cecbs_run("solve " + scenario + " --algorithm pp --anytime --lns-iterations 2").status ==
         0);
   CHECK(cecbs::test::cecbs_run("solve " + scenario + " --algorithm pp --anytime --time-limit 1").status == 0);
-  r = cecbs::test::cecbs_run("solve " + scenario + " --anytime --lns-iterations 2");
+  CHECK(cecbs::test::cecbs_run("solve " + scenario + " --anytime --lns-iterations 2").status == 0);
+  r = cecbs::test::cecbs_run("solve " + scenario + " --algorithm grid-cbs --anytime --lns-iterations 2");
   CHECK(r.status == 2);
-  CHECK_THAT(r.err, Catch::Contains("--anytime (planner.anytime) applies only to --algorithm pp"));
+  CHECK_THAT(r.err, Catch::Contains("--anytime (planner.anytime) applies only to --algorithm cecbs and pp"));
 }

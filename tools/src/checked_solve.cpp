@@ -82,7 +82,7 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o, bool for_batch) {
                       "cecbs"))
       ->check(CLI::IsMember({"cecbs", "pp", "grid-cbs"}));
   cmd.add_flag("--anytime", o.anytime,
-               "pp: improve the first plan by large neighbourhood search until the time limit or "
+               "cecbs, pp: improve the first plan by large neighbourhood search until the time limit or "
                "--lns-iterations (planner.anytime)");
   cmd.add_option("--lns-neighbourhood", o.lns_neighbourhood,
                  with_default("anytime: agents replanned per iteration (planner.lns_neighbourhood)",
@@ -143,8 +143,8 @@ SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& o
                                          : Algorithm::Cecbs;
   if (o.suboptimality && request.algorithm != Algorithm::Cecbs)
     throw std::invalid_argument("--suboptimality applies only to --algorithm cecbs");
-  if (request.settings.lns.anytime && request.algorithm != Algorithm::Pp)
-    throw std::invalid_argument("--anytime (planner.anytime) applies only to --algorithm pp");
+  if (request.settings.lns.anytime && request.algorithm == Algorithm::GridCbs)
+    throw std::invalid_argument("--anytime (planner.anytime) applies only to --algorithm cecbs and pp");
   if (request.algorithm != Algorithm::GridCbs) {
     if (o.cell) throw std::invalid_argument("--cell applies only to --algorithm grid-cbs");
     if (o.inflate) throw std::invalid_argument("--inflate applies only to --algorithm grid-cbs");

@@ -83,14 +83,15 @@ struct HighLevelSettings {
 };
 
 // Anytime improvement of a first plan by large neighbourhood search (MAPF-LNS,
-// Li et al. 2021), used by solve_pp (pp_solver.hpp); the other solvers refuse
-// anytime = true.
+// Li et al. 2021), used by solve_cecbs and solve_pp (pp_solver.hpp); grid CBS
+// refuses anytime = true.
 struct LnsSettings {
   // Keep improving the first solution until the time limit or the iteration
   // cap (YAML `anytime`). Default false: a plain solve returns its first plan.
   bool anytime = false;
   // Agents replanned per iteration (YAML `lns_neighbourhood`), >= 1, capped at
-  // the agent count. Default 8: MAPF-LNS found 8 the best fixed size on its
+  // one less than the agent count (a neighbourhood of everybody would replan
+  // from scratch). Default 8: MAPF-LNS found 8 the best fixed size on its
   // grid benchmarks; large enough to untangle a few interacting agents, small
   // enough that one iteration costs a handful of low-level calls.
   std::uint64_t neighbourhood = 8;
@@ -142,7 +143,8 @@ struct SolveResult {
   HighLevelStats stats;
   // The node the search ended at: the solution node when solved, else the best
   // open node (null if the root was never planned). Its constraints(k) are the
-  // constraints agent k's plan was made under.
+  // constraints agent k's plan was made under. After an anytime improvement
+  // its plans are the first solution's, which `solution` improves on.
   std::shared_ptr<const CtNode> final_node;
   // Per agent (scenario order), the RRT* tree of its final plan; filled when
   // solved with keep_tree, else empty.
@@ -158,8 +160,13 @@ struct SolveResult {
 // raw_fallbacks, budget_growths, relaxed_children, high_level_time_s,
 // low_level_time_s, suboptimality) and, when solved, focal_lower_bound and
 // achieved_bound (the solution's cost / focal_lower_bound, <= suboptimality).
-// Deterministic: the same scenario and settings give the same plans and
-// counters (times aside), with threads = 1 or 2. Logs one Info line.
+// With settings.lns.anytime the solution found is then improved by large
+// neighbourhood search until `stop`, the time limit or lns.iterations
+// (lns_improver.hpp), with the same extra counters and Solution::cost_curve as
+// solve_pp; achieved_bound is then the improved cost's. Deterministic: the
+// same scenario and settings give the same plans and counters (times aside),
+// with threads = 1 or 2 (with anytime, when lns.iterations ends the run rather
+// than the clock). Logs one Info line.
 SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings,
                         const TerminationCondition& stop = TerminationCondition());
 
