@@ -151,8 +151,6 @@ bool try_shortcut(std::vector<Vec2>& path, const MotionValidator& validator, dou
   return true;
 }
 
-constexpr int kCutBisectionSteps = 12;
-
 // The chord of a cut of fraction f at vertex k is valid, and the rest with it.
 bool cut_valid(const std::vector<Vec2>& path, std::size_t k, double f, double t_a,
                const MotionValidator& validator) {
@@ -178,7 +176,7 @@ bool cut_pass(std::vector<Vec2>& path, const MotionValidator& validator, double 
     const double full_gain = (a - b).norm() + (c - b).norm() - (c - a).norm();
     double lo = 0.0;
     double hi = 1.0;
-    for (int i = 0; i < kCutBisectionSteps && full_gain > min_gain; ++i) {
+    for (int i = 0; i < kCornerCutBisectionSteps && full_gain > min_gain; ++i) {
       const double mid = 0.5 * (lo + hi);
       (cut_valid(path, k, mid, t_a, validator) ? lo : hi) = mid;
     }

@@ -108,6 +108,47 @@ class TimedShortcutter {
     accept(cur, std::move(cand));
   }
 
+  // One pass of path_shortcut.hpp's corner cutting, judged on the whole path's
+  // timing: vertex b between a and c becomes p1 = b + f (a - b), p2 = b + f
+  // (c - b) for the largest f the bisection finds whose chord is clear of
+  // obstacles (and its corners, for an agent that turns) and whose path is
+  // timed no later. The new angles are larger than b's (the chord is parallel
+  // to a-c). Cuts gaining less than min_gain in length are skipped.
+  bool cut_pass(Timed& cur, double min_gain, const TerminationCondition& stop) const {
+    bool cut = false;
+    for (std::size_t k = 1; k + 1 < cur.path.size() && !stop.should_stop(); ++k) {
+      const Vec2 a = cur.path[k - 1];
+      const Vec2 b = cur.path[k];
+      const Vec2 c = cur.path[k + 1];
+      const double full_gain = (a - b).norm() + (c - b).norm() - (c - a).norm();
+      if (!(full_gain > min_gain)) continue;
+      double lo = 0.0;
+      double hi = 1.0;
+      std::optional<Timed> best;
+      for (int i = 0; i < kCornerCutBisectionSteps; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        const Vec2 p1 = b + mid * (a - b);
+        const Vec2 p2 = b + mid * (c - b);
+        std::optional<double> t;
+        if (free_.segment_obstacle_free(p1, p2) && free_.corner_clear(a, p1, p2) &&
+            free_.corner_clear(p1, p2, c)) {
+          std::vector<Vec2> cand = cur.path;
+          cand[k] = p2;
+          cand.insert(cand.begin() + static_cast<std::ptrdiff_t>(k), p1);
+          t = arrival(cand, cur.arrival);
+          if (t && *t <= cur.arrival) best = Timed{std::move(cand), *t};
+        }
+        (t && *t <= cur.arrival ? lo : hi) = mid;
+      }
+      if (best && lo * full_gain > min_gain) {
+        cur = std::move(*best);
+        cut = true;
+        ++k;  // p2 is now cur.path[k]; continue after it
+      }
+    }
+    return cut;
+  }
+
  private:
   const MotionValidator& free_;
   const WaitTiming& timing_;
@@ -134,6 +175,12 @@ std::vector<Vec2> shortcut_timed_path(const std::vector<Vec2>& path, const Motio
     sc.try_shortcut(cur, u1, u2);
   }
   while (cur.path.size() > 2 && sc.eliminate_pass(cur, stop)) {
+  }
+  const double min_gain = 1e-9 * path_length(cur.path);
+  for (std::size_t p = 0; p < settings.corner_cut_passes && cur.path.size() > 2 && !stop.should_stop(); ++p) {
+    if (!sc.cut_pass(cur, min_gain, stop)) break;
+    while (cur.path.size() > 2 && sc.eliminate_pass(cur, stop)) {
+    }
   }
   return std::move(cur.path);
 }

@@ -154,8 +154,12 @@ TEST_CASE("CE-CBS: the solution carries its statistics and settings", "[solver]"
   CHECK(r.solution.runtime_s >= r.stats.low_level_time_s);
   REQUIRE(r.trees.size() == 2);
   CHECK_FALSE(r.trees[0].empty());
+  // The schedule keeps only the points its curve needs, so it may have fewer
+  // than the raw path (whose corner cuts add vertices); both join start and goal.
   for (const AgentPlan& p : r.solution.agents) {
-    CHECK(p.raw_path.size() >= 2);
-    CHECK(p.trajectory.size() >= p.raw_path.size());
+    REQUIRE(p.raw_path.size() >= 2);
+    REQUIRE(p.trajectory.size() >= 2);
+    CHECK(p.raw_path.front() == p.trajectory.front().p);
+    CHECK(p.raw_path.back() == p.trajectory.back().p);
   }
 }

@@ -14,6 +14,8 @@
 #include "cecbs/lowlevel/constraint.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "cecbs/lowlevel/motion_validator.hpp"
+#include "cecbs/lowlevel/path_shortcut.hpp"
+#include "cecbs/lowlevel/timed_shortcut.hpp"
 #include "cecbs/lowlevel/wait_timing.hpp"
 
 using namespace cecbs;
@@ -263,4 +265,58 @@ TEST_CASE("with waits the same seed gives the same plan bit for bit", "[wait_tim
     CHECK(a.trajectory[k].p == b.trajectory[k].p);
     CHECK(a.trajectory[k].t == b.trajectory[k].t);
   }
+}
+
+// The timed shortcut's corner cutting runs after its last random draw, so with
+// the same seed the path without it is where the cuts start: the cuts may only
+// make the arrival earlier, keep the ends, and leave a path that is timed
+// clear of every constraint (checked exactly); on some bends they must gain.
+// The guides go over a wall, so every path keeps bends to cut.
+TEST_CASE("timed shortcut: corner cutting arrives no later, and earlier on some bends",
+          "[wait_timing][property]") {
+  Map walled = room(200, 200);
+  walled.obstacles.push_back(Rect{{90, 0}, {110, 140}});
+  const CollisionWorld world(walled);
+  Rng scene(11);
+  int gained = 0;
+  int trials = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const std::vector<Constraint> cs = crossing_disks(scene, 120.0);
+    const double y0 = uniform(scene, 20, 120);
+    const double y1 = uniform(scene, 20, 120);
+    const Agent a = test::disk_agent("a0", {10, y0}, {190, y1}, 3.0);
+    std::vector<Vec2> path{a.start};
+    for (int k = 0; k < 3; ++k) path.emplace_back(40 + 60.0 * k, uniform(scene, 150, 190));
+    path.push_back(a.goal);
+    const MotionValidator v(world, a, cs, 0.0);
+    const MotionValidator free(world, a, {}, 0.0);
+    const WaitTiming timing(v);
+    const auto poses = [](const std::vector<Vec2>& pts) {
+      std::vector<Pose> out(pts.size());
+      for (std::size_t k = 0; k < pts.size(); ++k) out[k].p = pts[k];
+      return out;
+    };
+    if (!fastest_timing(poses(path), timing)) continue;  // the guide itself cannot be timed
+    ++trials;
+    LowLevelSettings without;
+    without.corner_cut_passes = 0;
+    LowLevelSettings with;
+    Rng r1(trial);
+    Rng r2(trial);
+    const std::vector<Vec2> base =
+        shortcut_timed_path(path, free, timing, without, r1, TerminationCondition());
+    const std::vector<Vec2> cut = shortcut_timed_path(path, free, timing, with, r2, TerminationCondition());
+    const std::optional<Trajectory> tb = fastest_timing(poses(base), timing);
+    const std::optional<Trajectory> tc = fastest_timing(poses(cut), timing);
+    REQUIRE(tb);
+    REQUIRE(tc);
+    CHECK(cut.front() == a.start);
+    CHECK(cut.back() == a.goal);
+    CHECK(tc->end_time() <= tb->end_time());
+    for (std::size_t k = 0; k + 1 < cut.size(); ++k) CHECK(free.segment_obstacle_free(cut[k], cut[k + 1]));
+    for (const Constraint& c : cs) CHECK_FALSE(violates(*tc, c));
+    gained += tc->end_time() < tb->end_time() * (1.0 - 1e-9) ? 1 : 0;
+  }
+  CHECK(trials >= 6);
+  CHECK(gained >= 1);
 }

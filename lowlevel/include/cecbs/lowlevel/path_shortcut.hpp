@@ -77,9 +77,13 @@ std::vector<Vec2> random_shortcuts(const std::vector<Vec2>& path, const MotionVa
                                    double min_angle_deg, std::size_t tries, Rng& rng,
                                    const TerminationCondition& stop);
 
+// Bisection steps of a corner cut's fraction f (here and in timed_shortcut.hpp):
+// f to within 2^-12 of the largest the search finds.
+constexpr int kCornerCutBisectionSteps = 12;
+
 // Corner cutting, `passes` times over the path: each vertex b between a and c
 // is replaced by the two points p1 = b + f (a - b), p2 = b + f (c - b) for the
-// largest f in (0, 1) found by bisection (12 steps) whose chord p1-p2 is valid
+// largest f in (0, 1) found by bisection (kCornerCutBisectionSteps) whose chord p1-p2 is valid
 // with its time and leaves the rest valid with its new times. The chord is
 // parallel to a-c, so the angles at p1 and p2 are the triangle's exterior
 // angles at a and c: both larger than the angle at b (the angle rule holds by

@@ -23,7 +23,9 @@ namespace cecbs {
 
 // Vertex elimination until no vertex can go, then settings.shortcut_tries
 // random shortcuts between two arc-length positions (two uniform01 draws from
-// `rng` each), then elimination again. `free` checks obstacles (its
+// `rng` each), then elimination again, then up to settings.corner_cut_passes
+// passes of corner cutting (path_shortcut.hpp's cut, kept when the path is
+// timed no later), each followed by elimination. `free` checks obstacles (its
 // constraints are not used); `timing` times the candidates. Checks `stop`
 // between changes and returns what it has when it fires.
 std::vector<Vec2> shortcut_timed_path(const std::vector<Vec2>& path, const MotionValidator& free,
