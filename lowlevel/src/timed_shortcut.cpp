@@ -176,8 +176,11 @@ std::vector<Vec2> shortcut_timed_path(const std::vector<Vec2>& path, const Motio
   }
   while (cur.path.size() > 2 && sc.eliminate_pass(cur, stop)) {
   }
+  // Disks only: for a body with a heading every cut's timing checks the real
+  // shapes, and the cuts cost far more time than they gain (timed_shortcut.hpp).
+  const std::size_t passes = free.has_heading() ? 0 : settings.corner_cut_passes;
   const double min_gain = 1e-9 * path_length(cur.path);
-  for (std::size_t p = 0; p < settings.corner_cut_passes && cur.path.size() > 2 && !stop.should_stop(); ++p) {
+  for (std::size_t p = 0; p < passes && cur.path.size() > 2 && !stop.should_stop(); ++p) {
     if (!sc.cut_pass(cur, min_gain, stop)) break;
     while (cur.path.size() > 2 && sc.eliminate_pass(cur, stop)) {
     }

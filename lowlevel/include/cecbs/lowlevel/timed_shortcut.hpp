@@ -23,9 +23,13 @@ namespace cecbs {
 
 // Vertex elimination until no vertex can go, then settings.shortcut_tries
 // random shortcuts between two arc-length positions (two uniform01 draws from
-// `rng` each), then elimination again, then up to settings.corner_cut_passes
-// passes of corner cutting (path_shortcut.hpp's cut, kept when the path is
-// timed no later), each followed by elimination. `free` checks obstacles (its
+// `rng` each), then elimination again, then, for a disk agent, up to
+// settings.corner_cut_passes passes of corner cutting (path_shortcut.hpp's cut,
+// kept when the path is timed no later), each followed by elimination. Bodies
+// with a heading get no cuts: each cut's timing checks the real shapes against
+// every constraint, 12 bisection steps per vertex: on generated scenes of 20
+// box robots that made solves 1.5-3x slower, or ended them at the time limit,
+// for about 0.05 % in cost. `free` checks obstacles (its
 // constraints are not used); `timing` times the candidates. Checks `stop`
 // between changes and returns what it has when it fires.
 std::vector<Vec2> shortcut_timed_path(const std::vector<Vec2>& path, const MotionValidator& free,
