@@ -152,19 +152,25 @@ std::vector<Pose> poses_of(const MotionValidator& v, const std::vector<Vec2>& po
   return out;
 }
 
+// A timing whose time stamps cannot separate two points (a jump in zero time:
+// points 1e-14 apart at t = 400 get the same stamp) is no plan: nullopt, so
+// the caller tries its next candidate instead of validating an ill-formed
+// trajectory (fastest_timing makes none such itself).
+std::optional<Trajectory> well_formed(std::optional<Trajectory> tr) {
+  if (!tr) return tr;
+  if (const std::optional<std::string> problem = tr->check()) {
+    log(LogLevel::Debug, "low level: timing dropped: " + *problem);
+    return std::nullopt;
+  }
+  return tr;
+}
+
 // The dense polyline as a plan for `v`: at the agent's speed throughout, or
 // with waits (fastest_timing) when call.waits; nullopt if it cannot be timed.
 std::optional<Trajectory> schedule(const Call& call, const MotionValidator& v, const WaitTiming& timing,
                                    const std::vector<Vec2>& polyline, const std::vector<double>* headings) {
   if (call.waits) return fastest_timing(poses_of(v, polyline, headings), timing);
-  Trajectory tr = timed(v, polyline, headings);
-  // A dense sampling whose time stamps cannot separate two points (a jump in
-  // zero time) is no plan.
-  if (const std::optional<std::string> problem = tr.check()) {
-    log(LogLevel::Debug, "low level: timing dropped: " + *problem);
-    return std::nullopt;
-  }
-  return tr;
+  return well_formed(timed(v, polyline, headings));
 }
 
 // Steps 2-3: shortcutting and the minimum-angle repair; nullopt if the repair fails.
@@ -191,7 +197,7 @@ std::optional<Candidate> raw_candidate(const Call& call, const std::vector<Vec2>
   std::optional<Trajectory> tr =
       call.waits ? fastest_timing(poses_of(call.exact, raw, nullptr), call.exact_timing)
                  : schedule(call, call.exact, call.exact_timing, resampled(raw, density), nullptr);
-  if (tr && call.waits) tr = densified(*tr, density);
+  if (tr && call.waits) tr = well_formed(densified(*tr, density));
   if (!tr || !call.exact.trajectory_valid(*tr)) return std::nullopt;
   return Candidate{raw, std::move(*tr), std::nullopt};
 }

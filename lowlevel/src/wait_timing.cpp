@@ -215,7 +215,11 @@ std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const Wa
       if (depart > st.arrive) pts.push_back({path[k].p, depart, path[k].theta});
     }
   }
-  return Trajectory(std::move(pts));
+  // Two vertices closer than their arrival time's rounding (1e-14 apart at
+  // t = 400) get the same stamp: a jump in zero time, which no plan may have.
+  Trajectory out(std::move(pts));
+  if (out.check()) return std::nullopt;
+  return out;
 }
 
 }  // namespace cecbs

@@ -320,3 +320,29 @@ TEST_CASE("timed shortcut: corner cutting arrives no later, and earlier on some 
   CHECK(trials >= 6);
   CHECK(gained >= 1);
 }
+
+// Two vertices 4.4e-16 apart at t = 899 (whose time stamps are 1.1e-13 apart)
+// arrive at the same stamp: such a timing would jump in zero time, which no
+// plan may do (and the validator refuses as ill-formed), so fastest_timing
+// returns a well-formed trajectory or none.
+TEST_CASE("fastest timing never returns a jump in zero time", "[wait_timing]") {
+  const CollisionWorld world(room(1000, 100));
+  const Agent a = test::disk_agent("a0", {900, 50}, {1, 50}, 2.0);
+  const Constraint c = moving_disk({{{500, 90}, 0.0}}, 0.0, 1.0, 1.0);  // out of the way, soon over
+  const MotionValidator v(world, a, {c}, 0.0);
+  const WaitTiming timing(v);
+  std::vector<Pose> path(3);
+  path[0].p = a.start;
+  path[1].p = Vec2(std::nextafter(std::nextafter(1.0, 2.0), 2.0), 50);
+  path[2].p = a.goal;
+  const double t_bend = (path[1].p - a.start).norm();
+  REQUIRE(t_bend + (a.goal - path[1].p).norm() == t_bend);  // the stamps cannot separate them
+  const std::optional<Trajectory> tr = fastest_timing(path, timing);
+  if (tr) CHECK_FALSE(tr->check().has_value());
+  // A bend that the stamps do separate is timed as usual.
+  path[1].p = Vec2(400, 50);
+  const std::optional<Trajectory> ok = fastest_timing(path, timing);
+  REQUIRE(ok);
+  CHECK_FALSE(ok->check().has_value());
+  CHECK(ok->end_time() == Approx(899.0));
+}
