@@ -82,9 +82,11 @@ void keep_earliest_and_last(std::vector<TimeInterval>& intervals, std::size_t ma
 // wait and motion is checked exactly (constraints only: the caller has checked
 // the path against obstacles). nullopt if no timing exists (or the intervals
 // exceed max_intervals at a vertex: the earliest ones and the last, open one
-// are used). A caller that only wants a timing arriving by `deadline` passes
-// it: nothing that cannot reach the last pose by then is searched, and nullopt
-// is returned when the fastest timing arrives later.
+// are used), and if two vertices are too close for their time stamps to
+// separate them (a jump in zero time, Trajectory::check). A caller that only
+// wants a timing arriving by `deadline` passes it: nothing that cannot reach
+// the last pose by then is searched, and nullopt is returned when the fastest
+// timing arrives later.
 //
 // kTimingIntervals, the default cap, is high: a point of a dense path in a
 // crowd is crossed by tens of trajectories over a long plan, and a cap that
