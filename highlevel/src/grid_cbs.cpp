@@ -1,7 +1,7 @@
 // solve_grid_cbs: scenario -> grids -> start and goal cells -> CBS -> timed
 // polylines (the conversions are specified in grid_cbs.hpp).
 
-#include "cecbs/highlevel/grid_cbs.hpp"
+#include "grid_cbs_internal.hpp"
 
 #include <algorithm>
 #include <array>

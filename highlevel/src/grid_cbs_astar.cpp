@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "cecbs/highlevel/grid_cbs.hpp"
+#include "grid_cbs_internal.hpp"
 
 namespace cecbs {
 

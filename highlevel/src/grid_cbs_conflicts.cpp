@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "cecbs/highlevel/grid_cbs.hpp"
+#include "grid_cbs_internal.hpp"
 
 namespace cecbs {
 

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "cecbs/collision/disk_box.hpp"
-#include "cecbs/highlevel/grid_cbs.hpp"
+#include "grid_cbs_internal.hpp"
 
 namespace cecbs {
 

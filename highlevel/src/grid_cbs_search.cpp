@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "cecbs/highlevel/grid_cbs.hpp"
+#include "grid_cbs_internal.hpp"
 
 namespace cecbs {
 

@@ -12,7 +12,7 @@
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/scenario_generator.hpp"
 #include "cecbs/core/scenario_io.hpp"
-#include "cecbs/highlevel/grid_cbs.hpp"
+#include "grid_cbs_internal.hpp"
 
 #include "../support/disk_agent.hpp"
 

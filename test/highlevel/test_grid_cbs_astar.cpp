@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cecbs/core/random.hpp"
-#include "cecbs/highlevel/grid_cbs.hpp"
+#include "grid_cbs_internal.hpp"
 
 using namespace cecbs;
 

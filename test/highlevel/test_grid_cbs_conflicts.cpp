@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "cecbs/highlevel/grid_cbs.hpp"
+#include "grid_cbs_internal.hpp"
 
 using namespace cecbs;
 
