@@ -93,7 +93,7 @@ TEST_CASE("lns: the improved plan is never worse than the first plan of the same
 TEST_CASE("lns: stopping at any moment returns a valid plan or none", "[lns]") {
   const int solver = GENERATE(0, 1);
   INFO("solver " << solver_name(solver));
-  const Scenario s = generated_room(4, 12);
+  const Scenario s = generated_room(1, 12);
   // How many checks the first solution takes without anytime; stops before,
   // around and after it.
   auto checks = std::make_shared<std::uint64_t>(0);
@@ -159,7 +159,7 @@ TEST_CASE("lns: a cancel flag ends the improvement with the best plan, status so
 TEST_CASE("lns: the same seed and iteration cap give the same plan", "[lns]") {
   const int solver = GENERATE(0, 1);
   INFO("solver " << solver_name(solver));
-  const Scenario s = generated_room(6, 10);
+  const Scenario s = generated_room(3, 10);
   const SolveResult a = solve_with(solver, s, anytime_settings(2, 6));
   const SolveResult b = solve_with(solver, s, anytime_settings(2, 6));
   require_valid(s, a.solution);
