@@ -52,7 +52,7 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
   settings.validate();
   check_scenario(scenario);
   // The time limit runs from here: reachability and the root plans count.
-  const SearchLimits limits = SearchLimits::make(stop, settings.high);
+  const TerminationCondition limits = search_stop(stop, settings.high);
   SolverSettings used = settings;
   used.low.keep_tree = settings.low.keep_tree || settings.high.keep_tree;
 
@@ -61,9 +61,9 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
   result.solution.settings = settings_to_pairs(settings);
   double low_wall_s = 0.0;
   std::optional<LnsReport> lns;
-  const std::vector<int> unreachable = unreachable_agents(scenario, limits.stop);
-  if (limits.stop.should_stop()) {
-    result.solution.status = limits.stop.reason().value_or(Status::Timeout);
+  const std::vector<int> unreachable = unreachable_agents(scenario, limits);
+  if (limits.should_stop()) {
+    result.solution.status = limits.reason().value_or(Status::Timeout);
     result.solution.message = "stopped (" + std::string(to_string(result.solution.status)) +
                               ") while checking that the goals are reachable, before the search";
   } else if (!unreachable.empty()) {
@@ -86,8 +86,8 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
         // The constraint tree's plan is improved like prioritized planning's
         // first plan; the tree's low-level seeds and LNS's streams are apart.
         const auto before = std::chrono::steady_clock::now();
-        PriorityPlanner sequence(scenario, used, planner, limits.stop, result.stats);
-        lns = improve_by_lns(scenario, used, sequence, limits.stop, plans, t0);
+        PriorityPlanner sequence(scenario, used, planner, limits, result.stats);
+        lns = improve_by_lns(scenario, used, sequence, limits, plans, t0);
         low_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
       }
       fill_plans(result, scenario, plans, used);

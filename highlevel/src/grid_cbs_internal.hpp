@@ -3,10 +3,8 @@
 // the grid, exact costs, space-time A*, grid conflicts and the constraint tree
 // (internal to cecbs_highlevel; the tests of those pieces use them).
 //
-// Why a tree of its own rather than constraint_tree.hpp: CE-CBS constraints are
-// continuous space-time regions over trajectories, these are cells and moves at
-// integer steps with exact integer costs; a template over both would tie the
-// baseline to CE-CBS internals to share about a hundred lines of best-first search.
+// The constraint tree is CE-CBS's (constraint_tree_search.hpp): grid CBS is one
+// of its domains, with cell paths as plans and exact GridCost sums as costs.
 
 #include <cstdint>
 #include <memory>
@@ -123,6 +121,7 @@ struct GridConstraint {
   int cell = 0;
   int to = -1;  // Edge only
   int t = 0;
+  int agent = -1;  // the agent it constrains (read by the constraint tree; A* ignores it)
 };
 
 struct GridAstarStats {
@@ -209,14 +208,16 @@ struct GridCbsOutcome {
   GridCost objective;           // when Solved: sum of the paths' costs (optimal)
 };
 
-// Standard CBS: best-first on the sum of costs, ties on fewer conflicts, then on
-// generation order. Expanding a node splits its earliest conflict into two
-// children, each with one constraint on one of the two agents (Vertex for a
-// vertex conflict; Edge on each agent's own move for edge and crossing
-// conflicts), and replans that agent with plan_grid_path. Checks `stop` before
-// every expansion and inside A*; stops with NodeLimit before expanding node
-// node_limit + 1. Adds to `stats` (expanded, generated, low_level_calls,
-// low_level_time_s) and `astar`. Infeasible when the tree runs out of nodes (then
+// Standard CBS on the shared constraint tree (constraint_tree_search.hpp, W = 1):
+// best-first on the exact sum of costs, ties on fewer conflicts (the events of
+// count_grid_conflicts over all pairs), then on generation order. Expanding a
+// node splits its earliest conflict into two children, each with one constraint
+// on one of the two agents (Vertex for a vertex conflict; Edge on each agent's
+// own move for edge and crossing conflicts), and replans that agent with
+// plan_grid_path. Checks `stop` before every expansion and inside A*; stops
+// with NodeLimit when node_limit nodes were expanded and the next is not
+// conflict-free. Adds to `stats` (expanded, generated, dropped_children,
+// low_level_calls, low_level_time_s) and `astar`. Infeasible when the tree runs out of nodes (then
 // no plan exists). Throws std::invalid_argument on inconsistent sizes.
 GridCbsOutcome grid_cbs_search(const GridCbsProblem& problem, std::uint64_t node_limit,
                                const TerminationCondition& stop, HighLevelStats& stats,

@@ -1,49 +1,38 @@
-// The constraint tree of grid CBS: the high level of standard CBS (Sharon et al. 2015)
-// over GridPath plans, best-first on the exact sum of costs.
+// Grid CBS as a domain of the constraint-tree search: the high level of
+// standard CBS (Sharon et al. 2015) over cell paths, best-first on the exact sum
+// of costs.
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
-#include <queue>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "constraint_tree_search.hpp"
 #include "grid_cbs_internal.hpp"
 
 namespace cecbs {
 
 namespace {
 
-struct TreeNode {
-  std::int64_t parent = -1;  // index in the tree, -1 for the root
-  int agent = -1;            // the agent constrained by `constraint` (-1 at the root)
-  GridConstraint constraint;
-  // Per agent plan and cost; released once the node is expanded (only open nodes need them).
-  std::vector<std::shared_ptr<const GridPath>> paths;
-  std::vector<GridCost> costs;
+// One agent's cell path and its exact cost (a constraint tree plan).
+struct GridPlan {
+  GridPath path;
   GridCost cost;
-  int conflicts = 0;
 };
 
-struct OpenItem {
-  GridCost cost;
-  int conflicts;
-  std::uint64_t id;
-};
-
-// Lowest sum of costs, then fewer conflicts, then the earlier generated.
-struct Worse {
-  bool operator()(const OpenItem& x, const OpenItem& y) const {
-    if (const int c = compare(x.cost, y.cost); c != 0) return c > 0;
-    if (x.conflicts != y.conflicts) return x.conflicts > y.conflicts;
-    return x.id > y.id;
-  }
-};
-
-class GridCbsTree {
+class GridCbsDomain {
  public:
-  GridCbsTree(const GridCbsProblem& problem, const TerminationCondition& stop, HighLevelStats& stats,
-              GridAstarStats& astar)
+  using Plan = GridPlan;
+  using Constraint = GridConstraint;
+  using Conflict = GridConflict;
+  using Node = ConstraintTreeNode<GridPlan, GridConstraint>;
+  struct State {};  // everything a node needs is in its plans
+  using Child = TreeChild<GridPlan, GridConstraint, State>;
+
+  GridCbsDomain(const GridCbsProblem& problem, const TerminationCondition& stop, HighLevelStats& stats,
+                GridAstarStats& astar)
       : problem_(problem), stop_(stop), stats_(stats), astar_(astar) {
     // One A* (and its buffers) per distinct grid: with inflate, agents of one radius share theirs.
     for (const GridCbsMap* m : problem.maps) {
@@ -56,50 +45,88 @@ class GridCbsTree {
 
   GridCbsOutcome run(std::uint64_t node_limit) {
     GridCbsOutcome out;
-    if (!plan_root(out)) return out;
-    while (!open_.empty()) {
-      if (stop_.should_stop()) return stopped(stop_.reason().value_or(Status::Timeout));
-      const std::uint64_t id = open_.top().id;
-      open_.pop();
-      const auto conflict = first_conflict(nodes_[id]);
-      if (!conflict) return solved(id);
-      if (expanded_ >= node_limit) return stopped(Status::NodeLimit);
-      ++expanded_;
-      ++stats_.expanded;
-      if (!branch(id, *conflict, out)) return out;
-      nodes_[id].paths.clear();  // a closed node's plans are never read again
-      nodes_[id].costs.clear();
+    std::vector<std::shared_ptr<const GridPlan>> plans;
+    if (!plan_root(plans, out)) return out;
+    std::size_t conflicts = 0;
+    for (std::size_t i = 0; i < plans.size(); ++i)
+      for (std::size_t j = i + 1; j < plans.size(); ++j)
+        conflicts += static_cast<std::size_t>(count_grid_conflicts(map0(), plans[i]->path, plans[j]->path));
+    using Tree = ConstraintTreeSearch<GridCbsDomain>;
+    Tree tree(*this, {1.0, node_limit}, stop_, stats_);
+    const Tree::Outcome end = tree.run(std::move(plans), conflicts, State{});
+    switch (end.end) {
+      case Tree::Outcome::End::Solved:
+        out.status = Status::Solved;
+        out.objective = end.node->cost();
+        for (const auto& p : end.node->plans()) out.paths.push_back(p->path);
+        return out;
+      case Tree::Outcome::End::Stopped:
+        return stopped(end.status, tree.expanded(), tree.generated());
+      case Tree::Outcome::End::Exhausted:
+        break;
     }
     out.status = Status::Infeasible;
     out.message = "grid CBS: every branch of the constraint tree failed, so no conflict-free plan exists";
     return out;
   }
 
- private:
-  std::vector<const GridPath*> path_view(const TreeNode& node) const {
+  // The domain interface of ConstraintTreeSearch.
+  std::optional<GridConflict> conflict(const Node& node, const State&) const {
+    const auto plans = node.plans();
     std::vector<const GridPath*> view;
-    for (const auto& p : node.paths) view.push_back(p.get());
-    return view;
+    for (const auto& p : plans) view.push_back(&p->path);
+    return first_grid_conflict(map0(), view);
   }
 
-  std::optional<GridConflict> first_conflict(const TreeNode& node) const {
-    const std::vector<const GridPath*> view = path_view(node);
-    return first_grid_conflict(*problem_.maps[0], view);
+  Child replan(const Node& parent, const State&, const GridConflict& c, int side) {
+    Child r;
+    r.constraint.agent = side == 0 ? c.a : c.b;
+    if (c.kind == GridConflict::Kind::Vertex) {
+      r.constraint.kind = GridConstraint::Kind::Vertex;
+      r.constraint.cell = c.a_from;
+    } else {
+      r.constraint.kind = GridConstraint::Kind::Edge;
+      r.constraint.cell = side == 0 ? c.a_from : c.b_from;
+      r.constraint.to = side == 0 ? c.a_to : c.b_to;
+    }
+    r.constraint.t = c.t;
+    const int agent = r.constraint.agent;
+    // The new constraint, then the branch's on this agent from the node up to the root.
+    std::vector<GridConstraint> cons = parent.constraints(agent);
+    cons.push_back(r.constraint);
+    std::reverse(cons.begin(), cons.end());
+    const auto plans = parent.plans();
+    GridAstarResult a = plan(agent, cons, plans);
+    r.status = a.status;
+    if (a.status != Status::Solved) return r;
+    const GridPath& old = plans[static_cast<std::size_t>(agent)]->path;
+    r.conflicts = parent.conflicts() - conflicts_of(plans, agent, old) + conflicts_of(plans, agent, a.path);
+    r.plan = std::make_shared<const GridPlan>(GridPlan{std::move(a.path), a.cost});
+    return r;
   }
 
-  int conflicts_of(const TreeNode& node, int agent, const GridPath& path) const {
-    int n = 0;
-    for (std::size_t j = 0; j < node.paths.size(); ++j)
-      if (static_cast<int>(j) != agent) n += count_grid_conflicts(*problem_.maps[0], path, *node.paths[j]);
+  void account(const Child&) {}            // plan() counts each A* call as it is made
+  bool parallel() const { return false; }  // the A* buffers are one per grid
+  double value(const GridCost& cost) const { return cost.value(map0().cell()); }
+
+ private:
+  const GridCbsMap& map0() const { return *problem_.maps[0]; }
+
+  std::size_t conflicts_of(const std::vector<std::shared_ptr<const GridPlan>>& plans, int agent,
+                           const GridPath& path) const {
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < plans.size(); ++j)
+      if (static_cast<int>(j) != agent)
+        n += static_cast<std::size_t>(count_grid_conflicts(map0(), path, plans[j]->path));
     return n;
   }
 
   // Plans `agent` under `constraints`, avoiding (on ties) the other agents' paths in `others`.
   GridAstarResult plan(int agent, std::span<const GridConstraint> constraints,
-                       const std::vector<std::shared_ptr<const GridPath>>& others) {
+                       const std::vector<std::shared_ptr<const GridPlan>>& others) {
     std::vector<const GridPath*> avoid;
     for (std::size_t j = 0; j < others.size(); ++j)
-      if (static_cast<int>(j) != agent && others[j]) avoid.push_back(others[j].get());
+      if (static_cast<int>(j) != agent && others[j]) avoid.push_back(&others[j]->path);
     const auto k = static_cast<std::size_t>(agent);
     const auto t0 = std::chrono::steady_clock::now();
     GridAstarResult r = planners_[planner_of_[k]].plan(problem_.starts[k], problem_.goals[k], constraints,
@@ -109,97 +136,30 @@ class GridCbsTree {
     return r;
   }
 
-  bool plan_root(GridCbsOutcome& out) {
-    TreeNode root;
+  // Each agent in turn, avoiding (on ties) the agents planned before it.
+  bool plan_root(std::vector<std::shared_ptr<const GridPlan>>& plans, GridCbsOutcome& out) {
     for (std::size_t k = 0; k < problem_.starts.size(); ++k) {
-      GridAstarResult r = plan(static_cast<int>(k), {}, root.paths);  // avoiding the agents planned so far
+      GridAstarResult r = plan(static_cast<int>(k), {}, plans);
       if (r.status == Status::Infeasible) {
         out.status = Status::Infeasible;
         out.message = "grid CBS: agent " + std::to_string(k) + " has no path from its start to its goal cell";
         return false;
       }
       if (r.status != Status::Solved) {
-        out = stopped(r.status);
+        out = stopped(r.status, 0, 0);
         return false;
       }
-      root.cost = root.cost + r.cost;
-      root.costs.push_back(r.cost);
-      root.paths.push_back(std::make_shared<const GridPath>(std::move(r.path)));
-    }
-    for (std::size_t i = 0; i < root.paths.size(); ++i)
-      for (std::size_t j = i + 1; j < root.paths.size(); ++j)
-        root.conflicts += count_grid_conflicts(*problem_.maps[0], *root.paths[i], *root.paths[j]);
-    push(std::move(root));
-    return true;
-  }
-
-  // The constraints on `agent` along the branch from the root to node `id`, plus `extra`.
-  std::vector<GridConstraint> constraints_of(std::uint64_t id, int agent, const GridConstraint& extra) const {
-    std::vector<GridConstraint> out{extra};
-    for (std::int64_t n = static_cast<std::int64_t>(id); n >= 0;
-         n = nodes_[static_cast<std::size_t>(n)].parent) {
-      const TreeNode& node = nodes_[static_cast<std::size_t>(n)];
-      if (node.agent == agent) out.push_back(node.constraint);
-    }
-    return out;
-  }
-
-  // Both children of node `id`: false (with `out` set) when the search must stop.
-  bool branch(std::uint64_t id, const GridConflict& c, GridCbsOutcome& out) {
-    for (int side = 0; side < 2; ++side) {
-      const int agent = side == 0 ? c.a : c.b;
-      GridConstraint con;
-      if (c.kind == GridConflict::Kind::Vertex) {
-        con = {GridConstraint::Kind::Vertex, c.a_from, -1, c.t};
-      } else {
-        con = {GridConstraint::Kind::Edge, side == 0 ? c.a_from : c.b_from, side == 0 ? c.a_to : c.b_to, c.t};
-      }
-      const std::vector<GridConstraint> cons = constraints_of(id, agent, con);
-      GridAstarResult r = plan(agent, cons, nodes_[id].paths);
-      if (r.status == Status::Infeasible) continue;  // this side has no plan: the child is not generated
-      if (r.status != Status::Solved) {
-        out = stopped(r.status);
-        return false;
-      }
-      const TreeNode& parent = nodes_[id];
-      const auto k = static_cast<std::size_t>(agent);
-      TreeNode child;
-      child.parent = static_cast<std::int64_t>(id);
-      child.agent = agent;
-      child.constraint = con;
-      child.paths = parent.paths;
-      child.costs = parent.costs;
-      child.cost = parent.cost - parent.costs[k] + r.cost;
-      child.conflicts = parent.conflicts - conflicts_of(parent, agent, *parent.paths[k]) +
-                        conflicts_of(parent, agent, r.path);
-      child.costs[k] = r.cost;
-      child.paths[k] = std::make_shared<const GridPath>(std::move(r.path));
-      push(std::move(child));
+      plans.push_back(std::make_shared<const GridPlan>(GridPlan{std::move(r.path), r.cost}));
     }
     return true;
   }
 
-  void push(TreeNode node) {
-    const std::uint64_t id = nodes_.size();
-    open_.push({node.cost, node.conflicts, id});
-    nodes_.push_back(std::move(node));
-    ++stats_.generated;
-  }
-
-  GridCbsOutcome solved(std::uint64_t id) const {
-    GridCbsOutcome out;
-    out.status = Status::Solved;
-    out.objective = nodes_[id].cost;
-    for (const auto& p : nodes_[id].paths) out.paths.push_back(*p);
-    return out;
-  }
-
-  GridCbsOutcome stopped(Status reason) const {
+  static GridCbsOutcome stopped(Status reason, std::uint64_t expanded, std::uint64_t generated) {
     GridCbsOutcome out;
     out.status = reason;
     std::ostringstream msg;
-    msg << "grid CBS stopped (" << to_string(reason) << ") after " << expanded_ << " expansions, "
-        << nodes_.size() << " nodes generated";
+    msg << "grid CBS stopped (" << to_string(reason) << ") after " << expanded << " expansions, " << generated
+        << " nodes generated";
     out.message = msg.str();
     return out;
   }
@@ -210,9 +170,6 @@ class GridCbsTree {
   GridAstarStats& astar_;
   std::vector<GridPathPlanner> planners_;
   std::vector<std::size_t> planner_of_;  // per agent, its planner
-  std::vector<TreeNode> nodes_;
-  std::uint64_t expanded_ = 0;
-  std::priority_queue<OpenItem, std::vector<OpenItem>, Worse> open_;
 };
 
 }  // namespace
@@ -226,8 +183,8 @@ GridCbsOutcome grid_cbs_search(const GridCbsProblem& problem, std::uint64_t node
   for (const GridCbsMap* m : problem.maps)
     if (!m || m->cols() != problem.maps[0]->cols() || m->rows() != problem.maps[0]->rows())
       throw std::invalid_argument("grid_cbs_search: every agent's grid must have the same size");
-  GridCbsTree tree(problem, stop, stats, astar);
-  return tree.run(node_limit);
+  GridCbsDomain domain(problem, stop, stats, astar);
+  return domain.run(node_limit);
 }
 
 }  // namespace cecbs

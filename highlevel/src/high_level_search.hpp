@@ -1,15 +1,10 @@
 #pragma once
-// The focal search over the CE-CBS constraint tree (internal to
-// cecbs_highlevel; solve_cecbs in cecbs_solver.hpp is the public entry).
-//
-// Order of the open list: lowest sum of costs, then fewest conflicting pairs,
-// then lowest node id; ids are given in generation order (root 0, then the
-// children of each expansion, side i before side j), so the order never
-// depends on threads. Expanded next (ECBS's FOCAL, Barer et al. 2014): among
-// the open nodes with cost <= W x the lowest open cost (W =
-// HighLevelSettings::suboptimality), the one with the fewest conflicting pairs,
-// ties broken by the open order. At W = 1 that is the open list's first node:
-// plain best-first search.
+// CE-CBS as a domain of the constraint-tree search (constraint_tree_search.hpp,
+// which gives the order, focal selection and limits); internal to
+// cecbs_highlevel, solve_cecbs in cecbs_solver.hpp is the public entry. A
+// node's conflict count is its number of conflicting agent pairs; its conflict
+// to split is the earliest one (ConflictDetector::earliest_conflict), both
+// computed when the node is made.
 // Randomness: agent k's root plan draws from derive_seed(seed, kRootStream + k);
 // the child of node n on side s (0: constrain agent_i, 1: agent_j) from
 // derive_seed(seed, 2 n + s), and its relaxed retry (relax_on_failure) from
@@ -21,7 +16,6 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -30,17 +24,13 @@
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/constraint_tree.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
+#include "constraint_tree_search.hpp"
 
 namespace cecbs {
 
-// The one termination condition of a solve: the caller's, the time limit and
-// the node limit (raised by the search itself when it would expand one node too many).
-struct SearchLimits {
-  TerminationCondition stop;
-  std::shared_ptr<std::atomic<bool>> node_limit_hit;
-
-  static SearchLimits make(const TerminationCondition& caller, const HighLevelSettings& high);
-};
+// The one termination condition of a solve: the caller's and the time limit
+// (the node limit is the tree's own, constraint_tree_search.hpp).
+TerminationCondition search_stop(const TerminationCondition& caller, const HighLevelSettings& high);
 
 struct SearchOutcome {
   Status status = Status::Infeasible;
@@ -48,6 +38,7 @@ struct SearchOutcome {
   std::shared_ptr<const CtNode> node;  // solution node, or the best open node when stopped
 };
 
+// CE-CBS's domain of the constraint-tree search and its driver.
 class HighLevelSearch {
  public:
   static constexpr std::uint64_t kRootStream = 0x8000'0000'0000'0000ULL;
@@ -55,53 +46,49 @@ class HighLevelSearch {
 
   // All references must outlive run(). `stats` is added to.
   HighLevelSearch(const Scenario& scenario, const SolverSettings& settings, const LowLevelPlanner& planner,
-                  const SearchLimits& limits, HighLevelStats& stats);
+                  const TerminationCondition& stop, HighLevelStats& stats);
 
   SearchOutcome run();
   // Wall time spent waiting for low-level calls (with two threads, for the pair together).
   double low_level_wall_s() const { return batch_wall_s_; }
 
- private:
-  struct Open {
-    std::shared_ptr<const CtNode> node;
+  // The domain interface of ConstraintTreeSearch.
+  using Plan = PlannedPath;
+  using Constraint = cecbs::Constraint;
+  using Conflict = cecbs::Conflict;
+  using Node = CtNode;
+  struct State {
     std::shared_ptr<const ConflictDetector> detector;  // this node's trajectories
     std::optional<Conflict> conflict;                  // its earliest conflict
   };
-  struct Before {
-    bool operator()(const Open& a, const Open& b) const;
-  };
-  using OpenList = std::set<Open, Before>;
-  // The node to expand: the FOCAL node of the header comment.
-  OpenList::const_iterator focal_pick(const OpenList& open) const;
-  // One child's low-level call(s) and, when they succeed, its conflict state.
-  struct Replan {
-    Status status = Status::Infeasible;
-    Constraint constraint;
-    std::shared_ptr<const PlannedPath> plan;
-    std::shared_ptr<ConflictDetector> detector;
+  // One side's low-level call(s) and, when they succeed, its conflict state.
+  struct Child : TreeChild<PlannedPath, Constraint, State> {
     LowLevelStats stats;
     double seconds = 0.0;
     int calls = 0;         // low-level calls made (0 when the stop had fired before)
     bool relaxed = false;  // the body constraint failed and the relaxed one was used
   };
+  std::optional<Conflict> conflict(const CtNode&, const State& state) const { return state.conflict; }
+  Child replan(const CtNode& parent, const State& state, const Conflict& c, int side) const;
+  void account(const Child& r);
+  bool parallel() const { return settings_->high.threads == 2; }
+  double value(double cost) const { return cost; }
 
-  Replan plan_agent(int agent, const std::vector<Constraint>& constraints, std::uint64_t rng_seed) const;
-  std::optional<Open> plan_root(SearchOutcome& failure);
-  Replan replan_side(const Open& parent, int side, std::shared_ptr<ConflictDetector> detector) const;
-  // Expands `top` into its children; false (with `outcome` set) when the search must stop.
-  bool expand(const Open& top, std::vector<Open>& children, SearchOutcome& outcome);
-  void account(const Replan& r);
-  SearchOutcome stopped(const std::shared_ptr<const CtNode>& best) const;
+ private:
+  Child plan_agent(int agent, const std::vector<Constraint>& constraints, std::uint64_t rng_seed) const;
+  // The root's plans and conflict state; false (with `failure` set) when the search cannot start.
+  bool plan_root(std::vector<std::shared_ptr<const PlannedPath>>& plans, State& state,
+                 SearchOutcome& failure);
+  SearchOutcome stopped(Status reason, std::shared_ptr<const CtNode> best) const;
+  // The root's detector: with the agents' bodies (real shapes) when any is not a disk.
+  std::shared_ptr<ConflictDetector> make_detector() const;
 
   const Scenario* scenario_;
   const SolverSettings* settings_;
   const LowLevelPlanner* planner_;
-  const SearchLimits* limits_;
+  const TerminationCondition* stop_;
   HighLevelStats* stats_;
   std::vector<double> radii_;  // bounding radii
-  // The root's detector: with the agents' bodies (real shapes) when any is not a disk.
-  std::shared_ptr<ConflictDetector> make_detector() const;
-  std::uint64_t next_id_ = 0;
   double batch_wall_s_ = 0.0;
 };
 

@@ -109,13 +109,13 @@ TEST_CASE("CE-CBS: conflicts are resolved by constraints on one agent per child"
   const Scenario s = corridor();
   const SolveResult r = solve_cecbs(s, quick_settings(2));
   require_valid(s, r, AtGoal::Park);
-  CHECK(r.stats.expanded >= 2);
+  CHECK(r.stats.expanded >= 1);
   CHECK(r.stats.generated >= 3);
   std::size_t total = 0;
   for (int k = 0; k < 2; ++k) total += r.final_node->constraints(k).size();
   CHECK(total == r.final_node->depth());  // one constraint per level of the tree
   // The root's two calls, two per split, and one more per relaxed retry.
-  CHECK(r.stats.low_level_calls == 2 + 2 * (r.stats.expanded - 1) + r.stats.relaxed_children);
+  CHECK(r.stats.low_level_calls == 2 + 2 * r.stats.expanded + r.stats.relaxed_children);
 }
 
 TEST_CASE("CE-CBS: nodes share the plans of the agents they did not replan", "[solver][memory]") {

@@ -100,12 +100,13 @@ TEST_CASE("constraint tree: a deep chain is released without recursion", "[const
 
 TEST_CASE("constraint tree: misuse is named", "[constraint_tree]") {
   const auto root = CtNode::root(0, {straight({0, 0}, {1, 0})}, 0);
-  CHECK_THROWS_WITH(root->plan(1), "CtNode: agent 1 out of range [0, 1)");
-  CHECK_THROWS_WITH(root->constraints(-1), "CtNode: agent -1 out of range [0, 1)");
+  CHECK_THROWS_WITH(root->plan(1), "constraint tree node: agent 1 out of range [0, 1)");
+  CHECK_THROWS_WITH(root->constraints(-1), "constraint tree node: agent -1 out of range [0, 1)");
   CHECK_THROWS_WITH(CtNode::child(root, 1, on(2, 0, 0.0), straight({0, 0}, {2, 0}), 0),
-                    "CtNode: agent 2 out of range [0, 1)");
-  CHECK_THROWS_WITH(CtNode::child(root, 1, on(0, 0, 0.0), nullptr, 0), "CtNode::child: null plan");
+                    "constraint tree node: agent 2 out of range [0, 1)");
+  CHECK_THROWS_WITH(CtNode::child(root, 1, on(0, 0, 0.0), nullptr, 0),
+                    "constraint tree node: a child needs a plan");
   CHECK_THROWS_WITH(CtNode::child(nullptr, 1, on(0, 0, 0.0), straight({0, 0}, {2, 0}), 0),
-                    "CtNode::child: null parent");
-  CHECK_THROWS_WITH(CtNode::root(0, {nullptr}, 0), "CtNode::root: agent 0 has no plan");
+                    "constraint tree node: a child needs a parent");
+  CHECK_THROWS_WITH(CtNode::root(0, {nullptr}, 0), "constraint tree node: the root's agent 0 has no plan");
 }

@@ -4,8 +4,10 @@
 // plans every agent alone; a node is expanded by finding its earliest conflict
 // exactly and making two children, each adding one space-time constraint to one
 // of the two agents and replanning only that agent with the low level
-// (conflict_constraint.hpp for the constraints, high_level_search.hpp for the
-// order and the seeds, constraint_tree.hpp for how nodes share their data).
+// (conflict_constraint.hpp for the constraints, constraint_tree.hpp for how
+// nodes share their data; the search's order and limits are the one
+// constraint tree's of highlevel/src/constraint_tree_search.hpp, which grid CBS
+// shares, and its seeds are in high_level_search.hpp).
 //
 // Outcomes (Solution::status): Solved; Infeasible when an agent's goal is
 // certainly unreachable in the static map (reachability.hpp, before any
@@ -114,8 +116,9 @@ struct SolverSettings {
 };
 
 struct HighLevelStats {
-  // Nodes taken from the open list, the solution node included (the paper's
-  // "CE-CBS iterations"); node_limit bounds this count.
+  // Nodes expanded: split into children. The solution node is not counted (it
+  // is taken from the open list but not split), so the paper's "CE-CBS
+  // iterations" are expanded + 1 on a solved run; node_limit bounds this count.
   std::uint64_t expanded = 0;
   std::uint64_t generated = 0;  // nodes generated (root included)
   std::uint64_t low_level_calls = 0;
