@@ -34,6 +34,8 @@ void fill_counters(Solution& solution, const HighLevelStats& s, double suboptima
                        {"raw_fallbacks", count(s.raw_fallbacks)},
                        {"budget_growths", count(s.budget_growths)},
                        {"relaxed_children", count(s.relaxed_children)},
+                       {"avoidance_calls", count(s.avoidance_calls)},
+                       {"avoiding_children", count(s.avoiding_children)},
                        {"high_level_time_s", s.high_level_time_s},
                        {"low_level_time_s", s.low_level_time_s},
                        {"suboptimality", suboptimality}};

@@ -6,14 +6,17 @@
 // sharing their parents' data), the order of the open list, focal selection,
 // the termination checks and the tree's counters in HighLevelStats.
 //
-// Order of the open list: lowest sum of costs (compared exactly, in the
-// domain's cost type), then fewest conflicts (the domain's count), then lowest
-// node id. Ids are given in generation order (root 0, then the children of each
-// expansion, side 0 before side 1), so the order never depends on threads.
-// Expanded next (ECBS's FOCAL, Barer et al. 2014): among the open nodes with
-// cost <= W x the lowest open cost (W = Limits::suboptimality), the one with
-// the fewest conflicts, ties broken by the open order. At W = 1 that is the
-// open list's first node: plain best-first search.
+// Order of the open list: lowest bound (ConstraintTreeNode::bound(), the sum
+// of costs unless the domain trades cost for fewer conflicts), then lowest sum
+// of costs (both compared exactly, in the domain's cost type), then fewest
+// conflicts (the domain's count), then lowest node id. Ids are given in
+// generation order (root 0, then the children of each expansion, side 0 before
+// side 1), so the order never depends on threads. Expanded next (ECBS's FOCAL,
+// Barer et al. 2014): among the open nodes with cost <= W x the lowest open
+// bound (W = Limits::suboptimality), the one with the fewest conflicts, ties
+// broken by the open order. At W = 1 that is the open list's first node: plain
+// best-first search. A domain that trades cost must keep every node's cost
+// within W x its bound, so the first open node is always in FOCAL.
 //
 // One step of the loop, in this order:
 //  1. the termination condition has fired: stop (reporting the lowest-cost open node);
@@ -103,7 +106,7 @@ class ConstraintTreeSearch {
       const auto pick = focal_pick(open);
       const std::optional<typename Domain::Conflict> conflict = domain_->conflict(*pick->node, pick->state);
       if (!conflict) {
-        stats_->focal_lower_bound = domain_->value(open.begin()->node->cost());
+        stats_->focal_lower_bound = domain_->value(open.begin()->node->bound());
         return {Outcome::End::Solved, Status::Solved, pick->node};
       }
       if (expanded_ >= limits_.node_limit) return stopped(Status::NodeLimit, open.begin()->node);
@@ -129,6 +132,8 @@ class ConstraintTreeSearch {
   };
   struct Before {
     bool operator()(const Open& a, const Open& b) const {
+      if (a.node->bound() < b.node->bound()) return true;
+      if (b.node->bound() < a.node->bound()) return false;
       if (a.node->cost() < b.node->cost()) return true;
       if (b.node->cost() < a.node->cost()) return false;
       if (a.node->conflicts() != b.node->conflicts()) return a.node->conflicts() < b.node->conflicts();
@@ -140,13 +145,15 @@ class ConstraintTreeSearch {
   typename OpenList::const_iterator focal_pick(const OpenList& open) const {
     auto best = open.begin();
     if (limits_.suboptimality == 1.0) return best;  // best-first, exactly in the cost type
-    // The open list is sorted by cost, so FOCAL is a prefix of it; scanning it in
-    // that order and keeping the first node with strictly fewer conflicts breaks
-    // ties by cost, then id.
-    const double bound = limits_.suboptimality * domain_->value(best->node->cost());
-    for (auto it = std::next(best); it != open.end() && domain_->value(it->node->cost()) <= bound; ++it) {
+    // The open list is sorted by bound, and a node's cost is at least its
+    // bound, so FOCAL lies in the prefix with bound <= W x the lowest bound;
+    // scanning it in order and keeping the first node with strictly fewer
+    // conflicts breaks ties by the open order.
+    const double limit = limits_.suboptimality * domain_->value(best->node->bound());
+    for (auto it = std::next(best); it != open.end() && domain_->value(it->node->bound()) <= limit; ++it) {
       if (best->node->conflicts() == 0) break;
-      if (it->node->conflicts() < best->node->conflicts()) best = it;
+      if (it->node->conflicts() < best->node->conflicts() && domain_->value(it->node->cost()) <= limit)
+        best = it;
     }
     return best;
   }

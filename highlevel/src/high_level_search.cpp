@@ -1,5 +1,6 @@
 #include "high_level_search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <future>
@@ -14,6 +15,12 @@ namespace cecbs {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+
+bool involves(const std::vector<Conflict>& conflicts, int agent) {
+  for (const Conflict& c : conflicts)
+    if (c.agent_i == agent || c.agent_j == agent) return true;
+  return false;
+}
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -30,6 +37,13 @@ HighLevelSearch::HighLevelSearch(const Scenario& scenario, const SolverSettings&
                                  HighLevelStats& stats)
     : scenario_(&scenario), settings_(&settings), planner_(&planner), stop_(&stop), stats_(&stats) {
   for (const Agent& a : scenario.agents) radii_.push_back(a.radius());
+  if (settings.high.avoidance() > 0.0) {
+    LowLevelSettings once = planner.settings();
+    once.eta_min = once.eta_max;
+    once.max_replans = 0;
+    once.eta_cap = once.eta_max;
+    avoider_ = planner.with_settings(once);
+  }
 }
 
 std::shared_ptr<ConflictDetector> HighLevelSearch::make_detector() const {
@@ -45,7 +59,9 @@ std::shared_ptr<ConflictDetector> HighLevelSearch::make_detector() const {
 }
 
 HighLevelSearch::Child HighLevelSearch::plan_agent(int agent, const std::vector<Constraint>& constraints,
-                                                   std::uint64_t rng_seed) const {
+                                                   std::uint64_t rng_seed,
+                                                   const LowLevelPlanner* planner) const {
+  if (!planner) planner = planner_;
   Child r;
   if (stop_->should_stop()) {
     r.status = stop_->reason().value_or(Status::Timeout);
@@ -55,7 +71,7 @@ HighLevelSearch::Child HighLevelSearch::plan_agent(int agent, const std::vector<
   r.calls = 1;
   const auto t0 = Clock::now();
   LowLevelResult res =
-      planner_->plan(scenario_->agents[static_cast<std::size_t>(agent)], constraints, rng, *stop_);
+      planner->plan(scenario_->agents[static_cast<std::size_t>(agent)], constraints, rng, *stop_);
   r.seconds = seconds_since(t0);
   r.status = res.status;
   r.stats = res.stats;
@@ -66,6 +82,47 @@ HighLevelSearch::Child HighLevelSearch::plan_agent(int agent, const std::vector<
 void HighLevelSearch::account(const Child& r) {
   add_low_level(*stats_, r.stats, r.calls, r.seconds);
   stats_->relaxed_children += r.relaxed ? 1 : 0;
+  stats_->avoidance_calls += r.avoidance_call ? 1 : 0;
+  stats_->avoiding_children += r.plan && r.plan->unpreferred_cost ? 1 : 0;
+}
+
+void HighLevelSearch::prefer_avoiding(const CtNode& parent, int agent,
+                                      const std::vector<Constraint>& constraints, std::uint64_t rng_seed,
+                                      Child& r) const {
+  std::vector<Constraint> all = constraints;
+  const Agent& me = scenario_->agents[static_cast<std::size_t>(agent)];
+  const Body& body = me.body;
+  // A plan worth keeping costs at most (1 + E) x the first, so its path is at
+  // most that long (times the speed when the cost is an arrival time): agents
+  // that never come near that region cannot meet it and are left out.
+  const double longest = (1.0 + settings_->high.avoidance()) * r.plan->cost *
+                         (settings_->low.waiting == Waiting::Allowed ? me.speed : 1.0);
+  for (std::size_t j = 0; j < scenario_->agents.size(); ++j) {
+    if (static_cast<int>(j) == agent) continue;
+    const Trajectory& theirs = *parent.plan(static_cast<int>(j))->trajectory;
+    if (!may_come_near(theirs, me.start, me.goal, longest,
+                       radii_[static_cast<std::size_t>(agent)] + radii_[j]))
+      continue;
+    all.push_back(trajectory_constraint(agent, body, static_cast<int>(j), scenario_->agents[j].body, theirs,
+                                        settings_->high.at_goal));
+  }
+  Child avoiding = plan_agent(agent, all, derive_seed(rng_seed, kAvoidStream), &*avoider_);
+  r.stats += avoiding.stats;
+  r.seconds += avoiding.seconds;
+  r.calls += avoiding.calls;
+  r.avoidance_call = avoiding.calls > 0;
+  if (avoiding.status != Status::Solved) {
+    // No plan within one budget keeps the first; a stop ends the child.
+    if (avoiding.status != Status::Infeasible) r.status = avoiding.status;
+    return;
+  }
+  const double first = r.plan->cost;
+  if (avoiding.plan->cost > first * (1.0 + settings_->high.avoidance())) return;
+  auto preferred = std::make_shared<PlannedPath>(*avoiding.plan);
+  // A cheaper avoiding plan is simply the better plan; a dearer one keeps the
+  // first's cost as the node's bound.
+  if (preferred->cost > first) preferred->unpreferred_cost = first;
+  r.plan = std::move(preferred);
 }
 
 bool HighLevelSearch::plan_root(std::vector<std::shared_ptr<const PlannedPath>>& plans, State& state,
@@ -145,16 +202,21 @@ HighLevelSearch::Child HighLevelSearch::replan(const CtNode& parent, const State
     retry.relaxed = true;
     r = std::move(retry);
   }
-  r.constraint = std::move(constraints.back());
-  if (r.status == Status::Solved) {
-    // A copy of the parent's detector (copies share the unchanged rows) in
-    // which only the replanned agent's row of pair conflicts is recomputed.
-    auto detector = std::make_shared<ConflictDetector>(*state.detector);
-    detector->set_trajectory(agent, r.plan->trajectory);
-    r.conflicts = detector->conflict_count();
-    r.state.conflict = detector->earliest_conflict();
-    r.state.detector = std::move(detector);
+  r.constraint = constraints.back();
+  if (r.status != Status::Solved) return r;
+  // A copy of the parent's detector (copies share the unchanged rows) in
+  // which only the replanned agent's row of pair conflicts is recomputed.
+  auto detector = std::make_shared<ConflictDetector>(*state.detector);
+  detector->set_trajectory(agent, r.plan->trajectory);
+  if (avoider_ && involves(detector->all_conflicts(), agent)) {
+    const std::shared_ptr<const PlannedPath> first = r.plan;
+    prefer_avoiding(parent, agent, constraints, stream_seed, r);
+    if (r.status != Status::Solved) return r;
+    if (r.plan != first) detector->set_trajectory(agent, r.plan->trajectory);
   }
+  r.conflicts = detector->conflict_count();
+  r.state.conflict = detector->earliest_conflict();
+  r.state.detector = std::move(detector);
   return r;
 }
 

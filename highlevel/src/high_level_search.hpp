@@ -8,11 +8,12 @@
 // Randomness: agent k's root plan draws from derive_seed(seed, kRootStream + k);
 // the child of node n on side s (0: constrain agent_i, 1: agent_j) from
 // derive_seed(seed, 2 n + s), and its relaxed retry (relax_on_failure) from
-// derive_seed(derive_seed(seed, 2 n + s), kRelaxStream). With threads = 2 the
+// derive_seed(derive_seed(seed, 2 n + s), kRelaxStream), its conflict-avoiding
+// call (conflict_avoidance) from derive_seed(derive_seed(seed, 2 n + s),
+// kAvoidStream). With threads = 2 the
 // two children (and the root's agents) are planned concurrently, with identical
 // results.
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -43,6 +44,7 @@ class HighLevelSearch {
  public:
   static constexpr std::uint64_t kRootStream = 0x8000'0000'0000'0000ULL;
   static constexpr std::uint64_t kRelaxStream = 1;
+  static constexpr std::uint64_t kAvoidStream = 2;
 
   // All references must outlive run(). `stats` is added to.
   HighLevelSearch(const Scenario& scenario, const SolverSettings& settings, const LowLevelPlanner& planner,
@@ -65,8 +67,9 @@ class HighLevelSearch {
   struct Child : TreeChild<PlannedPath, Constraint, State> {
     LowLevelStats stats;
     double seconds = 0.0;
-    int calls = 0;         // low-level calls made (0 when the stop had fired before)
-    bool relaxed = false;  // the body constraint failed and the relaxed one was used
+    int calls = 0;                // low-level calls made (0 when the stop had fired before)
+    bool relaxed = false;         // the body constraint failed and the relaxed one was used
+    bool avoidance_call = false;  // planned a second time to avoid the other agents
   };
   std::optional<Conflict> conflict(const CtNode&, const State& state) const { return state.conflict; }
   Child replan(const CtNode& parent, const State& state, const Conflict& c, int side) const;
@@ -75,7 +78,13 @@ class HighLevelSearch {
   double value(double cost) const { return cost; }
 
  private:
-  Child plan_agent(int agent, const std::vector<Constraint>& constraints, std::uint64_t rng_seed) const;
+  Child plan_agent(int agent, const std::vector<Constraint>& constraints, std::uint64_t rng_seed,
+                   const LowLevelPlanner* planner = nullptr) const;
+  // Replaces r's plan by one that avoids every other agent of `parent` when
+  // one costs at most (1 + conflict_avoidance) x as much (the header of
+  // cecbs_solver.hpp, HighLevelSettings::conflict_avoidance).
+  void prefer_avoiding(const CtNode& parent, int agent, const std::vector<Constraint>& constraints,
+                       std::uint64_t rng_seed, Child& r) const;
   // The root's plans and conflict state; false (with `failure` set) when the search cannot start.
   bool plan_root(std::vector<std::shared_ptr<const PlannedPath>>& plans, State& state,
                  SearchOutcome& failure);
@@ -90,6 +99,9 @@ class HighLevelSearch {
   HighLevelStats* stats_;
   std::vector<double> radii_;  // bounding radii
   double batch_wall_s_ = 0.0;
+  // With conflict avoidance: the planner of the second, conflict-avoiding call
+  // (one RRT* budget, eta_max, and no replans: a preference, not worth a search).
+  std::optional<LowLevelPlanner> avoider_;
 };
 
 }  // namespace cecbs

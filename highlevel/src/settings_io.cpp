@@ -210,6 +210,8 @@ const std::vector<KeySpec>& key_specs() {
        [](const S& s) { return bool_text(s.high.relax_on_failure); }},
       {"suboptimality", [](S& s, const N& n) { s.high.suboptimality = read_double(n); },
        [](const S& s) { return number_text(s.high.suboptimality); }},
+      {"conflict_avoidance", [](S& s, const N& n) { s.high.conflict_avoidance = read_auto_or_double(n); },
+       [](const S& s) { return auto_or_number(s.high.conflict_avoidance); }},
       {"threads", [](S& s, const N& n) { s.high.threads = read_int(n); },
        [](const S& s) { return std::to_string(s.high.threads); }},
       {"anytime", [](S& s, const N& n) { s.lns.anytime = read_bool(n); },

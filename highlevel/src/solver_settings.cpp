@@ -26,6 +26,14 @@ void HighLevelSettings::validate() const {
     bad("unsafe_margin", "must be finite and >= 0 (or auto)", *unsafe_margin);
   if (!std::isfinite(suboptimality) || suboptimality < 1.0)
     bad("suboptimality", "must be finite and >= 1", suboptimality);
+  if (conflict_avoidance && (!std::isfinite(*conflict_avoidance) || *conflict_avoidance < 0.0))
+    bad("conflict_avoidance", "must be finite and >= 0 (or auto)", *conflict_avoidance);
+  if (conflict_avoidance && *conflict_avoidance > suboptimality - 1.0) {
+    std::ostringstream rule;
+    rule << "must not exceed suboptimality - 1 = " << suboptimality - 1.0
+         << " (a preferred plan may cost at most that much more, within the focal bound)";
+    bad("conflict_avoidance", rule.str(), *conflict_avoidance);
+  }
   if (threads != 1 && threads != 2) bad("threads", "must be 1 or 2", threads);
 }
 

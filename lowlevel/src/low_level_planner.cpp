@@ -335,6 +335,13 @@ LowLevelPlanner::LowLevelPlanner(const CollisionWorld& world, LowLevelSettings s
   smoothing_.validate();
 }
 
+LowLevelPlanner LowLevelPlanner::with_settings(LowLevelSettings settings) const {
+  LowLevelPlanner other = *this;
+  other.settings_ = std::move(settings);
+  other.settings_.validate();
+  return other;
+}
+
 LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Constraint>& constraints, Rng& rng,
                                      const TerminationCondition& stop) const {
   if (!std::isfinite(agent.speed) || agent.speed <= 0.0) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../support/same_plans.hpp"
+#include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/settings_io.hpp"
@@ -109,4 +110,64 @@ TEST_CASE("CE-CBS focal: a bound below 1 or not finite is refused, naming the se
   CHECK(error_of(std::numeric_limits<double>::infinity()) ==
         "high-level setting 'suboptimality' must be finite and >= 1 (got inf)");
   CHECK(error_of(std::nan("")) == "high-level setting 'suboptimality' must be finite and >= 1 (got nan)");
+}
+
+// Conflict avoidance (HighLevelSettings::conflict_avoidance, auto = W - 1).
+TEST_CASE("CE-CBS focal: conflict avoidance keeps the bound and every plan within its tolerance",
+          "[solver][focal]") {
+  const std::vector<std::pair<std::string, Scenario>> cases{{"four crossing", four_crossing()},
+                                                            {"generated room 1", generated_room(1, 8)},
+                                                            {"generated room 2", generated_room(2, 8)},
+                                                            {"boxes crossing", bundled("boxes_crossing")}};
+  std::uint64_t avoiding = 0;
+  for (const auto& [name, scenario] : cases) {
+    for (const double w : {1.2, 1.5}) {
+      INFO(name << ", W = " << w);
+      SolverSettings settings = quick_settings(2);
+      settings.high.suboptimality = w;
+      const SolveResult r = solve_cecbs(scenario, settings);
+      if (name == "boxes crossing") {  // plan_problems is for disks; the validator checks shapes
+        REQUIRE(r.solution.status == Status::Solved);
+        CHECK(validate_plan(scenario, r.solution, AtGoal::Park).valid());
+      } else {
+        require_valid(scenario, r);
+      }
+      const double e = w - 1.0;  // auto
+      for (std::size_t k = 0; k < scenario.agents.size(); ++k) {
+        const PlannedPath& p = *r.final_node->plan(static_cast<int>(k));
+        CHECK(p.bound() <= p.cost);
+        CHECK(p.cost <= (1.0 + e) * p.bound() * (1.0 + 1e-12));
+      }
+      const double lower = counter(r.solution, "focal_lower_bound");
+      CHECK(lower <= r.final_node->bound());
+      CHECK(r.final_node->cost() <= w * lower * (1.0 + 1e-12));
+      CHECK(counter(r.solution, "achieved_bound") <= w * (1.0 + 1e-12));
+      CHECK(r.stats.avoidance_calls <= r.stats.low_level_calls);
+      CHECK(r.stats.avoiding_children <= r.stats.avoidance_calls);
+      CHECK(r.stats.avoidance_calls <= 2 * r.stats.expanded);
+      CHECK(counter(r.solution, "avoidance_calls") == static_cast<double>(r.stats.avoidance_calls));
+      avoiding += r.stats.avoiding_children;
+    }
+  }
+  CHECK(avoiding > 0);  // the preference is taken somewhere, or nothing above was tested
+}
+
+TEST_CASE("CE-CBS focal: conflict avoidance 0 makes no second calls; results repeat on two threads",
+          "[solver][focal]") {
+  const Scenario s = generated_room(1, 8);
+  SolverSettings settings = quick_settings(3);
+  settings.high.suboptimality = 1.2;
+  settings.high.conflict_avoidance = 0.0;
+  const SolveResult off = solve_cecbs(s, settings);
+  require_valid(s, off);
+  CHECK(off.stats.avoidance_calls == 0);
+  CHECK(off.final_node->bound() == off.final_node->cost());
+  settings.high.conflict_avoidance.reset();
+  const SolveResult one = solve_cecbs(s, settings);
+  settings.high.threads = 2;
+  const SolveResult two = solve_cecbs(s, settings);
+  require_valid(s, one);
+  CHECK(same_plans(one.solution, two.solution));
+  CHECK(one.stats.expanded == two.stats.expanded);
+  CHECK(one.stats.avoiding_children == two.stats.avoiding_children);
 }

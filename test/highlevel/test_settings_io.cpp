@@ -46,6 +46,7 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
                                    {"at_goal", "vanish"},
                                    {"relax_on_failure", "false"},
                                    {"suboptimality", "1.25"},
+                                   {"conflict_avoidance", "0.125"},
                                    {"threads", "2"},
                                    {"anytime", "true"},
                                    {"lns_neighbourhood", "5"},
@@ -85,6 +86,12 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
   CHECK_FALSE(p.high.relax_on_failure);
   CHECK(p.high.suboptimality == 1.25);
   CHECK(SolverSettings{}.high.suboptimality == 1.0);  // best-first by default
+  CHECK(p.high.conflict_avoidance == 0.125);
+  CHECK(p.high.avoidance() == 0.125);
+  CHECK_FALSE(SolverSettings{}.high.conflict_avoidance);  // auto: W - 1, off at W = 1
+  CHECK(SolverSettings{}.high.avoidance() == 0.0);
+  CHECK(settings_from_scenario(with_planner({{"suboptimality", "1.5"}, {"conflict_avoidance", "auto"}}))
+            .high.avoidance() == 0.5);
   CHECK(p.high.threads == 2);
   CHECK(p.lns.anytime);
   CHECK(p.lns.neighbourhood == 5);
@@ -202,6 +209,10 @@ TEST_CASE("planner settings: values that do not validate are reported at the ent
   CHECK(error_of(with_planner({{"suboptimality", "0.9"}})) ==
         "s.yaml:10:3: planner.suboptimality: high-level setting 'suboptimality' must be finite and >= 1 (got "
         "0.9)");
+  CHECK(error_of(with_planner({{"suboptimality", "1.1"}, {"conflict_avoidance", "0.2"}})) ==
+        "s.yaml:11:3: planner.conflict_avoidance: high-level setting 'conflict_avoidance' must not exceed "
+        "suboptimality - 1 = 0.1 (a preferred plan may cost at most that much more, within the focal "
+        "bound) (got 0.2)");
   CHECK(error_of(with_planner({{"time_limit", "-1"}})) ==
         "s.yaml:10:3: planner.time_limit: high-level setting 'time_limit' must be > 0 seconds (.inf = none) "
         "(got -1)");
@@ -229,6 +240,7 @@ TEST_CASE("planner settings: settings_to_pairs reads back to the same settings",
     s.high.at_goal = trial % 2 ? AtGoal::Park : AtGoal::Vanish;
     s.high.threads = 1 + static_cast<int>(uniform_index(rng, 2));
     s.high.suboptimality = trial % 3 ? uniform(rng, 1.0, 3.0) : 1.0;
+    if (trial % 2) s.high.conflict_avoidance = uniform(rng, 0.0, 1.0) * (s.high.suboptimality - 1.0);
     s.low.eta_max = 1000 + uniform_index(rng, 9000);
     s.low.eta_min = 2 + uniform_index(rng, 998);
     s.low.eta_step = uniform(rng, 0.1, 0.9);

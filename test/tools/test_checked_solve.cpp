@@ -133,3 +133,26 @@ TEST_CASE("the suboptimality flag reaches CE-CBS's settings; other algorithms an
   CHECK_THROWS_WITH(resolve_request(sc, o),
                     Catch::Contains("high-level setting 'suboptimality' must be finite and >= 1 (got 0.8)"));
 }
+
+TEST_CASE("the conflict-avoidance flag reaches CE-CBS's settings; other algorithms and bad values are refused",
+          "[solve]") {
+  Scenario sc;
+  sc.map.bounds = {{0, 0}, {10, 10}};
+  sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
+  SettingOverrides o;
+  o.suboptimality = 1.5;
+  CHECK_FALSE(resolve_request(sc, o).settings.high.conflict_avoidance);  // auto
+  CHECK(resolve_request(sc, o).settings.high.avoidance() == 0.5);
+  o.conflict_avoidance = 0.25;
+  CHECK(resolve_request(sc, o).settings.high.avoidance() == 0.25);
+  for (const char* other : {"pp", "grid-cbs"}) {
+    o.algorithm = other;
+    o.suboptimality.reset();
+    o.conflict_avoidance = 0.0;
+    CHECK_THROWS_WITH(resolve_request(sc, o), "--conflict-avoidance applies only to --algorithm cecbs");
+  }
+  o.algorithm.reset();
+  o.suboptimality = 1.2;
+  o.conflict_avoidance = 0.3;
+  CHECK_THROWS_WITH(resolve_request(sc, o), Catch::Contains("'conflict_avoidance' must not exceed"));
+}

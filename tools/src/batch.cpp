@@ -130,6 +130,7 @@ std::string overrides_text(const SettingOverrides& o) {
   if (o.at_goal) parts.push_back("at_goal=" + *o.at_goal);
   if (o.waiting) parts.push_back("waiting=" + *o.waiting);
   if (o.suboptimality) parts.push_back("suboptimality=" + shortest(*o.suboptimality));
+  if (o.conflict_avoidance) parts.push_back("conflict_avoidance=" + shortest(*o.conflict_avoidance));
   if (o.keep_tree) parts.push_back("keep_tree=true");
   if (o.anytime) parts.push_back("anytime=true");
   if (o.lns_neighbourhood) parts.push_back("lns_neighbourhood=" + std::to_string(*o.lns_neighbourhood));

@@ -70,6 +70,11 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o, bool for_batch) {
       with_default("Focal search: cost <= W x the lowest open cost, W >= 1 (planner.suboptimality; 1 = "
                    "best-first)",
                    shown(d.high.suboptimality)));
+  cmd.add_option(
+      "--conflict-avoidance", o.conflict_avoidance,
+      with_default("Keep a replanned agent's plan that avoids every other agent if it costs at most "
+                   "(1 + E) x more, 0 <= E <= W - 1 (planner.conflict_avoidance)",
+                   "auto = W - 1"));
   if (!for_batch)
     cmd.add_option(
            "--threads", o.threads,
@@ -122,6 +127,7 @@ SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides
   if (o.at_goal) s.high.at_goal = (*o.at_goal == "vanish") ? AtGoal::Vanish : AtGoal::Park;
   if (o.waiting) s.low.waiting = (*o.waiting == "never") ? Waiting::Never : Waiting::Allowed;
   if (o.suboptimality) s.high.suboptimality = *o.suboptimality;
+  if (o.conflict_avoidance) s.high.conflict_avoidance = *o.conflict_avoidance;
   if (o.threads) s.high.threads = *o.threads;
   if (o.keep_tree) {
     s.high.keep_tree = true;
@@ -143,6 +149,8 @@ SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& o
                                          : Algorithm::Cecbs;
   if (o.suboptimality && request.algorithm != Algorithm::Cecbs)
     throw std::invalid_argument("--suboptimality applies only to --algorithm cecbs");
+  if (o.conflict_avoidance && request.algorithm != Algorithm::Cecbs)
+    throw std::invalid_argument("--conflict-avoidance applies only to --algorithm cecbs");
   if (request.settings.lns.anytime && request.algorithm == Algorithm::GridCbs)
     throw std::invalid_argument("--anytime (planner.anytime) applies only to --algorithm cecbs and pp");
   if (request.algorithm != Algorithm::GridCbs) {

@@ -49,8 +49,10 @@ tools::SolveRequest request_from(Scenario& scenario, const py::kwargs& kwargs) {
       o.inflate = value.cast<bool>();
     } else {
       scenario.planner[key] = RawSetting{yaml_text(value, key), SourceMark{"cecbs.solve"}};
-      // The command refuses its --suboptimality flag for pp and grid-cbs rather than ignore it.
+      // The command refuses these flags for pp and grid-cbs rather than ignore them.
       if (key == "suboptimality" && PyNumber_Check(value.ptr())) o.suboptimality = value.cast<double>();
+      if (key == "conflict_avoidance" && PyNumber_Check(value.ptr()))
+        o.conflict_avoidance = value.cast<double>();
     }
   }
   return tools::resolve_request(scenario, o);

@@ -63,6 +63,10 @@ def test_a_typo_in_a_planner_setting_raises():
         cecbs.solve(scenario, waiting="sometimes")
     with pytest.raises(ValueError, match=r"--suboptimality applies only to --algorithm cecbs"):
         cecbs.solve(scenario, algorithm="pp", suboptimality=2)
+    with pytest.raises(ValueError, match=r"--conflict-avoidance applies only to --algorithm cecbs"):
+        cecbs.solve(scenario, algorithm="pp", conflict_avoidance=0)
+    with pytest.raises(ValueError, match=r"'conflict_avoidance' must not exceed suboptimality - 1"):
+        cecbs.solve(scenario, suboptimality=1.5, conflict_avoidance=0.6)
     with pytest.raises(ValueError, match=r"--cell applies only to --algorithm grid-cbs"):
         cecbs.solve(scenario, cell=2)
     with pytest.raises(ValueError, match=r"algorithm: expected 'cecbs', 'pp' or 'grid-cbs', got 'ccbs'"):

@@ -78,6 +78,20 @@ struct HighLevelSettings {
   // is plain best-first search on cost: the near-optimum the tree can prove,
   // with no trade of cost for scale unless the user asks for it.
   double suboptimality = 1.0;
+  // The low-level half of focal search (ECBS's low-level focal, here a
+  // preference): a replanned child's agent whose new plan conflicts with
+  // another agent's is planned a second time against every other agent's
+  // current trajectory as a moving obstacle, with one
+  // RRT* budget (eta_max, no replans), and that conflict-free plan is kept
+  // when it costs at most (1 + conflict_avoidance) x the plan under the node's
+  // constraints alone. Relative (unitless), finite, in [0, suboptimality - 1];
+  // 0 turns it off. nullopt (YAML `auto`, the default) is suboptimality - 1:
+  // off for best-first search, at W = 1.2 up to 20 % dearer plans of the
+  // replanned agent that avoid every current conflict. Node bounds use the
+  // unpreferred costs, so a solution still costs at most W x the lowest open
+  // bound. Measured in data/experiments/README.md, section 18.
+  std::optional<double> conflict_avoidance;
+  double avoidance() const { return conflict_avoidance.value_or(suboptimality - 1.0); }
   int threads = 1;         // 1 or 2: the two children may be planned on two threads
   bool keep_tree = false;  // keep the RRT* tree edges of the final plans
 
@@ -129,15 +143,20 @@ struct HighLevelStats {
   std::uint64_t raw_fallbacks = 0;     // low-level calls solved with an unsmoothed raw path
   std::uint64_t budget_growths = 0;    // RRT* budgets doubled because no path was found
   std::uint64_t relaxed_children = 0;  // children planned under the relaxed constraint
+  // Children planned a second time to avoid every other agent
+  // (conflict_avoidance), and those that kept the conflict-avoiding plan.
+  std::uint64_t avoidance_calls = 0;
+  std::uint64_t avoiding_children = 0;
   // Wall time of the solve outside low-level calls (reachability, conflict
   // detection, tree bookkeeping) [s].
   double high_level_time_s = 0.0;
   // Sum of the low-level calls' wall times [s]; with threads = 2 it may exceed
   // the solve's runtime, as two calls run at once.
   double low_level_time_s = 0.0;
-  // The lowest cost among the open nodes (the solution node included) when the
-  // solution was taken from the open list; 0 unless solved. The solution's cost
-  // is at most HighLevelSettings::suboptimality times this.
+  // The lowest bound (CtNode::bound(): the cost without conflict avoidance's
+  // preferred plans) among the open nodes, the solution node included, when
+  // the solution was taken from the open list; 0 unless solved. The solution's
+  // cost is at most HighLevelSettings::suboptimality times this.
   double focal_lower_bound = 0.0;
 };
 
@@ -160,7 +179,8 @@ struct SolveResult {
 // from the call. Solution::settings is settings_to_pairs(settings), counters
 // are the stats above by name (high_level_expanded, high_level_generated,
 // low_level_calls, rrt_nodes, replans, smoothing_tries, dropped_children,
-// raw_fallbacks, budget_growths, relaxed_children, high_level_time_s,
+// raw_fallbacks, budget_growths, relaxed_children, avoidance_calls,
+// avoiding_children, high_level_time_s,
 // low_level_time_s, suboptimality) and, when solved, focal_lower_bound and
 // achieved_bound (the solution's cost / focal_lower_bound, <= suboptimality).
 // With settings.lns.anytime the solution found is then improved by large

@@ -13,7 +13,9 @@
 // One template for every CBS of highlevel/: CE-CBS's nodes are CtNode (plans
 // from the continuous low level, space-time constraints), grid CBS's hold cell
 // paths and grid constraints. A Plan has a member `cost` (its agent's term of
-// the sum of costs: a type with + and -), a Constraint a member `agent`.
+// the sum of costs: a type with + and -) and may have a member function
+// bound() (its term of the node's bound, see bound() below; else its cost); a
+// Constraint has a member `agent`.
 
 #include <algorithm>
 #include <cstdint>
@@ -32,6 +34,13 @@ namespace cecbs {
 
 template <class Plan, class Constraint>
 class ConstraintTreeNode {
+  static auto bound_of(const Plan& p) {
+    if constexpr (requires { p.bound(); })
+      return p.bound();
+    else
+      return p.cost;
+  }
+
  public:
   using Cost = decltype(Plan::cost);
   using Ptr = std::shared_ptr<const ConstraintTreeNode>;
@@ -46,6 +55,7 @@ class ConstraintTreeNode {
         throw std::invalid_argument("constraint tree node: the root's agent " + std::to_string(k) +
                                     " has no plan");
       node->cost_ = node->cost_ + plans[k]->cost;
+      node->bound_ = node->bound_ + bound_of(*plans[k]);
     }
     node->plans_ = std::move(plans);
     node->conflicts_ = conflicts;
@@ -64,7 +74,9 @@ class ConstraintTreeNode {
     node->id_ = id;
     node->agent_count_ = parent->agent_count_;
     node->changed_agent_ = constraint.agent;
-    node->cost_ = parent->cost_ - parent->plan(constraint.agent)->cost + plan->cost;
+    const Plan& old = *parent->plan(constraint.agent);
+    node->cost_ = parent->cost_ - old.cost + plan->cost;
+    node->bound_ = parent->bound_ - bound_of(old) + bound_of(*plan);
     node->depth_ = parent->depth_ + 1;
     node->parent_ = std::move(parent);
     node->constraint_ = std::move(constraint);
@@ -94,7 +106,12 @@ class ConstraintTreeNode {
   int changed_agent() const { return changed_agent_; }
   // The constraint this node added (nullopt for the root).
   const std::optional<Constraint>& added_constraint() const { return constraint_; }
-  const Cost& cost() const { return cost_; }            // sum of the agents' Plan::cost
+  const Cost& cost() const { return cost_; }  // sum of the agents' Plan::cost
+  // Sum of the agents' Plan::bound(): the cost the node's constraints would
+  // have given without a preference the domain traded cost for (CE-CBS's
+  // conflict avoidance); equal to cost() without one. Focal search bounds
+  // costs by it.
+  const Cost& bound() const { return bound_; }
   std::size_t conflicts() const { return conflicts_; }  // the conflict count its search gave it
   std::size_t depth() const { return depth_; }
 
@@ -143,6 +160,7 @@ class ConstraintTreeNode {
   std::shared_ptr<const Plan> plan_;                // the changed agent's plan
   std::vector<std::shared_ptr<const Plan>> plans_;  // root only: every agent's
   Cost cost_{};
+  Cost bound_{};
   std::size_t conflicts_ = 0;
   std::size_t depth_ = 0;
 };
@@ -156,7 +174,13 @@ struct PlannedPath {
   // The agent's term of the objective: trajectory->length(), or with waits
   // allowed trajectory->end_time() (its arrival).
   double cost = 0.0;
+  // When this plan was preferred for avoiding conflicts with the other agents
+  // (HighLevelSettings::conflict_avoidance), the cost of the plan the low level
+  // found under the same constraints without that preference.
+  std::optional<double> unpreferred_cost;
   std::vector<std::pair<Vec2, Vec2>> tree_edges;  // RRT* tree (only when kept)
+
+  double bound() const { return unpreferred_cost.value_or(cost); }
 };
 
 // A node of the CE-CBS constraint tree.

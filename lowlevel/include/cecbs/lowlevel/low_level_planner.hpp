@@ -141,6 +141,11 @@ class LowLevelPlanner {
   const LowLevelSettings& settings() const { return settings_; }
   const SmoothingSettings& smoothing() const { return smoothing_; }
 
+  // A planner of the same world, smoothing and goal rule with other low-level
+  // settings, sharing this one's guides. Throws std::invalid_argument if
+  // `settings` does not validate.
+  LowLevelPlanner with_settings(LowLevelSettings settings) const;
+
  private:
   const CollisionWorld* world_;
   LowLevelSettings settings_;

@@ -31,10 +31,11 @@ struct SettingOverrides {
   std::optional<std::size_t> eta_max;
   std::optional<std::size_t> eta_min;
   std::optional<double> min_angle_deg;
-  std::optional<std::string> fit;       // control_points | smoothing
-  std::optional<std::string> at_goal;   // park | vanish
-  std::optional<std::string> waiting;   // allowed | never
-  std::optional<double> suboptimality;  // cecbs only
+  std::optional<std::string> fit;            // control_points | smoothing
+  std::optional<std::string> at_goal;        // park | vanish
+  std::optional<std::string> waiting;        // allowed | never
+  std::optional<double> suboptimality;       // cecbs only
+  std::optional<double> conflict_avoidance;  // cecbs only
   std::optional<int> threads;
   bool keep_tree = false;
   bool anytime = false;                            // pp only
@@ -58,7 +59,7 @@ struct SolveRequest {
 };
 
 // Registers --seed, --time-limit, --node-limit, --eta-max, --eta-min, --min-angle, --fit,
-// --at-goal, --waiting, --suboptimality, --threads, --anytime, --lns-neighbourhood,
+// --at-goal, --waiting, --suboptimality, --conflict-avoidance, --threads, --anytime, --lns-neighbourhood,
 // --lns-iterations, --algorithm, --cell, --inflate on `cmd`; for_batch leaves out --seed (a
 // batch seeds its runs with --seeds) and --threads (a batch runs one thread per run). The help
 // of each shows the default that applies when neither the flag nor the scenario's planner block
