@@ -134,8 +134,9 @@ TEST_CASE("the suboptimality flag reaches CE-CBS's settings; other algorithms an
                     Catch::Contains("high-level setting 'suboptimality' must be finite and >= 1 (got 0.8)"));
 }
 
-TEST_CASE("the conflict-avoidance flag reaches CE-CBS's settings; other algorithms and bad values are refused",
-          "[solve]") {
+TEST_CASE(
+    "the conflict-avoidance flag reaches CE-CBS's settings; other algorithms and bad values are refused",
+    "[solve]") {
   Scenario sc;
   sc.map.bounds = {{0, 0}, {10, 10}};
   sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
