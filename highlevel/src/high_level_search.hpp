@@ -5,14 +5,15 @@
 // node's conflict count is its number of conflicting agent pairs; its conflict
 // to split is the earliest one (ConflictDetector::earliest_conflict), both
 // computed when the node is made.
+//
 // Randomness: agent k's root plan draws from derive_seed(seed, kRootStream + k);
 // the child of node n on side s (0: constrain agent_i, 1: agent_j) from
 // derive_seed(seed, 2 n + s), and its relaxed retry (relax_on_failure) from
-// derive_seed(derive_seed(seed, 2 n + s), kRelaxStream), its conflict-avoiding
-// call (conflict_avoidance) from derive_seed(derive_seed(seed, 2 n + s),
-// kAvoidStream). With threads = 2 the
-// two children (and the root's agents) are planned concurrently, with identical
-// results.
+// derive_seed(derive_seed(seed, 2 n + s), kRelaxStream), and its
+// conflict-avoiding call (conflict_avoidance) from
+// derive_seed(derive_seed(seed, 2 n + s), kAvoidStream). With threads = 2 the
+// two children (and the root's agents) are planned concurrently, with
+// identical results.
 
 #include <cstdint>
 #include <memory>
