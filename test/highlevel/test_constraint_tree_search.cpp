@@ -208,6 +208,8 @@ TEST_CASE("constraint tree search: a stop ends the search with its reason", "[co
 }
 
 // The real domains, through their solvers: the same limits mean the same thing.
+// (How soon a limit takes effect inside a running search is measured by
+// bench_highlevel_limits, not asserted here.)
 TEST_CASE("constraint tree search: CE-CBS and grid CBS share the node limit and the stops",
           "[constraint_tree][solver]") {
   // Four agents swapping through one centre: both trees need several expansions.
@@ -242,5 +244,8 @@ TEST_CASE("constraint tree search: CE-CBS and grid CBS share the node limit and 
     const SolveResult cancelled = solve(grid, 100000, TerminationCondition::cancel_flag(flag));
     CHECK(cancelled.solution.status == Status::Cancelled);
     CHECK(cancelled.stats.expanded == 0);
+    const SolveResult late = solve(grid, 100000, TerminationCondition::time_limit(1e-9));
+    CHECK(late.solution.status == Status::Timeout);
+    CHECK(late.stats.expanded == 0);
   }
 }
