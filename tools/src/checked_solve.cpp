@@ -73,7 +73,7 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o, bool for_batch) {
   cmd.add_option(
       "--conflict-avoidance", o.conflict_avoidance,
       with_default("Keep a replanned agent's plan that avoids every other agent if it costs at most "
-                   "(1 + E) x more, 0 <= E <= W - 1 (planner.conflict_avoidance)",
+                   "(1 + E) x the first, 0 <= E <= W - 1 (planner.conflict_avoidance)",
                    "auto = W - 1"));
   if (!for_batch)
     cmd.add_option(
