@@ -155,9 +155,7 @@ bool try_shortcut(std::vector<Vec2>& path, const MotionValidator& validator, dou
 bool cut_valid(const std::vector<Vec2>& path, std::size_t k, double f, double t_a,
                const MotionValidator& validator) {
   const Vec2& a = path[k - 1];
-  const Vec2& b = path[k];
-  const Vec2 p1 = b + f * (a - b);
-  const Vec2 p2 = b + f * (path[k + 1] - b);
+  const auto [p1, p2] = corner_cut(a, path[k], path[k + 1], f);
   const double t1 = t_a + (p1 - a).norm() / validator.speed();
   if (!validator.segment_valid(p1, p2, t1)) return false;
   if (!validator.corner_clear(a, p1, p2) || !validator.corner_clear(p1, p2, path[k + 1])) return false;
@@ -170,19 +168,11 @@ bool cut_pass(std::vector<Vec2>& path, const MotionValidator& validator, double 
   double t_a = 0.0;  // arrival time at path[k - 1]
   for (std::size_t k = 1; k + 1 < path.size(); ++k) {
     const Vec2 a = path[k - 1];
-    const Vec2 b = path[k];
-    const Vec2 c = path[k + 1];
-    // The gain of a cut grows with f (triangle inequality); skip hopeless ones.
-    const double full_gain = (a - b).norm() + (c - b).norm() - (c - a).norm();
-    double lo = 0.0;
-    double hi = 1.0;
-    for (int i = 0; i < kCornerCutBisectionSteps && full_gain > min_gain; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (cut_valid(path, k, mid, t_a, validator) ? lo : hi) = mid;
-    }
-    if (lo * full_gain > min_gain) {
-      const Vec2 p1 = b + lo * (a - b);
-      path[k] = b + lo * (c - b);
+    const double f = corner_cut_fraction(a, path[k], path[k + 1], min_gain,
+                                         [&](double mid) { return cut_valid(path, k, mid, t_a, validator); });
+    if (f > 0.0) {
+      const auto [p1, p2] = corner_cut(a, path[k], path[k + 1], f);
+      path[k] = p2;
       path.insert(path.begin() + static_cast<std::ptrdiff_t>(k), p1);
       cut = true;
       ++k;  // p2 is now path[k]; continue after it

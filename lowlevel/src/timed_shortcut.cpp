@@ -118,29 +118,22 @@ class TimedShortcutter {
     bool cut = false;
     for (std::size_t k = 1; k + 1 < cur.path.size() && !stop.should_stop(); ++k) {
       const Vec2 a = cur.path[k - 1];
-      const Vec2 b = cur.path[k];
       const Vec2 c = cur.path[k + 1];
-      const double full_gain = (a - b).norm() + (c - b).norm() - (c - a).norm();
-      if (!(full_gain > min_gain)) continue;
-      double lo = 0.0;
-      double hi = 1.0;
-      std::optional<Timed> best;
-      for (int i = 0; i < kCornerCutBisectionSteps; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        const Vec2 p1 = b + mid * (a - b);
-        const Vec2 p2 = b + mid * (c - b);
-        std::optional<double> t;
-        if (free_.segment_obstacle_free(p1, p2) && free_.corner_clear(a, p1, p2) &&
-            free_.corner_clear(p1, p2, c)) {
-          std::vector<Vec2> cand = cur.path;
-          cand[k] = p2;
-          cand.insert(cand.begin() + static_cast<std::ptrdiff_t>(k), p1);
-          t = arrival(cand, cur.arrival);
-          if (t && *t <= cur.arrival) best = Timed{std::move(cand), *t};
-        }
-        (t && *t <= cur.arrival ? lo : hi) = mid;
-      }
-      if (best && lo * full_gain > min_gain) {
+      std::optional<Timed> best;  // the path of the largest valid fraction so far
+      const double f = corner_cut_fraction(a, cur.path[k], c, min_gain, [&](double mid) {
+        const auto [p1, p2] = corner_cut(a, cur.path[k], c, mid);
+        if (!free_.segment_obstacle_free(p1, p2) || !free_.corner_clear(a, p1, p2) ||
+            !free_.corner_clear(p1, p2, c))
+          return false;
+        std::vector<Vec2> cand = cur.path;
+        cand[k] = p2;
+        cand.insert(cand.begin() + static_cast<std::ptrdiff_t>(k), p1);
+        const std::optional<double> t = arrival(cand, cur.arrival);
+        if (!t || *t > cur.arrival) return false;
+        best = Timed{std::move(cand), *t};
+        return true;
+      });
+      if (f > 0.0) {
         cur = std::move(*best);
         cut = true;
         ++k;  // p2 is now cur.path[k]; continue after it

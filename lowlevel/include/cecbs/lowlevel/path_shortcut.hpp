@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "cecbs/core/geometry.hpp"
@@ -80,6 +81,30 @@ std::vector<Vec2> random_shortcuts(const std::vector<Vec2>& path, const MotionVa
 // Bisection steps of a corner cut's fraction f (here and in timed_shortcut.hpp):
 // f to within 2^-12 of the largest the search finds.
 constexpr int kCornerCutBisectionSteps = 12;
+
+// The two points that replace corner b between a and c in a cut of fraction f.
+inline std::pair<Vec2, Vec2> corner_cut(const Vec2& a, const Vec2& b, const Vec2& c, double f) {
+  return {b + f * (a - b), b + f * (c - b)};
+}
+
+// The fraction of the cut at corner b between a and c, as both corner cutters
+// choose it: the largest f in (0, 1) that kCornerCutBisectionSteps of bisection
+// find with valid(f) true (valid is called on each midpoint, in order), or 0
+// when the cut would gain no more than min_gain in length (f x the full cut's
+// gain, which grows with f by the triangle inequality; hopeless corners are
+// not searched).
+template <class Valid>
+double corner_cut_fraction(const Vec2& a, const Vec2& b, const Vec2& c, double min_gain, Valid&& valid) {
+  const double full_gain = (a - b).norm() + (c - b).norm() - (c - a).norm();
+  if (!(full_gain > min_gain)) return 0.0;
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int i = 0; i < kCornerCutBisectionSteps; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (valid(mid) ? lo : hi) = mid;
+  }
+  return lo * full_gain > min_gain ? lo : 0.0;
+}
 
 // Corner cutting, `passes` times over the path: each vertex b between a and c
 // is replaced by the two points p1 = b + f (a - b), p2 = b + f (c - b) for the
