@@ -36,6 +36,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The most ulps a point's time is moved up by speed_kept: shortfalls of
+// rounding are a few; anything larger is not rounding.
+constexpr int kSpeedRoundingUlps = 64;
+// A schedule is rounded only when some segment is faster than its speed by more
+// than this share (the last bits of ordinary sums are left as they are; the
+// validator allows 1e-9).
+constexpr double kSpeedRoundingSlack = 1e-12;
+
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -303,13 +311,13 @@ Candidate with_needed_points(const Call& call, Candidate plan) {
 }
 
 LowLevelResult finish(Status status, std::optional<Candidate> plan, const LowLevelStats& stats,
-                      std::vector<std::pair<Vec2, Vec2>> tree) {
+                      std::vector<std::pair<Vec2, Vec2>> tree, double speed) {
   LowLevelResult res;
   res.status = status;
   res.stats = stats;
   res.tree_edges = std::move(tree);
   if (status == Status::Solved && plan) {
-    res.trajectory = std::move(plan->trajectory);
+    res.trajectory = speed_kept(std::move(plan->trajectory), speed);
     res.raw_path = std::move(plan->raw);
     res.spline = std::move(plan->spline);
     res.length = res.trajectory.length();
@@ -323,6 +331,30 @@ std::size_t next_budget(std::size_t eta, const LowLevelSettings& s) {
 }
 
 }  // namespace
+
+Trajectory speed_kept(Trajectory trajectory, double speed) {
+  const std::vector<TimedPoint>& in = trajectory.points();
+  auto too_fast = [speed](const TimedPoint& a, const TimedPoint& b, double slack) {
+    return (b.p - a.p).norm() > speed * (b.t - a.t) * (1.0 + slack);
+  };
+  bool any = false;
+  for (std::size_t k = 1; k < in.size() && !any; ++k) any = too_fast(in[k - 1], in[k], kSpeedRoundingSlack);
+  if (!any) return trajectory;
+  std::vector<TimedPoint> out = in;
+  double shift = 0.0;
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    const double t0 = out[k].t + shift;
+    double t = t0;
+    for (int ulps = 0;
+         ulps < kSpeedRoundingUlps && too_fast(out[k - 1], TimedPoint{out[k].p, t, out[k].theta}, 0.0);
+         ++ulps)
+      t = std::nextafter(t, std::numeric_limits<double>::infinity());
+    if (too_fast(out[k - 1], TimedPoint{out[k].p, t, out[k].theta}, 0.0)) t = t0;  // not rounding: leave it
+    shift = t - in[k].t;
+    out[k].t = t;
+  }
+  return Trajectory(std::move(out));
+}
 
 LowLevelPlanner::LowLevelPlanner(const CollisionWorld& world, LowLevelSettings settings,
                                  SmoothingSettings smoothing, AtGoal at_goal)
@@ -402,7 +434,8 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
           call.waits ? repaired_timed_path(call, r.path, rng) : repaired_path(call, r.path, rng);
       if (raw) {
         if (std::optional<Candidate> done = smoothed(call, *raw))
-          return finish(Status::Solved, with_needed_points(call, std::move(*done)), stats, std::move(tree));
+          return finish(Status::Solved, with_needed_points(call, std::move(*done)), stats, std::move(tree),
+                        exact.speed());
       }
     } else if (r.status != Status::Infeasible || stop.should_stop()) {
       break;  // stop fired inside the search
@@ -423,14 +456,16 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
     }
     ++stats.replans;
   }
-  if (stop.should_stop()) return finish(stop.reason().value_or(Status::Timeout), std::nullopt, stats, {});
+  if (stop.should_stop())
+    return finish(stop.reason().value_or(Status::Timeout), std::nullopt, stats, {}, exact.speed());
   if (fallback) {
     ++stats.raw_fallbacks;
     log(LogLevel::Debug,
         "low level: no smoothing attempt validated; agent '" + agent.name + "' gets its raw path");
-    return finish(Status::Solved, with_needed_points(call, std::move(*fallback)), stats, std::move(tree));
+    return finish(Status::Solved, with_needed_points(call, std::move(*fallback)), stats, std::move(tree),
+                  exact.speed());
   }
-  return finish(Status::Infeasible, std::nullopt, stats, std::move(tree));
+  return finish(Status::Infeasible, std::nullopt, stats, std::move(tree), exact.speed());
 }
 
 LowLevelResult LowLevelPlanner::plan(int agent_index, const Agent& agent,

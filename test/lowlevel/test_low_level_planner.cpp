@@ -380,3 +380,34 @@ TEST_CASE("start == goal: the plan is to stay", "[planner]") {
   CHECK(res.length == 0.0);
   CHECK_FALSE(res.spline.has_value());
 }
+
+// A schedule whose times fall a few ulps short on a tiny segment (as sums of
+// lengths / speed can, far from t = 0) gets them rounded up; a good schedule
+// and a real excess are left alone.
+TEST_CASE("speed_kept rounds times up only where rounding made a segment too fast", "[low_level]") {
+  const auto too_fast = [](const Trajectory& tr, double speed) {
+    for (std::size_t k = 1; k < tr.size(); ++k)
+      if ((tr[k].p - tr[k - 1].p).norm() > speed * (tr[k].t - tr[k - 1].t)) return true;
+    return false;
+  };
+  const Vec2 a(270.5968062, 226.6551022);
+  const Vec2 b = a + Vec2(3.046625204e-7, 0.0);
+  const double t0 = 202.5477565;
+  // One ulp of 202.5 is 2.8e-14: the nearest time to t0 + len is up to 1e-7 of len off.
+  double t1 = t0 + (b - a).norm();
+  while ((b - a).norm() <= t1 - t0) t1 = std::nextafter(t1, 0.0);
+  const Trajectory rounded({{a - Vec2(100, 0), 0.0}, {a, t0}, {b, t1}, {b + Vec2(10, 0), t1 + 10.0}});
+  REQUIRE(too_fast(rounded, 1.0));
+  const Trajectory kept = speed_kept(rounded, 1.0);
+  CHECK_FALSE(too_fast(kept, 1.0));
+  REQUIRE(kept.size() == rounded.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    CHECK(kept[k].p == rounded[k].p);
+    CHECK(kept[k].t >= rounded[k].t);
+    CHECK(kept[k].t - rounded[k].t < 1e-12);
+  }
+  const Trajectory fine({{Vec2(0, 0), 0.0}, {Vec2(3, 4), 5.0}});
+  CHECK(speed_kept(fine, 1.0).points()[1].t == 5.0);
+  const Trajectory wrong({{Vec2(0, 0), 0.0}, {Vec2(3, 4), 4.0}});  // a real excess: 1.25 x the speed
+  CHECK(speed_kept(wrong, 1.0).points()[1].t == 4.0);
+}

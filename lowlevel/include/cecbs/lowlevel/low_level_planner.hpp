@@ -119,6 +119,18 @@ struct LowLevelResult {
   std::vector<std::pair<Vec2, Vec2>> tree_edges;  // last RRT* tree, if keep_tree
 };
 
+// The schedule with its times rounded up where a segment is faster than
+// `speed` in floating point, as the validator measures it (length <= speed x
+// dt). Times summed from lengths / speed can land a few ulps short, which on a
+// segment far shorter than the clock is a real excess (3e-7 long at t = 200,
+// where one ulp of t is 3e-14, is 1e-7 too fast). When some segment is too
+// fast by more than 1e-12 of its length, every point whose segment is too fast
+// by rounding (up to 64 ulps) moves later until it is not, and the rest of the
+// schedule with it; otherwise, and for a larger excess (a real error, left for
+// the validator to report), the schedule is returned as it is. Used on every
+// plan the low level returns.
+Trajectory speed_kept(Trajectory trajectory, double speed);
+
 class LowLevelPlanner {
  public:
   // Throws std::invalid_argument if either settings struct does not validate.
