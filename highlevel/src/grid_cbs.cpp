@@ -193,6 +193,10 @@ SolveResult solve_grid_cbs(const Scenario& scenario, const GridCbsSettings& sett
   const auto t0 = std::chrono::steady_clock::now();
   settings.validate();
   check_scenario(scenario);
+  for (const Agent& a : scenario.agents)
+    if (!a.body.is_disk())
+      throw std::invalid_argument("grid CBS plans disks only: agent '" + a.name + "' has a " +
+                                  a.body.describe() + " body; use --algorithm cecbs or pp");
   std::vector<TerminationCondition> parts{stop};
   if (std::isfinite(settings.time_limit_s))
     parts.push_back(TerminationCondition::time_limit(settings.time_limit_s));

@@ -346,6 +346,14 @@ TEST_CASE("solve_grid_cbs: limits and bad input", "[grid_cbs]") {
     CHECK_THROWS_WITH(solve_grid_cbs(s, gs),
                       "grid: cell 0.0001 gives 50000 x 20000 cells, more than 33554432; use a larger cell");
   }
+  SECTION("a body that is not a disk") {
+    Scenario boxed = s;
+    boxed.agents[0].body =
+        Body::polygon({Vec2(-0.3, -0.2), Vec2(0.3, -0.2), Vec2(0.3, 0.2), Vec2(-0.3, 0.2)});
+    CHECK_THROWS_WITH(solve_grid_cbs(boxed, gs),
+                      Catch::Matchers::StartsWith("grid CBS plans disks only: agent '" +
+                                                  boxed.agents[0].name + "' has a polygon("));
+  }
 }
 
 TEST_CASE("solve_grid_cbs: the shipped 4 x 4 rooms", "[grid_cbs]") {
