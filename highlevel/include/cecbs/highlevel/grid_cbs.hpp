@@ -90,8 +90,8 @@ struct GridCbsSettings {
 // Solves `scenario` with grid CBS (above). Throws std::invalid_argument if the
 // settings do not validate, the scenario fails check_scenario, an agent's body
 // is not a disk (the grid's plans carry no headings, so a polygon's could never
-// be checked), or the grid is too large (GridCbsMap::build). The time limit runs from the call and is combined with
-// `stop`. Fills solution.status / message / agents (trajectories) / sum_of_costs /
+// be checked), or the grid is too large (GridCbsMap::build). The time limit
+// runs from the call and is combined with `stop`. Fills solution.status / message / agents (trajectories) / sum_of_costs /
 // makespan / runtime_s / counters (high_level_expanded, high_level_generated,
 // low_level_calls, low_level_expanded, grid_cols, grid_rows, grid_cells,
 // grid_blocked_cells (bodies ignored), grid_cbs_objective when solved,
