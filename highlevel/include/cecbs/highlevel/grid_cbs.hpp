@@ -91,11 +91,10 @@ struct GridCbsSettings {
 // settings do not validate, the scenario fails check_scenario, an agent's body
 // is not a disk (the grid's plans carry no headings, so a polygon's could never
 // be checked), or the grid is too large (GridCbsMap::build). The time limit
-// runs from the call and is combined with `stop`. Fills solution.status / message / agents (trajectories) / sum_of_costs /
-// makespan / runtime_s / counters (high_level_expanded, high_level_generated,
-// low_level_calls, low_level_expanded, grid_cols, grid_rows, grid_cells,
-// grid_blocked_cells (bodies ignored), grid_cbs_objective when solved,
-// high_level_time_s, low_level_time_s) / settings (algorithm: grid-cbs, cell,
+// runs from the call and is combined with `stop`. Fills solution.status / message / agents (trajectories) /
+// sum_of_costs / makespan / runtime_s / counters (high_level_expanded, high_level_generated, low_level_calls,
+// low_level_expanded, grid_cols, grid_rows, grid_cells, grid_blocked_cells (bodies ignored),
+// grid_cbs_objective when solved, high_level_time_s, low_level_time_s) / settings (algorithm: grid-cbs, cell,
 // inflate, time_limit, node_limit), and stats. seed stays empty (nothing is random)
 // and final_node null (the CE-CBS tree is not used).
 SolveResult solve_grid_cbs(const Scenario& scenario, const GridCbsSettings& settings,
