@@ -97,9 +97,10 @@ void HighLevelSearch::prefer_avoiding(const CtNode& parent, int agent,
   // that never come near that region cannot meet it and are left out.
   const double longest = (1.0 + settings_->high.avoidance()) * r.plan->cost *
                          (settings_->low.waiting == Waiting::Allowed ? me.speed : 1.0);
-  for (std::size_t j = 0; j < scenario_->agents.size(); ++j) {
+  const std::vector<std::shared_ptr<const PlannedPath>> plans = parent.plans();  // one walk to the root
+  for (std::size_t j = 0; j < plans.size(); ++j) {
     if (static_cast<int>(j) == agent) continue;
-    const Trajectory& theirs = *parent.plan(static_cast<int>(j))->trajectory;
+    const Trajectory& theirs = *plans[j]->trajectory;
     if (!may_come_near(theirs, me.start, me.goal, longest,
                        radii_[static_cast<std::size_t>(agent)] + radii_[j]))
       continue;
