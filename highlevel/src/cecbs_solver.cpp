@@ -13,6 +13,7 @@
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "high_level_search.hpp"
 #include "lns_improver.hpp"
+#include "planning_frame.hpp"
 #include "priority_planner.hpp"
 #include "solver_parts.hpp"
 
@@ -55,7 +56,10 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
   check_scenario(scenario);
   // The time limit runs from here: reachability and the root plans count.
   const TerminationCondition limits = search_stop(stop, settings.high);
-  SolverSettings used = settings;
+  // The search runs in the frame's units; reachability (a proof) in the user's.
+  const PlanningFrame frame(scenario, settings);
+  const Scenario& framed = frame.scenario();
+  SolverSettings used = frame.settings();
   used.low.keep_tree = settings.low.keep_tree || settings.high.keep_tree;
 
   SolveResult result;
@@ -72,9 +76,9 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
     result.solution.status = Status::Infeasible;
     result.solution.message = unreachable_message(scenario, unreachable);
   } else {
-    const CollisionWorld world(scenario.map);
+    const CollisionWorld world(framed.map);
     const LowLevelPlanner planner(world, used.low, used.smoothing, used.high.at_goal);
-    HighLevelSearch search(scenario, used, planner, limits, result.stats);
+    HighLevelSearch search(framed, used, planner, limits, result.stats);
     SearchOutcome outcome = search.run();
     low_wall_s = search.low_level_wall_s();
     result.solution.status = outcome.status;
@@ -88,11 +92,11 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
         // The constraint tree's plan is improved like prioritized planning's
         // first plan; the tree's low-level seeds and LNS's streams are apart.
         const auto before = std::chrono::steady_clock::now();
-        PriorityPlanner sequence(scenario, used, planner, limits, result.stats);
-        lns = improve_by_lns(scenario, used, sequence, limits, plans, t0);
+        PriorityPlanner sequence(framed, used, planner, limits, result.stats);
+        lns = improve_by_lns(framed, used, sequence, limits, plans, t0);
         low_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
       }
-      fill_plans(result, scenario, plans, used);
+      fill_plans(result, framed, plans, used);
     }
   }
   const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -105,6 +109,7 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
     cost = result.final_node->cost();
   fill_counters(result.solution, result.stats, settings.high.suboptimality, cost);
   if (lns) add_lns_statistics(result.solution, *lns);
+  frame.restore(result);
   std::ostringstream note;
   note << "CE-CBS " << to_string(result.solution.status) << " in " << runtime << " s, "
        << result.stats.expanded << " expansions, " << result.stats.low_level_calls << " low-level calls";

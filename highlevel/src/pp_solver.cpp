@@ -19,6 +19,7 @@
 #include "cecbs/highlevel/reachability.hpp"
 #include "cecbs/highlevel/settings_io.hpp"
 #include "lns_improver.hpp"
+#include "planning_frame.hpp"
 #include "priority_planner.hpp"
 #include "solver_parts.hpp"
 
@@ -196,7 +197,9 @@ SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,
   if (std::isfinite(settings.high.time_limit_s))
     parts.push_back(TerminationCondition::time_limit(settings.high.time_limit_s));
   const TerminationCondition limits = TerminationCondition::any_of(std::move(parts));
-  SolverSettings used = settings;
+  // The orders are planned in the frame's units; reachability (a proof) in the user's.
+  const PlanningFrame frame(scenario, settings);
+  SolverSettings used = frame.settings();
   used.low.keep_tree = settings.low.keep_tree || settings.high.keep_tree;
 
   SolveResult result;
@@ -211,12 +214,13 @@ SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,
     sol.status = Status::Infeasible;
     sol.message = unreachable_message(scenario, unreachable);
   } else {
-    search(scenario, used, pp, limits, result, failed_calls, lns, t0);
+    search(frame.scenario(), used, pp, limits, result, failed_calls, lns, t0);
   }
   sol.runtime_s = std::chrono::duration<double>(Clock::now() - t0).count();
   result.stats.high_level_time_s = std::max(0.0, sol.runtime_s - result.stats.low_level_time_s);
   fill_counters(sol, result.stats, failed_calls);
   if (lns) add_lns_statistics(sol, *lns);
+  frame.restore(result);
   std::ostringstream note;
   note << "PP " << to_string(sol.status) << " in " << sol.runtime_s << " s, " << result.stats.expanded
        << " order(s), " << result.stats.low_level_calls << " low-level calls";

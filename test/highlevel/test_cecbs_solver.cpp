@@ -21,7 +21,8 @@ void require_valid(const Scenario& s, const SolveResult& r, AtGoal at_goal) {
   REQUIRE(r.final_node);
   CHECK(violated_constraints(r, at_goal) == 0);
   CHECK(r.final_node->conflicts() == 0);
-  CHECK(r.solution.sum_of_costs.value() == Approx(r.final_node->cost()).epsilon(1e-12));
+  // The node's cost is in the solver's units (SolveResult::cost_unit).
+  CHECK(r.solution.sum_of_costs.value() == Approx(r.final_node->cost() * r.cost_unit).epsilon(1e-12));
 }
 
 using test::same_plans;

@@ -57,7 +57,7 @@ TEST_CASE("CE-CBS focal: W = 1 is best-first search, the default's plan", "[solv
     CHECK(b.final_node->id() == a.final_node->id());
     // Best-first: the solution is a cheapest open node, so it meets its bound exactly.
     CHECK(counter(a.solution, "achieved_bound") == 1.0);
-    CHECK(counter(a.solution, "focal_lower_bound") == a.final_node->cost());
+    CHECK(counter(a.solution, "focal_lower_bound") == a.final_node->cost() * a.cost_unit);
   }
 }
 
@@ -74,9 +74,11 @@ TEST_CASE("CE-CBS focal: W = 1.5 solves within W x the lowest open cost", "[solv
       require_valid(scenario, r);
       const double lower = counter(r.solution, "focal_lower_bound");
       CHECK(lower > 0.0);
-      CHECK(lower <= r.final_node->cost());
-      CHECK(r.final_node->cost() <= 1.5 * lower);
-      CHECK(counter(r.solution, "achieved_bound") == r.final_node->cost() / lower);
+      // The node's cost is in the solver's units (SolveResult::cost_unit).
+      const double cost = r.final_node->cost() * r.cost_unit;
+      CHECK(lower <= cost);
+      CHECK(cost <= 1.5 * lower);
+      CHECK(counter(r.solution, "achieved_bound") == Approx(cost / lower).epsilon(1e-12));
       CHECK(counter(r.solution, "achieved_bound") <= 1.5);
       CHECK(counter(r.solution, "suboptimality") == 1.5);
       CHECK(r.solution.settings == settings_to_pairs(settings));
@@ -139,8 +141,8 @@ TEST_CASE("CE-CBS focal: conflict avoidance keeps the bound and every plan withi
         CHECK(p.cost <= (1.0 + e) * p.bound() * (1.0 + 1e-12));
       }
       const double lower = counter(r.solution, "focal_lower_bound");
-      CHECK(lower <= r.final_node->bound());
-      CHECK(r.final_node->cost() <= w * lower * (1.0 + 1e-12));
+      CHECK(lower <= r.final_node->bound() * r.cost_unit);
+      CHECK(r.final_node->cost() * r.cost_unit <= w * lower * (1.0 + 1e-12));
       CHECK(counter(r.solution, "achieved_bound") <= w * (1.0 + 1e-12));
       CHECK(r.stats.avoidance_calls <= r.stats.low_level_calls);
       CHECK(r.stats.avoiding_children <= r.stats.avoidance_calls);

@@ -1,13 +1,17 @@
-// The `auto` length settings are multiples of each agent's covering radius, so
-// a scenario scaled as a whole is planned alike: the same plan scaled, and the
-// same number of schedule points.
+// The `auto` length settings are multiples of each agent's covering radius,
+// and the solvers plan in units of the largest one with every input rounded to
+// a grid (highlevel/src/planning_frame.hpp), so a scenario scaled as a whole
+// by any factor is planned alike: the same plan scaled, and the same number of
+// schedule points.
 #include <catch2/catch.hpp>
 
 #include <string>
 #include <vector>
 
+#include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/pp_solver.hpp"
 #include "cecbs/highlevel/settings_io.hpp"
 
 using namespace cecbs;
@@ -36,25 +40,24 @@ Scenario scaled(Scenario s, double f) {
 
 }  // namespace
 
-// Factors are powers of two, which scale every coordinate exactly: other
-// factors round the inputs, and a sampling planner's decisions may then differ
-// (plans of the same quality, not the same plan). Shaped bodies are checked
-// scaled up only: some of their tolerances (e.g. the bounding slack of
-// shaped_constraint.hpp) are absolute below unit size, and at 2^-10 one plan
-// of boxes_crossing differs by 1e-5 in length.
-TEST_CASE("scale invariance: a scenario scaled by 2^-10 or 2^10 gets the same plan scaled", "[scale]") {
-  for (const std::string name : {"room4x4_3", "corridor", "swap_gap", "boxes_crossing"}) {
+// Factors across [1e-3, 1e4], most of them not powers of two: the solvers plan
+// in units of the scenario's own radius and speed, rounded to a grid
+// (highlevel/src/planning_frame.hpp), so the rounding of the scaled inputs
+// does not reach the planner's decisions.
+TEST_CASE("scale invariance: a scenario scaled by any factor gets the same plan scaled", "[scale]") {
+  for (const std::string name : {"room4x4_3", "corridor", "swap_gap", "boxes_crossing", "star3"}) {
     const Scenario base = load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
     SolverSettings settings = settings_from_scenario(base);
     settings.high.time_limit_s = 60.0;
     const SolveResult ref = solve_cecbs(base, settings);
     REQUIRE(ref.solution.status == Status::Solved);
-    const bool shaped = name == "boxes_crossing";
-    for (const double f : {1.0 / 1024.0, 1024.0}) {
-      if (shaped && f < 1.0) continue;
+    for (const double f : {1e-3, 1.0 / 1024.0, 0.37, 3.0, 1024.0, 1e3, 1e4}) {
       INFO(name << " scaled by " << f);
-      const SolveResult r = solve_cecbs(scaled(base, f), settings);
+      const Scenario s = scaled(base, f);
+      const SolveResult r = solve_cecbs(s, settings);
       REQUIRE(r.solution.status == Status::Solved);
+      CHECK(validate_plan(s, r.solution).valid());
+      CHECK(r.length_unit == Approx(ref.length_unit * f).epsilon(1e-12));  // planned in the frame
       // Times are unchanged (speeds scale too), lengths scale by f.
       CHECK(r.solution.sum_of_costs.value() == Approx(ref.solution.sum_of_costs.value()).epsilon(1e-6));
       REQUIRE(r.solution.agents.size() == ref.solution.agents.size());
@@ -66,4 +69,52 @@ TEST_CASE("scale invariance: a scenario scaled by 2^-10 or 2^10 gets the same pl
       }
     }
   }
+}
+
+// The same frame serves prioritized planning and the no-wait model (costs in
+// lengths, which scale by f).
+TEST_CASE("scale invariance: prioritized planning and waiting: never", "[scale]") {
+  for (const std::string name : {"room4x4_3", "star3"}) {
+    const Scenario base = load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
+    SolverSettings settings = settings_from_scenario(base);
+    settings.high.time_limit_s = 60.0;
+    SolverSettings never = settings;
+    never.low.waiting = Waiting::Never;
+    const SolveResult pp_ref = solve_pp(base, settings);
+    const SolveResult never_ref = solve_cecbs(base, never);
+    REQUIRE(pp_ref.solution.status == Status::Solved);
+    REQUIRE(never_ref.solution.status == Status::Solved);
+    for (const double f : {1e-3, 3.0, 1e4}) {
+      INFO(name << " scaled by " << f);
+      const Scenario s = scaled(base, f);
+      const SolveResult pp = solve_pp(s, settings);
+      const SolveResult nw = solve_cecbs(s, never);
+      REQUIRE(pp.solution.status == Status::Solved);
+      REQUIRE(nw.solution.status == Status::Solved);
+      CHECK(validate_plan(s, pp.solution).valid());
+      CHECK(validate_plan(s, nw.solution).valid());
+      CHECK(pp.solution.sum_of_costs.value() == Approx(pp_ref.solution.sum_of_costs.value()).epsilon(1e-6));
+      CHECK(nw.solution.sum_of_costs.value() ==
+            Approx(never_ref.solution.sum_of_costs.value() * f).epsilon(1e-6));
+      for (std::size_t k = 0; k < base.agents.size(); ++k) {
+        CHECK(pp.solution.agents[k].trajectory.size() == pp_ref.solution.agents[k].trajectory.size());
+        CHECK(nw.solution.agents[k].trajectory.size() == never_ref.solution.agents[k].trajectory.size());
+      }
+    }
+  }
+}
+
+// A scenario whose margin is too thin for the frame's rounding is planned in
+// its own units, and still validly.
+TEST_CASE("scale invariance: no frame without a margin for its rounding", "[scale]") {
+  const Scenario base = load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml");
+  SolverSettings settings = settings_from_scenario(base);
+  settings.low.safety_margin = 0.0;
+  const SolveResult r = solve_cecbs(base, settings);
+  REQUIRE(r.solution.status == Status::Solved);
+  CHECK(r.length_unit == 1.0);
+  CHECK(r.time_unit == 1.0);
+  CHECK(validate_plan(base, r.solution).valid());
+  settings.low.safety_margin = 1e-3;
+  CHECK(solve_cecbs(base, settings).length_unit == base.agents[0].body.bounding_radius());
 }

@@ -168,7 +168,15 @@ struct SolveResult {
   // open node (null if the root was never planned). Its constraints(k) are the
   // constraints agent k's plan was made under. After an anytime improvement
   // its plans are the first solution's, which `solution` improves on.
+  // The node's plans, costs and constraints are in the units the solver
+  // planned in (highlevel/src/planning_frame.hpp): lengths / length_unit,
+  // times / time_unit, costs / cost_unit (time_unit for arrival times,
+  // length_unit for lengths); `solution`, `stats` and `trees` are in the
+  // scenario's units.
   std::shared_ptr<const CtNode> final_node;
+  double length_unit = 1.0;
+  double time_unit = 1.0;
+  double cost_unit = 1.0;
   // Per agent (scenario order), the RRT* tree of its final plan; filled when
   // solved with keep_tree, else empty.
   std::vector<std::vector<std::pair<Vec2, Vec2>>> trees;
