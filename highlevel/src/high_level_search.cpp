@@ -91,22 +91,17 @@ void HighLevelSearch::prefer_avoiding(const CtNode& parent, int agent,
                                       Child& r) const {
   std::vector<Constraint> all = constraints;
   const Agent& me = scenario_->agents[static_cast<std::size_t>(agent)];
-  const Body& body = me.body;
   // A plan worth keeping costs at most (1 + E) x the first, so its path is at
   // most that long (times the speed when the cost is an arrival time): agents
   // that never come near that region cannot meet it and are left out.
   const double longest = (1.0 + settings_->high.avoidance()) * r.plan->cost *
                          (settings_->low.waiting == Waiting::Allowed ? me.speed : 1.0);
-  const std::vector<std::shared_ptr<const PlannedPath>> plans = parent.plans();  // one walk to the root
-  for (std::size_t j = 0; j < plans.size(); ++j) {
-    if (static_cast<int>(j) == agent) continue;
-    const Trajectory& theirs = *plans[j]->trajectory;
-    if (!may_come_near(theirs, me.start, me.goal, longest,
-                       radii_[static_cast<std::size_t>(agent)] + radii_[j]))
-      continue;
-    all.push_back(trajectory_constraint(agent, body, static_cast<int>(j), scenario_->agents[j].body, theirs,
-                                        settings_->high.at_goal));
-  }
+  add_plan_constraints(
+      all, *scenario_, agent, parent.plans(), settings_->high.at_goal,  // one walk to the root
+      [&](int j, const Trajectory& theirs) {
+        return may_come_near(theirs, me.start, me.goal, longest,
+                             radii_[static_cast<std::size_t>(agent)] + radii_[static_cast<std::size_t>(j)]);
+      });
   Child avoiding = plan_agent(agent, all, derive_seed(rng_seed, kAvoidStream), &*avoider_);
   r.stats += avoiding.stats;
   r.seconds += avoiding.seconds;

@@ -18,12 +18,8 @@ PriorityPlanner::PriorityPlanner(const Scenario& scenario, const SolverSettings&
 std::vector<Constraint> PriorityPlanner::constraints_for(
     int agent, const std::vector<std::shared_ptr<const PlannedPath>>& plans) const {
   std::vector<Constraint> out;
-  const Body& body = scenario_->agents[static_cast<std::size_t>(agent)].body;
-  for (std::size_t j = 0; j < plans.size(); ++j) {
-    if (!plans[j] || static_cast<int>(j) == agent) continue;
-    out.push_back(trajectory_constraint(agent, body, static_cast<int>(j), scenario_->agents[j].body,
-                                        *plans[j]->trajectory, settings_->high.at_goal));
-  }
+  add_plan_constraints(out, *scenario_, agent, plans, settings_->high.at_goal,
+                       [](int, const Trajectory&) { return true; });
   return out;
 }
 
