@@ -8,9 +8,6 @@ namespace cecbs::detail {
 
 namespace {
 
-// Segments shorter than this have no direction to compare with.
-constexpr double kMinDirectedLength = 1e-9;
-
 std::string where(const TimedPoint& q) {
   std::ostringstream out;
   out.precision(10);
@@ -51,13 +48,14 @@ std::optional<HeadingProblem> find_heading_problem(const Agent& agent, const Age
     return std::nullopt;
   }
   const double limit = tol.heading_deg * std::numbers::pi / 180.0;
+  const double undirected = kUndirectedChordRadii * agent.body.bounding_radius();
   for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
     const TimedPoint& a = pts[k];
     const TimedPoint& b = pts[k + 1];
     if (a.t == b.t && a.theta != b.theta)
       return problem(agent, a, "turns by " + degrees(b.theta - a.theta) + " in zero time");
     const Vec2 d = b.p - a.p;
-    if (d.norm() <= kMinDirectedLength) continue;
+    if (d.norm() <= undirected) continue;
     const double dir = std::atan2(d.y(), d.x());
     const double off = std::max(angle_between(dir, a.theta), angle_between(dir, b.theta));
     if (off > limit)

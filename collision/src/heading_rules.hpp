@@ -20,7 +20,8 @@ struct HeadingProblem {
 // agent with a heading (nullopt for disks):
 //  - the plan carries theta (AgentPlan::has_heading);
 //  - Fixed: every theta is within tol.fixed_heading [rad] of Agent::theta;
-//  - Tangent: on every segment longer than 1e-9 the direction of motion is
+//  - Tangent: on every segment longer than kUndirectedChordRadii (body.hpp)
+//    times the body's covering radius the direction of motion is
 //    within tol.heading_deg of the heading at both ends (the heading is
 //    linear along the segment, so the ends are its extremes); the body turns
 //    only over time: a change of theta between two points of equal time is a

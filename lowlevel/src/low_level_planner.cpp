@@ -259,7 +259,10 @@ std::optional<Candidate> smoothed(const Call& call, const std::vector<Vec2>& raw
     // A heading that follows the tangent turns at most kHeadingTurnPerChord per chord.
     const double max_turn =
         call.exact.turns() ? kHeadingTurnPerChord : std::numeric_limits<double>::infinity();
-    SmoothedPath sm = call.smoother.smooth(raw, a, max_turn);
+    // Chords the validator's heading rule skips are not split for their turn,
+    // with a factor of 2 for the rounding of a plan mapped to other units.
+    const double min_chord = 0.5 * kUndirectedChordRadii * call.exact.body().bounding_radius();
+    SmoothedPath sm = call.smoother.smooth(raw, a, max_turn, min_chord);
     // A curve that cannot be timed fails like an invalid one (the next attempt).
     std::optional<Trajectory> tr = schedule(call, call.exact, call.exact_timing, sm.polyline, &sm.headings);
     if (!tr || !call.exact.trajectory_valid(*tr)) continue;

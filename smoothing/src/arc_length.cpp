@@ -184,21 +184,19 @@ struct ChordLimits {
   double max_spacing;
   double max_deviation;
   double max_turn;  // [rad]; +infinity: no turn test (and no derivative evaluated)
+  // Chords no longer than this [length units] are not split for their turn:
+  // near a cusp the tangent turns fast over ever shorter chords, and samples
+  // too close could no longer be told apart by their time stamps (a "jump in
+  // zero time").
+  double min_turn_chord;
 };
-
-// Chords no longer than this [length units] are not split for their turn:
-// near a cusp the tangent turns fast over ever shorter chords, and samples
-// closer than ~1e-13 could no longer be told apart by their time stamps (a
-// "jump in zero time"). It matches the plan validator's heading rule, which
-// applies to segments longer than 1e-9.
-constexpr double kMinTurnChord = 1e-9;
 
 // True if the tangent direction turns by more than limits.max_turn from u0 to
 // u1 (or vanishes at either end, where the direction is not defined), on a
-// chord (p0, p1) longer than kMinTurnChord.
+// chord (p0, p1) longer than limits.min_turn_chord.
 bool turns_too_much(const BSplineCurve& curve, double u0, const Vec2& p0, double u1, const Vec2& p1,
                     const ChordLimits& limits) {
-  if (!std::isfinite(limits.max_turn) || (p1 - p0).norm() <= kMinTurnChord) return false;
+  if (!std::isfinite(limits.max_turn) || (p1 - p0).norm() <= limits.min_turn_chord) return false;
   const Vec2 d0 = curve.first_derivative(u0);
   const Vec2 d1 = curve.first_derivative(u1);
   if (d0.squaredNorm() == 0.0 || d1.squaredNorm() == 0.0) return true;
@@ -227,7 +225,7 @@ void append_samples(const BSplineCurve& curve, double u0, const Vec2& p0, double
 }  // namespace
 
 CurveSamples sample_by_arc_length(const BSplineCurve& curve, double max_spacing, double max_deviation,
-                                  double max_turn) {
+                                  double max_turn, double min_turn_chord) {
   if (!(max_spacing > 0.0) || !std::isfinite(max_spacing)) {
     std::ostringstream msg;
     msg << "resample_by_arc_length: max_spacing must be finite and > 0 (got " << max_spacing << ")";
@@ -244,7 +242,13 @@ CurveSamples sample_by_arc_length(const BSplineCurve& curve, double max_spacing,
     throw std::invalid_argument(msg.str());
   }
   const std::vector<double> us = uniform_parameters(curve, max_spacing);
-  const ChordLimits limits{max_spacing, max_deviation, max_turn};
+  if (!(min_turn_chord > 0.0) && std::isfinite(max_turn)) {
+    std::ostringstream msg;
+    msg << "resample_by_arc_length: min_turn_chord must be > 0 with a finite max_turn (got " << min_turn_chord
+        << ")";
+    throw std::invalid_argument(msg.str());
+  }
+  const ChordLimits limits{max_spacing, max_deviation, max_turn, min_turn_chord};
   // point() gives the clamped ends exactly at u_min and u_max.
   CurveSamples out;
   out.points.reserve(us.size());
@@ -260,7 +264,7 @@ CurveSamples sample_by_arc_length(const BSplineCurve& curve, double max_spacing,
 
 std::vector<Vec2> resample_by_arc_length(const BSplineCurve& curve, double max_spacing,
                                          double max_deviation) {
-  return sample_by_arc_length(curve, max_spacing, max_deviation, std::numeric_limits<double>::infinity())
+  return sample_by_arc_length(curve, max_spacing, max_deviation, std::numeric_limits<double>::infinity(), 0.0)
       .points;
 }
 

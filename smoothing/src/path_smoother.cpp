@@ -99,10 +99,12 @@ BSplineCurve PathSmoother::curve(const std::vector<Vec2>& raw, std::size_t attem
   return control_point_curve(refine_control_polygon(pts, degree, hug), degree, settings_.knots);
 }
 
-SmoothedPath PathSmoother::smooth(const std::vector<Vec2>& raw, std::size_t attempt, double max_turn) const {
+SmoothedPath PathSmoother::smooth(const std::vector<Vec2>& raw, std::size_t attempt, double max_turn,
+                                  double min_turn_chord) const {
   const BSplineCurve c = curve(raw, attempt);
   const double spacing = 1.0 / *settings_.samples_per_unit;
-  CurveSamples samples = sample_by_arc_length(c, spacing, kChordDeviationShare * spacing, max_turn);
+  CurveSamples samples =
+      sample_by_arc_length(c, spacing, kChordDeviationShare * spacing, max_turn, min_turn_chord);
   std::vector<double> headings = tangent_headings(c, samples.parameters, samples.points);
   SmoothedPath out{std::move(samples.points), std::move(headings), c.to_data()};
   // The clamped curve starts and ends at the raw ends; assign them so no

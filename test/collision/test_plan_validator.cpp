@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <sstream>
 #include <string>
 
 #include "cecbs/collision/plan_validator.hpp"
@@ -152,6 +153,32 @@ agents:
       "status: solved\nstatistics: {sum_of_costs: 12}\nschedule:\n  a: [{x: 4, y: 5, t: 0, theta: 0.5}, {x: "
       "4, y: 5, t: 0, theta: 0}, {x: 16, y: 5, t: 12, theta: 0}]\n";
   CHECK(has(check_text(scenario, snap), Violation::Kind::WrongHeading, "turns by -28.6479 deg in zero time"));
+}
+
+TEST_CASE("validator skips the heading of motions under 1e-9 of the body's radius, at any scale",
+          "[validator][shape]") {
+  // A 6 x 1 box (covering radius 3.04) scaled by f drives along y = 5 f and,
+  // on a last segment of 1e-3 (whatever f), turns by 1 rad: that motion has a
+  // direction for the box at f = 1 (1e-3 > 3e-9) and none at f = 1e6 (1e-3 <
+  // 3e-3).
+  auto verdict = [](double f) {
+    std::ostringstream sc;
+    std::ostringstream plan;
+    sc.precision(17);
+    plan.precision(17);
+    sc << "map: {bounds: [[0, 0], [" << 20 * f << ", " << 10 * f << "]]}\nagents:\n  - {name: a, start: ["
+       << 4 * f << ", " << 5 * f << "], goal: [" << 16 * f << ", " << 5 * f
+       << "], speed: 1, shape: {type: box, size: [" << 6 * f << ", " << f << "]}}\n";
+    plan << "status: solved\nstatistics: {sum_of_costs: " << 12 * f << "}\nschedule:\n  a: [{x: " << 4 * f
+         << ", y: " << 5 * f << ", t: 0, theta: 0}, {x: " << 16 * f - 1e-3 << ", y: " << 5 * f
+         << ", t: " << 12 * f - 1e-3 << ", theta: 0}, {x: " << 16 * f << ", y: " << 5 * f << ", t: " << 12 * f
+         << ", theta: 1}]\n";
+    return check_text(sc.str(), plan.str());
+  };
+  CHECK(has(verdict(1.0), Violation::Kind::WrongHeading, "tangent heading: off by 57.2958 deg"));
+  const ValidationReport big = verdict(1e6);
+  INFO((big.valid() ? std::string() : big.violations.front().message));
+  CHECK(big.valid());
 }
 
 TEST_CASE("validator keeps fixed headings fixed", "[validator][shape]") {

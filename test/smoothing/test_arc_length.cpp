@@ -100,7 +100,7 @@ TEST_CASE("resampling adds points in turns too tight for the spacing", "[arc_len
   CHECK(same.points == tight);
   REQUIRE(same.parameters.size() == tight.size());
   for (std::size_t i = 0; i < tight.size(); ++i) CHECK(c.point(same.parameters[i]) == tight[i]);
-  const CurveSamples turned = sample_by_arc_length(c, 1.0, 0.02, 0.05);
+  const CurveSamples turned = sample_by_arc_length(c, 1.0, 0.02, 0.05, 1e-9);
   CHECK(turned.points.size() > tight.size());
   for (std::size_t i = 1; i < turned.points.size(); ++i) {
     const Vec2 d0 = c.first_derivative(turned.parameters[i - 1]);
@@ -109,14 +109,15 @@ TEST_CASE("resampling adds points in turns too tight for the spacing", "[arc_len
   }
 }
 
-TEST_CASE("turn-limited sampling stops at chords of 1e-9 near a cusp", "[arc_length]") {
+TEST_CASE("turn-limited sampling stops at chords of min_turn_chord near a cusp", "[arc_length]") {
   // C(u) = (200 u (1 - u) + 50 u^2, 0) goes out to x = 66.7 and back: C' = 0 at
   // u = 2/3, where the tangent flips. Split for its turn down to the recursion
   // limit, samples there came 1.4e-14 apart, under the resolution of their time
   // stamps at that arc length (a solve once failed on such a "jump in zero
-  // time"); chords of at most 1e-9 are no longer split for their turn.
+  // time"); chords of at most min_turn_chord (here 1e-9) are no longer split
+  // for their turn.
   const BSplineCurve cusp(2, {0, 0, 0, 1, 1, 1}, {{0, 0}, {100, 0}, {50, 0}});
-  const CurveSamples s = sample_by_arc_length(cusp, 1.0, 0.05, 0.05);
+  const CurveSamples s = sample_by_arc_length(cusp, 1.0, 0.05, 0.05, 1e-9);
   for (std::size_t i = 1; i < s.points.size(); ++i) {
     const double chord = (s.points[i] - s.points[i - 1]).norm();
     CHECK((chord == 0.0 || chord > 1e-10));
@@ -133,6 +134,8 @@ TEST_CASE("resampling refuses nonsense spacings", "[arc_length]") {
                     "resample_by_arc_length: max_deviation must be > 0 (got -1)");
   CHECK_THROWS_WITH(sample_by_arc_length(seg, 1.0, 1.0, 0.0),
                     "resample_by_arc_length: max_turn must be > 0 (got 0)");
+  CHECK_THROWS_WITH(sample_by_arc_length(seg, 1.0, 1.0, 0.1),
+                    "resample_by_arc_length: min_turn_chord must be > 0 with a finite max_turn (got 0)");
   CHECK_THROWS_WITH(
       resample_by_arc_length(seg, 1e-9),
       "resample_by_arc_length: a curve of length 10 at spacing 1e-09 needs more than 1e+08 samples");

@@ -151,7 +151,7 @@ TEST_CASE("smoother: headings are the unwrapped tangent directions", "[smoother]
   for (SplineFit fit : {SplineFit::ControlPoints, SplineFit::Smoothing}) {
     const PathSmoother sm(settings_with(fit));
     for (std::size_t a = 0; a < sm.attempts(); ++a) {
-      const SmoothedPath out = sm.smooth(spiral, a, kHeadingTurnPerChord);
+      const SmoothedPath out = sm.smooth(spiral, a, kHeadingTurnPerChord, 1e-9);
       REQUIRE(out.headings.size() == out.polyline.size());
       CHECK(out.polyline.front() == spiral.front());
       CHECK(out.polyline.back() == spiral.back());

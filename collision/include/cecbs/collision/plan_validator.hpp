@@ -22,8 +22,9 @@
 // and the heading rules hold (WrongHeading): the plan carries theta; a fixed
 // heading never changes (within tol.fixed_heading); a tangent heading turns
 // only over time (no change of theta in zero time) and on every segment
-// longer than 1e-9 the direction of motion is within tol.heading_deg of the
-// heading at both ends.
+// longer than 1e-9 of the body's covering radius (kUndirectedChordRadii,
+// body.hpp) the direction of motion is within tol.heading_deg of the heading
+// at both ends.
 // Tolerances (ValidationTolerances) apply only to equalities of reported numbers
 // (start/goal positions, speed, cost, headings); obstacle and agent checks are
 // exact for disks and translating polygons, and hold to the contact tolerance

@@ -16,6 +16,14 @@
 
 namespace cecbs {
 
+// A motion shorter than this multiple of the body's covering radius has no
+// direction that a tangent heading must follow: the heading rule of the plan
+// validator (plan_validator.hpp) skips such segments, and the tangent sampling
+// of a smoothed curve (smoothing/arc_length.hpp) stops splitting below half of
+// it. Relative to the body, so that one scene planned at any scale meets the
+// same rule.
+inline constexpr double kUndirectedChordRadii = 1e-9;
+
 class Body {
  public:
   enum class Kind { Disk, Polygon };

@@ -68,17 +68,21 @@ std::vector<Vec2> resample_by_arc_length(const BSplineCurve& curve, double max_s
 // callers that evaluate more at the samples (the tangent headings of shaped
 // agents). One more splitting rule: the mid-parameter point is also added while
 // the tangent direction turns by more than max_turn [rad] between consecutive
-// samples (or vanishes at one of them) and their chord is longer than 1e-9, so
-// that the heading changes by at most max_turn per chord wherever the
-// recursion depth allows (a chord of at most 1e-9, near a cusp, may turn more). With max_turn =
-// +infinity the points are those of resample_by_arc_length, bit for bit. Same
-// throws, and std::invalid_argument unless max_turn > 0.
+// samples (or vanishes at one of them) and their chord is longer than
+// min_turn_chord [length units], so that the heading changes by at most
+// max_turn per chord wherever the recursion depth allows (a chord of at most
+// min_turn_chord, near a cusp, may turn more; the low level passes half the
+// validator's kUndirectedChordRadii x the body's covering radius). With
+// max_turn = +infinity the points are those of resample_by_arc_length, bit for
+// bit. Same throws, and std::invalid_argument unless max_turn > 0 and, for a
+// finite max_turn, min_turn_chord > 0.
 struct CurveSamples {
   std::vector<Vec2> points;
   std::vector<double> parameters;  // parameters[k]: curve.point(parameters[k]) == points[k]
 };
 CurveSamples sample_by_arc_length(const BSplineCurve& curve, double max_spacing,
                                   double max_deviation = std::numeric_limits<double>::infinity(),
-                                  double max_turn = std::numeric_limits<double>::infinity());
+                                  double max_turn = std::numeric_limits<double>::infinity(),
+                                  double min_turn_chord = 0.0);
 
 }  // namespace cecbs

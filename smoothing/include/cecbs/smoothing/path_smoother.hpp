@@ -81,10 +81,12 @@ class PathSmoother {
   // bad raw path, std::out_of_range if attempt >= attempts(). Deterministic.
   BSplineCurve curve(const std::vector<Vec2>& raw, std::size_t attempt) const;
   // curve() resampled; same throws. `max_turn` [rad, > 0] bounds the tangent's
-  // turn per chord (sample_by_arc_length; for bodies with a heading, whose
+  // turn per chord longer than `min_turn_chord` [length units, > 0 when
+  // max_turn is finite] (sample_by_arc_length; for bodies with a heading, whose
   // heading follows the tangent); the default +infinity adds no samples.
   SmoothedPath smooth(const std::vector<Vec2>& raw, std::size_t attempt,
-                      double max_turn = std::numeric_limits<double>::infinity()) const;
+                      double max_turn = std::numeric_limits<double>::infinity(),
+                      double min_turn_chord = 0.0) const;
 
  private:
   SmoothingSettings settings_;
