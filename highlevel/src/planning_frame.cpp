@@ -145,16 +145,14 @@ Trajectory PlanningFrame::restored(const Trajectory& trajectory, int agent) cons
 void PlanningFrame::restore(SolveResult& result) const {
   result.length_unit = length_;
   result.time_unit = time_;
-  const double cost = cost_unit(settings_.low.waiting);
+  // A cost is an arrival time with waits, a length without.
+  const double cost = settings_.low.waiting == Waiting::Allowed ? time_ : length_;
   result.cost_unit = cost;
   if (!scaled_) return;
   Solution& sol = result.solution;
-  for (std::size_t i = 0; i < sol.agents.size(); ++i) {
-    AgentPlan& plan = sol.agents[i];
-    const int k = i < user_->agents.size() && user_->agents[i].name == plan.name
-                      ? static_cast<int>(i)
-                      : user_->find_agent(plan.name);
-    plan.trajectory = restored(plan.trajectory, k);
+  for (std::size_t k = 0; k < sol.agents.size(); ++k) {
+    AgentPlan& plan = sol.agents[k];
+    plan.trajectory = restored(plan.trajectory, static_cast<int>(k));
     if (plan.spline)
       for (Vec2& p : plan.spline->control_points) p *= length_;
     for (Vec2& p : plan.raw_path) p *= length_;

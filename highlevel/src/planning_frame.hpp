@@ -6,14 +6,13 @@
 // times in units of T = L / v, v the fastest agent's speed. Every coordinate
 // (bounds, obstacles, starts, goals, polygon vertices) and radius is rounded
 // to a grid of 2^-40 of the map's extent (its bounds' largest coordinate) in
-// those units, speeds and the
-// length- and time-valued settings to 40 significant bits. Why: a scenario
-// scaled as a whole by any factor reads in this frame as the same numbers to
-// the last bit (its coordinates differ from the unscaled ones by a few ulps,
-// which the rounding removes unless one lies within those ulps of a midpoint
-// between two grid points, about one coordinate in a thousand), so the
-// sampling planner takes the same decisions and returns the same plan scaled,
-// with the same number of points. Dividing by a power of two would be exact
+// those units, speeds and the length- and time-valued settings to 40
+// significant bits. Why: a scenario scaled as a whole by any factor reads in
+// this frame as the same numbers to the last bit (its coordinates differ from
+// the unscaled ones by a few ulps, which the rounding removes unless one lies
+// within those ulps of a midpoint between two grid points, about one
+// coordinate in a thousand), so the sampling planner takes the same decisions
+// and returns the same plan scaled, with the same number of points. Dividing by a power of two would be exact
 // but not invariant: a factor of 3 would give a different scene.
 //
 // The rounding moves an obstacle by at most half a grid step, which the
@@ -47,15 +46,11 @@ class PlanningFrame {
 
   const Scenario& scenario() const { return scenario_; }
   const SolverSettings& settings() const { return settings_; }
-  bool scaled() const { return scaled_; }
-  double length_unit() const { return length_; }
-  double time_unit() const { return time_; }
-  // The unit of a cost under `waiting`: T for arrival times, L for lengths.
-  double cost_unit(Waiting waiting) const { return waiting == Waiting::Allowed ? time_ : length_; }
 
-  // Maps a solve's plans (trajectories, splines, raw paths, trees), its
-  // cost-valued counters and curve and its units back to the user's scenario,
-  // and recomputes the plans' costs from the mapped trajectories.
+  // Maps a solve's plans (trajectories, splines, raw paths, trees; written by
+  // fill_plans, in scenario order), its cost-valued counters and curve back to
+  // the user's scenario, recomputes the plans' costs from the mapped
+  // trajectories, and sets result's units (length_unit, time_unit, cost_unit).
   void restore(SolveResult& result) const;
 
  private:
