@@ -88,12 +88,15 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
       std::vector<std::shared_ptr<const PlannedPath>> plans;
       for (std::size_t k = 0; k < scenario.agents.size(); ++k)
         plans.push_back(result.final_node->plan(static_cast<int>(k)));
-      if (settings.lns.anytime) {
+      const bool polish = settings.lns.polishes(false);
+      if (polish || settings.lns.anytime) {
         // The constraint tree's plan is improved like prioritized planning's
-        // first plan; the tree's low-level seeds and LNS's streams are apart.
+        // first plan; the tree's low-level seeds and these streams are apart.
         const auto before = std::chrono::steady_clock::now();
         PriorityPlanner sequence(framed, used, planner, limits, result.stats);
-        lns = improve_by_lns(framed, used, sequence, limits, plans, t0);
+        lns = start_improvement(plans, t0);
+        if (polish) polish_plans(framed, used, sequence, limits, plans, t0, *lns);
+        if (settings.lns.anytime) improve_by_lns(framed, used, sequence, limits, plans, t0, *lns);
         low_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
       }
       fill_plans(result, framed, plans, used);
@@ -108,7 +111,7 @@ SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings
   else if (result.solution.status == Status::Solved)
     cost = result.final_node->cost();
   fill_counters(result.solution, result.stats, settings.high.suboptimality, cost);
-  if (lns) add_lns_statistics(result.solution, *lns);
+  if (lns) add_lns_statistics(result.solution, *lns, settings.lns.anytime);
   frame.restore(result);
   std::ostringstream note;
   note << "CE-CBS " << to_string(result.solution.status) << " in " << runtime << " s, "

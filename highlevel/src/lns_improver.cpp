@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <utility>
 
 #include "cecbs/core/geometry.hpp"
@@ -24,6 +25,9 @@ using Plans = std::vector<std::shared_ptr<const PlannedPath>>;
 // (high_level_search.cpp).
 constexpr std::uint64_t kChoiceStream = 0x6000'0000'0000'0000ULL;
 constexpr std::uint64_t kReplanStream = 0x7000'0000'0000'0000ULL;
+// The polish's replan of the i-th agent it tries draws from
+// derive_seed(seed, kPolishStream + i).
+constexpr std::uint64_t kPolishStream = 0x5000'0000'0000'0000ULL;
 
 enum Rule : std::size_t { RandomAgents, MostDelayed, NearOnePlace, kRules };
 
@@ -33,6 +37,14 @@ enum Rule : std::size_t { RandomAgents, MostDelayed, NearOnePlace, kRules };
 // drawn now and then after its weight has decayed.
 constexpr double kReaction = 0.1;
 constexpr double kMinWeight = 1e-3;
+
+// The polish skips agents whose cost exceeds their own shortest-path cost by
+// at most this fraction of it. A replan cannot save more than the delay, and
+// such agents mostly carry the sampling's own slack, which one more search
+// rarely removes: on generated scenes of 20 and 80 agents their tries took
+// 30-70 % of the polish's time for under 1 % of what it saved
+// (data/experiments/README.md, section 20).
+constexpr double kPolishMinDelay = 0.005;
 
 double total_cost(const Plans& plans) {
   double sum = 0.0;
@@ -110,14 +122,84 @@ std::vector<double> own_costs(const Scenario& scenario, const SolverSettings& se
   return own;
 }
 
+// Removes the plans of `group`, replans those agents in that order against
+// everybody else's trajectories and keeps the new plans only if the sum of
+// costs falls below `cost` (then updated); else restores the old ones.
+// Returns the cost saved (0 when nothing was kept).
+double replan_if_cheaper(PriorityPlanner& sequence, const std::vector<int>& group, Plans& plans,
+                         std::uint64_t seed, double& cost) {
+  Plans old(group.size());
+  for (std::size_t i = 0; i < group.size(); ++i)
+    old[i] = std::move(plans[static_cast<std::size_t>(group[i])]);
+  const PriorityPlanner::Outcome out = sequence.plan_in_order(group, plans, seed);
+  const double new_cost = out.status == Status::Solved ? total_cost(plans) : cost;
+  if (new_cost < cost) {
+    const double saved = cost - new_cost;
+    cost = new_cost;
+    return saved;
+  }
+  for (std::size_t i = 0; i < group.size(); ++i)
+    plans[static_cast<std::size_t>(group[i])] = std::move(old[i]);
+  return 0.0;
+}
+
 }  // namespace
 
-LnsReport improve_by_lns(const Scenario& scenario, const SolverSettings& settings, PriorityPlanner& sequence,
-                         const TerminationCondition& stop, Plans& plans, Clock::time_point t0) {
-  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+LnsReport start_improvement(const Plans& plans, Clock::time_point t0) {
   LnsReport report;
+  report.curve.push_back({std::chrono::duration<double>(Clock::now() - t0).count(), total_cost(plans)});
+  return report;
+}
+
+void polish_plans(const Scenario& scenario, const SolverSettings& settings, PriorityPlanner& sequence,
+                  const TerminationCondition& stop, Plans& plans, Clock::time_point t0, LnsReport& report) {
+  if (stop.should_stop()) return;
+  const std::vector<double> own = own_costs(scenario, settings);
+  std::vector<std::pair<double, int>> delayed;
+  for (std::size_t a = 0; a < plans.size(); ++a) {
+    const double delay = plans[a]->cost - own[a];
+    if (delay > kPolishMinDelay * own[a]) delayed.emplace_back(-delay, static_cast<int>(a));
+  }
+  std::sort(delayed.begin(), delayed.end());
+  // Each replan is one try: one search at eta_max, no replans at smaller or
+  // larger budgets. The agent already has a valid plan, so a try that fails or only
+  // finds a dearer one costs about one call; where the sampling struggles (a
+  // body that must wait close beside another) full replans would cost tens.
+  LowLevelSettings one_try = sequence.planner().settings();
+  one_try.eta_min = one_try.eta_cap = one_try.eta_max;
+  one_try.max_replans = 0;
+  const LowLevelPlanner try_planner = sequence.planner().with_settings(one_try);
+  PriorityPlanner tries = sequence.with_planner(try_planner);
+  // With waits allowed each agent is also tried by the low level without
+  // waits (its plans are as valid, costed by their arrival): the safe-interval
+  // search tends to find a wait where a slight detour arrives earlier.
+  std::optional<LowLevelPlanner> no_wait_planner;
+  std::optional<PriorityPlanner> no_wait;
+  if (settings.low.waiting == Waiting::Allowed) {
+    one_try.waiting = Waiting::Never;
+    no_wait_planner.emplace(sequence.planner().with_settings(one_try));
+    no_wait.emplace(sequence.with_planner(*no_wait_planner));
+  }
   double cost = total_cost(plans);
-  report.curve.push_back({seconds(), cost});
+  auto replan = [&](PriorityPlanner& by, int agent) {
+    const std::uint64_t seed = derive_seed(settings.high.seed, kPolishStream + report.polish_replans);
+    ++report.polish_replans;
+    if (replan_if_cheaper(by, {agent}, plans, seed, cost) > 0.0) {
+      ++report.polish_improvements;
+      report.curve.push_back({std::chrono::duration<double>(Clock::now() - t0).count(), cost});
+    }
+  };
+  for (const auto& [minus_delay, agent] : delayed) {
+    if (stop.should_stop()) break;
+    replan(tries, agent);
+    if (no_wait && !stop.should_stop()) replan(*no_wait, agent);
+  }
+}
+
+void improve_by_lns(const Scenario& scenario, const SolverSettings& settings, PriorityPlanner& sequence,
+                    const TerminationCondition& stop, Plans& plans, Clock::time_point t0, LnsReport& report) {
+  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  double cost = total_cost(plans);
   const auto n = static_cast<std::uint64_t>(plans.size());
   const std::size_t k =
       static_cast<std::size_t>(std::min<std::uint64_t>(settings.lns.neighbourhood, n > 1 ? n - 1 : 1));
@@ -132,32 +214,26 @@ LnsReport improve_by_lns(const Scenario& scenario, const SolverSettings& setting
                              : rule == MostDelayed ? delayed_agents(rng, plans, own, k)
                                                    : agents_near_one_place(rng, plans, k);
     for (std::size_t i = group.size(); i > 1; --i) std::swap(group[i - 1], group[uniform_index(rng, i)]);
-    Plans old(group.size());
-    for (std::size_t i = 0; i < group.size(); ++i)
-      old[i] = std::move(plans[static_cast<std::size_t>(group[i])]);
-    const PriorityPlanner::Outcome out =
-        sequence.plan_in_order(group, plans, derive_seed(seed, kReplanStream + report.iterations));
+    const double saved =
+        replan_if_cheaper(sequence, group, plans, derive_seed(seed, kReplanStream + report.iterations), cost);
     ++report.iterations;
-    const double new_cost = out.status == Status::Solved ? total_cost(plans) : cost;
-    const double saved = cost - new_cost;
     if (saved > 0.0) {
-      cost = new_cost;
       ++report.improvements;
       report.curve.push_back({seconds(), cost});
-    } else {
-      for (std::size_t i = 0; i < group.size(); ++i)
-        plans[static_cast<std::size_t>(group[i])] = std::move(old[i]);
     }
-    weights[rule] = std::max(kMinWeight, (1.0 - kReaction) * weights[rule] +
-                                             kReaction * std::max(0.0, saved) / static_cast<double>(k));
+    weights[rule] =
+        std::max(kMinWeight, (1.0 - kReaction) * weights[rule] + kReaction * saved / static_cast<double>(k));
   }
-  return report;
 }
 
-void add_lns_statistics(Solution& solution, const LnsReport& lns) {
-  solution.cost_curve = lns.curve;
-  solution.counters.emplace_back("lns_iterations", static_cast<double>(lns.iterations));
-  solution.counters.emplace_back("lns_improvements", static_cast<double>(lns.improvements));
+void add_lns_statistics(Solution& solution, const LnsReport& lns, bool anytime) {
+  if (anytime) {
+    solution.cost_curve = lns.curve;
+    solution.counters.emplace_back("lns_iterations", static_cast<double>(lns.iterations));
+    solution.counters.emplace_back("lns_improvements", static_cast<double>(lns.improvements));
+  }
+  solution.counters.emplace_back("polish_replans", static_cast<double>(lns.polish_replans));
+  solution.counters.emplace_back("polish_improvements", static_cast<double>(lns.polish_improvements));
   solution.counters.emplace_back("first_solution_time_s", lns.curve.front().time_s);
   solution.counters.emplace_back("first_sum_of_costs", lns.curve.front().sum_of_costs);
 }

@@ -20,7 +20,8 @@
 //
 // Stops when `stop` fires or after LnsSettings::iterations iterations (when
 // > 0). Every random choice draws from settings.high.seed (derive_seed): with
-// an iteration cap and no stop firing the result is deterministic.
+// an iteration cap and no stop firing the result is deterministic. The polish
+// below is the same move, one agent at a time, without the random choices.
 
 #include <chrono>
 #include <cstdint>
@@ -36,22 +37,39 @@
 namespace cecbs {
 
 struct LnsReport {
-  // The first plan's point and one per improvement [s from t0, objective].
+  // The first plan's point and one per improvement (polish and LNS) [s from t0, objective].
   std::vector<CostPoint> curve;
-  std::uint64_t iterations = 0;    // neighbourhoods replanned (the last one may be cut short by `stop`)
-  std::uint64_t improvements = 0;  // iterations whose plans were kept
+  std::uint64_t polish_replans = 0;       // agents the polish replanned
+  std::uint64_t polish_improvements = 0;  // of those, the replans kept
+  std::uint64_t iterations = 0;    // LNS neighbourhoods replanned (the last may be cut short by `stop`)
+  std::uint64_t improvements = 0;  // LNS iterations whose plans were kept
 };
 
-// Improves `plans` (one per agent, none null, a solution) in place. t0 is the
-// moment the solve began, the origin of the curve's times.
-LnsReport improve_by_lns(const Scenario& scenario, const SolverSettings& settings, PriorityPlanner& sequence,
-                         const TerminationCondition& stop,
-                         std::vector<std::shared_ptr<const PlannedPath>>& plans,
-                         std::chrono::steady_clock::time_point t0);
+// A report holding only the first plan's point: `plans` (one per agent, none
+// null, a solution) at this moment. t0 is the moment the solve began, the
+// origin of the curve's times.
+LnsReport start_improvement(const std::vector<std::shared_ptr<const PlannedPath>>& plans,
+                            std::chrono::steady_clock::time_point t0);
 
-// Adds the improvement's statistics to a solved solution: its cost curve and
-// the counters lns_iterations, lns_improvements, first_solution_time_s and
-// first_sum_of_costs.
-void add_lns_statistics(Solution& solution, const LnsReport& lns);
+// The polish (LnsSettings::polish): one sweep over the agents whose cost
+// exceeds their own shortest-path cost (lower_bound.hpp), most delayed first,
+// each replanned alone against everybody else's trajectories and its new plan
+// kept only if the sum of costs falls. A plan found under constraints from
+// other agents' earlier plans often detours round bodies that have since
+// moved; so one low-level call per delayed agent, stopped by `stop`.
+void polish_plans(const Scenario& scenario, const SolverSettings& settings, PriorityPlanner& sequence,
+                  const TerminationCondition& stop, std::vector<std::shared_ptr<const PlannedPath>>& plans,
+                  std::chrono::steady_clock::time_point t0, LnsReport& report);
+
+// Improves `plans` (a solution) in place by LNS, adding to `report`.
+void improve_by_lns(const Scenario& scenario, const SolverSettings& settings, PriorityPlanner& sequence,
+                    const TerminationCondition& stop, std::vector<std::shared_ptr<const PlannedPath>>& plans,
+                    std::chrono::steady_clock::time_point t0, LnsReport& report);
+
+// Adds the improvement's statistics to a solved solution: polish_replans,
+// polish_improvements, first_solution_time_s and first_sum_of_costs (the plan
+// before polish and LNS); for an anytime run also its cost curve and
+// lns_iterations and lns_improvements.
+void add_lns_statistics(Solution& solution, const LnsReport& lns, bool anytime);
 
 }  // namespace cecbs

@@ -125,7 +125,8 @@ std::string stop_message(Status reason, std::uint64_t orders) {
 }
 
 // The restarts of one solve: orders are tried until one plans every agent;
-// with settings.lns.anytime that first plan is then improved (lns_improver.hpp).
+// that first plan is then polished (when asked: off by default here) and, with
+// settings.lns.anytime, improved (lns_improver.hpp).
 void search(const Scenario& scenario, const SolverSettings& settings, const PpSettings& pp,
             const TerminationCondition& stop, SolveResult& result, std::uint64_t& failed_calls,
             std::optional<LnsReport>& lns, Clock::time_point t0) {
@@ -155,8 +156,10 @@ void search(const Scenario& scenario, const SolverSettings& settings, const PpSe
     failed_calls = sequence.failed_calls();
     if (out.status == Status::Solved) {
       sol.status = Status::Solved;
-      if (settings.lns.anytime) {
-        lns = improve_by_lns(scenario, settings, sequence, stop, plans, t0);
+      if (settings.lns.polishes(true) || settings.lns.anytime) {
+        lns = start_improvement(plans, t0);
+        if (settings.lns.polishes(true)) polish_plans(scenario, settings, sequence, stop, plans, t0, *lns);
+        if (settings.lns.anytime) improve_by_lns(scenario, settings, sequence, stop, plans, t0, *lns);
         failed_calls = sequence.failed_calls();
       }
       fill_plans(result, scenario, plans, settings);
@@ -219,7 +222,7 @@ SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,
   sol.runtime_s = std::chrono::duration<double>(Clock::now() - t0).count();
   result.stats.high_level_time_s = std::max(0.0, sol.runtime_s - result.stats.low_level_time_s);
   fill_counters(sol, result.stats, failed_calls);
-  if (lns) add_lns_statistics(sol, *lns);
+  if (lns) add_lns_statistics(sol, *lns, settings.lns.anytime);
   frame.restore(result);
   std::ostringstream note;
   note << "PP " << to_string(sol.status) << " in " << sol.runtime_s << " s, " << result.stats.expanded

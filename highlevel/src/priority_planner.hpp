@@ -40,6 +40,14 @@ class PriorityPlanner {
                         std::uint64_t seed);
 
   std::uint64_t failed_calls() const { return failed_calls_; }
+  const LowLevelPlanner& planner() const { return *planner_; }
+
+  // A planner of the same scenario, settings (so the same objective), stop
+  // and statistics that calls `planner` instead (which must outlive it), with
+  // its own count of failed calls.
+  PriorityPlanner with_planner(const LowLevelPlanner& planner) const {
+    return PriorityPlanner(*scenario_, *settings_, planner, *stop_, *stats_);
+  }
 
  private:
   std::vector<Constraint> constraints_for(int agent,

@@ -114,6 +114,14 @@ bool read_bool(const YAML::Node& node) {
   throw ValueError{"expected true or false, got '" + text + "'"};
 }
 
+std::optional<bool> read_auto_or_bool(const YAML::Node& node) {
+  const std::string& text = scalar(node, "auto, true or false");
+  if (text == "auto") return std::nullopt;
+  if (text == "true" || text == "True" || text == "TRUE") return true;
+  if (text == "false" || text == "False" || text == "FALSE") return false;
+  throw ValueError{"expected auto, true or false, got '" + text + "'"};
+}
+
 template <typename E, std::size_t N>
 E read_choice(const YAML::Node& node, const std::array<std::pair<std::string_view, E>, N>& choices) {
   std::string expected;
@@ -216,6 +224,8 @@ const std::vector<KeySpec>& key_specs() {
        [](const S& s) { return std::to_string(s.high.threads); }},
       {"anytime", [](S& s, const N& n) { s.lns.anytime = read_bool(n); },
        [](const S& s) { return bool_text(s.lns.anytime); }},
+      {"polish", [](S& s, const N& n) { s.lns.polish = read_auto_or_bool(n); },
+       [](const S& s) { return s.lns.polish ? bool_text(*s.lns.polish) : std::string("auto"); }},
       {"lns_neighbourhood", [](S& s, const N& n) { s.lns.neighbourhood = read_count(n); },
        [=](const S& s) { return count(s.lns.neighbourhood); }},
       {"lns_iterations", [](S& s, const N& n) { s.lns.iterations = read_count(n); },

@@ -6,6 +6,7 @@
 #include "../support/same_plans.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/settings_io.hpp"
+#include "solver_checks.hpp"
 #include "solver_test_support.hpp"
 
 using namespace cecbs;
@@ -19,19 +20,22 @@ void require_valid(const Scenario& s, const SolveResult& r, AtGoal at_goal) {
   for (const std::string& p : problems) UNSCOPED_INFO(p);
   CHECK(problems.empty());
   REQUIRE(r.final_node);
-  CHECK(violated_constraints(r, at_goal) == 0);
   CHECK(r.final_node->conflicts() == 0);
   // The node's cost is in the solver's units (SolveResult::cost_unit).
-  CHECK(r.solution.sum_of_costs.value() == Approx(r.final_node->cost() * r.cost_unit).epsilon(1e-12));
+  const double tree_cost = r.final_node->cost() * r.cost_unit;
+  if (r.solution.counter("polish_replans")) {
+    // The polish starts from the tree's plan and keeps it or a cheaper one;
+    // its replans answer to the other agents' plans, not to the tree's
+    // constraints (made against earlier plans).
+    CHECK(r.solution.counter("first_sum_of_costs").value_or(-1) == Approx(tree_cost).epsilon(1e-12));
+    CHECK(r.solution.sum_of_costs.value() <= tree_cost * (1.0 + 1e-12));
+  } else {
+    CHECK(violated_constraints(r, at_goal) == 0);
+    CHECK(r.solution.sum_of_costs.value() == Approx(tree_cost).epsilon(1e-12));
+  }
 }
 
 using test::same_plans;
-
-double counter(const Solution& s, const std::string& name) {
-  const std::optional<double> value = s.counter(name);
-  if (!value) FAIL("no counter " << name);
-  return *value;
-}
 
 }  // namespace
 
@@ -42,10 +46,20 @@ TEST_CASE("CE-CBS: plans for the small scenarios are valid, exactly", "[solver]"
   for (const auto& [name, scenario] : cases) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       INFO(name << ", seed " << seed);
-      const SolveResult r = solve_cecbs(scenario, quick_settings(seed));
+      SolverSettings settings = quick_settings(seed);
+      const SolveResult r = solve_cecbs(scenario, settings);
       require_valid(scenario, r, AtGoal::Park);
       CHECK(r.solution.makespan > 0.0);
       CHECK(r.solution.seed == seed);
+      // The same tree without the polish: its plan exactly, and never cheaper.
+      settings.lns.polish = false;
+      const SolveResult unpolished = solve_cecbs(scenario, settings);
+      require_valid(scenario, unpolished, AtGoal::Park);
+      CHECK_FALSE(unpolished.solution.counter("polish_replans"));
+      CHECK(unpolished.final_node->id() == r.final_node->id());
+      CHECK(unpolished.solution.sum_of_costs.value() ==
+            Approx(r.solution.counter("first_sum_of_costs").value_or(-1)).epsilon(1e-12));
+      CHECK(r.solution.sum_of_costs.value() <= unpolished.solution.sum_of_costs.value());
     }
   }
 }
@@ -71,6 +85,8 @@ TEST_CASE("CE-CBS: the same seed gives the same plan, with one thread or two", "
     const SolveResult b = solve_cecbs(s, one);
     const SolveResult c = solve_cecbs(s, two);
     REQUIRE(a.solution.status == Status::Solved);
+    // The polish (on by default) takes part: it replans after the tree.
+    CHECK(counter(a.solution, "polish_replans") >= 1);
     CHECK(same_plans(a.solution, b.solution));
     CHECK(same_plans(a.solution, c.solution));
     for (const SolveResult* r : {&b, &c}) {
@@ -108,7 +124,9 @@ TEST_CASE("CE-CBS: a corridor meeting needs both agents to step aside (relaxed c
 TEST_CASE("CE-CBS: conflicts are resolved by constraints on one agent per child", "[solver]") {
   // The corridor forces the two agents to meet at the root plans, so the tree grows.
   const Scenario s = corridor();
-  const SolveResult r = solve_cecbs(s, quick_settings(2));
+  SolverSettings settings = quick_settings(2);
+  settings.lns.polish = false;  // its low-level calls are counted below
+  const SolveResult r = solve_cecbs(s, settings);
   require_valid(s, r, AtGoal::Park);
   CHECK(r.stats.expanded >= 1);
   CHECK(r.stats.generated >= 3);

@@ -12,6 +12,7 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/settings_io.hpp"
+#include "solver_checks.hpp"
 #include "solver_test_support.hpp"
 
 using namespace cecbs;
@@ -19,19 +20,15 @@ using namespace cecbs::test;
 
 namespace {
 
-double counter(const Solution& s, const std::string& name) {
-  const std::optional<double> value = s.counter(name);
-  if (!value) FAIL("no counter " << name);
-  return *value;
-}
-
 void require_valid(const Scenario& s, const SolveResult& r) {
   REQUIRE(r.solution.status == Status::Solved);
   const auto problems = plan_problems(s, r.solution, AtGoal::Park);
   for (const std::string& p : problems) UNSCOPED_INFO(p);
   CHECK(problems.empty());
   REQUIRE(r.final_node);
-  CHECK(violated_constraints(r, AtGoal::Park) == 0);
+  // Polished replans answer to the other agents' plans, not to the tree's constraints.
+  if (r.solution.counter("polish_improvements").value_or(0) == 0)
+    CHECK(violated_constraints(r, AtGoal::Park) == 0);
   CHECK(r.final_node->conflicts() == 0);
 }
 
@@ -55,9 +52,13 @@ TEST_CASE("CE-CBS focal: W = 1 is best-first search, the default's plan", "[solv
     CHECK(same_plans(a.solution, b.solution));
     CHECK(b.stats.expanded == a.stats.expanded);
     CHECK(b.final_node->id() == a.final_node->id());
-    // Best-first: the solution is a cheapest open node, so it meets its bound exactly.
-    CHECK(counter(a.solution, "achieved_bound") == 1.0);
+    // Best-first: the solution is a cheapest open node, so it meets its bound
+    // exactly; the polish can only lower the plan's cost below it.
+    CHECK(counter(a.solution, "achieved_bound") <= 1.0);
     CHECK(counter(a.solution, "focal_lower_bound") == a.final_node->cost() * a.cost_unit);
+    SolverSettings unpolished = defaults;
+    unpolished.lns.polish = false;
+    CHECK(counter(solve_cecbs(s, unpolished).solution, "achieved_bound") == 1.0);
   }
 }
 
@@ -78,7 +79,10 @@ TEST_CASE("CE-CBS focal: W = 1.5 solves within W x the lowest open cost", "[solv
       const double cost = r.final_node->cost() * r.cost_unit;
       CHECK(lower <= cost);
       CHECK(cost <= 1.5 * lower);
-      CHECK(counter(r.solution, "achieved_bound") == Approx(cost / lower).epsilon(1e-12));
+      // The bound achieved is the returned plan's, the polished tree's plan.
+      const double returned = r.solution.sum_of_costs.value();
+      CHECK(returned <= cost * (1.0 + 1e-12));
+      CHECK(counter(r.solution, "achieved_bound") == Approx(returned / lower).epsilon(1e-12));
       CHECK(counter(r.solution, "achieved_bound") <= 1.5);
       CHECK(counter(r.solution, "suboptimality") == 1.5);
       CHECK(r.solution.settings == settings_to_pairs(settings));

@@ -13,10 +13,12 @@
 #include "cecbs/core/scenario_generator.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "grid_cbs_internal.hpp"
+#include "solver_checks.hpp"
 
 #include "../support/disk_agent.hpp"
 
 using namespace cecbs;
+using cecbs::test::counter;
 
 namespace {
 
@@ -43,12 +45,6 @@ Scenario scene(double w, double h, std::vector<Rect> obstacles, std::vector<Agen
 Scenario pocket(double speed_b = 1.0) {
   return scene(5, 2, {{Vec2(0, 1), Vec2(2, 2)}, {Vec2(3, 1), Vec2(5, 2)}},
                {agent("A", {0.5, 0.5}, {4.5, 0.5}), agent("B", {4.5, 0.5}, {0.5, 0.5}, 0.25, speed_b)});
-}
-
-double counter(const Solution& s, const std::string& name) {
-  const std::optional<double> value = s.counter(name);
-  if (!value) FAIL("no counter " << name);
-  return *value;
 }
 
 std::string setting(const Solution& s, const std::string& name) {

@@ -14,6 +14,7 @@
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/highlevel/pp_solver.hpp"
+#include "solver_checks.hpp"
 #include "solver_test_support.hpp"
 
 using namespace cecbs;
@@ -29,29 +30,6 @@ SolverSettings anytime_settings(std::uint64_t seed, std::uint64_t iterations) {
   return s;
 }
 
-void require_valid(const Scenario& s, const Solution& sol) {
-  REQUIRE(sol.status == Status::Solved);
-  const ValidationReport report = validate_plan(s, sol, AtGoal::Park);
-  for (const Violation& v : report.violations) UNSCOPED_INFO(v.message);
-  CHECK(report.valid());
-}
-
-// The two solvers that find the first plan: 0 = prioritized planning, 1 = CE-CBS.
-SolveResult solve_with(int solver, const Scenario& s, const SolverSettings& settings,
-                       const TerminationCondition& stop = TerminationCondition()) {
-  return solver == 0 ? solve_pp(s, settings, stop) : solve_cecbs(s, settings, stop);
-}
-
-const char* solver_name(int solver) {
-  return solver == 0 ? "pp" : "cecbs";
-}
-
-// Fires on its n-th check: a stop at a moment that does not depend on the clock.
-TerminationCondition after_checks(std::uint64_t n) {
-  auto checks = std::make_shared<std::uint64_t>(0);
-  return TerminationCondition::predicate([checks, n] { return ++*checks >= n; }, Status::Cancelled);
-}
-
 }  // namespace
 
 TEST_CASE("lns: the curve falls strictly and ends at the plan's cost", "[lns]") {
@@ -61,7 +39,7 @@ TEST_CASE("lns: the curve falls strictly and ends at the plan's cost", "[lns]") 
     INFO("seed " << seed);
     const Scenario s = generated_room(seed, 10);
     const SolveResult r = solve_with(solver, s, anytime_settings(seed, 12));
-    require_valid(s, r.solution);
+    require_validated(s, r.solution);
     const auto& curve = r.solution.cost_curve;
     REQUIRE(!curve.empty());
     for (std::size_t k = 1; k < curve.size(); ++k) {
@@ -70,7 +48,10 @@ TEST_CASE("lns: the curve falls strictly and ends at the plan's cost", "[lns]") 
     }
     CHECK(curve.back().sum_of_costs == Approx(r.solution.sum_of_costs.value()).epsilon(1e-9));
     CHECK(r.solution.counter("lns_iterations").value_or(0) == 12);
-    CHECK(r.solution.counter("lns_improvements").value_or(-1) == static_cast<double>(curve.size() - 1));
+    // One point per improvement, the polish's (before LNS) and LNS's.
+    CHECK(r.solution.counter("lns_improvements").value_or(-1) +
+              r.solution.counter("polish_improvements").value_or(-1) ==
+          static_cast<double>(curve.size() - 1));
     CHECK(r.solution.counter("first_sum_of_costs").value_or(0) == curve.front().sum_of_costs);
     CHECK(r.solution.counter("first_solution_time_s").value_or(-1) == curve.front().time_s);
     const double bound = objective_bound(s, lower_bound(s), Objective::Flowtime);
@@ -85,8 +66,11 @@ TEST_CASE("lns: the improved plan is never worse than the first plan of the same
   const SolveResult first = solve_with(solver, s, quick_settings(3));
   const SolveResult improved = solve_with(solver, s, anytime_settings(3, 10));
   REQUIRE(first.solution.status == Status::Solved);
-  require_valid(s, improved.solution);
-  CHECK(improved.solution.cost_curve.front().sum_of_costs == Approx(first.solution.sum_of_costs.value()));
+  require_validated(s, improved.solution);
+  // Both start from the same first plan and polish it alike; LNS goes on from there.
+  // (pp does not polish by default: its first plan is the order's.)
+  CHECK(improved.solution.cost_curve.front().sum_of_costs ==
+        Approx(first.solution.counter("first_sum_of_costs").value_or(first.solution.sum_of_costs.value())));
   CHECK(improved.solution.sum_of_costs.value() <= first.solution.sum_of_costs.value() + 1e-9);
 }
 
@@ -96,16 +80,12 @@ TEST_CASE("lns: stopping at any moment returns a valid plan or none", "[lns]") {
   const Scenario s = generated_room(1, 12);
   // How many checks the first solution takes without anytime; stops before,
   // around and after it.
-  auto checks = std::make_shared<std::uint64_t>(0);
-  const TerminationCondition count =
-      TerminationCondition::predicate([checks] { return ++*checks == 0; }, Status::Cancelled);
-  REQUIRE(solve_with(solver, s, quick_settings(4), count).solution.status == Status::Solved);
-  const std::uint64_t first = *checks;
+  const std::uint64_t first = checks_of(solver, s, quick_settings(4));
   for (std::uint64_t n : {std::uint64_t{1}, first / 20, first / 2, first, first + first / 2, 3 * first}) {
     INFO("stop at check " << n << " of the " << first << " the first plan takes");
     const SolveResult r = solve_with(solver, s, anytime_settings(4, 0), after_checks(n));
     if (r.solution.status == Status::Solved) {
-      require_valid(s, r.solution);
+      require_validated(s, r.solution);
       REQUIRE(!r.solution.cost_curve.empty());
     } else {
       CHECK(r.solution.status == Status::Cancelled);
@@ -127,7 +107,7 @@ TEST_CASE("lns: a short time limit returns a valid plan or none", "[lns]") {
     settings.high.time_limit_s = seconds;
     const SolveResult r = solve_with(solver, s, settings);
     if (r.solution.status == Status::Solved) {
-      require_valid(s, r.solution);
+      require_validated(s, r.solution);
       CHECK(r.solution.cost_curve.back().sum_of_costs == Approx(r.solution.sum_of_costs.value()));
     } else {
       CHECK(r.solution.status == Status::Timeout);
@@ -152,7 +132,7 @@ TEST_CASE("lns: a cancel flag ends the improvement with the best plan, status so
                                                                                  },
                                                                                  Status::Cancelled)});
   const SolveResult r = solve_with(solver, s, anytime_settings(5, 0), stop);
-  require_valid(s, r.solution);
+  require_validated(s, r.solution);
   CHECK(r.solution.counter("lns_iterations").value_or(0) >= 1);
 }
 
@@ -162,7 +142,7 @@ TEST_CASE("lns: the same seed and iteration cap give the same plan", "[lns]") {
   const Scenario s = generated_room(3, 10);
   const SolveResult a = solve_with(solver, s, anytime_settings(2, 6));
   const SolveResult b = solve_with(solver, s, anytime_settings(2, 6));
-  require_valid(s, a.solution);
+  require_validated(s, a.solution);
   CHECK(same_plans(a.solution, b.solution));
   REQUIRE(a.solution.cost_curve.size() == b.solution.cost_curve.size());
   for (std::size_t k = 0; k < a.solution.cost_curve.size(); ++k)
@@ -176,7 +156,7 @@ TEST_CASE("lns: CE-CBS's improved plan is the same on 1 and 2 threads", "[lns]")
   two.high.threads = 2;
   const SolveResult a = solve_cecbs(s, one);
   const SolveResult b = solve_cecbs(s, two);
-  require_valid(s, a.solution);
+  require_validated(s, a.solution);
   CHECK(same_plans(a.solution, b.solution));
   CHECK(a.solution.sum_of_costs == b.solution.sum_of_costs);
 }

@@ -49,6 +49,7 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
                                    {"conflict_avoidance", "0.125"},
                                    {"threads", "2"},
                                    {"anytime", "true"},
+                                   {"polish", "false"},
                                    {"lns_neighbourhood", "5"},
                                    {"lns_iterations", "12"},
                                    {"keep_tree", "true"},
@@ -97,6 +98,15 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
   CHECK(p.lns.neighbourhood == 5);
   CHECK(p.lns.iterations == 12);
   CHECK_FALSE(SolverSettings{}.lns.anytime);
+  CHECK(p.lns.polish == std::optional<bool>(false));
+  // auto: on for CE-CBS, off for prioritized planning.
+  CHECK_FALSE(SolverSettings{}.lns.polish.has_value());
+  CHECK(SolverSettings{}.lns.polishes(false));
+  CHECK_FALSE(SolverSettings{}.lns.polishes(true));
+  CHECK_FALSE(settings_from_scenario(with_planner({{"polish", "auto"}})).lns.polish.has_value());
+  CHECK(settings_from_scenario(with_planner({{"polish", "true"}})).lns.polish == std::optional<bool>(true));
+  CHECK_THROWS_WITH(settings_from_scenario(with_planner({{"polish", "yes"}})),
+                    Catch::Contains("expected auto, true or false, got 'yes'"));
   // time_limit .inf is fine with an iteration cap; without one anytime would never stop.
   CHECK_THROWS_WITH(settings_from_scenario(with_planner({{"time_limit", ".inf"}, {"anytime", "true"}})),
                     Catch::Contains("anytime needs a finite time_limit or lns_iterations > 0"));

@@ -228,12 +228,13 @@ TEST_CASE("batch: anytime rows carry the first and the final cost and when each 
   spec.seeds = parse_seeds("1");
   spec.overrides.algorithm = "pp";
   spec.overrides.anytime = true;
+  spec.overrides.polish = "false";  // LNS alone, from the first plan as found
   spec.overrides.lns_iterations = 3;
   CHECK(run_batch(spec, TerminationCondition()).solved == 1);
   const auto rows = read_rows(d / "results.csv");
   REQUIRE(rows.size() == 2);
   const auto& row = rows[1];
-  CHECK(row[column("settings")] == "time_limit=60 anytime=true lns_iterations=3");
+  CHECK(row[column("settings")] == "time_limit=60 anytime=true polish=false lns_iterations=3");
   const double first = std::stod(row[column("first_sum_of_costs")]);
   const double last = std::stod(row[column("final_sum_of_costs")]);
   CHECK(last <= first);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -359,4 +360,41 @@ TEST_CASE("cecbs solve --anytime is refused without a limit and with grid-cbs", 
   r = cecbs::test::cecbs_run("solve " + scenario + " --algorithm grid-cbs --anytime --lns-iterations 2");
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("--anytime (planner.anytime) applies only to --algorithm cecbs and pp"));
+}
+
+TEST_CASE("cecbs solve --polish false: the tree's plan as found; refused with grid-cbs",
+          "[solve][cli][polish]") {
+  const std::filesystem::path dir = cecbs::test::scratch_dir("test_solve", "polish");
+  const std::string scenario = kSrc + "/data/room4x4_4.yaml";
+  const std::string polished = (dir / "polished.yaml").string();
+  const std::string plain = (dir / "plain.yaml").string();
+  REQUIRE(cecbs::test::cecbs_run("solve " + scenario + " --seed 2 -q -o " + polished).status == 0);
+  REQUIRE(cecbs::test::cecbs_run("solve " + scenario + " --seed 2 --polish false -q -o " + plain).status ==
+          0);
+  const Solution a = read_solution(polished);
+  const Solution b = read_solution(plain);
+  REQUIRE(a.status == Status::Solved);
+  REQUIRE(b.status == Status::Solved);
+  CHECK(validate_plan(load_scenario(scenario), a).valid());
+  CHECK(validate_plan(load_scenario(scenario), b).valid());
+  CHECK(a.counter("polish_replans").value_or(0) >= 1);
+  CHECK_FALSE(b.counter("polish_replans"));
+  CHECK(a.counter("first_sum_of_costs").value_or(0) == Approx(b.sum_of_costs.value()).epsilon(1e-12));
+  CHECK(a.sum_of_costs.value() < b.sum_of_costs.value());
+  // The setting is written with the plan, and read back from a planner block.
+  CHECK(std::find(b.settings.begin(), b.settings.end(),
+                  std::pair<std::string, std::string>{"polish", "false"}) != b.settings.end());
+  auto r = cecbs::test::cecbs_run("solve " + scenario + " --algorithm grid-cbs --polish false");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("--polish applies only to --algorithm cecbs and pp"));
+  r = cecbs::test::cecbs_run("solve " + scenario + " --polish yes");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("--polish"));
+  // pp polishes only when asked.
+  REQUIRE(cecbs::test::cecbs_run("solve " + scenario + " --algorithm pp -q -o " + plain).status == 0);
+  CHECK_FALSE(read_solution(plain).counter("polish_replans"));
+  REQUIRE(
+      cecbs::test::cecbs_run("solve " + scenario + " --algorithm pp --polish true -q -o " + plain).status ==
+      0);
+  CHECK(read_solution(plain).counter("polish_replans").value_or(0) >= 1);
 }

@@ -133,6 +133,7 @@ std::string overrides_text(const SettingOverrides& o) {
   if (o.conflict_avoidance) parts.push_back("conflict_avoidance=" + shortest(*o.conflict_avoidance));
   if (o.keep_tree) parts.push_back("keep_tree=true");
   if (o.anytime) parts.push_back("anytime=true");
+  if (o.polish) parts.push_back("polish=" + *o.polish);
   if (o.lns_neighbourhood) parts.push_back("lns_neighbourhood=" + std::to_string(*o.lns_neighbourhood));
   if (o.lns_iterations) parts.push_back("lns_iterations=" + std::to_string(*o.lns_iterations));
   if (o.cell) parts.push_back("cell=" + shortest(*o.cell));

@@ -89,6 +89,11 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o, bool for_batch) {
   cmd.add_flag("--anytime", o.anytime,
                "cecbs, pp: improve the first plan by large neighbourhood search until the time limit or "
                "--lns-iterations (planner.anytime)");
+  cmd.add_option("--polish", o.polish,
+                 with_default("cecbs, pp: replan each agent delayed by over 0.5 % once against the others' "
+                              "plans, keeping it if cheaper (planner.polish)",
+                              "auto = true for cecbs, false for pp"))
+      ->check(CLI::IsMember({"auto", "true", "false"}));
   cmd.add_option("--lns-neighbourhood", o.lns_neighbourhood,
                  with_default("anytime: agents replanned per iteration (planner.lns_neighbourhood)",
                               std::to_string(d.lns.neighbourhood)))
@@ -134,6 +139,7 @@ SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides
     s.low.keep_tree = true;
   }
   if (o.anytime) s.lns.anytime = true;
+  if (o.polish) s.lns.polish = *o.polish == "auto" ? std::nullopt : std::optional<bool>(*o.polish == "true");
   if (o.lns_neighbourhood) s.lns.neighbourhood = *o.lns_neighbourhood;
   if (o.lns_iterations) s.lns.iterations = *o.lns_iterations;
   s.validate();
@@ -153,6 +159,8 @@ SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& o
     throw std::invalid_argument("--conflict-avoidance applies only to --algorithm cecbs");
   if (request.settings.lns.anytime && request.algorithm == Algorithm::GridCbs)
     throw std::invalid_argument("--anytime (planner.anytime) applies only to --algorithm cecbs and pp");
+  if (o.polish && request.algorithm == Algorithm::GridCbs)
+    throw std::invalid_argument("--polish applies only to --algorithm cecbs and pp");
   if (request.algorithm != Algorithm::GridCbs) {
     if (o.cell) throw std::invalid_argument("--cell applies only to --algorithm grid-cbs");
     if (o.inflate) throw std::invalid_argument("--inflate applies only to --algorithm grid-cbs");

@@ -80,6 +80,9 @@ def test_settings_are_the_planner_settings():
     assert solution.settings["waiting"] == "never"
     assert solution.settings["eta_max"] == "800"
     assert solution.settings["seed"] == "5"
+    assert solution.settings["polish"] == "auto"
+    plain = cecbs.solve(scenario, seed=5, polish=False)
+    assert plain.settings["polish"] == "false" and "polish_replans" not in plain.statistics
     assert cecbs.solve(scenario, algorithm="pp").status == "solved"
     grid = cecbs.solve(scenario, algorithm="grid-cbs", cell=2.0, inflate=True)
     assert grid.status == "solved"

@@ -106,6 +106,18 @@ struct LnsSettings {
   // Keep improving the first solution until the time limit or the iteration
   // cap (YAML `anytime`). Default false: a plain solve returns its first plan.
   bool anytime = false;
+  // Before returning the first plan (and before any LNS), replan each agent
+  // delayed by more than 0.5 % once alone against all the others, keeping
+  // each replan only if it is cheaper (YAML `polish`; lns_improver.hpp). It
+  // never raises the cost: a plan from the constraint tree often detours round
+  // other agents' bodies where they no longer are. It costs one RRT* search
+  // of eta_max nodes per such agent (two with waits allowed: one more without
+  // waits) and stops with the solve's stop. nullopt (YAML `auto`, the
+  // default) = on for CE-CBS, whose tree is for quality, and off for
+  // prioritized planning, which is for scale (there the tries against every
+  // other agent's trajectory cost 2-5 times its own plan at 80 agents).
+  std::optional<bool> polish;
+  bool polishes(bool prioritized) const { return polish.value_or(!prioritized); }
   // Agents replanned per iteration (YAML `lns_neighbourhood`), >= 1, capped at
   // one less than the agent count (a neighbourhood of everybody would replan
   // from scratch). Default 8: MAPF-LNS found 8 the best fixed size on its
@@ -192,6 +204,11 @@ struct SolveResult {
 // avoiding_children, high_level_time_s,
 // low_level_time_s, suboptimality) and, when solved, focal_lower_bound and
 // achieved_bound (the solution's cost / focal_lower_bound, <= suboptimality).
+// When settings.lns.polishes (by default) the tree's plan is then polished
+// (lns_improver.hpp; the counters polish_replans, polish_improvements,
+// first_solution_time_s and first_sum_of_costs, the tree's cost), so the
+// solution can cost less than final_node and achieved_bound fall below 1; its
+// replans answer to the other agents' plans, not to the node's constraints.
 // With settings.lns.anytime the solution found is then improved by large
 // neighbourhood search until `stop`, the time limit or lns.iterations
 // (lns_improver.hpp), with the same extra counters and Solution::cost_curve as

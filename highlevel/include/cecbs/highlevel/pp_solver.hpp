@@ -82,8 +82,11 @@ struct PpSettings {
 // counters: pp_orders (orders tried), pp_restarts (orders - 1), pp_failed_calls
 // (low-level calls that found no plan), low_level_calls, rrt_nodes, replans,
 // smoothing_tries, raw_fallbacks, budget_growths, high_level_time_s, low_level_time_s;
-// when anytime and solved also lns_iterations, lns_improvements,
-// first_solution_time_s, first_sum_of_costs and Solution::cost_curve.
+// when solved with polish (the default) or anytime, polish_replans,
+// polish_improvements, first_solution_time_s and first_sum_of_costs (the first
+// order's plan, before the polish); when anytime also lns_iterations,
+// lns_improvements and Solution::cost_curve. pp_failed_calls leaves out the
+// polish's tries, which fail without harm (the agent keeps its plan).
 // SolveResult::final_node is null (no constraint tree); stats.expanded counts
 // the orders tried. Logs one Info line.
 SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,

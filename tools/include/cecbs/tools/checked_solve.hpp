@@ -38,7 +38,8 @@ struct SettingOverrides {
   std::optional<double> conflict_avoidance;  // cecbs only
   std::optional<int> threads;
   bool keep_tree = false;
-  bool anytime = false;                            // pp only
+  bool anytime = false;                            // cecbs and pp
+  std::optional<std::string> polish;               // auto | true | false; cecbs and pp
   std::optional<std::uint64_t> lns_neighbourhood;  // anytime only
   std::optional<std::uint64_t> lns_iterations;     // anytime only
   std::optional<std::string> algorithm;            // cecbs | pp | grid-cbs
@@ -59,11 +60,11 @@ struct SolveRequest {
 };
 
 // Registers --seed, --time-limit, --node-limit, --eta-max, --eta-min, --min-angle, --fit,
-// --at-goal, --waiting, --suboptimality, --conflict-avoidance, --threads, --anytime, --lns-neighbourhood,
-// --lns-iterations, --algorithm, --cell, --inflate on `cmd`; for_batch leaves out --seed (a
-// batch seeds its runs with --seeds) and --threads (a batch runs one thread per run). The help
-// of each shows the default that applies when neither the flag nor the scenario's planner block
-// sets it.
+// --at-goal, --waiting, --suboptimality, --conflict-avoidance, --threads, --polish, --anytime,
+// --lns-neighbourhood, --lns-iterations, --algorithm, --cell, --inflate on `cmd`; for_batch
+// leaves out --seed (a batch seeds its runs with --seeds) and --threads (a batch runs one thread
+// per run). The help of each shows the default that applies when neither the flag nor the
+// scenario's planner block sets it.
 void add_setting_overrides(CLI::App& cmd, SettingOverrides& overrides, bool for_batch = false);
 
 // The scenario's planner settings with the overrides applied. Throws InputError
@@ -71,7 +72,7 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& overrides, bool for_
 SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides& overrides);
 // As resolve_settings, plus the algorithm. Throws std::invalid_argument for
 // --cell or --inflate without --algorithm grid-cbs (they would be ignored), for
-// anytime without --algorithm pp, and for grid-cbs with AtGoal::Vanish (grid
+// --anytime or --polish with --algorithm grid-cbs, and for grid-cbs with AtGoal::Vanish (grid
 // CBS plans park at goals).
 SolveRequest resolve_request(const Scenario& scenario, const SettingOverrides& overrides);
 
