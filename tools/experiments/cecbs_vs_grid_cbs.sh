@@ -14,6 +14,6 @@ python3 "$here/summarize.py" --columns "x,runs,solved,on grid,SoC median,SoC mea
   "grid-CBS-inflated=$out/grid_cbs_inflated.csv" | tee "$out/summary.md"
 plot_groups "$out/compare_cost.svg" "star3: sum of costs, CE-CBS (median of 10 seeds) vs grid CBS" "sum of costs" \
   "median=$out/compare_summary.dat"
-"$cecbs" solve "$scene" --waiting never --seed 1 -q -o "$out/plan_cecbs.yaml" --svg "$out/plan_cecbs.svg"
+"$cecbs" solve "$scene" --waiting never --polish false --seed 1 -q -o "$out/plan_cecbs.yaml" --svg "$out/plan_cecbs.svg"
 "$cecbs" solve "$scene" --algorithm grid-cbs -q -o "$out/plan_grid_cbs.yaml" --svg "$out/plan_grid_cbs.svg" || true
 echo "results in $out"

@@ -37,14 +37,15 @@ out_dir() {
 }
 
 # batch CSV SCENARIO... -- FLAGS...: one `cecbs batch` into CSV's folder (resumable).
-# CE-CBS runs use the paper's model, in which agents never wait (--waiting never).
+# CE-CBS runs use the paper's model and algorithm: agents never wait (--waiting never) and the
+# tree's plan is returned as found (--polish false).
 batch() {
   local csv=$1
   shift
   local inputs=()
   while [ $# -gt 0 ] && [ "$1" != "--" ]; do inputs+=("$1"); shift; done
   [ $# -gt 0 ] && shift
-  local model=(--waiting never)
+  local model=(--waiting never --polish false)
   [[ " $* " == *" grid-cbs "* ]] && model=()
   "$cecbs" batch "${inputs[@]}" --seeds "$seeds" --jobs "$jobs" -o "$(dirname "$csv")/$(basename "$csv" .csv)" \
     --csv "$csv" "${model[@]}" "$@"

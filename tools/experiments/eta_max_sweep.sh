@@ -28,8 +28,8 @@ for variant in default rrt_only; do
     "eta_max" "expanded nodes" "$out/$variant" 3
 done
 for eta in 1000 8000; do
-  "$cecbs" solve "$rrt_only" --waiting never --seed 1 --eta-max "$eta" --eta-min 500 -q -o "$out/plan_rrt_only_eta$eta.yaml" \
+  "$cecbs" solve "$rrt_only" --waiting never --polish false --seed 1 --eta-max "$eta" --eta-min 500 -q -o "$out/plan_rrt_only_eta$eta.yaml" \
     --svg "$out/plan_rrt_only_eta$eta.svg"
 done
-"$cecbs" solve "$scene" --waiting never --seed 1 --eta-max 5000 -q -o "$out/plan_eta5000.yaml" --html "$out/plan_eta5000.html"
+"$cecbs" solve "$scene" --waiting never --polish false --seed 1 --eta-max 5000 -q -o "$out/plan_eta5000.yaml" --html "$out/plan_eta5000.html"
 echo "results in $out"

@@ -22,7 +22,7 @@ for scene in star3_meet hairpins3; do
     "$out/$scene" 5
 done
 for alpha in 0 150; do
-  "$cecbs" solve "$scenes/hairpins3.yaml" --waiting never --seed 1 --min-angle "$alpha" -q -o "$out/plan_hairpins3_alpha$alpha.yaml" \
+  "$cecbs" solve "$scenes/hairpins3.yaml" --waiting never --polish false --seed 1 --min-angle "$alpha" -q -o "$out/plan_hairpins3_alpha$alpha.yaml" \
     --svg "$out/plan_hairpins3_alpha$alpha.svg" --raw
 done
 echo "results in $out"

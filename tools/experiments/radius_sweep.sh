@@ -15,5 +15,5 @@ for r in 1 2 3 4 5 6 7 8 9 10; do
 done
 python3 "$here/summarize.py" --columns "x,runs,solved,SoC median,SoC std,SoC min,SoC max,expanded median,lower bound,ratio median" "$out/radius" "${args[@]}" | tee "$out/summary.md"
 plot_points "$out/radius_cost.svg" "Two agents swapping: sum of costs vs radius" "radius" "sum of costs" "$out/radius" 2
-"$cecbs" solve "$out/swap2_r10.yaml" --waiting never --seed 1 -q -o "$out/plan_r10.yaml" --svg "$out/plan_r10.svg"
+"$cecbs" solve "$out/swap2_r10.yaml" --waiting never --polish false --seed 1 -q -o "$out/plan_r10.yaml" --svg "$out/plan_r10.svg"
 echo "results in $out"

@@ -69,6 +69,6 @@ GP
 run_map random-32-32-10 scen
 run_map den520d random
 first=$(ls "$out/random-32-32-10/n10/scenes/"*.yaml | head -1)
-"$cecbs" solve "$first" --waiting never --seed 1 --time-limit "$limit" -q -o "$out/plan_random-32-32-10_n10.yaml" \
+"$cecbs" solve "$first" --waiting never --polish false --seed 1 --time-limit "$limit" -q -o "$out/plan_random-32-32-10_n10.yaml" \
   --svg "$out/plan_random-32-32-10_n10.svg" || true
 echo "results in $out"

@@ -34,7 +34,7 @@ awk '!/^#/ {print $1, 0, 0, 0, $13}' "$out/cecbs_summary.dat" > "$out/bound_summ
 plot_groups "$out/small_grids_cost.svg" "4 x 4 rooms: sum of costs" "sum of costs" \
   "CE-CBS median=$out/cecbs_summary.dat" "grid CBS=$out/grid_summary.dat" \
   "grid CBS inflated=$out/grid_inflated_summary.dat" "lower bound=$out/bound_summary.dat"
-"$cecbs" solve "$root/data/room4x4_4.yaml" --waiting never --seed 1 -q -o "$out/plan_room4x4_4.yaml" --svg "$out/plan_room4x4_4.svg"
-"$cecbs" solve "$root/data/room4x4_obstacle_3.yaml" --waiting never --seed 1 -q -o "$out/plan_room4x4_obstacle_3.yaml" \
+"$cecbs" solve "$root/data/room4x4_4.yaml" --waiting never --polish false --seed 1 -q -o "$out/plan_room4x4_4.yaml" --svg "$out/plan_room4x4_4.svg"
+"$cecbs" solve "$root/data/room4x4_obstacle_3.yaml" --waiting never --polish false --seed 1 -q -o "$out/plan_room4x4_obstacle_3.yaml" \
   --svg "$out/plan_room4x4_obstacle_3.svg"
 echo "results in $out"
