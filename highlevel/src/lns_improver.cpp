@@ -41,9 +41,7 @@ constexpr double kMinWeight = 1e-3;
 // The polish skips agents whose cost exceeds their own shortest-path cost by
 // at most this fraction of it. A replan cannot save more than the delay, and
 // such agents mostly carry the sampling's own slack, which one more search
-// rarely removes: on generated scenes of 20 and 80 agents their tries took
-// 30-70 % of the polish's time for under 1 % of what it saved
-// (data/experiments/README.md, section 20).
+// rarely removes, at the price of a full try each.
 constexpr double kPolishMinDelay = 0.005;
 
 double total_cost(const Plans& plans) {

@@ -52,11 +52,13 @@ LnsReport start_improvement(const std::vector<std::shared_ptr<const PlannedPath>
                             std::chrono::steady_clock::time_point t0);
 
 // The polish (LnsSettings::polish): one sweep over the agents whose cost
-// exceeds their own shortest-path cost (lower_bound.hpp), most delayed first,
-// each replanned alone against everybody else's trajectories and its new plan
-// kept only if the sum of costs falls. A plan found under constraints from
-// other agents' earlier plans often detours round bodies that have since
-// moved; so one low-level call per delayed agent, stopped by `stop`.
+// exceeds their own shortest-path cost (lower_bound.hpp) by more than 0.5 %,
+// most delayed first, each replanned alone against everybody else's
+// trajectories (one RRT* search, no replans; with waits allowed a second one
+// without waits) and each new plan kept only if the sum of costs falls. A
+// plan found under constraints from other agents' earlier plans often detours
+// round bodies that have since moved. Adds to report.polish_*, and a curve
+// point per improvement; stops when `stop` fires, `plans` valid throughout.
 void polish_plans(const Scenario& scenario, const SolverSettings& settings, PriorityPlanner& sequence,
                   const TerminationCondition& stop, std::vector<std::shared_ptr<const PlannedPath>>& plans,
                   std::chrono::steady_clock::time_point t0, LnsReport& report);

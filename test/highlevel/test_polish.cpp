@@ -83,7 +83,7 @@ TEST_CASE("polish: valid, and never dearer than the same seed's unpolished plan"
 TEST_CASE("polish: the four-agent swap of the 4 x 4 room loses its detours", "[polish]") {
   // CE-CBS's tree ends with each agent curving round bodies of the others'
   // earlier plans; replanned against the final ones they tighten into one
-  // roundabout. Measured: 18.05-18.07 before, 17.48-17.50 after (seeds 1-10).
+  // roundabout.
   const Scenario s = bundled("room4x4_4");
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     INFO("seed " << seed);

@@ -99,12 +99,13 @@ struct HighLevelSettings {
   void validate() const;
 };
 
-// Anytime improvement of a first plan by large neighbourhood search (MAPF-LNS,
-// Li et al. 2021), used by solve_cecbs and solve_pp (pp_solver.hpp); grid CBS
-// refuses anytime = true.
+// Improvement of a first plan, used by solve_cecbs and solve_pp
+// (pp_solver.hpp): the polish, and anytime large neighbourhood search
+// (MAPF-LNS, Li et al. 2021); grid CBS refuses both.
 struct LnsSettings {
   // Keep improving the first solution until the time limit or the iteration
-  // cap (YAML `anytime`). Default false: a plain solve returns its first plan.
+  // cap (YAML `anytime`). Default false: a plain solve returns its first plan
+  // (polished).
   bool anytime = false;
   // Before returning the first plan (and before any LNS), replan each agent
   // delayed by more than 0.5 % once alone against all the others, keeping
@@ -114,8 +115,9 @@ struct LnsSettings {
   // of eta_max nodes per such agent (two with waits allowed: one more without
   // waits) and stops with the solve's stop. nullopt (YAML `auto`, the
   // default) = on for CE-CBS, whose tree is for quality, and off for
-  // prioritized planning, which is for scale (there the tries against every
-  // other agent's trajectory cost 2-5 times its own plan at 80 agents).
+  // prioritized planning, which is for scale: its own plan is one call per
+  // agent, so a try per delayed agent against everybody's whole trajectory
+  // can take longer than the plan itself.
   std::optional<bool> polish;
   bool polishes(bool prioritized) const { return polish.value_or(!prioritized); }
   // Agents replanned per iteration (YAML `lns_neighbourhood`), >= 1, capped at
