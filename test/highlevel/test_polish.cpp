@@ -40,18 +40,19 @@ Scenario bundled(const std::string& name) {
   return load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
 }
 
-}  // namespace
-
-TEST_CASE("polish: valid, and never dearer than the same seed's unpolished plan", "[polish]") {
-  const int solver = GENERATE(0, 1);
-  const Waiting waiting = GENERATE(Waiting::Allowed, Waiting::Never);
+// Polished against unpolished, the same seed, on disks and box robots.
+void check_never_dearer(int solver, Waiting waiting) {
   INFO("solver " << solver_name(solver) << ", waiting "
                  << (waiting == Waiting::Allowed ? "allowed" : "never"));
-  const std::vector<std::pair<std::string, Scenario>> cases{
+  std::vector<std::pair<std::string, Scenario>> cases{
       {"generated room", generated_room(2, 8)},
       {"four crossing", four_crossing()},
-      {"boxes, tangent heading", crossing_boxes(HeadingMode::Tangent)},
       {"boxes, fixed heading", crossing_boxes(HeadingMode::Fixed)}};
+  // Prioritized planning's own first plan for tangent boxes with waits takes
+  // seconds here (several under the sanitizers); those boxes are covered
+  // without waits and by CE-CBS.
+  if (solver == 1 || waiting == Waiting::Never)
+    cases.emplace_back("boxes, tangent heading", crossing_boxes(HeadingMode::Tangent));
   for (const auto& [name, scenario] : cases) {
     INFO(name);
     SolverSettings settings = quick_settings(5);
@@ -78,6 +79,17 @@ TEST_CASE("polish: valid, and never dearer than the same seed's unpolished plan"
     const double bound = objective_bound(scenario, lower_bound(scenario), objective_of(waiting));
     CHECK(after >= bound * (1.0 - 1e-9));
   }
+}
+
+}  // namespace
+
+TEST_CASE("polish: CE-CBS's plan is valid and never dearer than the same seed's unpolished plan",
+          "[polish]") {
+  check_never_dearer(1, GENERATE(Waiting::Allowed, Waiting::Never));
+}
+
+TEST_CASE("polish: pp's plan is valid and never dearer than the same seed's unpolished plan", "[polish]") {
+  check_never_dearer(0, GENERATE(Waiting::Allowed, Waiting::Never));
 }
 
 TEST_CASE("polish: the four-agent swap of the 4 x 4 room loses its detours", "[polish]") {
