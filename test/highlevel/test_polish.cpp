@@ -44,15 +44,16 @@ Scenario bundled(const std::string& name) {
 void check_never_dearer(int solver, Waiting waiting) {
   INFO("solver " << solver_name(solver) << ", waiting "
                  << (waiting == Waiting::Allowed ? "allowed" : "never"));
-  std::vector<std::pair<std::string, Scenario>> cases{
-      {"generated room", generated_room(2, 8)},
-      {"four crossing", four_crossing()},
-      {"boxes, fixed heading", crossing_boxes(HeadingMode::Fixed)}};
-  // Prioritized planning's own first plan for tangent boxes with waits takes
-  // seconds here (several under the sanitizers); those boxes are covered
-  // without waits and by CE-CBS.
+  std::vector<std::pair<std::string, Scenario>> cases{{"generated room", generated_room(2, 8)},
+                                                      {"four crossing", four_crossing()}};
+  // Each heading with each solver, but not every pair with both waiting
+  // models: shaped bodies take seconds per solve here under the sanitizers
+  // (prioritized planning of tangent boxes with waits takes seconds even in
+  // a Release build).
   if (solver == 1 || waiting == Waiting::Never)
     cases.emplace_back("boxes, tangent heading", crossing_boxes(HeadingMode::Tangent));
+  if (solver == 0 || waiting == Waiting::Allowed)
+    cases.emplace_back("boxes, fixed heading", crossing_boxes(HeadingMode::Fixed));
   for (const auto& [name, scenario] : cases) {
     INFO(name);
     SolverSettings settings = quick_settings(5);
@@ -83,13 +84,20 @@ void check_never_dearer(int solver, Waiting waiting) {
 
 }  // namespace
 
-TEST_CASE("polish: CE-CBS's plan is valid and never dearer than the same seed's unpolished plan",
-          "[polish]") {
-  check_never_dearer(1, GENERATE(Waiting::Allowed, Waiting::Never));
+TEST_CASE("polish: CE-CBS with waits, valid and never dearer than the unpolished plan", "[polish]") {
+  check_never_dearer(1, Waiting::Allowed);
 }
 
-TEST_CASE("polish: pp's plan is valid and never dearer than the same seed's unpolished plan", "[polish]") {
-  check_never_dearer(0, GENERATE(Waiting::Allowed, Waiting::Never));
+TEST_CASE("polish: CE-CBS without waits, valid and never dearer than the unpolished plan", "[polish]") {
+  check_never_dearer(1, Waiting::Never);
+}
+
+TEST_CASE("polish: pp with waits, valid and never dearer than the unpolished plan", "[polish]") {
+  check_never_dearer(0, Waiting::Allowed);
+}
+
+TEST_CASE("polish: pp without waits, valid and never dearer than the unpolished plan", "[polish]") {
+  check_never_dearer(0, Waiting::Never);
 }
 
 TEST_CASE("polish: the four-agent swap of the 4 x 4 room loses its detours", "[polish]") {
