@@ -345,15 +345,24 @@ void ConstraintPath::blocked_departures(const Vec2& a, const Vec2& b, double dur
     } else if (k == n) {
       centre = points_[n - 1].p;
     }
-    // A still disk for ever after s0: departures from s0 on either all meet it
-    // or none does, so the piece is cut at s0 + 2 T and an overlap reaching the
-    // last departure of the cut piece lasts for ever.
-    const bool unbounded = !(s1 < kInfinity);
-    if (unbounded) s1 = s0 + 2.0 * duration;
+    if (w == Vec2::Zero()) {
+      // A still disk (a wait, or the park) from s0 to the piece's own end
+      // (not cut at the query's horizon: a park lasts for ever): the motion
+      // comes within r of it over the same stretch [tau_lo, tau_hi] after any
+      // departure, so y is blocked exactly when [y + tau_lo, y + tau_hi] meets
+      // the piece. Closed form at any length, where the general case below
+      // loses its precision once the piece dwarfs the motion.
+      const double end = std::min(t_to_, k == n ? kInfinity : points_[k].t);
+      const std::optional<TimeInterval> tau = linear_overlap(a - centre, u, 0.0, duration, r);
+      if (!tau) continue;
+      const TimeInterval abs{s0 - tau->hi, end < kInfinity ? end - tau->lo : kInfinity};
+      if (abs.hi >= y_lo && abs.lo <= y_hi) out.push_back(abs);
+      continue;
+    }
+    // A moving piece (finite, within one segment of the path).
     const std::optional<TimeInterval> y = departure_overlap(a - centre, u, w, duration, 0.0, s1 - s0, r);
     if (!y) continue;
-    TimeInterval abs{s0 + y->lo, s0 + y->hi};
-    if (unbounded && y->hi >= duration * (1.0 - 1e-12)) abs.hi = kInfinity;
+    const TimeInterval abs{s0 + y->lo, s0 + y->hi};
     if (abs.hi >= y_lo && abs.lo <= y_hi) out.push_back(abs);
   }
 }

@@ -101,7 +101,9 @@ std::optional<double> WaitTiming::earliest_departure(const Pose& a, const Pose& 
   // The first free time from `from`, exact when below the horizon.
   const auto free_from = [&](double from) {
     double y = first_free(blocked, from);
-    while (y >= horizon && horizon < y_hi) {
+    // A departure blocked for ever (a body parked across the motion) is known
+    // at any horizon: no free time follows.
+    while (y >= horizon && horizon < y_hi && y < kInf) {
       horizon = std::min(y_hi, y_lo + 2.0 * (horizon - y_lo) + duration);
       collect();
       y = first_free(blocked, from);

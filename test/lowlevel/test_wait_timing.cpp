@@ -146,6 +146,60 @@ TEST_CASE("departure_overlap agrees with the exact check of each departure", "[w
   CHECK(inside > 1000);
 }
 
+// Blocked departures against the exact check of each departure, on paths that
+// wait and then park for ever, at a near horizon and at a far one (a park is
+// blocked for ever at any horizon, and a far horizon keeps the precision).
+TEST_CASE("blocked departures agree with the exact check, waits and parks included, at any horizon",
+          "[wait_timing][property]") {
+  Rng rng(11);
+  int blocked_checked = 0;
+  int for_ever = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<TimedPoint> pts;
+    double t = uniform(rng, 0, 10);
+    Vec2 p(uniform(rng, 0, 40), uniform(rng, 0, 40));
+    pts.push_back({p, t});
+    for (int k = 0; k < 4; ++k) {
+      if (uniform01(rng) < 0.4) {
+        t += uniform(rng, 0.5, 8);  // a wait: the same point later
+      } else {
+        const Vec2 q(uniform(rng, 0, 40), uniform(rng, 0, 40));
+        t += (q - p).norm() / uniform(rng, 0.5, 2);
+        p = q;
+      }
+      pts.push_back({p, t});
+    }
+    const double r = uniform(rng, 1, 6);
+    const Constraint c = moving_disk(pts, 0.0, kInf, r);
+    const ConstraintIndex index(c);
+    const Vec2 a(uniform(rng, 0, 40), uniform(rng, 0, 40));
+    const Vec2 b(uniform(rng, 0, 40), uniform(rng, 0, 40));
+    if (a == b) continue;
+    const double T = (b - a).norm() / uniform(rng, 0.5, 2);
+    const double y_lo = uniform(rng, 0, 20);
+    const double y_hi = trial % 2 == 0 ? y_lo + 60.0 : 1e9;
+    std::vector<TimeInterval> blocked;
+    index.path().blocked_departures(a, b, T, y_lo, y_hi, r, blocked);
+    for (const TimeInterval& iv : blocked) for_ever += iv.hi == kInf ? 1 : 0;
+    for (int k = 0; k <= 200; ++k) {
+      const double y = y_lo + 60.0 * k / 200.0;
+      const bool exact = constraint_overlap(c, a, y, b, y + T).has_value();
+      const double tol = 1e-7 * (1.0 + y);
+      bool inside = false;
+      bool near_end = false;
+      for (const TimeInterval& iv : blocked) {
+        inside = inside || (y > iv.lo + tol && y < iv.hi - tol);
+        near_end = near_end || std::abs(y - iv.lo) <= tol || std::abs(y - iv.hi) <= tol;
+      }
+      if (near_end) continue;
+      CHECK(inside == exact);
+      blocked_checked += exact ? 1 : 0;
+    }
+  }
+  CHECK(blocked_checked > 1000);
+  CHECK(for_ever > 20);
+}
+
 // A one-lane swap in time: the other disk drives through the agent's straight
 // line and parks past it. The fastest timing waits, then drives at full speed.
 //
