@@ -81,6 +81,9 @@ struct Scan {
   double hi;
   double r;
   bool first_only;
+  // Null: the first maximal overlap is returned. Otherwise every maximal
+  // overlap over [lo, hi] is appended here, in time order, and none returned.
+  std::vector<TimeInterval>* all = nullptr;
 };
 
 // Piece k of the path's motion, k in [0, n]: k = 0 is the wait at pts[0]
@@ -113,7 +116,8 @@ Piece piece_at(const Scan& q, std::size_t k, double s, const Box& cand) {
 // containing `hi`, skipping whole blocks whose box is apart from the
 // candidate's; on each piece the relative motion is linear and linear_overlap
 // is exact. Overlaps of consecutive pieces that touch are merged, so the first
-// maximal overlap interval is returned.
+// maximal overlap interval is returned (or, with q.all, each one is kept and
+// the walk goes on).
 std::optional<TimeInterval> scan_pieces(const Scan& q) {
   const std::size_t n = q.pts.size();
   const auto first_after = std::upper_bound(q.pts.begin(), q.pts.end(), q.lo,
@@ -122,6 +126,14 @@ std::optional<TimeInterval> scan_pieces(const Scan& q) {
   const Box cand = box_of(q.m.at(q.lo), std::isfinite(q.hi) ? q.m.at(q.hi) : q.m.p0, q.r);
   const bool instant = q.lo == q.hi;
   std::optional<TimeInterval> out;
+  // A maximal overlap is complete: true if the walk ends with it (the first
+  // one is asked for), else it is kept and the walk goes on.
+  const auto complete = [&] {
+    if (!q.all) return true;
+    q.all->push_back(*out);
+    out.reset();
+    return false;
+  };
   std::size_t block_ok = std::numeric_limits<std::size_t>::max();  // last block found near
   double s = q.lo;
   for (;;) {
@@ -130,7 +142,7 @@ std::optional<TimeInterval> scan_pieces(const Scan& q) {
       if (apart(cand, (*q.blocks)[j])) {
         // Skip the rest of the block: its last piece ends at point (j + 1) * kBlock.
         const std::size_t last = std::min((j + 1) * kBlock, n - 1);
-        if (out || q.pts[last].t >= q.hi) break;
+        if ((out && complete()) || q.pts[last].t >= q.hi) break;
         s = q.pts[last].t;
         k = last + 1;
         continue;
@@ -147,15 +159,18 @@ std::optional<TimeInterval> scan_pieces(const Scan& q) {
       } else if (ov && ov->lo <= out->hi + 1e-12 * std::max(1.0, std::abs(out->hi))) {
         out->hi = ov->hi;  // continues the overlap across the breakpoint
       } else if (out) {
-        return out;  // a gap: the first maximal interval is complete
+        // A gap: the maximal interval is complete.
+        if (complete()) return out;
+        out = ov;
       }
     } else if (out && pc.end > s) {
-      return out;
+      if (complete()) return out;
     }
     if (pc.end >= q.hi) break;
     s = pc.end;
     ++k;
   }
+  if (q.all && out) complete();
   return out;
 }
 
@@ -282,21 +297,14 @@ bool ConstraintPath::violated(const Vec2& p0, double t0, const Vec2& p1, double 
 void ConstraintPath::parked_overlaps(const Vec2& p, double t_lo, double r,
                                      std::vector<TimeInterval>& out) const {
   check_motion("ConstraintIndex::parked_overlaps", p, t_lo, p, t_lo);
-  // Each scan returns the first maximal overlap from t on; the next one starts
-  // strictly after it ends (at its end the distance is the radius: no overlap).
-  // Only intervals of this disk are merged: `out` may hold other disks' already.
-  const std::size_t first = out.size();
-  double t = t_lo;
-  for (std::size_t guard = 0; guard <= points_.size() + 2; ++guard) {
-    const std::optional<TimeInterval> ov = scan(p, t, p, kInfinity, r, false);
-    if (!ov) return;
-    if (out.size() > first && ov->lo <= out.back().hi)
-      out.back().hi = std::max(out.back().hi, ov->hi);
-    else
-      out.push_back(*ov);
-    if (!(ov->hi < kInfinity)) return;
-    t = std::nextafter(std::max(ov->hi, t), kInfinity);
-  }
+  // One walk over the pieces from t_lo on gives every maximal overlap in turn
+  // (the rejects of scan() first).
+  const double lo = std::max(t_lo, t_from_);
+  const double hi = t_to_;
+  if (!(lo <= hi)) return;
+  const Box window{centre_box_.min - Vec2(r, r), centre_box_.max + Vec2(r, r)};
+  if (apart(box_of(p, p), window) || !maybe_near(p, t_lo, p, kInfinity, lo, hi, r)) return;
+  scan_pieces({points_, &blocks_, {p, t_lo, Vec2::Zero()}, lo, hi, r, false, &out});
 }
 
 void ConstraintPath::blocked_departures(const Vec2& a, const Vec2& b, double duration, double y_lo,
