@@ -14,6 +14,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Nudges of a departure whose exact check fails at the edge of a blocked
 // window (the closed-form ends are exact up to rounding).
 constexpr int kNudges = 6;
+// Remembered departures per timing object (about 30 MB at most).
+constexpr std::size_t kMaxDepartures = std::size_t{1} << 18;
 
 bool by_lo(const TimeInterval& a, const TimeInterval& b) {
   return a.lo < b.lo || (a.lo == b.lo && a.hi < b.hi);
@@ -124,6 +126,34 @@ std::optional<double> WaitTiming::earliest_departure(const Pose& a, const Pose& 
   return std::nullopt;
 }
 
+std::size_t WaitTiming::DepartureHash::operator()(const DepartureKey& k) const {
+  std::size_t h = 0;
+  for (const double x : k.v) h ^= std::hash<double>()(x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h;
+}
+
+std::optional<double> WaitTiming::remembered_departure(const Pose& a, const Pose& b, double t_ready,
+                                                       double y_latest, double arrive_lo,
+                                                       double arrive_hi) const {
+  const DepartureKey key{
+      {a.p.x(), a.p.y(), a.theta, b.p.x(), b.p.y(), b.theta, t_ready, y_latest, arrive_lo}};
+  const auto it = departures_.find(key);
+  if (it != departures_.end()) {
+    const DepartureAnswer& known = it->second;
+    if (known.y) {
+      // The same bound as earliest_departure's y_hi (y <= y_latest holds already).
+      const double duration = (b.p - a.p).norm() / validator_->speed();
+      if (*known.y <= arrive_hi - duration) return known.y;
+      return std::nullopt;
+    }
+    if (arrive_hi <= known.arrive_hi) return std::nullopt;
+  }
+  const std::optional<double> y = earliest_departure(a, b, t_ready, y_latest, arrive_lo, arrive_hi);
+  if (departures_.size() >= kMaxDepartures) departures_.clear();
+  departures_[key] = {y, arrive_hi};
+  return y;
+}
+
 void keep_earliest_and_last(std::vector<TimeInterval>& intervals, std::size_t max) {
   if (max == 0 || intervals.size() <= max) return;
   const TimeInterval last = intervals.back();
@@ -207,7 +237,7 @@ std::optional<Trajectory> fastest_timing(const std::vector<Pose>& path, const Wa
       const double arrive_hi = std::min({next.window.hi, next.arrive, limit - rest[k + 1]});
       if (!(next.window.lo <= arrive_hi)) continue;
       const std::optional<double> y =
-          timing.earliest_departure(path[k], path[k + 1], s.arrive, s.window.hi, next.window.lo, arrive_hi);
+          timing.remembered_departure(path[k], path[k + 1], s.arrive, s.window.hi, next.window.lo, arrive_hi);
       if (!y) continue;
       const double arrive = *y + duration;
       if (!(arrive < next.arrive)) continue;

@@ -200,6 +200,42 @@ TEST_CASE("blocked departures agree with the exact check, waits and parks includ
   CHECK(for_ever > 20);
 }
 
+// A remembered departure answers as a fresh search would, whatever the cap
+// it was first searched under (up to rounding at the cap itself).
+TEST_CASE("remembered departures agree with fresh searches under every cap", "[wait_timing][property]") {
+  const CollisionWorld world(room(200, 200));
+  const Agent agent = test::disk_agent("a0", {20, 100}, {180, 100}, 4.0);
+  Rng scene(5);
+  const std::vector<Constraint> cs = crossing_disks(scene, 60.0);
+  const MotionValidator v(world, agent, cs, 0.0);
+  const WaitTiming remembered(v);
+  Rng rng(9);
+  int found = 0;
+  int none = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Pose a{{uniform(rng, 20, 180), uniform(rng, 20, 180)}, 0.0};
+    const Pose b{{uniform(rng, 20, 180), uniform(rng, 20, 180)}, 0.0};
+    const double t_ready = uniform(rng, 0, 80);
+    const double y_latest = trial % 3 == 0 ? t_ready + uniform(rng, 0, 40) : kInf;
+    const double duration = (b.p - a.p).norm() / agent.speed;
+    const double arrive_lo = t_ready + duration - uniform(rng, 0, 5);
+    for (int ask = 0; ask < 4; ++ask) {
+      const double arrive_hi = ask == 3 ? kInf : t_ready + duration + uniform(rng, 0, 60);
+      const std::optional<double> y =
+          remembered.remembered_departure(a, b, t_ready, y_latest, arrive_lo, arrive_hi);
+      const std::optional<double> fresh =
+          WaitTiming(v).earliest_departure(a, b, t_ready, y_latest, arrive_lo, arrive_hi);
+      const double at_cap = fresh ? std::abs(*fresh + duration - arrive_hi) : kInf;
+      if (at_cap < 1e-9 * (1.0 + arrive_hi)) continue;
+      REQUIRE(y.has_value() == fresh.has_value());
+      if (y) CHECK(*y == Approx(*fresh).epsilon(1e-12).margin(1e-9));
+      (y ? found : none) += 1;
+    }
+  }
+  CHECK(found > 100);
+  CHECK(none > 100);
+}
+
 // A one-lane swap in time: the other disk drives through the agent's straight
 // line and parks past it. The fastest timing waits, then drives at full speed.
 //

@@ -20,6 +20,7 @@
 // wait a little longer than they must; their times are still checked with
 // their real shapes).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -61,6 +62,17 @@ class WaitTiming {
   std::optional<double> earliest_departure(const Pose& a, const Pose& b, double t_ready, double y_latest,
                                            double arrive_lo, double arrive_hi) const;
 
+  // earliest_departure, remembered: the timings of a path's shortcuts
+  // (fastest_timing) ask again for the motions their paths share, with the
+  // same ready times but other arrival caps. The earliest clear departure does
+  // not depend on the cap (a cap only ends the search sooner), so a departure
+  // found under one cap answers every cap, and "none" every cap up to the one
+  // it was searched under. A search under another cap gathers the blocked
+  // departures up to another horizon, so the two may differ by rounding; the
+  // answer is checked exactly either way (earliest_departure).
+  std::optional<double> remembered_departure(const Pose& a, const Pose& b, double t_ready, double y_latest,
+                                             double arrive_lo, double arrive_hi) const;
+
  private:
   struct PointHash {
     std::size_t operator()(const Vec2& p) const;
@@ -68,10 +80,24 @@ class WaitTiming {
   struct PointEqual {
     bool operator()(const Vec2& a, const Vec2& b) const { return a.x() == b.x() && a.y() == b.y(); }
   };
+  // A departure query without its arrival cap, compared bit for bit.
+  struct DepartureKey {
+    std::array<double, 9> v;
+    bool operator==(const DepartureKey& o) const { return v == o.v; }
+  };
+  struct DepartureHash {
+    std::size_t operator()(const DepartureKey& k) const;
+  };
+  struct DepartureAnswer {
+    std::optional<double> y;
+    double arrive_hi;  // the cap it was searched under
+  };
 
   const MotionValidator* validator_;
   // The safe intervals of every point asked so far.
   mutable std::unordered_map<Vec2, std::vector<TimeInterval>, PointHash, PointEqual> intervals_;
+  // The remembered departures (cleared when they grow past a bound).
+  mutable std::unordered_map<DepartureKey, DepartureAnswer, DepartureHash> departures_;
   // Scratch space of the queries (so one WaitTiming is for one thread).
   mutable std::vector<TimeInterval> blocked_;
   mutable std::vector<const ConstraintIndex*> near_;  // the disks near a point or motion (disks_near)
@@ -100,7 +126,9 @@ void keep_earliest_and_last(std::vector<TimeInterval>& intervals, std::size_t ma
 // separate them (a jump in zero time, Trajectory::check). A caller that only
 // wants a timing arriving by `deadline` passes it: nothing that cannot reach
 // the last pose by then is searched, and nullopt is returned when the fastest
-// timing arrives later.
+// timing arrives later. Departures are asked with remembered_departure, so
+// the timings of paths that share motions (a path and its shortcuts) share
+// that work.
 //
 // kTimingIntervals, the default cap, is high: a point of a dense path in a
 // crowd is crossed by tens of trajectories over a long plan, and a cap that
