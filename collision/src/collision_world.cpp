@@ -26,6 +26,10 @@ namespace cecbs {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// The capsule that proves a shaped motion clear is its bounding radius grown
+// by this share: far above the rounding of the capsule checks and the shaped
+// clearance (kShapedClearance), so a motion it accepts is clear by a margin.
+constexpr double kBoundingCapsuleSlack = 1e-4;
 
 bool finite(const Vec2& p) {
   return std::isfinite(p.x()) && std::isfinite(p.y());
@@ -393,6 +397,15 @@ bool CollisionWorld::motion_clear(const Body& body, const Pose& a, const Pose& b
   Vec2 hi;
   detail::swept_box(body, a, b, lo, hi);
   if (!lo.allFinite() || !hi.allFinite()) return false;
+  // At every pose of the motion the body lies in its bounding disk about p,
+  // so a capsule a little wider than that disk, clear of the bounds and of
+  // every obstacle, proves the motion clear (with room to spare: the outline
+  // checks below would say so too) without sweeping the outline. Most motions
+  // away from walls end here.
+  const double r_out = body.bounding_radius() * (1.0 + kBoundingCapsuleSlack);
+  if (std::isfinite(a.theta) && std::isfinite(b.theta) && impl_->clear_of_bounds(a.p, r_out) &&
+      impl_->clear_of_bounds(b.p, r_out) && impl_->hit(a.p, b.p, r_out, true) < 0)
+    return true;
   if (impl_->options.narrowphase == Narrowphase::Fcl)
     return detail::fcl_polygon_motion_clear(impl_->map, impl_->candidates(lo, hi), body, a, b,
                                             impl_->thickness);

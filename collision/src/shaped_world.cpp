@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "cecbs/core/convex_polygon.hpp"
+#include "cecbs/core/geometry.hpp"
 #include "shaped_advance.hpp"
 
 namespace cecbs::detail {
@@ -33,7 +34,76 @@ bool overlaps(const Rect& r, const Vec2& lo, const Vec2& hi) {
   return r.min.x() <= hi.x() && r.max.x() >= lo.x() && r.min.y() <= hi.y() && r.max.y() >= lo.y();
 }
 
+constexpr double kTwoPi = 6.283185307179586;
+
+// phi lies on the arc that starts at phi0 and turns by dphi (either way).
+bool on_arc(double phi, double phi0, double dphi) {
+  if (std::abs(dphi) >= kTwoPi) return true;
+  double d = std::fmod(dphi < 0.0 ? phi0 - phi : phi - phi0, kTwoPi);
+  if (d < 0.0) d += kTwoPi;
+  return d <= std::abs(dphi);
+}
+
 }  // namespace
+
+double arc_segment_distance(const Vec2& c, double rho, double phi0, double dphi, const Vec2& s0,
+                            const Vec2& s1) {
+  const auto at = [&](double phi) { return Vec2(c + rho * Vec2(std::cos(phi), std::sin(phi))); };
+  if (!(rho > 0.0)) return point_segment_distance(c, s0, s1);
+  double best =
+      std::min(point_segment_distance(at(phi0), s0, s1), point_segment_distance(at(phi0 + dphi), s0, s1));
+  const auto consider = [&](const Vec2& towards) {
+    const Vec2 d = towards - c;
+    if (d == Vec2::Zero()) return;
+    const double phi = std::atan2(d.y(), d.x());
+    if (on_arc(phi, phi0, dphi)) best = std::min(best, point_segment_distance(at(phi), s0, s1));
+  };
+  // The distance to the segment is the distance to its line where the foot
+  // falls inside it, else to the nearer end. Its local minima on the circle:
+  // the points nearest each end (towards it), those nearest the line (the
+  // radius along its normal), and the crossings of the line (distance 0).
+  consider(s0);
+  consider(s1);
+  const Vec2 d = s1 - s0;
+  const double len = d.norm();
+  if (!(len > 0.0)) return best;
+  const Vec2 u = d / len;
+  const Vec2 n(-u.y(), u.x());
+  consider(c + n);
+  consider(c - n);
+  const double h = n.dot(c - s0);
+  if (std::abs(h) <= rho) {
+    const double along = std::sqrt(rho * rho - h * h);
+    const Vec2 foot = c - h * n;
+    consider(foot + along * u);
+    consider(foot - along * u);
+  }
+  return best;
+}
+
+double turn_distance(const std::vector<Vec2>& outline, const Vec2& pivot, double dtheta,
+                     const std::vector<Vec2>& other) {
+  double best = convex_distance(outline, other);
+  if (best == 0.0) return 0.0;
+  // Two convex polygons that start apart first touch where a vertex of one
+  // meets an edge of the other: the least vertex-edge distance over the turn,
+  // each of the body's vertices on its arc about the pivot against the
+  // other's edges, and each of the other's vertices on its arc seen from the
+  // body (turning by -dtheta) against the body's edges at the start.
+  const auto arcs = [&](const std::vector<Vec2>& moving, double turn, const std::vector<Vec2>& fixed) {
+    for (const Vec2& v : moving) {
+      const Vec2 r = v - pivot;
+      const double rho = r.norm();
+      const double phi0 = std::atan2(r.y(), r.x());
+      for (std::size_t k = 0; k < fixed.size(); ++k)
+        best = std::min(
+            best, arc_segment_distance(pivot, rho, phi0, turn, fixed[k], fixed[(k + 1) % fixed.size()]));
+    }
+  };
+  arcs(outline, dtheta, other);
+  arcs(other, -dtheta, outline);
+  return best;
+}
 
 void swept_box(const Body& body, const Pose& a, const Pose& b, Vec2& lo, Vec2& hi) {
   const double r = body.bounding_radius();
@@ -77,6 +147,12 @@ bool polygon_motion_clear(const Map& map, const std::vector<int>& candidates, co
     if (with_bounds && overlaps(slab, lo, hi)) rects.push_back(rect_polygon(slab));
   if (rects.empty()) return true;
   const double eps = kShapedClearance * body.bounding_radius();
+  if (a.p == b.p) {
+    // A turn in place: the least distance over the turn in closed form.
+    return std::all_of(rects.begin(), rects.end(), [&](const std::vector<Vec2>& r) {
+      return turn_distance(out_a, a.p, b.theta - a.theta, r) > 2.0 * eps;
+    });
+  }
   const auto distance = [&](double s) {
     const Pose q = interpolate(a, b, s);
     const std::vector<Vec2> outline = body.outline(q.p, q.theta);

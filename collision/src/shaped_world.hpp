@@ -19,6 +19,18 @@ void swept_box(const Body& body, const Pose& a, const Pose& b, Vec2& lo, Vec2& h
 // touching none of map.obstacles[i], i in `candidates`.
 bool polygon_pose_clear(const Map& map, const std::vector<int>& candidates, const Body& body, const Pose& q);
 
+// The least distance from the arc of the circle about c of radius rho that
+// starts at angle phi0 and turns by dphi (either way; |dphi| >= 2 pi is the
+// whole circle) to the segment [s0, s1]. Exact up to rounding.
+double arc_segment_distance(const Vec2& c, double rho, double phi0, double dphi, const Vec2& s0,
+                            const Vec2& s1);
+
+// The least distance between the convex polygon `outline`, turning by dtheta
+// about `pivot`, and the convex polygon `other` over the turn (0 if they
+// overlap at some angle). Exact up to rounding.
+double turn_distance(const std::vector<Vec2>& outline, const Vec2& pivot, double dtheta,
+                     const std::vector<Vec2>& other);
+
 // The polygon `body` moving a -> b: see CollisionWorld::motion_clear. Without
 // `with_bounds` only the candidates are checked (the validator uses this to
 // name the obstacle of a contact).

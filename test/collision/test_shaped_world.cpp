@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "../../collision/src/shaped_world.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/convex_polygon.hpp"
 #include "cecbs/core/random.hpp"
@@ -152,4 +153,50 @@ TEST_CASE("FCL's conservative advancement agrees with dense sampling, to 1e-4 of
   check_random_motions(Narrowphase::Fcl, 61, [](const Body& body, double lipschitz) {
     return 1e-4 * lipschitz + 2 * kShapedClearance * body.bounding_radius();
   });
+}
+
+// The closed form of a turn in place against dense sampling of the exact
+// polygon distance: never above the least sample, never below it by more than
+// the sampling gap (the farthest vertex moves |dtheta| rho_max / n per sample).
+TEST_CASE("turn_distance: the least distance over a turn, against dense sampling",
+          "[shaped_world][property]") {
+  Rng rng(23);
+  int touching = 0;
+  int apart = 0;
+  for (int round = 0; round < 300; ++round) {
+    const Body body =
+        uniform01(rng) < 0.5
+            ? Body::box(uniform(rng, 2, 12), uniform(rng, 1, 4))
+            : Body::polygon({{uniform(rng, 2, 6), 0}, {-2, uniform(rng, 1, 4)}, {-2, -uniform(rng, 1, 4)}});
+    const Vec2 p(uniform(rng, 20, 40), uniform(rng, 20, 40));
+    const double theta = uniform(rng, -kPi, kPi);
+    const std::vector<Vec2> outline = body.outline(p, theta);
+    // The reference point, or any pivot near it.
+    const Vec2 pivot = round % 3 == 0 ? Vec2(p + Vec2(uniform(rng, -3, 3), uniform(rng, -3, 3))) : p;
+    const double dtheta = uniform(rng, -7, 7);
+    const Vec2 lo(uniform(rng, 15, 45), uniform(rng, 15, 45));
+    const std::vector<Vec2> rect =
+        rect_polygon(Rect{lo, lo + Vec2(uniform(rng, 0.5, 10), uniform(rng, 0.5, 10))});
+    const double closed = detail::turn_distance(outline, pivot, dtheta, rect);
+    const int n = 20000;
+    double rho_max = 0.0;
+    for (const Vec2& v : outline) rho_max = std::max(rho_max, (v - pivot).norm());
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= n; ++k) {
+      const double phi = dtheta * k / n;
+      std::vector<Vec2> turned;
+      for (const Vec2& v : outline) {
+        const Vec2 r = v - pivot;
+        turned.push_back(pivot + Vec2(std::cos(phi) * r.x() - std::sin(phi) * r.y(),
+                                      std::sin(phi) * r.x() + std::cos(phi) * r.y()));
+      }
+      least = std::min(least, convex_distance(turned, rect));
+    }
+    INFO("round " << round << " closed " << closed << " sampled " << least);
+    CHECK(closed <= least + 1e-9);
+    CHECK(closed >= least - std::abs(dtheta) * rho_max / n - 1e-9);
+    (least == 0.0 ? touching : apart) += 1;
+  }
+  CHECK(touching > 50);
+  CHECK(apart > 50);
 }

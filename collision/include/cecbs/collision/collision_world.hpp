@@ -31,12 +31,17 @@
 //     both ends) lies in the closed bounds, and the outline (the convex hull
 //     of both end outlines, which a translating convex body sweeps) touches
 //     no obstacle;
-//   - turning: conservative advancement against the obstacles and four slabs
-//     that surround the bounds (a body that starts inside leaves only through
-//     them). "Clear" then means: the end outlines are inside the bounds and
-//     the body keeps a distance >= eps = kShapedClearance * bounding_radius
-//     from every obstacle and from outside the bounds throughout; a motion
-//     that comes within 2 eps of either is not clear (in between, either).
+//   - turning: against the obstacles and four slabs that surround the bounds
+//     (a body that starts inside leaves only through them); a turn in place
+//     by the least distance over the turn in closed form (each vertex on its
+//     arc against the other polygon's edges, both ways), a turn while moving
+//     by conservative advancement. First, a motion whose capsule of the
+//     bounding radius (grown by 1e-4 of it) is inside the bounds and clear of
+//     every obstacle is clear at once. "Clear" then means: the end outlines
+//     are inside the bounds and the body keeps a distance >= eps =
+//     kShapedClearance * bounding_radius from every obstacle and from outside
+//     the bounds throughout; a motion that comes within 2 eps of either is
+//     not clear (in between, either).
 //     So a turning body may not touch the boundary from inside, which a
 //     translating one (and a disk) may.
 //   The candidates are the obstacles that the box of the swept bounding

@@ -8,8 +8,10 @@
 //
 // Where a closed form exists it is used: two disks (relative_motion.hpp); a
 // polygon that only translates sweeps the convex hull of its two end outlines,
-// exactly. Everything else (a polygon that turns, two bodies of which one is a
-// polygon) runs conservative advancement written here with a motion bound that
+// exactly; a polygon that turns in place against a fixed one (an obstacle)
+// first touches it where a vertex on its arc meets an edge (collision/src/
+// shaped_world.hpp). Everything else (a polygon that turns while it moves, two
+// bodies of which one is a polygon) runs conservative advancement written here with a motion bound that
 // holds by construction (shaped_advance.hpp): no point of a body at pose s
 // moves more than (|p_b - p_a| + |theta_b - theta_a| bounding_radius) |s' - s|
 // by s', so a distance d at s cannot fall below d - L |s' - s| (L the sum of
