@@ -52,8 +52,8 @@
 
 #include "cecbs/core/status.hpp"
 #include "cecbs/core/termination.hpp"
-#include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/constraint_tree.hpp"
+#include "cecbs/highlevel/solve.hpp"
 
 namespace cecbs {
 

@@ -4,31 +4,16 @@
 #include "grid_cbs_internal.hpp"
 
 #include <algorithm>
-#include <array>
-#include <charconv>
-#include <chrono>
-#include <cmath>
 #include <iterator>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "cecbs/collision/disk_box.hpp"
-#include "cecbs/core/logger.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/highlevel/constraint_tree.hpp"
+#include "solver.hpp"
 
 namespace cecbs {
-
-void GridCbsSettings::validate() const {
-  auto fail = [](const std::string& what, auto value) {
-    std::ostringstream msg;
-    msg << "GridCbsSettings: " << what << " (got " << value << ")";
-    throw std::invalid_argument(msg.str());
-  };
-  if (!std::isfinite(cell) || cell <= 0.0) fail("cell must be finite and > 0", cell);
-  if (!(time_limit_s > 0.0)) fail("time_limit_s must be > 0", time_limit_s);
-  if (node_limit < 1) fail("node_limit must be >= 1", node_limit);
-}
 
 namespace {
 
@@ -163,81 +148,84 @@ Trajectory to_trajectory(const GridCbsMap& map, const GridPath& path, const Agen
   return Trajectory(std::move(points));
 }
 
-std::string number_text(double v) {
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  std::array<char, 64> buf{};
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  if (ec != std::errc()) throw std::logic_error("solve_grid_cbs: cannot format a number");
-  return std::string(buf.data(), end);
-}
+class GridCbsSolver final : public PlanningSolver {
+ public:
+  explicit GridCbsSolver(const GridCbsSettings& grid) : grid_(grid) {}
 
-void fill_counters(Solution& s, const HighLevelStats& st, const GridAstarStats& astar,
-                   const GridCbsMap& base) {
-  auto count = [](std::uint64_t v) { return static_cast<double>(v); };
-  s.counters = {{"high_level_expanded", count(st.expanded)},
-                {"high_level_generated", count(st.generated)},
-                {"low_level_calls", count(st.low_level_calls)},
-                {"low_level_expanded", count(astar.expanded)},
-                {"grid_cols", static_cast<double>(base.cols())},
-                {"grid_rows", static_cast<double>(base.rows())},
-                {"grid_cells", static_cast<double>(base.cells())},
-                {"grid_blocked_cells", static_cast<double>(base.blocked_cells())},
-                {"high_level_time_s", st.high_level_time_s},
-                {"low_level_time_s", st.low_level_time_s}};
-}
+  void check(const Scenario& scenario, const SolverSettings& settings) const override {
+    for (const Agent& a : scenario.agents)
+      if (!a.body.is_disk())
+        throw std::invalid_argument("grid CBS plans disks only: agent '" + a.name + "' has a " +
+                                    a.body.describe() + " body; use --algorithm cecbs or pp");
+    if (settings.high.at_goal == AtGoal::Vanish)
+      throw std::invalid_argument("grid-cbs plans park at their goals; --at-goal vanish is not supported");
+    if (settings.lns.anytime)
+      throw std::invalid_argument(
+          "--anytime (planner.anytime) applies only to --algorithm auto, cecbs and pp");
+  }
+  bool continuous() const override { return false; }
+
+  FirstPlan first_plan(const SolveContext& ctx) override {
+    const Scenario& scenario = ctx.scenario;
+    FirstPlan first;
+    grids_ = build_grids(scenario, grid_);
+    GridCbsProblem problem;
+    first.message = map_agents(scenario, grids_, problem);
+    if (!first.message.empty()) {
+      first.status = Status::Infeasible;
+      return first;
+    }
+    GridCbsOutcome out = grid_cbs_search(problem, ctx.settings.high.node_limit, ctx.stop, ctx.stats, astar_);
+    first.status = out.status;
+    first.message = std::move(out.message);
+    objective_ = out.objective;
+    for (std::size_t k = 0; k < out.paths.size(); ++k) {
+      auto plan = std::make_shared<PlannedPath>();
+      plan->trajectory = std::make_shared<const Trajectory>(
+          to_trajectory(*problem.maps[k], out.paths[k], scenario.agents[k]));
+      plan->cost = plan->trajectory->length();
+      first.plans.push_back(std::move(plan));
+    }
+    first.low_level_wall_s = ctx.stats.low_level_time_s;
+    return first;
+  }
+
+  Counters counters(const HighLevelStats& st, const SolveOutcome&) const override {
+    auto count = [](std::uint64_t v) { return static_cast<double>(v); };
+    Counters out{{"high_level_expanded", count(st.expanded)},
+                 {"high_level_generated", count(st.generated)},
+                 {"low_level_calls", count(st.low_level_calls)},
+                 {"low_level_expanded", count(astar_.expanded)}};
+    if (!grids_.base) return out;
+    const GridCbsMap& base = *grids_.base;
+    out.insert(out.end(), {{"grid_cols", static_cast<double>(base.cols())},
+                           {"grid_rows", static_cast<double>(base.rows())},
+                           {"grid_cells", static_cast<double>(base.cells())},
+                           {"grid_blocked_cells", static_cast<double>(base.blocked_cells())}});
+    return out;
+  }
+
+  Counters outcome_counters(const HighLevelStats&, const SolveOutcome& outcome) const override {
+    if (!outcome.cost) return {};
+    return {{"grid_cbs_objective", objective_.value(grid_.cell)}};
+  }
+
+ private:
+  GridCbsSettings grid_;
+  Grids grids_;
+  GridAstarStats astar_;
+  GridCost objective_;
+};
 
 }  // namespace
 
-SolveResult solve_grid_cbs(const Scenario& scenario, const GridCbsSettings& settings,
-                           const TerminationCondition& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  settings.validate();
-  check_scenario(scenario);
-  for (const Agent& a : scenario.agents)
-    if (!a.body.is_disk())
-      throw std::invalid_argument("grid CBS plans disks only: agent '" + a.name + "' has a " +
-                                  a.body.describe() + " body; use --algorithm cecbs or pp");
-  std::vector<TerminationCondition> parts{stop};
-  if (std::isfinite(settings.time_limit_s))
-    parts.push_back(TerminationCondition::time_limit(settings.time_limit_s));
-  const TerminationCondition limits = TerminationCondition::any_of(std::move(parts));
+std::unique_ptr<Solver> make_grid_cbs_solver(const SolverSettings& settings) {
+  return std::make_unique<GridCbsSolver>(settings.grid);
+}
 
-  SolveResult result;
-  Solution& sol = result.solution;
-  sol.settings = {{"algorithm", "grid-cbs"},
-                  {"cell", number_text(settings.cell)},
-                  {"inflate", settings.inflate ? "true" : "false"},
-                  {"time_limit", number_text(settings.time_limit_s)},
-                  {"node_limit", std::to_string(settings.node_limit)}};
-  const Grids grids = build_grids(scenario, settings);
-  GridCbsProblem problem;
-  GridAstarStats astar;
-  GridCost objective;
-  sol.message = map_agents(scenario, grids, problem);
-  if (!sol.message.empty()) {
-    sol.status = Status::Infeasible;
-  } else {
-    GridCbsOutcome out = grid_cbs_search(problem, settings.node_limit, limits, result.stats, astar);
-    sol.status = out.status;
-    sol.message = std::move(out.message);
-    objective = out.objective;
-    for (std::size_t k = 0; k < out.paths.size(); ++k)
-      sol.agents.push_back({scenario.agents[k].name,
-                            to_trajectory(*problem.maps[k], out.paths[k], scenario.agents[k]),
-                            std::nullopt,
-                            {}});
-    sol.update_costs();
-  }
-  sol.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  result.stats.high_level_time_s = std::max(0.0, sol.runtime_s - result.stats.low_level_time_s);
-  fill_counters(sol, result.stats, astar, *grids.base);
-  if (sol.status == Status::Solved)
-    sol.counters.emplace_back("grid_cbs_objective", objective.value(settings.cell));
-  std::ostringstream note;
-  note << "grid CBS " << to_string(sol.status) << " in " << sol.runtime_s << " s, " << result.stats.expanded
-       << " expansions, " << result.stats.low_level_calls << " low-level calls";
-  log(LogLevel::Info, note.str());
-  return result;
+SolveResult solve_grid_cbs(const Scenario& scenario, const SolverSettings& settings,
+                           const TerminationCondition& stop) {
+  return solve_as("grid-cbs", scenario, settings, stop);
 }
 
 }  // namespace cecbs

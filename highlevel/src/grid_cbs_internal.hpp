@@ -17,8 +17,6 @@
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/status.hpp"
 #include "cecbs/core/termination.hpp"
-#include "cecbs/highlevel/cecbs_solver.hpp"
-
 #include "cecbs/highlevel/grid_cbs.hpp"
 
 namespace cecbs {

@@ -26,12 +26,6 @@ double seconds_since(Clock::time_point t0) {
 }
 }  // namespace
 
-TerminationCondition search_stop(const TerminationCondition& caller, const HighLevelSettings& high) {
-  std::vector<TerminationCondition> parts{caller};
-  if (std::isfinite(high.time_limit_s)) parts.push_back(TerminationCondition::time_limit(high.time_limit_s));
-  return TerminationCondition::any_of(std::move(parts));
-}
-
 HighLevelSearch::HighLevelSearch(const Scenario& scenario, const SolverSettings& settings,
                                  const LowLevelPlanner& planner, const TerminationCondition& stop,
                                  HighLevelStats& stats)
@@ -140,11 +134,9 @@ bool HighLevelSearch::plan_root(std::vector<std::shared_ptr<const PlannedPath>>&
   // low level has used its replans down to eta_min). Not a proof: Failed.
   for (int k = 0; k < n; ++k) {
     if (results[static_cast<std::size_t>(k)].status != Status::Infeasible) continue;
-    std::ostringstream msg;
-    msg << "agent '" << scenario_->agents[static_cast<std::size_t>(k)].name
-        << "' has no path on its own: the low level failed at eta_min = " << settings_->low.eta_min
-        << " after " << settings_->low.max_replans << " replans";
-    failure = {Status::Failed, msg.str(), nullptr};
+    failure = {Status::Failed,
+               no_path_alone_message(scenario_->agents[static_cast<std::size_t>(k)], settings_->low),
+               nullptr};
     return false;
   }
   for (const Child& r : results) {

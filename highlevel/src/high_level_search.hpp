@@ -24,17 +24,13 @@
 
 #include "cecbs/collision/conflict_detector.hpp"
 #include "cecbs/core/scenario.hpp"
-#include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/constraint_tree.hpp"
+#include "cecbs/highlevel/solve.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "cecbs/lowlevel/moving_bodies.hpp"
 #include "constraint_tree_search.hpp"
 
 namespace cecbs {
-
-// The one termination condition of a solve: the caller's and the time limit
-// (the node limit is the tree's own, constraint_tree_search.hpp).
-TerminationCondition search_stop(const TerminationCondition& caller, const HighLevelSettings& high);
 
 struct SearchOutcome {
   Status status = Status::Infeasible;

@@ -199,8 +199,7 @@ void improve_by_lns(const Scenario& scenario, const SolverSettings& settings, Pr
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   double cost = total_cost(plans);
   const auto n = static_cast<std::uint64_t>(plans.size());
-  const std::size_t k =
-      static_cast<std::size_t>(std::min<std::uint64_t>(settings.lns.neighbourhood, n > 1 ? n - 1 : 1));
+  const auto k = static_cast<std::size_t>(settings.lns.neighbourhood_for(n));
   const std::vector<double> own = own_costs(scenario, settings);
   const std::uint64_t seed = settings.high.seed;
   Rng rng(derive_seed(seed, kChoiceStream));
@@ -227,7 +226,7 @@ void improve_by_lns(const Scenario& scenario, const SolverSettings& settings, Pr
 void add_lns_statistics(Solution& solution, const LnsReport& lns, bool anytime) {
   if (anytime) {
     solution.cost_curve = lns.curve;
-    solution.counters.emplace_back("lns_iterations", static_cast<double>(lns.iterations));
+    solution.counters.emplace_back("lns_iterations_done", static_cast<double>(lns.iterations));
     solution.counters.emplace_back("lns_improvements", static_cast<double>(lns.improvements));
   }
   solution.counters.emplace_back("polish_replans", static_cast<double>(lns.polish_replans));

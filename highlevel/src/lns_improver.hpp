@@ -31,7 +31,7 @@
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/solution.hpp"
 #include "cecbs/core/termination.hpp"
-#include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/solve.hpp"
 #include "priority_planner.hpp"
 
 namespace cecbs {
@@ -71,7 +71,7 @@ void improve_by_lns(const Scenario& scenario, const SolverSettings& settings, Pr
 // Adds the improvement's statistics to a solved solution: polish_replans,
 // polish_improvements, first_solution_time_s and first_sum_of_costs (the plan
 // before polish and LNS); for an anytime run also its cost curve and
-// lns_iterations and lns_improvements.
+// lns_iterations_done and lns_improvements.
 void add_lns_statistics(Solution& solution, const LnsReport& lns, bool anytime);
 
 }  // namespace cecbs

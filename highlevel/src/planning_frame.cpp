@@ -143,12 +143,8 @@ Trajectory PlanningFrame::restored(const Trajectory& trajectory, int agent) cons
 }
 
 void PlanningFrame::restore(SolveResult& result) const {
-  result.length_unit = length_;
-  result.time_unit = time_;
-  // A cost is an arrival time with waits, a length without.
-  const double cost = settings_.low.waiting == Waiting::Allowed ? time_ : length_;
-  result.cost_unit = cost;
   if (!scaled_) return;
+  const double cost = cost_unit();
   Solution& sol = result.solution;
   for (std::size_t k = 0; k < sol.agents.size(); ++k) {
     AgentPlan& plan = sol.agents[k];

@@ -32,7 +32,7 @@
 
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/solution.hpp"
-#include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/solve.hpp"
 
 namespace cecbs {
 
@@ -49,9 +49,15 @@ class PlanningFrame {
 
   // Maps a solve's plans (trajectories, splines, raw paths, trees; written by
   // fill_plans, in scenario order), its cost-valued counters and curve back to
-  // the user's scenario, recomputes the plans' costs from the mapped
-  // trajectories, and sets result's units (length_unit, time_unit, cost_unit).
+  // the user's scenario, and recomputes the plans' costs from the mapped
+  // trajectories.
   void restore(SolveResult& result) const;
+
+  // The frame's units in the user's: a length, a time, and a cost (a time for
+  // arrival times, with waits allowed, else a length).
+  double length_unit() const { return length_; }
+  double time_unit() const { return time_; }
+  double cost_unit() const { return settings_.low.waiting == Waiting::Allowed ? time_ : length_; }
 
  private:
   Trajectory restored(const Trajectory& trajectory, int agent) const;

@@ -1,3 +1,6 @@
+// Prioritized planning as an algorithm of the driver (solver.hpp): the orders
+// and their restarts.
+
 #include "cecbs/highlevel/pp_solver.hpp"
 
 #include <algorithm>
@@ -10,25 +13,19 @@
 #include <tuple>
 #include <utility>
 
-#include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/logger.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
-#include "cecbs/highlevel/reachability.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
 #include "cecbs/lowlevel/guide.hpp"
-#include "lns_improver.hpp"
-#include "planning_frame.hpp"
 #include "priority_planner.hpp"
+#include "solver.hpp"
 #include "solver_parts.hpp"
 
 namespace cecbs {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Order = std::vector<int>;
 
 // Order number a draws its low-level seeds from derive_seed(seed, a), its
@@ -132,22 +129,6 @@ std::pair<Order, std::size_t> next_order(const Scenario& scenario, const Order& 
   return {shuffled(order, seed), 0};
 }
 
-void fill_counters(Solution& solution, const HighLevelStats& s, std::uint64_t failed_calls) {
-  auto count = [](std::uint64_t v) { return static_cast<double>(v); };
-  solution.counters = {{"pp_orders", count(s.expanded)},
-                       {"pp_restarts", count(s.expanded > 0 ? s.expanded - 1 : 0)},
-                       {"pp_failed_calls", count(failed_calls)},
-                       {"low_level_calls", count(s.low_level_calls)},
-                       {"rrt_nodes", count(s.rrt_nodes)},
-                       {"replans", count(s.replans)},
-                       {"smoothing_tries", count(s.smoothing_tries)},
-                       {"raw_fallbacks", count(s.raw_fallbacks)},
-                       {"budget_growths", count(s.budget_growths)},
-                       {"guide_plans", count(s.guide_plans)},
-                       {"high_level_time_s", s.high_level_time_s},
-                       {"low_level_time_s", s.low_level_time_s}};
-}
-
 std::string stop_message(Status reason, std::uint64_t orders) {
   std::ostringstream msg;
   msg << (reason == Status::Timeout ? std::string("time limit reached") : std::string(to_string(reason)))
@@ -155,112 +136,87 @@ std::string stop_message(Status reason, std::uint64_t orders) {
   return msg.str();
 }
 
-// The restarts of one solve: orders are tried until one plans every agent;
-// that first plan is then polished (when asked: off by default here) and, with
-// settings.lns.anytime, improved (lns_improver.hpp).
-void search(const Scenario& scenario, const SolverSettings& settings, const PpSettings& pp,
-            const TerminationCondition& stop, SolveResult& result, std::uint64_t& failed_calls,
-            std::optional<LnsReport>& lns, Clock::time_point t0) {
-  const CollisionWorld world(scenario.map);
-  const LowLevelPlanner planner(world, settings.low, settings.smoothing, settings.high.at_goal);
-  PriorityPlanner sequence(scenario, settings, planner, stop, result.stats);
-  Solution& sol = result.solution;
-  const std::uint64_t seed = settings.high.seed;
-  std::set<Order> tried;
-  GuideCache guides(scenario.map);  // the failed agents' shortest paths, for their blockers
-  Order order = first_order(scenario, pp.order);
-  std::size_t kept = 0;  // the first agents of the order that keep their plans
-  std::vector<std::shared_ptr<const PlannedPath>> plans(scenario.agents.size());
-  for (std::uint64_t attempt = 0;; ++attempt) {
-    if (attempt >= settings.high.node_limit) {
-      sol.status = Status::NodeLimit;
-      sol.message = "node limit of " + std::to_string(settings.high.node_limit) +
-                    " priority orders reached, each leaving an agent without a plan";
-      break;
-    }
-    tried.insert(order);
-    for (std::size_t pos = kept; pos < order.size(); ++pos)
-      plans[static_cast<std::size_t>(order[pos])].reset();
-    ++result.stats.expanded;
-    const Order rest(order.begin() + static_cast<std::ptrdiff_t>(kept), order.end());
-    PriorityPlanner::Outcome out = sequence.plan_in_order(rest, plans, derive_seed(seed, attempt));
-    if (out.position >= 0) out.position += static_cast<int>(kept);
-    failed_calls = sequence.failed_calls();
-    if (out.status == Status::Solved) {
-      sol.status = Status::Solved;
-      if (settings.lns.polishes(true) || settings.lns.anytime) {
-        lns = start_improvement(plans, t0);
-        if (settings.lns.polishes(true)) polish_plans(scenario, settings, sequence, stop, plans, t0, *lns);
-        if (settings.lns.anytime) improve_by_lns(scenario, settings, sequence, stop, plans, t0, *lns);
-        failed_calls = sequence.failed_calls();
+// Orders are tried until one plans every agent; the improvement stages then
+// continue on the same planner and its index of the plans.
+class PpSolver final : public PlanningSolver {
+ public:
+  explicit PpSolver(const PpSettings& pp) : pp_(pp) {}
+
+  FirstPlan first_plan(const SolveContext& ctx) override {
+    const Scenario& scenario = ctx.scenario;
+    const SolverSettings& settings = ctx.settings;
+    sequence_ = std::make_shared<PriorityPlanner>(scenario, settings, *ctx.planner, ctx.stop, ctx.stats);
+    FirstPlan first;
+    first.sequence = sequence_;
+    const std::uint64_t seed = settings.high.seed;
+    std::set<Order> tried;
+    GuideCache guides(scenario.map);  // the failed agents' shortest paths, for their blockers
+    Order order = first_order(scenario, pp_.order);
+    std::size_t kept = 0;  // the first agents of the order that keep their plans
+    Plans plans(scenario.agents.size());
+    for (std::uint64_t attempt = 0;; ++attempt) {
+      if (attempt >= settings.high.node_limit) {
+        first.status = Status::NodeLimit;
+        first.message = "node limit of " + std::to_string(settings.high.node_limit) +
+                        " priority orders reached, each leaving an agent without a plan";
+        break;
       }
-      fill_plans(result, scenario, plans, settings);
-      break;
+      tried.insert(order);
+      for (std::size_t pos = kept; pos < order.size(); ++pos)
+        plans[static_cast<std::size_t>(order[pos])].reset();
+      ++ctx.stats.expanded;
+      const Order rest(order.begin() + static_cast<std::ptrdiff_t>(kept), order.end());
+      PriorityPlanner::Outcome out = sequence_->plan_in_order(rest, plans, derive_seed(seed, attempt));
+      if (out.position >= 0) out.position += static_cast<int>(kept);
+      if (out.status == Status::Solved) {
+        first.status = Status::Solved;
+        first.plans = std::move(plans);
+        break;
+      }
+      if (out.status != Status::Infeasible) {
+        first.status = out.status;
+        first.message = stop_message(out.status, attempt + 1);
+        break;
+      }
+      const Agent& failed = scenario.agents[static_cast<std::size_t>(out.failed)];
+      if (out.alone) {
+        first.status = Status::Failed;
+        first.message = no_path_alone_message(failed, settings.low);
+        break;
+      }
+      std::ostringstream note;
+      note << "pp: order " << attempt + 1 << " failed at agent '" << failed.name << "' (position "
+           << out.position + 1 << " of " << order.size() << ")";
+      log(LogLevel::Debug, note.str());
+      std::tie(order, kept) = next_order(scenario, order, out, pp_.restart,
+                                         derive_seed(seed, kOrderStream + attempt), tried, plans, guides);
     }
-    if (out.status != Status::Infeasible) {
-      sol.status = out.status;
-      sol.message = stop_message(out.status, attempt + 1);
-      break;
-    }
-    const std::string& name = scenario.agents[static_cast<std::size_t>(out.failed)].name;
-    if (out.alone) {
-      std::ostringstream msg;
-      msg << "agent '" << name
-          << "' has no path on its own: the low level failed at eta_min = " << settings.low.eta_min
-          << " after " << settings.low.max_replans << " replans";
-      sol.status = Status::Failed;
-      sol.message = msg.str();
-      break;
-    }
-    std::ostringstream note;
-    note << "pp: order " << attempt + 1 << " failed at agent '" << name << "' (position " << out.position + 1
-         << " of " << order.size() << ")";
-    log(LogLevel::Debug, note.str());
-    std::tie(order, kept) = next_order(scenario, order, out, pp.restart,
-                                       derive_seed(seed, kOrderStream + attempt), tried, plans, guides);
+    first.low_level_wall_s = ctx.stats.low_level_time_s;
+    return first;
   }
-}
+
+  Counters counters(const HighLevelStats& s, const SolveOutcome&) const override {
+    auto count = [](std::uint64_t v) { return static_cast<double>(v); };
+    // The improvement stages plan on the same planner, so its count of failed calls includes theirs.
+    return {{"pp_orders", count(s.expanded)},
+            {"pp_restarts", count(s.expanded > 0 ? s.expanded - 1 : 0)},
+            {"pp_failed_calls", count(sequence_ ? sequence_->failed_calls() : 0)}};
+  }
+
+ private:
+  PpSettings pp_;
+  std::shared_ptr<PriorityPlanner> sequence_;
+};
 
 }  // namespace
 
-SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,
-                     const TerminationCondition& stop, const PpSettings& pp) {
-  const auto t0 = Clock::now();
-  settings.validate();
-  check_scenario(scenario);
-  std::vector<TerminationCondition> parts{stop};
-  if (std::isfinite(settings.high.time_limit_s))
-    parts.push_back(TerminationCondition::time_limit(settings.high.time_limit_s));
-  const TerminationCondition limits = TerminationCondition::any_of(std::move(parts));
-  // The orders are planned in the frame's units; reachability (a proof) in the user's.
-  const PlanningFrame frame(scenario, settings);
-  SolverSettings used = frame.settings();
-  used.low.keep_tree = settings.low.keep_tree || settings.high.keep_tree;
+std::unique_ptr<Solver> make_pp_solver(const SolverSettings& settings) {
+  return std::make_unique<PpSolver>(settings.pp);
+}
 
-  SolveResult result;
-  Solution& sol = result.solution;
-  sol.seed = settings.high.seed;
-  sol.settings = {{"algorithm", "pp"}};
-  for (auto& kv : settings_to_pairs(settings)) sol.settings.push_back(std::move(kv));
-  std::uint64_t failed_calls = 0;
-  std::optional<LnsReport> lns;
-  const std::vector<int> unreachable = unreachable_agents(scenario);
-  if (!unreachable.empty()) {
-    sol.status = Status::Infeasible;
-    sol.message = unreachable_message(scenario, unreachable);
-  } else {
-    search(frame.scenario(), used, pp, limits, result, failed_calls, lns, t0);
-  }
-  sol.runtime_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  result.stats.high_level_time_s = std::max(0.0, sol.runtime_s - result.stats.low_level_time_s);
-  fill_counters(sol, result.stats, failed_calls);
-  if (lns) add_lns_statistics(sol, *lns, settings.lns.anytime);
-  frame.restore(result);
-  std::ostringstream note;
-  note << "PP " << to_string(sol.status) << " in " << sol.runtime_s << " s, " << result.stats.expanded
-       << " order(s), " << result.stats.low_level_calls << " low-level calls";
-  log(LogLevel::Info, note.str());
-  return result;
+SolveResult solve_pp(const Scenario& scenario, const SolverSettings& settings,
+                     const TerminationCondition& stop) {
+  return solve_as("pp", scenario, settings, stop);
 }
 
 }  // namespace cecbs

@@ -13,8 +13,8 @@
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/status.hpp"
 #include "cecbs/core/termination.hpp"
-#include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/constraint_tree.hpp"
+#include "cecbs/highlevel/solve.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "cecbs/lowlevel/moving_bodies.hpp"
 

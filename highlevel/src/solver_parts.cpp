@@ -16,6 +16,14 @@ std::string unreachable_message(const Scenario& scenario, const std::vector<int>
   return msg.str();
 }
 
+std::string no_path_alone_message(const Agent& agent, const LowLevelSettings& low) {
+  std::ostringstream msg;
+  msg << "agent '" << agent.name
+      << "' has no path on its own: the low level failed at eta_min = " << low.eta_min << " after "
+      << low.max_replans << " replans";
+  return msg.str();
+}
+
 std::shared_ptr<const PlannedPath> planned_path(LowLevelResult&& result, Waiting waiting) {
   auto plan = std::make_shared<PlannedPath>();
   plan->trajectory = std::make_shared<const Trajectory>(std::move(result.trajectory));

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "cecbs/core/scenario.hpp"
-#include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/conflict_constraint.hpp"
 #include "cecbs/highlevel/constraint_tree.hpp"
+#include "cecbs/highlevel/solve.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "cecbs/lowlevel/moving_bodies.hpp"
 
@@ -20,6 +20,10 @@ namespace cecbs {
 
 // "the goal of agent 'a' cannot be reached ..." for unreachable_agents' indices.
 std::string unreachable_message(const Scenario& scenario, const std::vector<int>& agents);
+
+// "agent 'a' has no path on its own: ..." for an agent whose low-level call
+// without constraints failed within `low`'s budgets.
+std::string no_path_alone_message(const Agent& agent, const LowLevelSettings& low);
 
 // A Solved low-level result as an immutable plan; its cost is the trajectory's
 // arrival time with waits allowed, else its length (so costs equal

@@ -1,24 +1,31 @@
-// validate() of the high-level settings and of the whole solver configuration.
+// validate() of the settings of solver_settings.hpp. The names in the messages
+// are the settings' keys (settings_registry.hpp), so a user sees the key they wrote.
+#include "cecbs/highlevel/solver_settings.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
-#include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/solve.hpp"
 
 namespace cecbs {
 
 namespace {
 template <typename T>
-[[noreturn]] void bad(const std::string& field, const std::string& rule, T got) {
+[[noreturn]] void bad(const char* module, const std::string& field, const std::string& rule, T got) {
   std::ostringstream msg;
-  msg << "high-level setting '" << field << "' " << rule << " (got " << got << ")";
+  msg << module << " setting '" << field << "' " << rule << " (got " << got << ")";
   throw std::invalid_argument(msg.str());
+}
+template <typename T>
+[[noreturn]] void bad(const std::string& field, const std::string& rule, T got) {
+  bad("high-level", field, rule, got);
 }
 }  // namespace
 
 void HighLevelSettings::validate() const {
-  // The names are the YAML keys (settings_io.hpp), so a user sees the key they wrote.
   if (std::isnan(time_limit_s) || time_limit_s <= 0.0)
     bad("time_limit", "must be > 0 seconds (.inf = none)", time_limit_s);
   if (node_limit < 1) bad("node_limit", "must be at least 1", node_limit);
@@ -41,12 +48,28 @@ void LnsSettings::validate() const {
   if (neighbourhood < 1) bad("lns_neighbourhood", "must be at least 1", neighbourhood);
 }
 
+std::uint64_t LnsSettings::neighbourhood_for(std::size_t agents) const {
+  return std::min<std::uint64_t>(neighbourhood, agents > 1 ? agents - 1 : 1);
+}
+
+void GridCbsSettings::validate() const {
+  if (!std::isfinite(cell) || cell <= 0.0) bad("grid", "cell", "must be finite and > 0", cell);
+}
+
+void AutoSettings::validate() const {
+  if (!(cecbs_share > 0.0 && cecbs_share <= 1.0))
+    bad("auto", "cecbs_share", "must be in (0, 1]", cecbs_share);
+}
+
 void SolverSettings::validate() const {
+  algorithm_info(algorithm);  // throws for a name that is no algorithm
   high.validate();
   lns.validate();
   if (lns.anytime && lns.iterations == 0 && !std::isfinite(high.time_limit_s))
     throw std::invalid_argument(
         "anytime needs a finite time_limit or lns_iterations > 0, else it would never stop");
+  grid.validate();
+  automatic.validate();
   low.validate();
   smoothing.validate();
 }

@@ -8,6 +8,8 @@ foreach(src ${bench_sources})
   if(TARGET cecbs_${module})
     add_executable(${stem} ${src})
     target_link_libraries(${stem} PRIVATE cecbs_${module})
+    # Like the white-box tests, a benchmark may include its module's private headers.
+    target_include_directories(${stem} PRIVATE ${PROJECT_SOURCE_DIR}/${module}/src)
     target_compile_definitions(${stem} PRIVATE CECBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                CECBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
     cecbs_warnings(${stem})

@@ -71,10 +71,11 @@ double counter(const Solution& s, const std::string& name) {
 
 void run_case(const std::string& name, const Options& o, double cell) {
   const Scenario s = load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
-  GridCbsSettings settings;
-  settings.cell = cell;
-  settings.inflate = o.inflate;
-  settings.time_limit_s = o.time_limit_s;
+  SolverSettings settings;
+  settings.grid.cell = cell;
+  settings.grid.inflate = o.inflate;
+  settings.high.time_limit_s = o.time_limit_s;
+  settings.high.node_limit = 1000000;
   std::vector<double> times, cpu;
   SolveResult last;
   for (int k = 0; k < o.repeat; ++k) {

@@ -1,5 +1,5 @@
 // Benchmark of prioritized planning's first order and restart rule
-// (pp_solver.hpp PpSettings): generated 540 x 540 scenes with 20 rectangles
+// (solver_settings.hpp PpSettings): generated 540 x 540 scenes with 20 rectangles
 // (10-60 a side), agents of radius 5 at speed 1, as `cecbs generate`; per
 // (order, restart) the scenes solved within the time limit, the median orders
 // tried, the median runtime and the median sum of costs over the lower bound.
@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
       for (const Scenario& s : all) {
         SolverSettings settings;
         settings.high.time_limit_s = limit;
-        const SolveResult r = solve_pp(s, settings, TerminationCondition(), {order, restart});
+        settings.pp = {order, restart};
+        const SolveResult r = solve_pp(s, settings);
         orders.push_back(r.solution.counter("pp_orders").value_or(0));
         runtime.push_back(r.solution.runtime_s);
         if (r.solution.status != Status::Solved) continue;

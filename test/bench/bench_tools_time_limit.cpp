@@ -28,11 +28,11 @@ void run(const std::string& label, const std::string& path, double limit_s) {
   const auto t0 = Clock::now();
   const Scenario sc = load_scenario(path);
   SettingOverrides o;
-  o.seed = 1;
-  o.time_limit_s = limit_s;
-  const SolveRequest request = resolve_request(sc, o);
+  o.set("seed", "1");
+  o.set("time_limit", std::to_string(limit_s));
+  const SolverSettings settings = resolve_settings(sc, o);
   const double read_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const CheckedSolve r = solve_checked(sc, request, stop_from(request, t0, TerminationCondition()));
+  const CheckedSolve r = solve_checked(sc, settings, TerminationCondition(), t0);
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   std::printf("%-44s limit %6.2f s  read %6.3f s  wall %6.3f s  status %s\n", label.c_str(), limit_s, read_s,
               wall_s, std::string(to_string(r.result.solution.status)).c_str());

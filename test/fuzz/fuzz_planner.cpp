@@ -10,7 +10,7 @@
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string text =

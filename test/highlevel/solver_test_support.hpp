@@ -19,10 +19,30 @@
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
+#include "solver.hpp"
 
 #include "../support/disk_agent.hpp"
 
 namespace cecbs::test {
+
+// A solve's result and what white-box tests read beside it (solver.hpp): the
+// node the constraint tree ended at and the units it planned in.
+struct TracedResult : SolveResult, SolveTrace {};
+
+inline TracedResult traced_solve(const Scenario& scenario, SolverSettings settings,
+                                 const std::string& algorithm,
+                                 const TerminationCondition& stop = TerminationCondition()) {
+  settings.algorithm = algorithm;
+  TracedResult out;
+  static_cast<SolveResult&>(out) = solve_traced(scenario, settings, stop, std::nullopt, &out);
+  return out;
+}
+
+// solve_cecbs, traced.
+inline TracedResult traced_cecbs(const Scenario& scenario, const SolverSettings& settings,
+                                 const TerminationCondition& stop = TerminationCondition()) {
+  return traced_solve(scenario, settings, "cecbs", stop);
+}
 
 inline Agent make_agent(const std::string& name, Vec2 start, Vec2 goal, double r = 5.0, double speed = 1.0) {
   return disk_agent(name, start, goal, r, speed);
@@ -115,6 +135,7 @@ inline Scenario generated_room(std::uint64_t seed, int agents) {
 
 inline SolverSettings quick_settings(std::uint64_t seed) {
   SolverSettings s;
+  s.algorithm = "cecbs";  // what most cases here test; solve_pp and the others set their own
   s.high.seed = seed;
   s.high.time_limit_s = 120.0;  // a safety net only: these cases solve in well under a second
   s.low.eta_max = 1500;
@@ -179,7 +200,7 @@ inline std::vector<std::string> plan_problems(const Scenario& scenario, const So
 }
 
 // Constraints of the solution node that agent k's final trajectory violates.
-inline std::size_t violated_constraints(const SolveResult& r, AtGoal at_goal) {
+inline std::size_t violated_constraints(const TracedResult& r, AtGoal at_goal) {
   std::size_t bad = 0;
   for (std::size_t k = 0; k < r.solution.agents.size(); ++k) {
     const Trajectory& t = r.solution.agents[k].trajectory;

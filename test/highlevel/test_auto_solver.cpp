@@ -46,7 +46,7 @@ TEST_CASE("auto: prioritized planning when the constraint tree runs out, then LN
   CHECK(solved_by(r.solution) == "pp");
   CHECK(setting(r.solution, "algorithm") == "auto");
   CHECK(r.solution.counter("cecbs_expanded").value_or(-1) == 1);
-  CHECK(r.solution.counter("lns_iterations").value_or(0) == 4);
+  CHECK(r.solution.counter("lns_iterations_done").value_or(0) == 4);
   CHECK(r.solution.runtime_s < settings.high.time_limit_s);
   const ValidationReport report = validate_plan(s, r.solution, AtGoal::Park);
   for (const Violation& v : report.violations) UNSCOPED_INFO(v.message);
@@ -67,8 +67,7 @@ TEST_CASE("auto: a proof from CE-CBS ends the solve; a bad share is refused", "[
   const SolveResult r = solve_auto(s, quick_settings(1));
   CHECK(r.solution.status == Status::Infeasible);
   CHECK(solved_by(r.solution) == "cecbs");
-  AutoSettings bad;
-  bad.cecbs_share = 0.0;
-  CHECK_THROWS_AS(solve_auto(four_crossing(), quick_settings(1), TerminationCondition(), bad),
-                  std::invalid_argument);
+  SolverSettings bad = quick_settings(1);
+  bad.automatic.cecbs_share = 0.0;
+  CHECK_THROWS_WITH(solve_auto(four_crossing(), bad), "auto setting 'cecbs_share' must be in (0, 1] (got 0)");
 }

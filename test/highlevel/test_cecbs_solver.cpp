@@ -5,7 +5,7 @@
 
 #include "../support/same_plans.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
 #include "solver_checks.hpp"
 #include "solver_test_support.hpp"
 
@@ -14,14 +14,14 @@ using namespace cecbs::test;
 
 namespace {
 
-void require_valid(const Scenario& s, const SolveResult& r, AtGoal at_goal) {
+void require_valid(const Scenario& s, const TracedResult& r, AtGoal at_goal) {
   REQUIRE(r.solution.status == Status::Solved);
   const auto problems = plan_problems(s, r.solution, at_goal);
   for (const std::string& p : problems) UNSCOPED_INFO(p);
   CHECK(problems.empty());
   REQUIRE(r.final_node);
   CHECK(r.final_node->conflicts() == 0);
-  // The node's cost is in the solver's units (SolveResult::cost_unit).
+  // The node's cost is in the solver's units (SolveTrace::cost_unit).
   const double tree_cost = r.final_node->cost() * r.cost_unit;
   if (r.solution.counter("polish_replans")) {
     // The polish starts from the tree's plan and keeps it or a cheaper one;
@@ -47,13 +47,13 @@ TEST_CASE("CE-CBS: plans for the small scenarios are valid, exactly", "[solver]"
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       INFO(name << ", seed " << seed);
       SolverSettings settings = quick_settings(seed);
-      const SolveResult r = solve_cecbs(scenario, settings);
+      const TracedResult r = traced_cecbs(scenario, settings);
       require_valid(scenario, r, AtGoal::Park);
       CHECK(r.solution.makespan > 0.0);
       CHECK(r.solution.seed == seed);
       // The same tree without the polish: its plan exactly, and never cheaper.
       settings.lns.polish = false;
-      const SolveResult unpolished = solve_cecbs(scenario, settings);
+      const TracedResult unpolished = traced_cecbs(scenario, settings);
       require_valid(scenario, unpolished, AtGoal::Park);
       CHECK_FALSE(unpolished.solution.counter("polish_replans"));
       CHECK(unpolished.final_node->id() == r.final_node->id());
@@ -68,7 +68,7 @@ TEST_CASE("CE-CBS: agents that vanish on arrival", "[solver]") {
   const Scenario s = four_crossing();
   SolverSettings settings = quick_settings(4);
   settings.high.at_goal = AtGoal::Vanish;
-  const SolveResult r = solve_cecbs(s, settings);
+  const TracedResult r = traced_cecbs(s, settings);
   require_valid(s, r, AtGoal::Vanish);
 }
 
@@ -81,15 +81,15 @@ TEST_CASE("CE-CBS: the same seed gives the same plan, with one thread or two", "
     one.high.suboptimality = w;
     SolverSettings two = one;
     two.high.threads = 2;
-    const SolveResult a = solve_cecbs(s, one);
-    const SolveResult b = solve_cecbs(s, one);
-    const SolveResult c = solve_cecbs(s, two);
+    const TracedResult a = traced_cecbs(s, one);
+    const TracedResult b = traced_cecbs(s, one);
+    const TracedResult c = traced_cecbs(s, two);
     REQUIRE(a.solution.status == Status::Solved);
     // The polish (on by default) takes part: it replans after the tree.
     CHECK(counter(a.solution, "polish_replans") >= 1);
     CHECK(same_plans(a.solution, b.solution));
     CHECK(same_plans(a.solution, c.solution));
-    for (const SolveResult* r : {&b, &c}) {
+    for (const TracedResult* r : {&b, &c}) {
       CHECK(r->stats.expanded == a.stats.expanded);
       CHECK(r->stats.generated == a.stats.generated);
       CHECK(r->stats.rrt_nodes == a.stats.rrt_nodes);
@@ -99,7 +99,7 @@ TEST_CASE("CE-CBS: the same seed gives the same plan, with one thread or two", "
     // A different seed explores differently (the planner is not ignoring its seed).
     SolverSettings other = quick_settings(10);
     other.high.suboptimality = w;
-    CHECK_FALSE(same_plans(a.solution, solve_cecbs(s, other).solution));
+    CHECK_FALSE(same_plans(a.solution, traced_cecbs(s, other).solution));
   }
 }
 
@@ -113,7 +113,7 @@ TEST_CASE("CE-CBS: a corridor meeting needs both agents to step aside (relaxed c
   for (std::uint64_t seed = 4; seed <= 6; ++seed) {
     SolverSettings settings = quick_settings(seed);
     settings.low.waiting = Waiting::Never;
-    const SolveResult r = solve_cecbs(s, settings);
+    const TracedResult r = traced_cecbs(s, settings);
     INFO("seed " << seed);
     require_valid(s, r, AtGoal::Park);
     relaxed += r.stats.relaxed_children;
@@ -126,7 +126,7 @@ TEST_CASE("CE-CBS: conflicts are resolved by constraints on one agent per child"
   const Scenario s = corridor();
   SolverSettings settings = quick_settings(2);
   settings.lns.polish = false;  // its low-level calls are counted below
-  const SolveResult r = solve_cecbs(s, settings);
+  const TracedResult r = traced_cecbs(s, settings);
   require_valid(s, r, AtGoal::Park);
   CHECK(r.stats.expanded >= 1);
   CHECK(r.stats.generated >= 3);
@@ -139,7 +139,7 @@ TEST_CASE("CE-CBS: conflicts are resolved by constraints on one agent per child"
 
 TEST_CASE("CE-CBS: nodes share the plans of the agents they did not replan", "[solver][memory]") {
   const Scenario s = four_crossing();
-  const SolveResult r = solve_cecbs(s, quick_settings(3));
+  const TracedResult r = traced_cecbs(s, quick_settings(3));
   REQUIRE(r.solution.status == Status::Solved);
   const CtNode* root = r.final_node.get();
   while (root->parent()) root = root->parent().get();
@@ -158,10 +158,10 @@ TEST_CASE("CE-CBS: nodes share the plans of the agents they did not replan", "[s
 TEST_CASE("CE-CBS: the solution carries its statistics and settings", "[solver]") {
   const Scenario s = swap_through_gap();
   SolverSettings settings = quick_settings(5);
-  settings.high.keep_tree = true;
-  const SolveResult r = solve_cecbs(s, settings);
+  settings.low.keep_tree = true;
+  const TracedResult r = traced_cecbs(s, settings);
   REQUIRE(r.solution.status == Status::Solved);
-  CHECK(r.solution.settings == settings_to_pairs(settings));
+  CHECK(r.solution.settings == settings_in_force(settings, s.agents.size()));
   CHECK(counter(r.solution, "high_level_expanded") == static_cast<double>(r.stats.expanded));
   CHECK(counter(r.solution, "high_level_generated") == static_cast<double>(r.stats.generated));
   CHECK(counter(r.solution, "low_level_calls") == static_cast<double>(r.stats.low_level_calls));

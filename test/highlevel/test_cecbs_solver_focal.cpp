@@ -11,7 +11,7 @@
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
 #include "solver_checks.hpp"
 #include "solver_test_support.hpp"
 
@@ -20,7 +20,7 @@ using namespace cecbs::test;
 
 namespace {
 
-void require_valid(const Scenario& s, const SolveResult& r) {
+void require_valid(const Scenario& s, const TracedResult& r) {
   REQUIRE(r.solution.status == Status::Solved);
   const auto problems = plan_problems(s, r.solution, AtGoal::Park);
   for (const std::string& p : problems) UNSCOPED_INFO(p);
@@ -46,8 +46,8 @@ TEST_CASE("CE-CBS focal: W = 1 is best-first search, the default's plan", "[solv
     REQUIRE(defaults.high.suboptimality == 1.0);
     SolverSettings one = defaults;
     one.high.suboptimality = 1.0;
-    const SolveResult a = solve_cecbs(s, defaults);
-    const SolveResult b = solve_cecbs(s, one);
+    const TracedResult a = traced_cecbs(s, defaults);
+    const TracedResult b = traced_cecbs(s, one);
     require_valid(s, a);
     CHECK(same_plans(a.solution, b.solution));
     CHECK(b.stats.expanded == a.stats.expanded);
@@ -58,7 +58,7 @@ TEST_CASE("CE-CBS focal: W = 1 is best-first search, the default's plan", "[solv
     CHECK(counter(a.solution, "focal_lower_bound") == a.final_node->cost() * a.cost_unit);
     SolverSettings unpolished = defaults;
     unpolished.lns.polish = false;
-    CHECK(counter(solve_cecbs(s, unpolished).solution, "achieved_bound") == 1.0);
+    CHECK(counter(traced_cecbs(s, unpolished).solution, "achieved_bound") == 1.0);
   }
 }
 
@@ -71,11 +71,11 @@ TEST_CASE("CE-CBS focal: W = 1.5 solves within W x the lowest open cost", "[solv
       INFO(name << ", seed " << seed);
       SolverSettings settings = quick_settings(seed);
       settings.high.suboptimality = 1.5;
-      const SolveResult r = solve_cecbs(scenario, settings);
+      const TracedResult r = traced_cecbs(scenario, settings);
       require_valid(scenario, r);
       const double lower = counter(r.solution, "focal_lower_bound");
       CHECK(lower > 0.0);
-      // The node's cost is in the solver's units (SolveResult::cost_unit).
+      // The node's cost is in the solver's units (SolveTrace::cost_unit).
       const double cost = r.final_node->cost() * r.cost_unit;
       CHECK(lower <= cost);
       CHECK(cost <= 1.5 * lower);
@@ -85,7 +85,7 @@ TEST_CASE("CE-CBS focal: W = 1.5 solves within W x the lowest open cost", "[solv
       CHECK(counter(r.solution, "achieved_bound") == Approx(returned / lower).epsilon(1e-12));
       CHECK(counter(r.solution, "achieved_bound") <= 1.5);
       CHECK(counter(r.solution, "suboptimality") == 1.5);
-      CHECK(r.solution.settings == settings_to_pairs(settings));
+      CHECK(r.solution.settings == settings_in_force(settings, scenario.agents.size()));
     }
   }
 }
@@ -94,7 +94,7 @@ TEST_CASE("CE-CBS focal: an unsolved search reports W but no bound", "[solver][f
   SolverSettings settings = quick_settings(1);
   settings.high.suboptimality = 2.0;
   settings.high.node_limit = 1;
-  const SolveResult r = solve_cecbs(four_crossing(), settings);
+  const TracedResult r = traced_cecbs(four_crossing(), settings);
   REQUIRE(r.solution.status == Status::NodeLimit);
   CHECK(counter(r.solution, "suboptimality") == 2.0);
   CHECK_FALSE(r.solution.counter("focal_lower_bound"));
@@ -106,7 +106,7 @@ TEST_CASE("CE-CBS focal: a bound below 1 or not finite is refused, naming the se
     SolverSettings settings = quick_settings(1);
     settings.high.suboptimality = w;
     try {
-      solve_cecbs(four_crossing(), settings);
+      traced_cecbs(four_crossing(), settings);
     } catch (const std::invalid_argument& e) {
       return e.what();
     }
@@ -131,7 +131,7 @@ TEST_CASE("CE-CBS focal: conflict avoidance keeps the bound and every plan withi
       INFO(name << ", W = " << w);
       SolverSettings settings = quick_settings(2);
       settings.high.suboptimality = w;
-      const SolveResult r = solve_cecbs(scenario, settings);
+      const TracedResult r = traced_cecbs(scenario, settings);
       if (name == "boxes crossing") {  // plan_problems is for disks; the validator checks shapes
         REQUIRE(r.solution.status == Status::Solved);
         CHECK(validate_plan(scenario, r.solution, AtGoal::Park).valid());
@@ -164,14 +164,14 @@ TEST_CASE("CE-CBS focal: conflict avoidance 0 makes no second calls; results rep
   SolverSettings settings = quick_settings(3);
   settings.high.suboptimality = 1.2;
   settings.high.conflict_avoidance = 0.0;
-  const SolveResult off = solve_cecbs(s, settings);
+  const TracedResult off = traced_cecbs(s, settings);
   require_valid(s, off);
   CHECK(off.stats.avoidance_calls == 0);
   CHECK(off.final_node->bound() == off.final_node->cost());
   settings.high.conflict_avoidance.reset();
-  const SolveResult one = solve_cecbs(s, settings);
+  const TracedResult one = traced_cecbs(s, settings);
   settings.high.threads = 2;
-  const SolveResult two = solve_cecbs(s, settings);
+  const TracedResult two = traced_cecbs(s, settings);
   require_valid(s, one);
   CHECK(same_plans(one.solution, two.solution));
   CHECK(one.stats.expanded == two.stats.expanded);

@@ -24,7 +24,7 @@ TEST_CASE("CE-CBS limits: an unreachable goal is infeasible before any search", 
   s.map.bounds = {Vec2(0, 0), Vec2(200, 100)};
   s.map.obstacles = {{Vec2(95, 0), Vec2(105, 100)}};
   s.agents = {make_agent("a0", {20, 80}, {50, 50}), make_agent("a1", {20, 20}, {180, 80})};
-  const SolveResult r = solve_cecbs(s, quick_settings(1));
+  const TracedResult r = traced_cecbs(s, quick_settings(1));
   CHECK(r.solution.status == Status::Infeasible);
   CHECK(r.solution.message ==
         "the goal of agent 'a1' cannot be reached from the start in the static map: obstacles and bounds "
@@ -55,7 +55,7 @@ TEST_CASE("CE-CBS limits: a root plan that fails within the low level's budgets 
   settings.low.eta_max = 400;
   settings.low.eta_min = 200;
   settings.low.max_replans = 2;
-  const SolveResult r = solve_cecbs(s, settings);
+  const TracedResult r = traced_cecbs(s, settings);
   CHECK(r.solution.status == Status::Failed);
   CHECK(r.solution.message ==
         "agent 'a0' has no path on its own: the low level failed at eta_min = 200 after 2 replans");
@@ -67,7 +67,7 @@ TEST_CASE("CE-CBS limits: a short time limit stops the search with timeout", "[s
   const Scenario s = crowded_room();
   SolverSettings settings = heavy_settings();
   settings.high.time_limit_s = 0.5;
-  const SolveResult r = solve_cecbs(s, settings);
+  const TracedResult r = traced_cecbs(s, settings);
   CHECK(r.solution.status == Status::Timeout);
   CHECK_THAT(r.solution.message, Catch::Matchers::Matches("time limit reached after [0-9]+ expansions"));
   CHECK(r.solution.agents.empty());
@@ -78,7 +78,7 @@ TEST_CASE("CE-CBS limits: the node limit ends the search with node_limit", "[sol
   const Scenario s = corridor();
   SolverSettings settings = quick_settings(1);
   settings.high.node_limit = 1;
-  const SolveResult r = solve_cecbs(s, settings);
+  const TracedResult r = traced_cecbs(s, settings);
   CHECK(r.solution.status == Status::NodeLimit);
   CHECK(r.solution.message == "node limit of 1 expansions reached");
   CHECK(r.stats.expanded == 1);
@@ -94,7 +94,7 @@ TEST_CASE("CE-CBS limits: the cancel flag stops the search with cancelled", "[so
   const TerminationCondition stop = TerminationCondition::cancel_flag(flag);
   SECTION("raised before the call") {
     flag->store(true);
-    const SolveResult r = solve_cecbs(s, heavy_settings(), stop);
+    const TracedResult r = traced_cecbs(s, heavy_settings(), stop);
     CHECK(r.solution.status == Status::Cancelled);
     CHECK(r.stats.low_level_calls == 0);
   }
@@ -103,7 +103,7 @@ TEST_CASE("CE-CBS limits: the cancel flag stops the search with cancelled", "[so
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       flag->store(true);
     });
-    const SolveResult r = solve_cecbs(s, heavy_settings(), stop);
+    const TracedResult r = traced_cecbs(s, heavy_settings(), stop);
     raiser.join();
     CHECK(r.solution.status == Status::Cancelled);
     CHECK_THAT(r.solution.message, Catch::Matchers::Matches("cancelled after [0-9]+ expansions"));
@@ -113,13 +113,13 @@ TEST_CASE("CE-CBS limits: the cancel flag stops the search with cancelled", "[so
 TEST_CASE("CE-CBS limits: misuse is reported with the bad value", "[solver][limits]") {
   SolverSettings settings = quick_settings(1);
   settings.high.threads = 4;
-  CHECK_THROWS_WITH(solve_cecbs(swap_through_gap(), settings),
+  CHECK_THROWS_WITH(traced_cecbs(swap_through_gap(), settings),
                     "high-level setting 'threads' must be 1 or 2 (got 4)");
   settings = quick_settings(1);
   settings.high.unsafe_margin = -1.0;
-  CHECK_THROWS_WITH(solve_cecbs(swap_through_gap(), settings),
+  CHECK_THROWS_WITH(traced_cecbs(swap_through_gap(), settings),
                     "high-level setting 'unsafe_margin' must be finite and >= 0 (or auto) (got -1)");
   Scenario bad = swap_through_gap();
   bad.agents[0].start = Vec2(2, 2);  // the body leaves the bounds
-  CHECK_THROWS_AS(solve_cecbs(bad, quick_settings(1)), std::invalid_argument);
+  CHECK_THROWS_AS(traced_cecbs(bad, quick_settings(1)), std::invalid_argument);
 }

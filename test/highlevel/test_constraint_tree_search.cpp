@@ -215,12 +215,12 @@ TEST_CASE("constraint tree search: CE-CBS and grid CBS share the node limit and 
   // Four agents swapping through one centre: both trees need several expansions.
   const Scenario s = test::four_crossing();
   SolverSettings cecbs_settings = test::quick_settings(1);
-  GridCbsSettings grid_settings;
-  grid_settings.cell = 20.0;
+  SolverSettings grid_settings;
+  grid_settings.grid.cell = 20.0;
   auto solve = [&](bool grid, std::uint64_t node_limit, const TerminationCondition& stop) {
     if (grid) {
-      GridCbsSettings g = grid_settings;
-      g.node_limit = node_limit;
+      SolverSettings g = grid_settings;
+      g.high.node_limit = node_limit;
       return solve_grid_cbs(s, g, stop);
     }
     SolverSettings c = cecbs_settings;

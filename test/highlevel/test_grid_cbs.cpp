@@ -98,7 +98,7 @@ TEST_CASE("solve_grid_cbs: the corridor with a side pocket", "[grid_cbs]") {
   // By hand (see test_grid_cbs_search.cpp): objective 11 = 10 moves + 1 wait; the
   // written sum of costs is the path length, 10.
   const Scenario s = pocket();
-  const SolveResult r = solve_grid_cbs(s, GridCbsSettings{});
+  const SolveResult r = solve_grid_cbs(s, SolverSettings{});
   REQUIRE(r.solution.status == Status::Solved);
   CHECK(counter(r.solution, "grid_cbs_objective") == Approx(11.0));
   CHECK(r.solution.sum_of_costs.value() == Approx(10.0));
@@ -115,15 +115,16 @@ TEST_CASE("solve_grid_cbs: the corridor with a side pocket", "[grid_cbs]") {
   CHECK(setting(r.solution, "algorithm") == "grid-cbs");
   CHECK(setting(r.solution, "cell") == "1");
   CHECK(setting(r.solution, "inflate") == "false");
+  CHECK(setting(r.solution, "at_goal") == "park");
+  CHECK(r.solution.settings.size() == 6);  // the search's settings and the grid's: what grid CBS reads
   CHECK_FALSE(r.solution.seed);
-  CHECK_FALSE(r.final_node);
 }
 
 TEST_CASE("solve_grid_cbs: two agents crossing - one agent around a wall", "[grid_cbs]") {
   // Crossing in a 5 x 5 room through (2.5, 2.5): optimum 6 + 2 sqrt(2), no waits.
   const Scenario cross =
       scene(5, 5, {}, {agent("A", {0.5, 2.5}, {4.5, 2.5}), agent("B", {2.5, 0.5}, {2.5, 4.5})});
-  const SolveResult rc = solve_grid_cbs(cross, GridCbsSettings{});
+  const SolveResult rc = solve_grid_cbs(cross, SolverSettings{});
   REQUIRE(rc.solution.status == Status::Solved);
   CHECK(counter(rc.solution, "grid_cbs_objective") == Approx(6 + 2 * std::numbers::sqrt2));
   CHECK(rc.solution.sum_of_costs.value() == Approx(6 + 2 * std::numbers::sqrt2));
@@ -137,7 +138,7 @@ TEST_CASE("solve_grid_cbs: two agents crossing - one agent around a wall", "[gri
   //     |  S    #    G  |
   //   0 +-------#-------+ 7
   const Scenario wall = scene(7, 5, {{Vec2(3, 0), Vec2(4, 4)}}, {agent("A", {1.5, 1.5}, {5.5, 1.5})});
-  const SolveResult rw = solve_grid_cbs(wall, GridCbsSettings{});
+  const SolveResult rw = solve_grid_cbs(wall, SolverSettings{});
   REQUIRE(rw.solution.status == Status::Solved);
   CHECK(rw.solution.sum_of_costs.value() == Approx(6 + 2 * std::numbers::sqrt2));
   CHECK(validate_plan(wall, rw.solution).valid());
@@ -146,7 +147,7 @@ TEST_CASE("solve_grid_cbs: two agents crossing - one agent around a wall", "[gri
 TEST_CASE("solve_grid_cbs: output conversion at the agent's speed", "[grid_cbs]") {
   SECTION("waits are pauses of cell / speed, moves take length / speed") {
     const Scenario s = pocket(2.0);
-    const SolveResult r = solve_grid_cbs(s, GridCbsSettings{});
+    const SolveResult r = solve_grid_cbs(s, SolverSettings{});
     REQUIRE(r.solution.status == Status::Solved);
     for (std::size_t k = 0; k < s.agents.size(); ++k) {
       const auto& pts = r.solution.agents[k].trajectory.points();
@@ -167,8 +168,8 @@ TEST_CASE("solve_grid_cbs: output conversion at the agent's speed", "[grid_cbs]"
   SECTION("exact start and goal off the cell centres") {
     // Cell 2 on a 6 x 2 room; A from (0.3, 1.6) in cell (0, 0) to (5.1, 0.4) in cell (2, 0).
     const Scenario s = scene(6, 2, {}, {agent("A", {0.3, 1.6}, {5.1, 0.4})});
-    GridCbsSettings gs;
-    gs.cell = 2.0;
+    SolverSettings gs;
+    gs.grid.cell = 2.0;
     const SolveResult r = solve_grid_cbs(s, gs);
     REQUIRE(r.solution.status == Status::Solved);
     const auto& pts = r.solution.agents[0].trajectory.points();
@@ -184,7 +185,7 @@ TEST_CASE("solve_grid_cbs: output conversion at the agent's speed", "[grid_cbs]"
 }
 
 TEST_CASE("solve_grid_cbs: infeasible cases say why", "[grid_cbs]") {
-  auto message = [](const Scenario& s, GridCbsSettings gs = {}) {
+  auto message = [](const Scenario& s, SolverSettings gs = {}) {
     const SolveResult r = solve_grid_cbs(s, gs);
     CHECK(r.solution.status == Status::Infeasible);
     CHECK(r.solution.agents.empty());
@@ -199,8 +200,8 @@ TEST_CASE("solve_grid_cbs: infeasible cases say why", "[grid_cbs]") {
   CHECK(message(scene(5.5, 1, {}, {agent("a0", {5.2, 0.5}, {0.5, 0.5})})) ==
         "agent 'a0': start [5.2, 0.5] lies outside the grid (5 x 1 cells of side 1 from [0, 0])");
   // With cell 2, an obstacle corner reaches into the start's cell [2, 4] x [2, 4].
-  GridCbsSettings two;
-  two.cell = 2.0;
+  SolverSettings two;
+  two.grid.cell = 2.0;
   CHECK(message(scene(10, 10, {{Vec2(3, 3), Vec2(5, 5)}}, {agent("a0", {2.2, 2.2}, {9, 9})}), two) ==
         "agent 'a0': start [2.2, 2.2] lies in grid cell (1, 1), which an obstacle reaches into");
   CHECK(message(scene(4, 4, {}, {agent("a0", {0.5, 0.5}, {3.5, 3.5}), agent("a1", {1.5, 1.5}, {0.5, 3.5})}),
@@ -209,8 +210,8 @@ TEST_CASE("solve_grid_cbs: infeasible cases say why", "[grid_cbs]") {
                 two) ==
         "agents 'a0' and 'a1' have their goals in the same grid cell (1, 1); use a smaller cell");
   // With inflate, the centre (1, 1) of the start's cell is closer than r = 1.2 to the bounds.
-  GridCbsSettings inflate_two = two;
-  inflate_two.inflate = true;
+  SolverSettings inflate_two = two;
+  inflate_two.grid.inflate = true;
   CHECK(message(scene(10, 10, {}, {agent("a0", {1.5, 1.5}, {5, 5}, 1.2)}), inflate_two) ==
         "agent 'a0': start [1.5, 1.5] lies in grid cell (0, 0), blocked for its body (inflate, r=1.2): the "
         "centre is "
@@ -232,8 +233,8 @@ TEST_CASE("solve_grid_cbs: inflate keeps bodies off the obstacles", "[grid_cbs]"
     return scene(7, 5, {{Vec2(3, 0), Vec2(4, 2)}, {Vec2(3, 3), Vec2(4, 5)}},
                  {agent("a0", {1.5, 2.5}, {5.5, 2.5}, r)});
   };
-  GridCbsSettings inflate;
-  inflate.inflate = true;
+  SolverSettings inflate;
+  inflate.grid.inflate = true;
   SECTION("a body that fits goes through, clear of the wall") {
     const SolveResult r = solve_grid_cbs(gap(0.4), inflate);
     REQUIRE(r.solution.status == Status::Solved);
@@ -248,7 +249,7 @@ TEST_CASE("solve_grid_cbs: inflate keeps bodies off the obstacles", "[grid_cbs]"
           "agent 'a0': its goal cell (5, 2) cannot be reached from its start cell (1, 2) on the 8-connected "
           "grid "
           "of cell 1 (inflated)");
-    const SolveResult plain = solve_grid_cbs(gap(0.6), GridCbsSettings{});
+    const SolveResult plain = solve_grid_cbs(gap(0.6), SolverSettings{});
     REQUIRE(plain.solution.status == Status::Solved);
     const ValidationReport report = validate_plan(gap(0.6), plain.solution);
     REQUIRE_FALSE(report.valid());  // bodies ignored: the honest caveat of the header
@@ -279,9 +280,9 @@ TEST_CASE("solve_grid_cbs: random scenes, validated - deterministic", "[grid_cbs
     Rng rng(seed);
     const Scenario s = generate_scenario(gen, rng, reachable);
     for (const bool inflate : {false, true}) {
-      GridCbsSettings gs;
-      gs.inflate = inflate;
-      gs.node_limit = 2000;
+      SolverSettings gs;
+      gs.grid.inflate = inflate;
+      gs.high.node_limit = 2000;
       const SolveResult r = solve_grid_cbs(s, gs);
       INFO("seed " << seed << " inflate " << inflate << ": " << r.solution.message);
       if (r.solution.status != Status::Solved) {
@@ -304,16 +305,16 @@ TEST_CASE("solve_grid_cbs: random scenes, validated - deterministic", "[grid_cbs
 
 TEST_CASE("solve_grid_cbs: limits and bad input", "[grid_cbs]") {
   const Scenario s = pocket();
-  GridCbsSettings gs;
+  SolverSettings gs;
   SECTION("node limit") {
-    gs.node_limit = 1;
+    gs.high.node_limit = 1;
     const SolveResult r = solve_grid_cbs(s, gs);
     CHECK(r.solution.status == Status::NodeLimit);
     CHECK(r.solution.message.rfind("grid CBS stopped (node_limit) after 1 expansions", 0) == 0);
     CHECK(r.solution.agents.empty());
   }
   SECTION("time limit") {
-    gs.time_limit_s = 1e-9;
+    gs.high.time_limit_s = 1e-9;
     CHECK(solve_grid_cbs(s, gs).solution.status == Status::Timeout);
   }
   SECTION("cancel") {
@@ -322,23 +323,32 @@ TEST_CASE("solve_grid_cbs: limits and bad input", "[grid_cbs]") {
           Status::Cancelled);
   }
   SECTION("settings") {
-    gs.cell = -1;
-    CHECK_THROWS_WITH(solve_grid_cbs(s, gs), "GridCbsSettings: cell must be finite and > 0 (got -1)");
-    gs.cell = 1;
-    gs.time_limit_s = std::nan("");
-    CHECK_THROWS_WITH(gs.validate(), "GridCbsSettings: time_limit_s must be > 0 (got nan)");
-    gs.time_limit_s = 1;
-    gs.node_limit = 0;
-    CHECK_THROWS_WITH(gs.validate(), "GridCbsSettings: node_limit must be >= 1 (got 0)");
-    gs.node_limit = 1;
-    gs.time_limit_s = std::numeric_limits<double>::infinity();
+    gs.grid.cell = -1;
+    CHECK_THROWS_WITH(solve_grid_cbs(s, gs), "grid setting 'cell' must be finite and > 0 (got -1)");
+    gs.grid.cell = 1;
+    gs.high.time_limit_s = std::nan("");
+    CHECK_THROWS_WITH(gs.validate(),
+                      "high-level setting 'time_limit' must be > 0 seconds (.inf = none) (got nan)");
+    gs.high.time_limit_s = 1;
+    gs.high.node_limit = 0;
+    CHECK_THROWS_WITH(gs.validate(), "high-level setting 'node_limit' must be at least 1 (got 0)");
+    gs.high.node_limit = 1;
+    gs.high.time_limit_s = std::numeric_limits<double>::infinity();
     CHECK_NOTHROW(gs.validate());
+    gs.high.at_goal = AtGoal::Vanish;
+    CHECK_THROWS_WITH(solve_grid_cbs(s, gs),
+                      "grid-cbs plans park at their goals; --at-goal vanish is not supported");
+    gs.high.at_goal = AtGoal::Park;
+    gs.high.time_limit_s = 60;
+    gs.lns.anytime = true;
+    CHECK_THROWS_WITH(solve_grid_cbs(s, gs),
+                      "--anytime (planner.anytime) applies only to --algorithm auto, cecbs and pp");
   }
   SECTION("scenario and grid") {
     Scenario none = s;
     none.agents.clear();
     CHECK_THROWS_WITH(solve_grid_cbs(none, gs), Catch::Matchers::StartsWith("check_scenario:"));
-    gs.cell = 1e-4;
+    gs.grid.cell = 1e-4;
     CHECK_THROWS_WITH(solve_grid_cbs(s, gs),
                       "grid: cell 0.0001 gives 50000 x 20000 cells, more than 33554432; use a larger cell");
   }
@@ -359,7 +369,7 @@ TEST_CASE("solve_grid_cbs: the shipped 4 x 4 rooms", "[grid_cbs]") {
        {"room4x4_2", "room4x4_3", "room4x4_4", "room4x4_obstacle_2", "room4x4_obstacle_3"}) {
     INFO(name);
     const Scenario s = load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
-    const SolveResult r = solve_grid_cbs(s, GridCbsSettings{});
+    const SolveResult r = solve_grid_cbs(s, SolverSettings{});
     REQUIRE(r.solution.status == Status::Solved);
     check_grid_timeline(r.solution);
     // Each agent needs at least its octile distance 3 sqrt(2) corner to corner.

@@ -47,7 +47,7 @@ TEST_CASE("lns: the curve falls strictly and ends at the plan's cost", "[lns]") 
       CHECK(curve[k].time_s >= curve[k - 1].time_s);
     }
     CHECK(curve.back().sum_of_costs == Approx(r.solution.sum_of_costs.value()).epsilon(1e-9));
-    CHECK(r.solution.counter("lns_iterations").value_or(0) == 12);
+    CHECK(r.solution.counter("lns_iterations_done").value_or(0) == 12);
     // One point per improvement, the polish's (before LNS) and LNS's.
     CHECK(r.solution.counter("lns_improvements").value_or(-1) +
               r.solution.counter("polish_improvements").value_or(-1) ==
@@ -94,7 +94,7 @@ TEST_CASE("lns: stopping at any moment returns a valid plan or none", "[lns]") {
   }
   const SolveResult late = solve_with(solver, s, anytime_settings(4, 0), after_checks(3 * first));
   CHECK(late.solution.status == Status::Solved);
-  CHECK(late.solution.counter("lns_iterations").value_or(0) >= 1);
+  CHECK(late.solution.counter("lns_iterations_done").value_or(0) >= 1);
 }
 
 TEST_CASE("lns: a short time limit returns a valid plan or none", "[lns]") {
@@ -133,7 +133,7 @@ TEST_CASE("lns: a cancel flag ends the improvement with the best plan, status so
                                                                                  Status::Cancelled)});
   const SolveResult r = solve_with(solver, s, anytime_settings(5, 0), stop);
   require_validated(s, r.solution);
-  CHECK(r.solution.counter("lns_iterations").value_or(0) >= 1);
+  CHECK(r.solution.counter("lns_iterations_done").value_or(0) >= 1);
 }
 
 TEST_CASE("lns: the same seed and iteration cap give the same plan", "[lns]") {

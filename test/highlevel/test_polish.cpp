@@ -17,7 +17,7 @@
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/highlevel/pp_solver.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
 #include "solver_checks.hpp"
 #include "solver_test_support.hpp"
 
@@ -76,7 +76,7 @@ void check_never_dearer(int solver, Waiting waiting) {
       CHECK(same_plans(polished.solution, unpolished.solution));
     // Neither a cost curve nor LNS counters without anytime.
     CHECK(polished.solution.cost_curve.empty());
-    CHECK_FALSE(polished.solution.counter("lns_iterations"));
+    CHECK_FALSE(polished.solution.counter("lns_iterations_done"));
     const double bound = objective_bound(scenario, lower_bound(scenario), objective_of(waiting));
     CHECK(after >= bound * (1.0 - 1e-9));
   }

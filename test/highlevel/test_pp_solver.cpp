@@ -44,10 +44,9 @@ SolverSettings pocket_settings(std::uint64_t seed) {
   return s;
 }
 
-PpSettings scenario_order() {
-  PpSettings pp;
-  pp.order = PriorityOrder::Scenario;
-  return pp;
+SolverSettings scenario_order(SolverSettings s) {
+  s.pp.order = PriorityOrder::Scenario;
+  return s;
 }
 
 void require_valid(const Scenario& s, const SolveResult& r) {
@@ -66,15 +65,15 @@ TEST_CASE("pp: the order that parks a0 on a1's path fails, and a restart repairs
   const Scenario s = pocket_corridor();
   SolverSettings one_order = pocket_settings(1);
   one_order.high.node_limit = 1;  // the scenario's order only
-  const SolveResult stuck = solve_pp(s, one_order, TerminationCondition(), scenario_order());
+  const SolveResult stuck = solve_pp(s, scenario_order(one_order));
   CHECK(stuck.solution.status == Status::NodeLimit);
   CHECK(stuck.solution.agents.empty());
   CHECK(stuck.solution.counter("pp_failed_calls").value_or(0) == 1);
 
   for (const PriorityRestart rule : {PriorityRestart::FailedFirst, PriorityRestart::Random}) {
-    PpSettings pp = scenario_order();
-    pp.restart = rule;
-    const SolveResult r = solve_pp(s, pocket_settings(1), TerminationCondition(), pp);
+    SolverSettings settings = scenario_order(pocket_settings(1));
+    settings.pp.restart = rule;
+    const SolveResult r = solve_pp(s, settings);
     require_valid(s, r);
     CHECK(r.solution.counter("pp_restarts").value_or(0) >= 1);
     // a0 parks at x = 85 only once a1 is past it.
@@ -92,7 +91,7 @@ TEST_CASE("pp: a failed agent is lifted over its blockers, and the others keep t
   s.map.bounds = {Vec2(0, 0), Vec2(120, 80)};
   s.agents.push_back(make_agent("a2", {10, 70}, {110, 70}));
   std::swap(s.agents[1], s.agents[2]);  // scenario order a0, a2, a1
-  const SolveResult r = solve_pp(s, pocket_settings(1), TerminationCondition(), scenario_order());
+  const SolveResult r = solve_pp(s, scenario_order(pocket_settings(1)));
   INFO(r.solution.message);
   require_valid(s, r);
   CHECK(r.solution.counter("pp_restarts").value_or(0) == 1);

@@ -12,7 +12,8 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/pp_solver.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
+#include "solver_test_support.hpp"
 
 using namespace cecbs;
 
@@ -49,12 +50,12 @@ TEST_CASE("scale invariance: a scenario scaled by any factor gets the same plan 
     const Scenario base = load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
     SolverSettings settings = settings_from_scenario(base);
     settings.high.time_limit_s = 60.0;
-    const SolveResult ref = solve_cecbs(base, settings);
+    const test::TracedResult ref = test::traced_cecbs(base, settings);
     REQUIRE(ref.solution.status == Status::Solved);
     for (const double f : {1e-3, 1.0 / 1024.0, 0.37, 3.0, 1024.0, 1e3, 1e4}) {
       INFO(name << " scaled by " << f);
       const Scenario s = scaled(base, f);
-      const SolveResult r = solve_cecbs(s, settings);
+      const test::TracedResult r = test::traced_cecbs(s, settings);
       REQUIRE(r.solution.status == Status::Solved);
       CHECK(validate_plan(s, r.solution).valid());
       CHECK(r.length_unit == Approx(ref.length_unit * f).epsilon(1e-12));  // planned in the frame
@@ -110,11 +111,11 @@ TEST_CASE("scale invariance: no frame without a margin for its rounding", "[scal
   const Scenario base = load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml");
   SolverSettings settings = settings_from_scenario(base);
   settings.low.safety_margin = 0.0;
-  const SolveResult r = solve_cecbs(base, settings);
+  const test::TracedResult r = test::traced_cecbs(base, settings);
   REQUIRE(r.solution.status == Status::Solved);
   CHECK(r.length_unit == 1.0);
   CHECK(r.time_unit == 1.0);
   CHECK(validate_plan(base, r.solution).valid());
   settings.low.safety_margin = 1e-3;
-  CHECK(solve_cecbs(base, settings).length_unit == base.agents[0].body.bounding_radius());
+  CHECK(test::traced_cecbs(base, settings).length_unit == base.agents[0].body.bounding_radius());
 }

@@ -75,7 +75,7 @@ BatchSpec small_batch(const fs::path& out, int jobs) {
   spec.out_dir = out.string();
   spec.jobs = jobs;
   spec.progress = false;
-  spec.overrides.time_limit_s = 60.0;
+  spec.overrides.set("time_limit", "60");
   return spec;
 }
 }  // namespace
@@ -184,7 +184,7 @@ TEST_CASE("batch: grid CBS rows name their algorithm - a default (auto) batch wi
   BatchSpec spec = small_batch(d, 1);
   spec.inputs = {std::string(CECBS_SOURCE_DIR) + "/data/room4x4_2.yaml"};
   spec.seeds = parse_seeds("1");
-  spec.overrides.algorithm = "grid-cbs";
+  spec.overrides.set("algorithm", "grid-cbs");
   const BatchSummary s = run_batch(spec, TerminationCondition());
   CHECK(s.run == 1);
   const auto rows = read_rows(d / "results.csv");
@@ -194,7 +194,7 @@ TEST_CASE("batch: grid CBS rows name their algorithm - a default (auto) batch wi
   CHECK(rows[1][algorithm] == "grid-cbs");
   CHECK((rows[1][2] == "solved" || rows[1][2] == "solved_on_grid"));
   CHECK_FALSE(rows[1][3].empty());  // sum_of_costs is reported either way
-  spec.overrides.algorithm.reset();
+  spec.overrides.erase("algorithm");
   CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
                     Catch::Contains("holds grid-cbs runs; this batch runs auto: use another --csv"));
   fs::remove_all(d);
@@ -205,7 +205,7 @@ TEST_CASE("batch: pp rows name their algorithm and hold checked plans", "[batch]
   BatchSpec spec = small_batch(d, 1);
   spec.inputs = {std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml"};
   spec.seeds = parse_seeds("1..2");
-  spec.overrides.algorithm = "pp";
+  spec.overrides.set("algorithm", "pp");
   const BatchSummary s = run_batch(spec, TerminationCondition());
   CHECK(s.run == 2);
   CHECK(s.solved == 2);
@@ -216,7 +216,7 @@ TEST_CASE("batch: pp rows name their algorithm and hold checked plans", "[batch]
     CHECK(rows[r][column("algorithm")] == "pp");
     CHECK(rows[r][column("first_sum_of_costs")].empty());  // not an anytime run
   }
-  spec.overrides.algorithm.reset();
+  spec.overrides.erase("algorithm");
   CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
                     Catch::Contains("holds pp runs; this batch runs auto: use another --csv"));
   fs::remove_all(d);
@@ -227,10 +227,10 @@ TEST_CASE("batch: anytime rows carry the first and the final cost and when each 
   BatchSpec spec = small_batch(d, 1);
   spec.inputs = {std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml"};
   spec.seeds = parse_seeds("1");
-  spec.overrides.algorithm = "pp";
-  spec.overrides.anytime = true;
-  spec.overrides.polish = "false";  // LNS alone, from the first plan as found
-  spec.overrides.lns_iterations = 3;
+  spec.overrides.set("algorithm", "pp");
+  spec.overrides.set("anytime", "true");
+  spec.overrides.set("polish", "false");  // LNS alone, from the first plan as found
+  spec.overrides.set("lns_iterations", "3");
   CHECK(run_batch(spec, TerminationCondition()).solved == 1);
   const auto rows = read_rows(d / "results.csv");
   REQUIRE(rows.size() == 2);
@@ -250,8 +250,8 @@ TEST_CASE("batch: rows record their overrides - a batch with other settings will
   BatchSpec spec = small_batch(d, 1);
   spec.inputs = {std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml"};
   spec.seeds = parse_seeds("1");
-  spec.overrides.eta_max = 3000;
-  spec.overrides.fit = "smoothing";
+  spec.overrides.set("eta_max", "3000");
+  spec.overrides.set("fit", "smoothing");
   CHECK(run_batch(spec, TerminationCondition()).run == 1);
   const auto rows = read_rows(d / "results.csv");
   REQUIRE(rows.size() == 2);
@@ -260,7 +260,7 @@ TEST_CASE("batch: rows record their overrides - a batch with other settings will
   CHECK(rows[1][column("settings")] == "time_limit=60 eta_max=3000 fit=smoothing");
   // the same settings resume (nothing left to do); others are refused, naming both
   CHECK(run_batch(spec, TerminationCondition()).skipped == 1);
-  spec.overrides.time_limit_s = 30.0;
+  spec.overrides.set("time_limit", "30");
   spec.seeds = parse_seeds("1..2");
   CHECK_THROWS_WITH(
       run_batch(spec, TerminationCondition()),

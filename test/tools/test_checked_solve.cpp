@@ -4,7 +4,9 @@
 // refused.
 #include <catch2/catch.hpp>
 
+#include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/scenario_io.hpp"
@@ -19,12 +21,12 @@ namespace {
 
 using test::disk_agent;
 
-SolveRequest grid_request(const Scenario& sc, bool inflate = false) {
+SolverSettings grid_request(const Scenario& sc, bool inflate = false) {
   SettingOverrides o;
-  o.algorithm = "grid-cbs";
-  o.inflate = inflate;
-  o.time_limit_s = 30.0;
-  return resolve_request(sc, o);
+  o.set("algorithm", "grid-cbs");
+  if (inflate) o.set("inflate", "true");
+  o.set("time_limit", "30");
+  return resolve_settings(sc, o);
 }
 
 double counter(const Solution& sol, const std::string& name) {
@@ -94,25 +96,32 @@ TEST_CASE("settings that grid CBS or CE-CBS would ignore are refused", "[solve][
   sc.map.bounds = {{0, 0}, {10, 10}};
   sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
   SettingOverrides o;
-  o.cell = 0.5;
-  CHECK_THROWS_WITH(resolve_request(sc, o), "--cell applies only to --algorithm grid-cbs");
-  o.cell.reset();
-  o.inflate = true;
-  CHECK_THROWS_WITH(resolve_request(sc, o), "--inflate applies only to --algorithm grid-cbs");
-  o.inflate = false;
-  o.algorithm = "grid-cbs";
-  o.at_goal = "vanish";
-  CHECK_THROWS_WITH(resolve_request(sc, o),
+  o.set("cell", "0.5");
+  CHECK_THROWS_WITH(resolve_settings(sc, o), "--cell applies only to --algorithm grid-cbs");
+  o.erase("cell");
+  o.set("inflate", "true");
+  CHECK_THROWS_WITH(resolve_settings(sc, o), "--inflate applies only to --algorithm grid-cbs");
+  o.erase("inflate");
+  o.set("algorithm", "grid-cbs");
+  o.set("at_goal", "vanish");
+  CHECK_THROWS_WITH(resolve_settings(sc, o),
                     "grid-cbs plans park at their goals; --at-goal vanish is not supported");
-  o.at_goal.reset();
-  o.cell = 0.5;
-  o.time_limit_s = 7.0;
-  o.node_limit = 99;
-  const SolveRequest r = resolve_request(sc, o);
-  CHECK(r.algorithm == Algorithm::GridCbs);
+  o.erase("at_goal");
+  for (const char* cecbs_only : {"eta_max", "seed", "suboptimality", "threads", "anytime"}) {
+    SettingOverrides other = o;
+    other.set(cecbs_only, "1");
+    CHECK_THROWS_WITH(
+        resolve_settings(sc, other),
+        Catch::Matches("--[a-z-]+ applies only to --algorithm auto(, cecbs and pp| and cecbs)"));
+  }
+  o.set("cell", "0.5");
+  o.set("time_limit", "7");
+  o.set("node_limit", "99");
+  const SolverSettings r = resolve_settings(sc, o);
+  CHECK(r.algorithm == "grid-cbs");
   CHECK(r.grid.cell == 0.5);
-  CHECK(r.grid.time_limit_s == 7.0);
-  CHECK(r.grid.node_limit == 99);
+  CHECK(r.high.time_limit_s == 7.0);
+  CHECK(r.high.node_limit == 99);
 }
 
 TEST_CASE("the suboptimality flag reaches CE-CBS's settings; other algorithms and bad values are refused",
@@ -121,16 +130,16 @@ TEST_CASE("the suboptimality flag reaches CE-CBS's settings; other algorithms an
   sc.map.bounds = {{0, 0}, {10, 10}};
   sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
   SettingOverrides o;
-  CHECK(resolve_request(sc, o).settings.high.suboptimality == 1.0);
-  o.suboptimality = 1.2;
-  CHECK(resolve_request(sc, o).settings.high.suboptimality == 1.2);
+  CHECK(resolve_settings(sc, o).high.suboptimality == 1.0);
+  o.set("suboptimality", "1.2");
+  CHECK(resolve_settings(sc, o).high.suboptimality == 1.2);
   for (const char* other : {"pp", "grid-cbs"}) {
-    o.algorithm = other;
-    CHECK_THROWS_WITH(resolve_request(sc, o), "--suboptimality applies only to --algorithm cecbs and auto");
+    o.set("algorithm", other);
+    CHECK_THROWS_WITH(resolve_settings(sc, o), "--suboptimality applies only to --algorithm auto and cecbs");
   }
-  o.algorithm.reset();
-  o.suboptimality = 0.8;
-  CHECK_THROWS_WITH(resolve_request(sc, o),
+  o.erase("algorithm");
+  o.set("suboptimality", "0.8");
+  CHECK_THROWS_WITH(resolve_settings(sc, o),
                     Catch::Contains("high-level setting 'suboptimality' must be finite and >= 1 (got 0.8)"));
 }
 
@@ -141,20 +150,73 @@ TEST_CASE(
   sc.map.bounds = {{0, 0}, {10, 10}};
   sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
   SettingOverrides o;
-  o.suboptimality = 1.5;
-  CHECK_FALSE(resolve_request(sc, o).settings.high.conflict_avoidance);  // auto
-  CHECK(resolve_request(sc, o).settings.high.avoidance() == 0.5);
-  o.conflict_avoidance = 0.25;
-  CHECK(resolve_request(sc, o).settings.high.avoidance() == 0.25);
+  o.set("suboptimality", "1.5");
+  CHECK_FALSE(resolve_settings(sc, o).high.conflict_avoidance);  // auto
+  CHECK(resolve_settings(sc, o).high.avoidance() == 0.5);
+  o.set("conflict_avoidance", "0.25");
+  CHECK(resolve_settings(sc, o).high.avoidance() == 0.25);
   for (const char* other : {"pp", "grid-cbs"}) {
-    o.algorithm = other;
-    o.suboptimality.reset();
-    o.conflict_avoidance = 0.0;
-    CHECK_THROWS_WITH(resolve_request(sc, o),
-                      "--conflict-avoidance applies only to --algorithm cecbs and auto");
+    o.set("algorithm", other);
+    o.erase("suboptimality");
+    o.set("conflict_avoidance", "0");
+    CHECK_THROWS_WITH(resolve_settings(sc, o),
+                      "--conflict-avoidance applies only to --algorithm auto and cecbs");
   }
-  o.algorithm.reset();
-  o.suboptimality = 1.2;
-  o.conflict_avoidance = 0.3;
-  CHECK_THROWS_WITH(resolve_request(sc, o), Catch::Contains("'conflict_avoidance' must not exceed"));
+  o.erase("algorithm");
+  o.set("suboptimality", "1.2");
+  o.set("conflict_avoidance", "0.3");
+  CHECK_THROWS_WITH(resolve_settings(sc, o), Catch::Contains("'conflict_avoidance' must not exceed"));
+}
+
+TEST_CASE("every setting has a flag on solve; batch leaves out those it chooses per run",
+          "[solve][settings]") {
+  CLI::App solve;
+  SettingOverrides o;
+  add_setting_overrides(solve, o);
+  CLI::App batch;
+  SettingOverrides b;
+  add_setting_overrides(batch, b, true);
+  for (const SettingInfo& info : settings_registry()) {
+    INFO(info.key);
+    const std::string flag = info.key == "keep_tree" ? "--tree" : info.flag();
+    CHECK(solve.get_option_no_throw(flag) != nullptr);
+    CHECK((batch.get_option_no_throw(flag) == nullptr) == info.per_run);
+  }
+}
+
+TEST_CASE("flags are read as the planner block's values, and override it", "[solve][settings]") {
+  CLI::App app;
+  SettingOverrides o;
+  add_setting_overrides(app, o);
+  app.parse(
+      std::vector<std::string>{"0.25", "--eta-step", "--guide=false", "--anytime", "2", "--lns-iterations"});
+  Scenario sc;
+  sc.map.bounds = {{0, 0}, {10, 10}};
+  sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
+  sc.planner["eta_step"] = RawSetting{"0.75", SourceMark{"s.yaml", 3, 3}};
+  const SolverSettings s = resolve_settings(sc, o);
+  CHECK(s.low.eta_step == 0.25);
+  CHECK_FALSE(s.low.guide);
+  CHECK(s.lns.anytime);
+  CHECK(s.lns.iterations == 2);
+  // A bad value is refused as it is parsed, naming the flag.
+  CLI::App bad;
+  SettingOverrides ob;
+  add_setting_overrides(bad, ob);
+  CHECK_THROWS_WITH(bad.parse(std::vector<std::string>{"-1", "--eta-max"}),
+                    "--eta-max: expected a non-negative integer, got '-1'");
+  CHECK_THROWS_WITH(bad.parse(std::vector<std::string>{"--guide=maybe"}),
+                    "--guide: expected true or false, got 'maybe'");
+  // A value of the right kind outside the setting's range: the flag and the rule.
+  SettingOverrides zero;
+  zero.set("time_limit", "0");
+  CHECK_THROWS_WITH(
+      resolve_settings(sc, zero),
+      "--time-limit 0: high-level setting 'time_limit' must be > 0 seconds (.inf = none) (got 0)");
+  // pp plans on one thread: --threads means nothing to it.
+  SettingOverrides threads;
+  threads.set("algorithm", "pp");
+  threads.set("threads", "2");
+  CHECK_THROWS_WITH(resolve_settings(sc, threads), "--threads applies only to --algorithm auto and cecbs");
+  CHECK_THROWS_WITH(threads.set("eta_mx", "1"), "unknown planner setting 'eta_mx' (did you mean 'eta_max'?)");
 }

@@ -15,12 +15,13 @@ using namespace cecbs;
 TEST_CASE("cli: a misspelt command gets 'did you mean', an unknown one the list", "[cli]") {
   CLI::App app{"cecbs"};
   const auto commands = tools::add_all_commands(app);
-  CHECK(commands.size() == 7);
+  CHECK(commands.size() == 8);
   CHECK(tools::unknown_command_message(app, "slove") == "unknown command 'slove' (did you mean 'solve'?)");
   CHECK(tools::unknown_command_message(app, "valdiate") ==
         "unknown command 'valdiate' (did you mean 'validate'?)");
   CHECK(tools::unknown_command_message(app, "frobnicate") ==
-        "unknown command 'frobnicate' (commands: solve, batch, validate, render, bound, generate, import)");
+        "unknown command 'frobnicate' (commands: solve, batch, validate, render, bound, generate, import, "
+        "settings)");
   CHECK_FALSE(tools::unknown_command_message(app, "solve").has_value());
   CHECK_FALSE(tools::unknown_command_message(app, "--help").has_value());
   const test::CommandRun r = test::cecbs_run("imprt map.xml");

@@ -29,8 +29,8 @@ const std::string kSrc = CECBS_SOURCE_DIR;
 CheckedSolve solve_file(const std::string& path, std::uint64_t seed, double time_limit = 60.0) {
   const Scenario sc = load_scenario(path);
   SettingOverrides o;
-  o.seed = seed;
-  o.time_limit_s = time_limit;
+  o.set("seed", std::to_string(seed));
+  o.set("time_limit", std::to_string(time_limit));
   return solve_checked(sc, resolve_settings(sc, o), TerminationCondition());
 }
 
@@ -184,9 +184,9 @@ TEST_CASE("the corridor swap needs waits: with waiting never no branch succeeds"
   const std::string path = kSrc + "/data/waiting/corridor_swap.yaml";
   const Scenario sc = load_scenario(path);
   SettingOverrides o;
-  o.seed = 1;
-  o.time_limit_s = 30.0;
-  o.waiting = "never";
+  o.set("seed", "1");
+  o.set("time_limit", "30");
+  o.set("waiting", "never");
   const CheckedSolve run = solve_checked(sc, resolve_settings(sc, o), TerminationCondition());
   CHECK(run.result.solution.status != Status::Solved);
 }
@@ -196,10 +196,10 @@ TEST_CASE("with waits the same seed gives the same plan on 1 and 2 threads",
   const std::string path = kSrc + "/data/waiting/corridor_swap.yaml";
   const Scenario sc = load_scenario(path);
   SettingOverrides o;
-  o.seed = 3;
-  o.threads = 1;
+  o.set("seed", "3");
+  o.set("threads", "1");
   const Solution one = solve_checked(sc, resolve_settings(sc, o), TerminationCondition()).result.solution;
-  o.threads = 2;
+  o.set("threads", "2");
   const Solution two = solve_checked(sc, resolve_settings(sc, o), TerminationCondition()).result.solution;
   REQUIRE(one.status == Status::Solved);
   CHECK(*one.total_wait > 0.0);
@@ -265,10 +265,12 @@ TEST_CASE("cecbs solve: unsigned options refuse negative and too large values", 
   for (const std::string option : {"--seed", "--node-limit", "--eta-max", "--eta-min"}) {
     test::CommandRun r = test::cecbs_run("solve " + scenario + " " + option + " -1");
     CHECK(r.status == 2);
-    CHECK(r.err == option + ": '-1' is not a whole number from 0 to 18446744073709551615");
+    CHECK(r.err == option + ": expected a non-negative integer, got '-1'");
     r = test::cecbs_run("solve " + scenario + " " + option + " 18446744073709551616");
     CHECK(r.status == 2);
-    CHECK(r.err == option + ": '18446744073709551616' is more than 18446744073709551615");
+    CHECK(r.err == option +
+                       ": expected a non-negative integer of at most 18446744073709551615, got "
+                       "'18446744073709551616'");
   }
 }
 
@@ -335,7 +337,7 @@ TEST_CASE("cecbs solve --anytime: the curve and the lower bound are written and 
   REQUIRE(sol.status == Status::Solved);
   REQUIRE(!sol.cost_curve.empty());
   CHECK(sol.cost_curve.back().sum_of_costs == Approx(sol.sum_of_costs.value()));
-  CHECK(sol.counter("lns_iterations").value_or(0) == 5);
+  CHECK(sol.counter("lns_iterations_done").value_or(0) == 5);
   CHECK(sol.counter("lower_bound").value_or(0) > 0);
   CHECK(sol.counter("first_sum_of_costs").value_or(0) >= sol.sum_of_costs);
   CHECK(validate_plan(load_scenario(scenario), sol).valid());
@@ -358,6 +360,16 @@ TEST_CASE("cecbs solve --anytime is refused without a limit and with grid-cbs", 
   CHECK(cecbs::test::cecbs_run("solve " + scenario + " --algorithm pp --anytime --time-limit 1").status == 0);
   CHECK(cecbs::test::cecbs_run("solve " + scenario + " --anytime --lns-iterations 2").status == 0);
   r = cecbs::test::cecbs_run("solve " + scenario + " --algorithm grid-cbs --anytime --lns-iterations 2");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("--anytime applies only to --algorithm auto, cecbs and pp"));
+  // In the planner block, where a scenario may be shared between algorithms, grid CBS refuses it too.
+  {
+    std::ofstream f(scenario);
+    f << "map: {bounds: [[0, 0], [100, 100]]}\n"
+         "agents: [{name: a0, start: [10, 10], goal: [90, 90], radius: 5, speed: 1}]\n"
+         "planner: {anytime: true, lns_iterations: 2}\n";
+  }
+  r = cecbs::test::cecbs_run("solve " + scenario + " --algorithm grid-cbs");
   CHECK(r.status == 2);
   CHECK_THAT(r.err,
              Catch::Contains("--anytime (planner.anytime) applies only to --algorithm auto, cecbs and pp"));

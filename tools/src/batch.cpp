@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -26,7 +27,7 @@
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution_io.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
 #include "cecbs/tools/csv.hpp"
 #include "output_check.hpp"
 
@@ -103,12 +104,6 @@ std::string fmt(double v) {
   return out.str();
 }
 
-std::string shortest(double v) {
-  char buf[64];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, result.ptr);
-}
-
 // What the rows of one batch have in common, whoever wrote them: the algorithm
 // (its own column) and the settings text below.
 struct RowKind {
@@ -116,48 +111,42 @@ struct RowKind {
   std::string settings;
 };
 
-// The overrides every run of the batch shares, as one CSV field in a fixed
-// order ("time_limit=60 eta_max=200"; "none" without any). The seed is per run
-// and threads are always 1 in a batch, so neither is part of it.
+// The overrides every run of the batch shares, as one CSV field
+// ("time_limit=60 eta_max=200"; "none" without any), each value in its
+// canonical text, in registry order. The algorithm has its own column; the
+// seed, threads and keep_tree are chosen per run or change no result, so none
+// is part of it.
 std::string overrides_text(const SettingOverrides& o) {
-  std::vector<std::string> parts;
-  if (o.time_limit_s) parts.push_back("time_limit=" + shortest(*o.time_limit_s));
-  if (o.node_limit) parts.push_back("node_limit=" + std::to_string(*o.node_limit));
-  if (o.eta_max) parts.push_back("eta_max=" + std::to_string(*o.eta_max));
-  if (o.eta_min) parts.push_back("eta_min=" + std::to_string(*o.eta_min));
-  if (o.min_angle_deg) parts.push_back("min_angle=" + shortest(*o.min_angle_deg));
-  if (o.fit) parts.push_back("fit=" + *o.fit);
-  if (o.at_goal) parts.push_back("at_goal=" + *o.at_goal);
-  if (o.waiting) parts.push_back("waiting=" + *o.waiting);
-  if (o.suboptimality) parts.push_back("suboptimality=" + shortest(*o.suboptimality));
-  if (o.conflict_avoidance) parts.push_back("conflict_avoidance=" + shortest(*o.conflict_avoidance));
-  if (o.keep_tree) parts.push_back("keep_tree=true");
-  if (o.anytime) parts.push_back("anytime=true");
-  if (o.polish) parts.push_back("polish=" + *o.polish);
-  if (o.lns_neighbourhood) parts.push_back("lns_neighbourhood=" + std::to_string(*o.lns_neighbourhood));
-  if (o.lns_iterations) parts.push_back("lns_iterations=" + std::to_string(*o.lns_iterations));
-  if (o.cell) parts.push_back("cell=" + shortest(*o.cell));
-  if (o.inflate) parts.push_back("inflate=true");
   std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : " ") + p;
+  for (const SettingOverride& e : o.entries()) {
+    if (e.key == "algorithm" || find_setting(e.key)->per_run) continue;
+    SolverSettings one;
+    apply_setting(one, e.key, RawSetting{e.text, SourceMark{e.origin}});
+    out += (out.empty() ? "" : " ") + e.key + "=" + setting_text(one, e.key);
+  }
   return out.empty() ? "none" : out;
 }
 
-// Every setting a run solves with, whichever gave it (flag, the scenario's
-// planner block, the default), as "key=value" in settings_to_pairs order, for
-// the CSV column `planner`. The seed has its own column; threads (always 1 in
-// a batch) and keep_tree (drawing only) change no result.
-std::string planner_text(const SolveRequest& request) {
-  std::string out;
-  const auto add = [&out](const std::string& key, const std::string& value) {
-    out += (out.empty() ? "" : " ") + key + "=" + value;
+// Two settings fields of the CSV name the same overrides, in any order.
+bool same_overrides(const std::string& a, const std::string& b) {
+  auto words = [](const std::string& text) {
+    std::istringstream in(text);
+    std::vector<std::string> out{std::istream_iterator<std::string>(in),
+                                 std::istream_iterator<std::string>()};
+    std::sort(out.begin(), out.end());
+    return out;
   };
-  for (const auto& [key, value] : settings_to_pairs(request.settings))
-    if (key != "seed" && key != "threads" && key != "keep_tree") add(key, value);
-  if (request.algorithm == Algorithm::GridCbs) {
-    add("cell", shortest(request.grid.cell));
-    add("inflate", request.grid.inflate ? "true" : "false");
-  }
+  return words(a) == words(b);
+}
+
+// Every setting a run solves with, whichever gave it (flag, the scenario's
+// planner block, the default), in force (settings_in_force), as "key=value" in
+// registry order, for the CSV column `planner`. The seed has its own column;
+// threads (always 1 in a batch) and keep_tree (drawing only) change no result.
+std::string planner_text(const SolverSettings& settings, std::size_t agents) {
+  std::string out;
+  for (const auto& [key, value] : settings_in_force(settings, agents))
+    if (!find_setting(key)->per_run) out += (out.empty() ? "" : " ") + key + "=" + value;
   return out;
 }
 
@@ -168,15 +157,15 @@ struct RunSetup {
   std::string planner;
 };
 
-RunSetup setup_of(const Scenario& scenario, const SolveRequest& request) {
-  return {std::to_string(scenario.agents.size()), planner_text(request)};
+RunSetup setup_of(const Scenario& scenario, const SolverSettings& settings) {
+  return {std::to_string(scenario.agents.size()), planner_text(settings, scenario.agents.size())};
 }
 
 // The setup a run would have now, for comparing with a recorded row.
 RunSetup current_setup(const std::string& scenario_path, const SettingOverrides& overrides) {
   try {
     const Scenario scenario = load_scenario(scenario_path);
-    return setup_of(scenario, resolve_request(scenario, overrides));
+    return setup_of(scenario, resolve_settings(scenario, overrides));
   } catch (const std::exception&) {
     return {};  // recorded as invalid_input, with nothing to compare
   }
@@ -298,7 +287,7 @@ RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
     if (fields.size() > algorithm_col && fields[algorithm_col] != kind.algorithm)
       throw std::invalid_argument("CSV '" + path + "' holds " + fields[algorithm_col] +
                                   " runs; this batch runs " + kind.algorithm + ": use another --csv");
-    if (fields.size() > settings_col && fields[settings_col] != kind.settings)
+    if (fields.size() > settings_col && !same_overrides(fields[settings_col], kind.settings))
       throw std::invalid_argument("CSV '" + path + "' holds runs made with the settings '" +
                                   fields[settings_col] + "'; this batch runs with '" + kind.settings +
                                   "': give the same settings to resume it, or use another --csv");
@@ -488,7 +477,8 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
 
   BatchSummary summary;
   summary.total = mine.size();
-  const RowKind kind{spec.overrides.algorithm.value_or("auto"), overrides_text(spec.overrides)};
+  const std::string* algorithm = spec.overrides.find("algorithm");
+  const RowKind kind{algorithm ? *algorithm : SolverSettings().algorithm, overrides_text(spec.overrides)};
   const RecordedRuns done = recorded_runs(csv_path, kind);
   std::vector<Run> todo;
   for (const Run& r : mine) {
@@ -515,12 +505,11 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     try {
       const auto t0 = TerminationCondition::Clock::now();  // the run's time limit covers reading
       const Scenario sc = load_scenario(run.scenario);
-      SettingOverrides o = spec.overrides;
-      o.seed = run.seed;
-      o.threads = 1;  // parallelism is across runs
-      const SolveRequest request = resolve_request(sc, o);
-      setup = setup_of(sc, request);
-      sol = solve_checked(sc, request, stop_from(request, t0, stop)).result.solution;
+      SolverSettings settings = resolve_settings(sc, spec.overrides);
+      settings.high.seed = run.seed;
+      settings.high.threads = 1;  // parallelism is across runs
+      setup = setup_of(sc, settings);
+      sol = solve_checked(sc, settings, stop, t0).result.solution;
     } catch (const InputError& e) {
       sol.status = Status::InvalidInput;
       sol.message = e.what();

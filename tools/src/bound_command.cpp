@@ -14,7 +14,7 @@
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/user_error.hpp"
 #include "scenario_output.hpp"

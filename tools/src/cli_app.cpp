@@ -9,9 +9,9 @@
 namespace cecbs::tools {
 
 std::vector<Command> add_all_commands(CLI::App& app) {
-  return {add_solve_command(app),  add_batch_command(app), add_validate_command(app),
-          add_render_command(app), add_bound_command(app), add_generate_command(app),
-          add_import_command(app)};
+  return {add_solve_command(app),  add_batch_command(app),   add_validate_command(app),
+          add_render_command(app), add_bound_command(app),   add_generate_command(app),
+          add_import_command(app), add_settings_command(app)};
 }
 
 std::optional<std::string> unknown_command_message(const CLI::App& app, const std::string& word) {

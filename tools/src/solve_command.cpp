@@ -10,6 +10,7 @@
 
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution_io.hpp"
+#include "cecbs/highlevel/auto_solver.hpp"
 #include "cecbs/tools/checked_solve.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/html_render.hpp"
@@ -60,7 +61,7 @@ void write_invalid_input(const SolveOptions& opt, const std::string& what) {
 void write_pictures(const SolveOptions& opt, const Scenario& sc, const CheckedSolve& run) {
   RenderOptions ropt;
   ropt.show_raw = opt.raw;
-  ropt.show_tree = opt.overrides.keep_tree;
+  ropt.show_tree = opt.overrides.find("keep_tree") != nullptr;
   if (!opt.svg.empty()) write_svg(opt.svg, sc, &run.result.solution, ropt, &run.result.trees);
   if (!opt.html.empty() && run.result.solution.status != Status::InvalidInput)
     write_html(opt.html, sc, run.result.solution, ropt);
@@ -85,7 +86,7 @@ void print_summary(const Solution& sol, const HighLevelStats& st) {
     std::cerr << "anytime: first sum_of_costs " << sol.cost_curve.front().sum_of_costs << " at "
               << sol.cost_curve.front().time_s << " s, best " << sol.cost_curve.back().sum_of_costs << " at "
               << sol.cost_curve.back().time_s << " s, " << sol.counter("lns_improvements").value_or(0)
-              << " improvement(s) in " << sol.counter("lns_iterations").value_or(0) << " iteration(s)\n";
+              << " improvement(s) in " << sol.counter("lns_iterations_done").value_or(0) << " iteration(s)\n";
   if (!sol.message.empty()) std::cerr << "message: " << sol.message << '\n';
 }
 
@@ -112,7 +113,7 @@ int run_solve(SolveOptions& opt) {
     return 2;
   }
   Scenario scenario;
-  SolveRequest request;
+  SolverSettings settings;
   // A bad value the planner's or the solver's checks refuse names no file: the scenario's name is added.
   const auto refuse = [&](const std::exception& e, std::string_view stage) {
     const bool bare = dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
@@ -122,14 +123,13 @@ int run_solve(SolveOptions& opt) {
   };
   try {
     scenario = load_scenario(opt.scenario);
-    request = resolve_request(scenario, opt.overrides);
+    settings = resolve_settings(scenario, opt.overrides);
   } catch (const std::exception& e) {
     return refuse(e, "reading");
   }
   CheckedSolve run;
   try {
-    run = solve_checked(scenario, request,
-                        stop_from(request, t0, TerminationCondition::cancel_flag(install_interrupt_flag())));
+    run = solve_checked(scenario, settings, TerminationCondition::cancel_flag(install_interrupt_flag()), t0);
   } catch (const std::invalid_argument& e) {  // a scenario beyond what the solver's structures take
     return refuse(e, "solving");
   } catch (const std::bad_alloc& e) {
@@ -158,7 +158,6 @@ Command add_solve_command(CLI::App& app) {
       ->check(output_path_check());
   add_video_options(*sub, opt->video);
   sub->add_flag("--raw", opt->raw, "Draw the raw RRT* paths in the SVG");
-  sub->add_flag("--tree", opt->overrides.keep_tree, "Keep and draw the final RRT* trees in the SVG");
   sub->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
   add_setting_overrides(*sub, opt->overrides);
   return [sub, opt]() -> int { return sub->parsed() ? run_solve(*opt) : -1; };

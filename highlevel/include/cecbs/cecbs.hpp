@@ -13,15 +13,16 @@
 //    check_scenario / find_scenario_problems
 //    (core/scenario_io.hpp) say what is wrong with it; load_scenario and
 //    scenario_to_yaml read and write the YAML form.
-//  - solving (highlevel/cecbs_solver.hpp): solve_cecbs(scenario, SolverSettings,
-//    TerminationCondition) -> SolveResult; the settings are plain structs with
-//    defaults (SolverSettings::high / low / smoothing), or settings_from_scenario for
-//    a `planner:` block (highlevel/settings_io.hpp). The stop condition
-//    (core/termination.hpp) is a time limit, a cancel flag, a predicate, or any_of them.
-//    solve_pp (highlevel/pp_solver.hpp) takes the same arguments and returns the same
-//    result by prioritized planning: far faster for many agents, with no bound on cost;
-//    solve_auto (highlevel/auto_solver.hpp), the CLI's default, runs CE-CBS for a share
-//    of the time limit and prioritized planning with LNS for the rest.
+//  - solving (highlevel/solve.hpp): solve(scenario, SolverSettings,
+//    TerminationCondition) -> SolveResult with the algorithm SolverSettings::algorithm
+//    names: "cecbs" (the default, highlevel/cecbs_solver.hpp), "pp" (prioritized
+//    planning, highlevel/pp_solver.hpp: far faster for many agents, with no bound on
+//    cost) or "grid-cbs" (the discrete baseline, highlevel/grid_cbs.hpp); solve_cecbs,
+//    solve_pp and solve_grid_cbs are solve with that name. The settings are plain
+//    structs with defaults (highlevel/solver_settings.hpp), or settings_from_scenario for
+//    a `planner:` block (highlevel/settings_registry.hpp, which lists every setting). The
+//    stop condition (core/termination.hpp) is a time limit, a cancel flag, a predicate, or
+//    any_of them.
 //  - the plan (core/solution.hpp): Solution::status, and when Solved one AgentPlan per
 //    agent, in scenario order, whose Trajectory (core/trajectory.hpp) gives
 //    position_at(t) and heading_at(t) [rad] for any t >= 0 (before its start at the
@@ -32,7 +33,7 @@
 //    allowed their driving times).
 //  - the independent check (collision/plan_validator.hpp): validate_plan(scenario,
 //    solution, settings.high.at_goal) re-checks a plan exactly, whoever made it;
-//    solve_cecbs's plans are meant to pass it, and a program should still check.
+//    the continuous algorithms' plans are meant to pass it, and a program should still check.
 //  - logging (core/logger.hpp): the library never prints; warnings and errors go to
 //    stderr unless set_log_sink / set_log_level say otherwise.
 //  - files, as `cecbs solve` writes them: the solution YAML with
@@ -75,6 +76,8 @@
 #include "cecbs/core/trajectory.hpp"
 #include "cecbs/highlevel/auto_solver.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/grid_cbs.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/highlevel/pp_solver.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
+#include "cecbs/highlevel/solve.hpp"

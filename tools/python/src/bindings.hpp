@@ -20,9 +20,20 @@ void bind_solve(py::module_& m);     // solve
 
 // A Python value as the YAML text of a `planner:` entry: booleans as true /
 // false, integers in decimal, floats in their shortest exact form (.inf, .nan),
-// strings as they are, sequences as a flow list. Throws std::invalid_argument,
+// strings as double-quoted scalars (so "3000" stays a string, which a number
+// setting refuses), sequences as a flow list. Throws std::invalid_argument,
 // naming `field`, for anything else.
 std::string yaml_text(const py::handle& value, const std::string& field);
+
+// A setting's YAML text (Solution::settings) as a Python value: true / false as
+// bool, whole numbers as int, other numbers (.inf, .nan) as float, a flow list
+// as a list of those, anything else (auto, names) as str.
+py::object yaml_value(const std::string& text);
+// A recorded setting as a Python value of its registry type (settings_registry.hpp):
+// a number setting as float, a count as int, a boolean as bool, a list as floats,
+// a choice or `auto` as str; a key the registry does not know (another planner's)
+// as yaml_value.
+py::object setting_value(const std::string& key, const std::string& text);
 
 // [x, y] from any sequence of two numbers; throws std::invalid_argument naming `field`.
 Vec2 to_point(const py::handle& value, const std::string& field);

@@ -15,7 +15,7 @@
 #include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/suggest.hpp"
 #include "cecbs/highlevel/lower_bound.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
 #include "cecbs/tools/reachable_scenario.hpp"
 
 namespace cecbs::python {

@@ -157,7 +157,8 @@ void bind_solution(py::module_& m) {
       .def_property_readonly("settings",
                              [](const Solution& s) {
                                py::dict d;
-                               for (const auto& [key, value] : s.settings) d[py::str(key)] = value;
+                               for (const auto& [key, value] : s.settings)
+                                 d[py::str(key)] = setting_value(key, value);
                                return d;
                              })
       .def_property_readonly("agents",

@@ -24,39 +24,18 @@ namespace {
 // that Ctrl-C feels immediate, long enough to cost nothing.
 constexpr auto kSignalPoll = std::chrono::milliseconds(50);
 
-// The keyword arguments as the CLI's overrides: `algorithm`, `cell` and
-// `inflate` are options of the command, not planner settings; every other key
-// goes into a copy of the scenario's `planner:` block, over its entries, and
-// through the same parser (an unknown key is an error with a suggestion).
-tools::SolveRequest request_from(Scenario& scenario, const py::kwargs& kwargs) {
+// The keyword arguments as the CLI's flags: each a setting of the registry
+// (settings_registry.hpp) over the scenario's `planner:` block, read by the same
+// parser (an unknown key is an error with a suggestion; a string is a string,
+// so eta_max="3000" is refused like a quoted number in a file).
+SolverSettings settings_from(const Scenario& scenario, const py::kwargs& kwargs) {
   tools::SettingOverrides o;
   for (const auto& [k, value] : kwargs) {
     const std::string key = py::str(k);
     if (value.is_none()) continue;  // None: the scenario's setting, else the default
-    if (key == "algorithm") {
-      o.algorithm = py::str(value);
-      if (*o.algorithm != "auto" && *o.algorithm != "cecbs" && *o.algorithm != "pp" &&
-          *o.algorithm != "grid-cbs")
-        throw std::invalid_argument("algorithm: expected 'auto', 'cecbs', 'pp' or 'grid-cbs', got '" +
-                                    *o.algorithm + "'");
-    } else if (key == "cell") {
-      if (!PyNumber_Check(value.ptr()) || py::isinstance<py::bool_>(value))
-        throw std::invalid_argument("cell: expected a number, got " + py::repr(value).cast<std::string>());
-      o.cell = value.cast<double>();
-    } else if (key == "inflate") {
-      if (!py::isinstance<py::bool_>(value))
-        throw std::invalid_argument("inflate: expected True or False, got " +
-                                    py::repr(value).cast<std::string>());
-      o.inflate = value.cast<bool>();
-    } else {
-      scenario.planner[key] = RawSetting{yaml_text(value, key), SourceMark{"cecbs.solve"}};
-      // The command refuses these flags for pp and grid-cbs rather than ignore them.
-      if (key == "suboptimality" && PyNumber_Check(value.ptr())) o.suboptimality = value.cast<double>();
-      if (key == "conflict_avoidance" && PyNumber_Check(value.ptr()))
-        o.conflict_avoidance = value.cast<double>();
-    }
+    o.set(key, yaml_text(value, key));
   }
-  return tools::resolve_request(scenario, o);
+  return tools::resolve_settings(scenario, o);
 }
 
 // Runs the solve on a worker thread while this (the calling) thread, holding
@@ -65,10 +44,10 @@ tools::SolveRequest request_from(Scenario& scenario, const py::kwargs& kwargs) {
 // thread with the GIL released could never see Ctrl-C. A handler that raises
 // (KeyboardInterrupt) sets the solver's cancel flag; the search stops at its
 // next check and the exception is raised once it has.
-Solution run(const Scenario& scenario, const tools::SolveRequest& request) {
+Solution run(const Scenario& scenario, const SolverSettings& settings) {
   const auto t0 = TerminationCondition::Clock::now();
   auto cancel = std::make_shared<std::atomic<bool>>(false);
-  const TerminationCondition stop = tools::stop_from(request, t0, TerminationCondition::cancel_flag(cancel));
+  const TerminationCondition stop = TerminationCondition::cancel_flag(cancel);
   tools::CheckedSolve out;
   std::exception_ptr failure;
   std::optional<py::error_already_set> interrupt;
@@ -79,7 +58,7 @@ Solution run(const Scenario& scenario, const tools::SolveRequest& request) {
     py::gil_scoped_release nogil;
     std::thread worker([&] {
       try {
-        out = tools::solve_checked(scenario, request, stop);
+        out = tools::solve_checked(scenario, settings, stop, t0);
       } catch (...) {
         failure = std::current_exception();
       }
@@ -110,12 +89,10 @@ Solution run(const Scenario& scenario, const tools::SolveRequest& request) {
 
 Solution solve(const Scenario& scenario, const py::object& seed, const py::object& time_limit,
                const py::kwargs& settings) {
-  Scenario sc = scenario;
   py::kwargs all = settings;
   all["seed"] = seed;
   all["time_limit"] = time_limit;
-  const tools::SolveRequest request = request_from(sc, all);
-  return run(sc, request);
+  return run(scenario, settings_from(scenario, all));
 }
 
 }  // namespace
@@ -126,11 +103,10 @@ void bind_solve(py::module_& m) {
         "Solves the scenario as `cecbs solve` does and returns a Solution (a plan called solved has\n"
         "passed the independent validator; one that fails it has status 'error').\n"
         "seed, time_limit [s] and the other keywords are the planner settings of the scenario's\n"
-        "`planner:` block (eta_max=..., waiting='never', suboptimality=1.5, ...), over its entries;\n"
-        "None leaves a setting alone. algorithm='auto' (default) | 'cecbs' | 'pp' | 'grid-cbs', cell= and "
-        "inflate= are\n"
-        "the command's options. A bad key or value raises ValueError with the CLI's message. The GIL\n"
-        "is released while it runs; Ctrl-C stops the search and raises KeyboardInterrupt.");
+        "`planner:` block (algorithm='pp', eta_max=..., waiting='never', suboptimality=1.5, ...;\n"
+        "`cecbs settings` lists them), over its entries; None leaves a setting alone. A bad key or\n"
+        "value raises ValueError with the CLI's message. The GIL is released while it runs; Ctrl-C\n"
+        "stops the search and raises KeyboardInterrupt.");
 }
 
 }  // namespace cecbs::python

@@ -61,32 +61,47 @@ def test_a_typo_in_a_planner_setting_raises():
         cecbs.solve(scenario, eta_mx=100)
     with pytest.raises(ValueError, match=r"planner.waiting"):
         cecbs.solve(scenario, waiting="sometimes")
-    with pytest.raises(ValueError, match=r"--suboptimality applies only to --algorithm cecbs"):
+    with pytest.raises(ValueError, match=r"--suboptimality applies only to --algorithm auto and cecbs"):
         cecbs.solve(scenario, algorithm="pp", suboptimality=2)
-    with pytest.raises(ValueError, match=r"--conflict-avoidance applies only to --algorithm cecbs"):
+    with pytest.raises(ValueError, match=r"--conflict-avoidance applies only to --algorithm auto and cecbs"):
         cecbs.solve(scenario, algorithm="pp", conflict_avoidance=0)
     with pytest.raises(ValueError, match=r"'conflict_avoidance' must not exceed suboptimality - 1"):
         cecbs.solve(scenario, suboptimality=1.5, conflict_avoidance=0.6)
     with pytest.raises(ValueError, match=r"--cell applies only to --algorithm grid-cbs"):
         cecbs.solve(scenario, cell=2)
-    with pytest.raises(ValueError, match=r"algorithm: expected 'auto', 'cecbs', 'pp' or 'grid-cbs', got 'ccbs'"):
+    with pytest.raises(ValueError, match=r"planner.algorithm: expected auto or cecbs or pp or grid-cbs, got 'ccbs'"):
         cecbs.solve(scenario, algorithm="ccbs")
+    # A string is a string, as a quoted number in a file: a number setting refuses it.
+    with pytest.raises(ValueError, match=r"planner.eta_max: expected a non-negative integer, got the string \"3000\""):
+        cecbs.solve(scenario, eta_max="3000")
+    with pytest.raises(ValueError, match=r"--time-limit 0: high-level setting 'time_limit' must be > 0"):
+        cecbs.solve(scenario, time_limit=0)
 
 
 def test_settings_are_the_planner_settings():
     scenario = cecbs.Scenario(width=100, height=100, agents=[{"start": (10, 10), "goal": (90, 90), "radius": 2}])
     solution = cecbs.solve(scenario, seed=5, waiting="never", eta_max=800, min_angle=60.0, keep_tree=False)
     assert solution.status == "solved"
+    # The values in force, typed: numbers as numbers, booleans as booleans.
     assert solution.settings["waiting"] == "never"
-    assert solution.settings["eta_max"] == "800"
-    assert solution.settings["seed"] == "5"
-    assert solution.settings["polish"] == "auto"
-    plain = cecbs.solve(scenario, seed=5, polish=False)
-    assert plain.settings["polish"] == "false" and "polish_replans" not in plain.statistics
+    assert solution.settings["eta_max"] == 800 and isinstance(solution.settings["eta_max"], int)
+    assert solution.settings["min_angle"] == 60.0 and isinstance(solution.settings["min_angle"], float)
+    assert solution.settings["seed"] == 5
+    assert solution.settings["polish"] is True  # auto: on for CE-CBS
+    assert solution.settings["keep_tree"] is False
+    assert solution.settings["step"] == "auto"
+    assert solution.settings["s_schedule"] == "auto"
+    assert solution.settings["lns_neighbourhood"] == 1  # 8, capped at one less than the agents
+    # The default, auto, records the settings of the stage that planned: CE-CBS, with a quarter of 60 s.
+    assert solution.settings["algorithm"] == "auto" and solution.settings["solved_by"] == "cecbs"
+    assert solution.settings["time_limit"] == 15.0 and isinstance(solution.settings["time_limit"], float)
+    plain = cecbs.solve(scenario, seed=5, polish=False, s_schedule=[4, 0.5])
+    assert plain.settings["polish"] is False and "polish_replans" not in plain.statistics
+    assert plain.settings["s_schedule"] == [4, 0.5]
     assert cecbs.solve(scenario, algorithm="pp").status == "solved"
     grid = cecbs.solve(scenario, algorithm="grid-cbs", cell=2.0, inflate=True)
     assert grid.status == "solved"
-    assert (grid.settings["algorithm"], grid.settings["cell"], grid.settings["inflate"]) == ("grid-cbs", "2", "true")
+    assert (grid.settings["algorithm"], grid.settings["cell"], grid.settings["inflate"]) == ("grid-cbs", 2, True)
 
 
 def test_a_scene_built_from_numpy_arrays_solves():

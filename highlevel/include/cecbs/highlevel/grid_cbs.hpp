@@ -1,6 +1,6 @@
 #pragma once
-// Grid CBS: the discrete baseline of the CE-CBS paper's comparison (issue 5,
-// `cecbs solve --algorithm grid-cbs`). Standard Conflict-Based Search (Sharon,
+// Grid CBS, `algorithm: grid-cbs`: the discrete baseline of the CE-CBS paper's
+// comparison. Standard Conflict-Based Search (Sharon,
 // Stern, Felner, Sturtevant, "Conflict-based search for optimal multi-agent
 // pathfinding", AIJ 2015) with space-time A* on an 8-connected grid made from the
 // scenario.
@@ -62,42 +62,25 @@
 // validator measures; waits add no length, the start and goal connections do);
 // the CBS objective is the counter `grid_cbs_objective` (grid moves and waits only).
 //
-//
 // The pieces of the search (grid, costs, space-time A*, conflicts, the tree)
 // are internal to cecbs_highlevel: highlevel/src/grid_cbs_internal.hpp.
 
-#include <cstdint>
-
-#include "cecbs/core/scenario.hpp"
-#include "cecbs/core/termination.hpp"
-#include "cecbs/highlevel/cecbs_solver.hpp"
+#include "cecbs/highlevel/solve.hpp"
 
 namespace cecbs {
 
-struct GridCbsSettings {
-  double cell = 1.0;                   // side of a grid cell [length units], finite and > 0
-  bool inflate = false;                // inflate obstacles and bounds by each agent's radius
-  double time_limit_s = 60.0;          // wall clock for the whole solve [s], > 0 (inf = none)
-  std::uint64_t node_limit = 1000000;  // constraint-tree nodes expanded before Status::NodeLimit, >= 1
-
-  // Throws std::invalid_argument naming the bad value, e.g.
-  // "GridCbsSettings: cell must be finite and > 0 (got -1)",
-  // "GridCbsSettings: time_limit_s must be > 0 (got nan)",
-  // "GridCbsSettings: node_limit must be >= 1 (got 0)".
-  void validate() const;
-};
-
-// Solves `scenario` with grid CBS (above). Throws std::invalid_argument if the
-// settings do not validate, the scenario fails check_scenario, an agent's body
-// is not a disk (the grid's plans carry no headings, so a polygon's could never
-// be checked), or the grid is too large (GridCbsMap::build). The time limit
-// runs from the call and is combined with `stop`. Fills solution.status / message / agents (trajectories) /
-// sum_of_costs / makespan / runtime_s / counters (high_level_expanded, high_level_generated, low_level_calls,
-// low_level_expanded, grid_cols, grid_rows, grid_cells, grid_blocked_cells (bodies ignored),
-// grid_cbs_objective when solved, high_level_time_s, low_level_time_s) / settings (algorithm: grid-cbs, cell,
-// inflate, time_limit, node_limit), and stats. seed stays empty (nothing is random)
-// and final_node null (the CE-CBS tree is not used).
-SolveResult solve_grid_cbs(const Scenario& scenario, const GridCbsSettings& settings,
+// solve() with settings.algorithm = "grid-cbs": grid CBS as above, with the grid
+// of settings.grid (GridCbsSettings: cell, inflate) and the search's limits
+// (settings.high.time_limit_s, node_limit). Throws std::invalid_argument, beside
+// solve()'s reasons, when an agent's body is not a disk (the grid's plans carry
+// no headings, so a polygon's could never be checked), when at_goal is vanish or
+// anytime is set (it neither vanishes nor improves), and when the grid is too
+// large (GridCbsMap::build). Nothing is random (no seed is recorded). Counters:
+// high_level_expanded, high_level_generated, low_level_calls,
+// low_level_expanded, grid_cols, grid_rows, grid_cells, grid_blocked_cells
+// (bodies ignored), high_level_time_s, low_level_time_s, and grid_cbs_objective
+// when solved.
+SolveResult solve_grid_cbs(const Scenario& scenario, const SolverSettings& settings,
                            const TerminationCondition& stop = TerminationCondition());
 
 }  // namespace cecbs

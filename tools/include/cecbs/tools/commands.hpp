@@ -46,6 +46,11 @@ Command add_generate_command(CLI::App& app);
 // input or options.
 Command add_import_command(CLI::App& app);
 
+// `cecbs settings [--markdown]`: the planner settings (settings_registry.hpp),
+// each with its flag, values, default, unit, the algorithms that read it and
+// its meaning; --markdown prints README.md's settings table. Exit status 0.
+Command add_settings_command(CLI::App& app);
+
 // Every subcommand above on `app`, in the order `cecbs --help` lists them.
 std::vector<Command> add_all_commands(CLI::App& app);
 

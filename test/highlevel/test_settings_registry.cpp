@@ -1,12 +1,16 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario_io.hpp"
-#include "cecbs/highlevel/settings_io.hpp"
+#include "cecbs/highlevel/settings_registry.hpp"
+#include "cecbs/highlevel/solve.hpp"
 
 using namespace cecbs;
 
@@ -33,13 +37,14 @@ std::string error_of(const Scenario& s) {
 
 }  // namespace
 
-TEST_CASE("planner settings: an empty block gives the structs' defaults", "[settings_io]") {
+TEST_CASE("planner settings: an empty block gives the structs' defaults", "[settings_registry]") {
   const SolverSettings parsed = settings_from_scenario(Scenario{});
   CHECK(settings_to_pairs(parsed) == settings_to_pairs(SolverSettings{}));
 }
 
-TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
-  const Scenario s = with_planner({{"seed", "42"},
+TEST_CASE("planner settings: every key reaches its field", "[settings_registry]") {
+  const Scenario s = with_planner({{"algorithm", "pp"},
+                                   {"seed", "42"},
                                    {"time_limit", ".inf"},
                                    {"node_limit", "77"},
                                    {"unsafe_margin", "2.5"},
@@ -52,6 +57,8 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
                                    {"polish", "false"},
                                    {"lns_neighbourhood", "5"},
                                    {"lns_iterations", "12"},
+                                   {"pp_order", "scenario"},
+                                   {"pp_restart", "random"},
                                    {"keep_tree", "true"},
                                    {"waiting", "never"},
                                    {"eta_max", "8000"},
@@ -75,8 +82,12 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
                                    {"fit", "smoothing"},
                                    {"knots", "uniform"},
                                    {"s_schedule", "[0, 2.5, 7]"},
-                                   {"samples_per_unit", "2"}});
+                                   {"samples_per_unit", "2"},
+                                   {"cell", "0.5"},
+                                   {"inflate", "true"},
+                                   {"cecbs_share", "0.5"}});
   const SolverSettings p = settings_from_scenario(s);
+  CHECK(p.algorithm == "pp");
   CHECK(p.high.seed == 42);
   CHECK(std::isinf(p.high.time_limit_s));
   CHECK(p.high.node_limit == 77);
@@ -110,7 +121,8 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
   // time_limit .inf is fine with an iteration cap; without one anytime would never stop.
   CHECK_THROWS_WITH(settings_from_scenario(with_planner({{"time_limit", ".inf"}, {"anytime", "true"}})),
                     Catch::Contains("anytime needs a finite time_limit or lns_iterations > 0"));
-  CHECK(p.high.keep_tree);
+  CHECK(p.pp.order == PriorityOrder::Scenario);
+  CHECK(p.pp.restart == PriorityRestart::Random);
   CHECK(p.low.keep_tree);
   CHECK_FALSE(p.low.accept_raw_fallback);
   CHECK(p.low.waiting == Waiting::Never);
@@ -136,11 +148,16 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_io]") {
   CHECK(p.smoothing.knots == KnotPlacement::Uniform);
   CHECK(p.smoothing.s_schedule == std::vector<double>{0.0, 2.5, 7.0});
   CHECK(p.smoothing.samples_per_unit == 2.0);
+  CHECK(p.grid.cell == 0.5);
+  CHECK(p.grid.inflate);
+  CHECK(p.automatic.cecbs_share == 0.5);
+  CHECK(SolverSettings{}.automatic.cecbs_share == 0.25);
   // Every accepted key is exercised above.
-  CHECK(s.planner.size() == planner_setting_keys().size());
+  CHECK(s.planner.size() == settings_registry().size());
 }
 
-TEST_CASE("planner settings: unknown keys are errors at their mark, with a suggestion", "[settings_io]") {
+TEST_CASE("planner settings: unknown keys are errors at their mark, with a suggestion",
+          "[settings_registry]") {
   CHECK(error_of(with_planner({{"seed", "1"}, {"eta_mx", "10"}})) ==
         "s.yaml:11:3: planner: unknown planner setting 'eta_mx' (did you mean 'eta_max'?)");
   CHECK(error_of(with_planner({{"min_angel", "30"}})) ==
@@ -148,11 +165,11 @@ TEST_CASE("planner settings: unknown keys are errors at their mark, with a sugge
   const std::string far = error_of(with_planner({{"colour", "red"}}));
   CHECK_THAT(far,
              Catch::StartsWith("s.yaml:10:3: planner: unknown planner setting 'colour' (expected one of: "
-                               "seed, time_limit, node_limit,"));
-  CHECK_THAT(far, Catch::EndsWith("samples_per_unit)"));
+                               "algorithm, seed, time_limit, node_limit,"));
+  CHECK_THAT(far, Catch::EndsWith("cell, inflate, cecbs_share)"));
 }
 
-TEST_CASE("planner settings: values of the wrong kind name the key and the value", "[settings_io]") {
+TEST_CASE("planner settings: values of the wrong kind name the key and the value", "[settings_registry]") {
   CHECK(error_of(with_planner({{"eta_max", "-3"}})) ==
         "s.yaml:10:3: planner.eta_max: expected a non-negative integer, got '-3'");
   CHECK(error_of(with_planner({{"seed", "1.5"}})) ==
@@ -173,9 +190,14 @@ TEST_CASE("planner settings: values of the wrong kind name the key and the value
         "s.yaml:10:3: planner.keep_tree: expected true or false, got 'maybe'");
   CHECK(error_of(with_planner({{"threads", "two"}})) ==
         "s.yaml:10:3: planner.threads: expected an integer, got 'two'");
+  CHECK(error_of(with_planner({{"algorithm", "ccbs"}})) ==
+        "s.yaml:10:3: planner.algorithm: expected auto or cecbs or pp or grid-cbs, got 'ccbs'");
+  CHECK(error_of(with_planner({{"pp_order", "tallest_first"}})) ==
+        "s.yaml:10:3: planner.pp_order: expected shortest_first or longest_first or scenario, got "
+        "'tallest_first'");
 }
 
-TEST_CASE("planner settings: quoted and tagged numbers and booleans are refused", "[settings_io]") {
+TEST_CASE("planner settings: quoted and tagged numbers and booleans are refused", "[settings_registry]") {
   CHECK(error_of(with_planner({{"step", "\"5\""}})) ==
         "s.yaml:10:3: planner.step: expected auto or a number, got the string \"5\" (numbers and booleans "
         "are not "
@@ -192,7 +214,8 @@ TEST_CASE("planner settings: quoted and tagged numbers and booleans are refused"
   CHECK(error_of(with_planner({{"unsafe_margin", "\"auto\""}})) == "(no error)");
 }
 
-TEST_CASE("planner settings: a tagged value in a scenario's planner block keeps its tag", "[settings_io]") {
+TEST_CASE("planner settings: a tagged value in a scenario's planner block keeps its tag",
+          "[settings_registry]") {
   const std::string text =
       "map: {bounds: [[0, 0], [10, 10]]}\nagents: [{name: a, start: [1, 1], goal: [2, 2], radius: 0.5, "
       "speed: 1}]\nplanner:\n  step: !meters 2\n  gamma: \"3\"\n";
@@ -210,7 +233,7 @@ TEST_CASE("planner settings: a tagged value in a scenario's planner block keeps 
 }
 
 TEST_CASE("planner settings: values that do not validate are reported at the entry they concern",
-          "[settings_io]") {
+          "[settings_registry]") {
   CHECK(
       error_of(with_planner({{"seed", "1"}, {"eta_min", "6000"}})) ==
       "s.yaml:11:3: planner.eta_min: low-level setting 'eta_min' must not exceed eta_max = 5000 (got 6000)");
@@ -239,7 +262,8 @@ TEST_CASE("planner settings: values that do not validate are reported at the ent
         "s.yaml:10:3: planner: low-level setting 'eta_min' must not exceed eta_max = 100 (got 500)");
 }
 
-TEST_CASE("planner settings: settings_to_pairs reads back to the same settings", "[settings_io][property]") {
+TEST_CASE("planner settings: settings_to_pairs reads back to the same settings",
+          "[settings_registry][property]") {
   Rng rng(5);
   for (int trial = 0; trial < 50; ++trial) {
     SolverSettings s;
@@ -267,4 +291,96 @@ TEST_CASE("planner settings: settings_to_pairs reads back to the same settings",
     CHECK(back.low.eta_step == s.low.eta_step);  // exact: shortest round-trip text
     CHECK(back.smoothing.s_schedule == s.smoothing.s_schedule);
   }
+}
+
+TEST_CASE("planner settings: overrides apply over the block; a bad override is named by its origin",
+          "[settings_registry]") {
+  const Scenario s = with_planner({{"eta_max", "4000"}, {"eta_min", "3000"}});
+  // The block alone is valid; the override is checked with it.
+  CHECK(settings_from_scenario(s, {{"eta_max", "8000", "--eta-max"}}).low.eta_max == 8000);
+  CHECK_THROWS_WITH(settings_from_scenario(s, {{"eta_max", "2000", "--eta-max"}}),
+                    "--eta-max 2000: low-level setting 'eta_min' must not exceed eta_max = 2000 (got 3000)");
+  CHECK_THROWS_WITH(
+      settings_from_scenario(Scenario{}, {{"time_limit", "0", "--time-limit"}}),
+      "--time-limit 0: high-level setting 'time_limit' must be > 0 seconds (.inf = none) (got 0)");
+  // An override of another key leaves the block's entry to be named.
+  CHECK(error_of(with_planner({{"threads", "3"}})) ==
+        "s.yaml:10:3: planner.threads: high-level setting 'threads' must be 1 or 2 (got 3)");
+  // A quoted number from a front end is a string, as in a file.
+  CHECK_THROWS_WITH(settings_from_scenario(Scenario{}, {{"eta_max", "\"3000\"", "--eta-max"}}),
+                    "--eta-max: planner.eta_max: expected a non-negative integer, got the string \"3000\" "
+                    "(numbers and booleans are not quoted)");
+  CHECK(setting_text_problem("eta_max", "-1") == "expected a non-negative integer, got '-1'");
+  CHECK(setting_text_problem("eta_max", "010") == "");
+  CHECK(setting_text_problem("waiting", "sometimes") == "expected allowed or never, got 'sometimes'");
+}
+
+TEST_CASE("settings registry: every setting's default is the structs' and reads back",
+          "[settings_registry]") {
+  const SolverSettings defaults;
+  for (const SettingInfo& info : settings_registry()) {
+    INFO(info.key);
+    CHECK(info.default_text == setting_text(defaults, info.key));
+    SolverSettings back;
+    apply_setting(back, info.key, RawSetting{info.default_text, SourceMark{}});
+    CHECK(setting_text(back, info.key) == info.default_text);
+    CHECK_FALSE(info.help.empty());
+    CHECK(find_setting(info.key) == &info);
+    // Some algorithm reads it.
+    bool read = false;
+    for (const AlgorithmInfo& a : algorithms()) read = read || uses(a.parts, info.part);
+    CHECK(read);
+  }
+  CHECK(find_setting("eta_max")->flag() == "--eta-max");
+  CHECK(find_setting("eta_mx") == nullptr);
+}
+
+TEST_CASE("settings in force: what the algorithm reads, with the values it decides", "[settings_registry]") {
+  auto in_force = [](const SolverSettings& s, std::size_t agents) {
+    std::map<std::string, std::string> out;
+    for (const auto& [key, value] : settings_in_force(s, agents)) out[key] = value;
+    return out;
+  };
+  SolverSettings s;
+  CHECK(s.algorithm == "auto");
+  const auto all = in_force(s, 4);
+  CHECK(all.at("cecbs_share") == "0.25");
+  CHECK(all.count("pp_order"));
+  CHECK_FALSE(all.count("cell"));
+  s.algorithm = "cecbs";
+  s.high.suboptimality = 1.5;
+  const auto cecbs = in_force(s, 4);
+  CHECK(cecbs.at("algorithm") == "cecbs");
+  CHECK(cecbs.at("polish") == "true");             // auto: on for CE-CBS
+  CHECK(cecbs.at("lns_neighbourhood") == "3");     // 8 capped at 4 - 1
+  CHECK(cecbs.at("conflict_avoidance") == "0.5");  // auto: W - 1
+  CHECK(cecbs.at("eta_cap") == "80000");           // 0: 16 x eta_max
+  CHECK(cecbs.at("step") == "auto");               // a multiple of each agent's radius
+  CHECK_FALSE(cecbs.count("pp_order"));
+  CHECK_FALSE(cecbs.count("cell"));
+  CHECK_FALSE(cecbs.count("cecbs_share"));
+  s.algorithm = "pp";
+  const auto pp = in_force(s, 20);
+  CHECK(pp.at("polish") == "false");  // auto: off for prioritized planning
+  CHECK(pp.at("lns_neighbourhood") == "8");
+  CHECK(pp.at("pp_order") == "shortest_first");
+  CHECK_FALSE(pp.count("threads"));
+  CHECK_FALSE(pp.count("suboptimality"));
+  s.algorithm = "grid-cbs";
+  std::vector<std::string> grid_keys;
+  for (const auto& [key, value] : settings_in_force(s, 2)) grid_keys.push_back(key);
+  CHECK(grid_keys ==
+        std::vector<std::string>{"algorithm", "time_limit", "node_limit", "at_goal", "cell", "inflate"});
+}
+
+TEST_CASE("settings registry: README's settings table is the registry's", "[settings_registry]") {
+  std::ifstream in(std::string(CECBS_SOURCE_DIR) + "/README.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string readme = text.str();
+  const std::string table = settings_table_markdown();
+  INFO(
+      "README.md's table under \"Planner settings\" differs from the registry: replace it by the output of "
+      "`build/bin/cecbs settings --markdown`");
+  CHECK(readme.find(table) != std::string::npos);
 }
