@@ -220,3 +220,46 @@ TEST_CASE("flags are read as the planner block's values, and override it", "[sol
   CHECK_THROWS_WITH(resolve_settings(sc, threads), "--threads applies only to --algorithm auto and cecbs");
   CHECK_THROWS_WITH(threads.set("eta_mx", "1"), "unknown planner setting 'eta_mx' (did you mean 'eta_max'?)");
 }
+
+TEST_CASE("a generic --set KEY=VALUE sets any setting by its key, on solve and batch", "[solve][settings]") {
+  Scenario sc;
+  sc.map.bounds = {{0, 0}, {10, 10}};
+  sc.agents = {disk_agent("a", {1.5, 1.5}, {8.5, 1.5}, 0.2)};
+  sc.planner["eta_step"] = RawSetting{"0.75", SourceMark{"s.yaml", 3, 3}};
+  for (const bool for_batch : {false, true}) {
+    INFO("batch: " << for_batch);
+    CLI::App app;
+    SettingOverrides o;
+    add_setting_overrides(app, o, for_batch);
+    // CLI11 takes a vector of arguments last first.
+    app.parse(std::vector<std::string>{"pp_order=longest_first", "--set", "guide=false", "--set",
+                                       "eta_step=0.25", "--set"});
+    const SolverSettings s = resolve_settings(sc, o);
+    CHECK(s.low.eta_step == 0.25);
+    CHECK_FALSE(s.low.guide);
+    CHECK(s.pp.order == PriorityOrder::LongestFirst);
+  }
+  // Bad items are refused as they are parsed, naming what is wrong.
+  auto refusal = [](const std::string& item, bool for_batch) {
+    CLI::App app;
+    SettingOverrides o;
+    add_setting_overrides(app, o, for_batch);
+    try {
+      app.parse(std::vector<std::string>{item, "--set"});
+    } catch (const CLI::ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK(refusal("eta_step", false) == "--set: expected KEY=VALUE, got 'eta_step'");
+  CHECK(refusal("eta_mx=3", false) == "--set: unknown planner setting 'eta_mx' (did you mean 'eta_max'?)");
+  CHECK(refusal("eta_max=-1", false) == "--set: expected a non-negative integer, got '-1'");
+  CHECK(refusal("seed=3", true) == "--set: 'seed' is chosen per run by a batch, not by --set");
+  CHECK(refusal("seed=3", false) == "accepted");
+  // A value that reads but does not validate names the --set that gave it.
+  SettingOverrides zero;
+  zero.set("time_limit", "0", "--set time_limit");
+  CHECK_THROWS_WITH(
+      resolve_settings(sc, zero),
+      "--set time_limit 0: high-level setting 'time_limit' must be > 0 seconds (.inf = none) (got 0)");
+}

@@ -80,6 +80,28 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o, bool for_batch) {
         ->type_name(info.type == SettingType::Choice ? type_text(info.type, info.choices) : "VALUE")
         ->check(text_check(key));
   }
+  // Any setting by its key, as a planner: entry: for scripts that go over the registry.
+  const auto set_check = [for_batch](std::string& item) -> std::string {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) return "expected KEY=VALUE, got '" + item + "'";
+    const std::string key = item.substr(0, eq);
+    const SettingInfo* info = find_setting(key);
+    if (!info) return unknown_setting_message(key);
+    if (for_batch && info->per_run) return "'" + key + "' is chosen per run by a batch, not by --set";
+    return setting_text_problem(key, item.substr(eq + 1));
+  };
+  cmd.add_option_function<std::vector<std::string>>(
+         "--set",
+         [&o](const std::vector<std::string>& items) {
+           for (const std::string& item : items) {
+             const std::size_t eq = item.find('=');
+             o.set(item.substr(0, eq), item.substr(eq + 1), "--set " + item.substr(0, eq));
+           }
+         },
+         "Any planner setting by its key, KEY=VALUE as a planner: entry would give it (repeatable; "
+         "`cecbs settings` lists the keys)")
+      ->type_name("KEY=VALUE")
+      ->check(CLI::Validator(set_check, ""));
 }
 
 SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides& overrides) {

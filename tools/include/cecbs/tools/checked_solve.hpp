@@ -46,7 +46,10 @@ class SettingOverrides {
 // boolean is `--flag` or `--flag=false`); keep_tree is `--tree`. for_batch
 // leaves out the settings a batch chooses per run (seed: its --seeds; threads:
 // one a run; keep_tree). The help of each shows the default that applies when
-// neither the flag nor the scenario's planner block sets it.
+// neither the flag nor the scenario's planner block sets it. Also `--set
+// KEY=VALUE` (repeatable): any of those settings by its key, its origin in
+// messages "--set KEY"; an unknown key, a per-run key of a batch or a value of
+// the wrong kind is refused as it is parsed.
 void add_setting_overrides(CLI::App& cmd, SettingOverrides& overrides, bool for_batch = false);
 
 // The scenario's planner settings with the overrides applied and validated
