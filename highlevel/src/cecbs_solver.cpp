@@ -15,8 +15,6 @@ namespace {
 
 class CecbsSolver final : public PlanningSolver {
  public:
-  explicit CecbsSolver(double suboptimality) : suboptimality_(suboptimality) {}
-
   FirstPlan first_plan(const SolveContext& ctx) override {
     HighLevelSearch search(ctx.scenario, ctx.settings, *ctx.planner, ctx.stop, ctx.stats);
     SearchOutcome outcome = search.run();
@@ -40,7 +38,7 @@ class CecbsSolver final : public PlanningSolver {
   }
 
   Counters outcome_counters(const HighLevelStats& s, const SolveOutcome& outcome) const override {
-    Counters out{{"suboptimality", suboptimality_}};
+    Counters out;
     if (!outcome.cost) return out;
     out.emplace_back("focal_lower_bound", s.focal_lower_bound);
     // A lowest open cost of 0 (every agent already at its goal) is met exactly.
@@ -51,14 +49,13 @@ class CecbsSolver final : public PlanningSolver {
   std::shared_ptr<const CtNode> final_node() const override { return node_; }
 
  private:
-  double suboptimality_;
   std::shared_ptr<const CtNode> node_;
 };
 
 }  // namespace
 
-std::unique_ptr<Solver> make_cecbs_solver(const SolverSettings& settings) {
-  return std::make_unique<CecbsSolver>(settings.high.suboptimality);
+std::unique_ptr<Solver> make_cecbs_solver(const SolverSettings&) {
+  return std::make_unique<CecbsSolver>();
 }
 
 SolveResult solve_cecbs(const Scenario& scenario, const SolverSettings& settings,

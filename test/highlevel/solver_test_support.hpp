@@ -143,6 +143,13 @@ inline SolverSettings quick_settings(std::uint64_t seed) {
   return s;
 }
 
+// The YAML text of one recorded setting, "" when the solution records none.
+inline std::string setting(const Solution& solution, const std::string& key) {
+  for (const auto& [k, v] : solution.settings)
+    if (k == key) return v;
+  return {};
+}
+
 // Everything wrong with a plan, checked exactly and independently of the planner.
 inline std::vector<std::string> plan_problems(const Scenario& scenario, const Solution& solution,
                                               AtGoal at_goal) {

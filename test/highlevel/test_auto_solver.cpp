@@ -13,16 +13,6 @@
 using namespace cecbs;
 using namespace cecbs::test;
 
-namespace {
-
-std::string setting(const Solution& s, const std::string& key) {
-  for (const auto& [k, v] : s.settings)
-    if (k == key) return v;
-  return {};
-}
-
-}  // namespace
-
 TEST_CASE("auto: CE-CBS's plan when it finds one within its share", "[auto]") {
   const Scenario s = four_crossing();
   const SolverSettings settings = quick_settings(2);

@@ -84,19 +84,18 @@ TEST_CASE("CE-CBS focal: W = 1.5 solves within W x the lowest open cost", "[solv
       CHECK(returned <= cost * (1.0 + 1e-12));
       CHECK(counter(r.solution, "achieved_bound") == Approx(returned / lower).epsilon(1e-12));
       CHECK(counter(r.solution, "achieved_bound") <= 1.5);
-      CHECK(counter(r.solution, "suboptimality") == 1.5);
       CHECK(r.solution.settings == settings_in_force(settings, scenario.agents.size()));
     }
   }
 }
 
-TEST_CASE("CE-CBS focal: an unsolved search reports W but no bound", "[solver][focal]") {
+TEST_CASE("CE-CBS focal: an unsolved search records W but no bound", "[solver][focal]") {
   SolverSettings settings = quick_settings(1);
   settings.high.suboptimality = 2.0;
   settings.high.node_limit = 1;
   const TracedResult r = traced_cecbs(four_crossing(), settings);
   REQUIRE(r.solution.status == Status::NodeLimit);
-  CHECK(counter(r.solution, "suboptimality") == 2.0);
+  CHECK(setting(r.solution, "suboptimality") == "2");
   CHECK_FALSE(r.solution.counter("focal_lower_bound"));
   CHECK_FALSE(r.solution.counter("achieved_bound"));
 }

@@ -13,8 +13,8 @@
 // has no path within the low level's limits, or when every branch of the tree
 // failed within those limits (not proofs: the low level is a sampling planner).
 // Its counters: high_level_expanded, high_level_generated, dropped_children,
-// relaxed_children, avoidance_calls, avoiding_children, then solve()'s, then
-// suboptimality and, when solved, focal_lower_bound and achieved_bound (the
+// relaxed_children, avoidance_calls, avoiding_children, then solve()'s, then,
+// when solved, focal_lower_bound and achieved_bound (the
 // returned plan's cost / focal_lower_bound: at most suboptimality for the tree's
 // plan, below 1 when the polish made it cheaper).
 //

@@ -115,8 +115,8 @@ void check_algorithm(const Scenario& scenario, const SolverSettings& settings);
 // algorithms the low level's (low_level_calls, rrt_nodes, replans,
 // smoothing_tries, raw_fallbacks, budget_growths, guide_plans), then
 // high_level_time_s and low_level_time_s, then the algorithm's outcome counters
-// (cecbs: suboptimality, and when solved focal_lower_bound and achieved_bound;
-// grid-cbs: grid_cbs_objective when solved). When the algorithm's plan is polished or
+// when solved (cecbs: focal_lower_bound and achieved_bound; grid-cbs:
+// grid_cbs_objective). When the algorithm's plan is polished or
 // improved (settings.lns: the polish, by default for cecbs, and anytime LNS
 // for cecbs and pp) also polish_replans, polish_improvements,
 // first_solution_time_s and first_sum_of_costs (the first plan's cost), and
