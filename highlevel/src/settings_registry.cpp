@@ -701,7 +701,8 @@ std::vector<std::pair<std::string, std::string>> settings_in_force(const SolverS
                                                                    std::size_t agents) {
   const AlgorithmInfo& info = algorithm_info(settings.algorithm);
   SolverSettings s = settings;
-  s.lns.polish = s.lns.polishes(!info.polishes);
+  // auto's stages each decide the polish for themselves (their solutions record it).
+  if (!uses(info.parts, SettingPart::Auto)) s.lns.polish = s.lns.polishes(!info.polishes);
   s.lns.neighbourhood = s.lns.neighbourhood_for(agents);
   s.high.conflict_avoidance = s.high.avoidance();
   s.low.eta_cap = s.low.budget_cap();

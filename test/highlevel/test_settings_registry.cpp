@@ -344,6 +344,7 @@ TEST_CASE("settings in force: what the algorithm reads, with the values it decid
   SolverSettings s;
   CHECK(s.algorithm == "auto");
   const auto all = in_force(s, 4);
+  CHECK(all.at("polish") == "auto");  // each stage records its own
   CHECK(all.at("cecbs_share") == "0.25");
   CHECK(all.count("pp_order"));
   CHECK_FALSE(all.count("cell"));

@@ -122,7 +122,8 @@ std::vector<std::pair<std::string, std::string>> settings_to_pairs(const SolverS
 
 // The settings a solve of `agents` agents with `settings` reads, as (key, YAML
 // text) in registry order, with the values in force where the algorithm or the
-// agent count decides them: `polish` (auto: the algorithm's default),
+// agent count decides them: `polish` (auto: the algorithm's default; under
+// `algorithm: auto` it stays auto, as each stage records its own),
 // `lns_neighbourhood` (at most agents - 1), `conflict_avoidance` (auto:
 // suboptimality - 1) and `eta_cap` (0: 16 x eta_max). The lengths marked auto
 // stay `auto`: they are multiples of each agent's own covering radius.
