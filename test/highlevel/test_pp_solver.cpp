@@ -115,11 +115,18 @@ TEST_CASE("pp: plans of generated scenes are valid and no cheaper than the lower
   }
 }
 
+// Without the guide, so that every agent's plan is sampled (a clear guide is
+// taken whatever the seed).
 TEST_CASE("pp: the same seed gives the same plan, another seed another", "[pp]") {
   const Scenario s = generated_room(7, 6);
-  const SolveResult a = solve_pp(s, quick_settings(3));
-  const SolveResult b = solve_pp(s, quick_settings(3));
-  const SolveResult c = solve_pp(s, quick_settings(4));
+  const auto sampled = [](std::uint64_t seed) {
+    SolverSettings settings = quick_settings(seed);
+    settings.low.guide = false;
+    return settings;
+  };
+  const SolveResult a = solve_pp(s, sampled(3));
+  const SolveResult b = solve_pp(s, sampled(3));
+  const SolveResult c = solve_pp(s, sampled(4));
   REQUIRE(a.solution.status == Status::Solved);
   REQUIRE(c.solution.status == Status::Solved);
   CHECK(same_plans(a.solution, b.solution));

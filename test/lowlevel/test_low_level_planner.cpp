@@ -290,8 +290,18 @@ TEST_CASE("the same seed gives the same trajectory bit for bit", "[planner][dete
   CHECK(same);
   CHECK(a.raw_path == b.raw_path);
   CHECK(a.stats.nodes_sampled == b.stats.nodes_sampled);
+  // The guide, where it is clear, is taken whatever the seed; the samples of
+  // RRT* (without it) follow the seed.
   const LowLevelResult c = plan_once(world, agent, {}, LowLevelSettings{}, 43);
-  CHECK(c.raw_path != a.raw_path);
+  if (a.stats.guide_plans == 1) CHECK(c.raw_path == a.raw_path);
+  LowLevelSettings sampled;
+  sampled.guide = false;
+  const LowLevelResult d = plan_once(world, agent, {}, sampled, 42);
+  const LowLevelResult e = plan_once(world, agent, {}, sampled, 43);
+  REQUIRE(d.status == Status::Solved);
+  REQUIRE(e.status == Status::Solved);
+  CHECK(d.raw_path == plan_once(world, agent, {}, sampled, 42).raw_path);
+  CHECK(e.raw_path != d.raw_path);
 }
 
 // RRT*'s own convergence, so without the guide (with it both budgets reach the
