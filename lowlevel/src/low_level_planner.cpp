@@ -192,14 +192,11 @@ std::optional<Trajectory> schedule(const Call& call, const MotionValidator& v, c
 }
 
 // Steps 2-3: shortcutting and the minimum-angle repair; nullopt if the repair fails.
-// A path that is already shortest (the guide: no shortcut of it is clear of
-// the obstacles, and none arrives sooner) is only angle-repaired.
-std::optional<std::vector<Vec2>> repaired_path(const Call& call, const std::vector<Vec2>& rrt_path, Rng& rng,
-                                               bool shortest = false) {
+std::optional<std::vector<Vec2>> repaired_path(const Call& call, const std::vector<Vec2>& rrt_path,
+                                               Rng& rng) {
   const Clock::time_point t0 = Clock::now();
   const MotionValidator& v = call.raw_validator();
-  const std::vector<Vec2> path =
-      shortest ? rrt_path : shortcut_path(rrt_path, v, call.settings, rng, call.stop);
+  const std::vector<Vec2> path = shortcut_path(rrt_path, v, call.settings, rng, call.stop);
   AngleRepairResult rep = repair_angles(path, call.settings.min_angle_deg, v, call.stop);
   call.stats.angle_repairs += rep.removed + rep.moved;
   call.stats.repair_time_s += seconds_since(t0);
@@ -227,7 +224,10 @@ std::optional<Candidate> raw_candidate(const Call& call, const std::vector<Vec2>
 // the agent waits instead of detouring) and the path shortcut with timing
 // (timed_shortcut.hpp), each angle-repaired against obstacles and kept if it
 // can still be timed (with the raw path's validator); the earlier arrival wins.
-// A shortest path (the guide) is only angle-repaired, as in repaired_path.
+// A shortest path (the guide, clear of the others) skips the timed shortcut:
+// it cannot arrive sooner by a shorter path, and each of that shortcut's
+// candidates is timed in full; the shortcut against obstacles alone is kept
+// (it takes up the slack of the guide's arcs drawn as polylines).
 std::optional<std::vector<Vec2>> repaired_timed_path(const Call& call, const std::vector<Vec2>& rrt_path,
                                                      Rng& rng, bool shortest = false) {
   const Clock::time_point t0 = Clock::now();
@@ -250,10 +250,9 @@ std::optional<std::vector<Vec2>> repaired_timed_path(const Call& call, const std
       best = std::move(rep.path);
     }
   };
-  if (!shortest) {
-    consider(shortcut_path(rrt_path, free, call.settings, rng, call.stop));
+  consider(shortcut_path(rrt_path, free, call.settings, rng, call.stop));
+  if (!shortest)
     consider(shortcut_timed_path(rrt_path, free, call.raw_timing(), call.settings, rng, call.stop));
-  }
   // The search's own path (it is timed): where both shortcuts straighten it
   // into a motion that no wait makes clear.
   if (!best) consider(rrt_path);
@@ -477,8 +476,7 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
         guides_->guide(v.body().bounding_radius() + v.margin(), agent.start, agent.goal);
     const Clock::time_point t0 = Clock::now();
     std::optional<std::vector<Vec2>> raw = guide ? clear_guide(call, *guide) : std::nullopt;
-    if (raw)
-      raw = call.waits ? repaired_timed_path(call, *raw, rng, true) : repaired_path(call, *raw, rng, true);
+    if (raw) raw = call.waits ? repaired_timed_path(call, *raw, rng, true) : repaired_path(call, *raw, rng);
     stats.rrt_time_s += seconds_since(t0);
     if (raw) {
       if (std::optional<Candidate> done = smoothed(call, *raw)) {

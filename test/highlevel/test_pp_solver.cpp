@@ -116,7 +116,7 @@ TEST_CASE("pp: plans of generated scenes are valid and no cheaper than the lower
 }
 
 // Without the guide, so that every agent's plan is sampled (a clear guide is
-// taken whatever the seed).
+// the same path whatever the seed, up to its shortcuts).
 TEST_CASE("pp: the same seed gives the same plan, another seed another", "[pp]") {
   const Scenario s = generated_room(7, 6);
   const auto sampled = [](std::uint64_t seed) {

@@ -290,10 +290,8 @@ TEST_CASE("the same seed gives the same trajectory bit for bit", "[planner][dete
   CHECK(same);
   CHECK(a.raw_path == b.raw_path);
   CHECK(a.stats.nodes_sampled == b.stats.nodes_sampled);
-  // The guide, where it is clear, is taken whatever the seed; the samples of
-  // RRT* (without it) follow the seed.
-  const LowLevelResult c = plan_once(world, agent, {}, LowLevelSettings{}, 43);
-  if (a.stats.guide_plans == 1) CHECK(c.raw_path == a.raw_path);
+  // Another seed, another plan where the plan is sampled (without the guide:
+  // a clear guide is the same path whatever the seed, up to its shortcuts).
   LowLevelSettings sampled;
   sampled.guide = false;
   const LowLevelResult d = plan_once(world, agent, {}, sampled, 42);
