@@ -85,21 +85,42 @@ plot_groups() {
     plots+=("\"${arg#*=}\" using 0:5:xtic(1) with $how $style title \"${arg%%=*}\"")
     style=$((style + 2))
   done
+  svg_plot "$svg" 720 "$title" "" "$ylabel" $'set xtics rotate by -20\nset boxwidth 0.5\nset yrange [*:*]' "${plots[@]}"
+}
+
+# svg_plot SVG WIDTH TITLE XLABEL YLABEL SETTINGS PLOT...: one gnuplot figure
+# (420 high) of the plot clauses, with extra `set` lines SETTINGS.
+svg_plot() {
+  local svg=$1 width=$2 title=$3 xlabel=$4 ylabel=$5 settings=$6
+  shift 6
   local joined
-  joined=$(printf '%s, ' "${plots[@]}")
+  joined=$(printf '%s, ' "$@")
   gnuplot <<GP
-set terminal svg size 720,420 dynamic font "sans,12" background rgb "white"
+set terminal svg size $width,420 dynamic font "sans,12" background rgb "white"
 set termoption noenhanced
 set output "$svg"
 set title "$title"
+set xlabel "$xlabel"
 set ylabel "$ylabel"
 set grid
 set key top left
-set xtics rotate by -20
-set boxwidth 0.5
-set yrange [*:*]
+$settings
 plot ${joined%, }
 GP
+}
+
+# plot_lines SVG TITLE XLABEL YLABEL SCALE NAME=DAT...: one line of points per
+# data file (columns x y), named NAME; SCALE is gnuplot's axis scaling, e.g.
+# "logscale xy", or "" for linear axes.
+plot_lines() {
+  local svg=$1 title=$2 xlabel=$3 ylabel=$4 scale=$5
+  shift 5
+  local plots=() style=5
+  for arg in "$@"; do
+    plots+=("\"${arg#*=}\" using 1:2 with linespoints lw 2 pt $style title \"${arg%%=*}\"")
+    style=$((style + 2))
+  done
+  svg_plot "$svg" 640 "$title" "$xlabel" "$ylabel" "${scale:+set $scale}" "${plots[@]}"
 }
 
 # rrt_only_copy SCENE OUT_FILE: a copy of SCENE whose planner block turns off the
