@@ -174,17 +174,20 @@ std::optional<TimeInterval> scan_pieces(const Scan& q) {
   return out;
 }
 
-// Runs the scan for a motion; a motion of zero duration is checked at both ends.
+// Runs the scan for a motion; a motion of zero duration is checked at both
+// ends (with `all`, a body standing still only: its overlaps are kept there).
 std::optional<TimeInterval> scan_motion(const std::vector<TimedPoint>& pts, const std::vector<Box>* blocks,
                                         double t_from, double t_to, double r, const Vec2& p0, double t0,
-                                        const Vec2& p1, double t1, bool first_only) {
+                                        const Vec2& p1, double t1, bool first_only,
+                                        std::vector<TimeInterval>* all = nullptr) {
   const double lo = std::max(t0, t_from);
   const double hi = std::min(t1, t_to);
   if (!(lo <= hi)) return std::nullopt;
   Vec2 v = Vec2::Zero();
   if (t1 > t0 && std::isfinite(t1)) v = (p1 - p0) / (t1 - t0);
-  std::optional<TimeInterval> ov = scan_pieces({pts, blocks, {p0, t0, v}, lo, hi, r, first_only});
-  if (!ov && t1 == t0 && p1 != p0) ov = scan_pieces({pts, blocks, {p1, t0, v}, lo, hi, r, first_only});
+  std::optional<TimeInterval> ov = scan_pieces({pts, blocks, {p0, t0, v}, lo, hi, r, first_only, all});
+  if (!ov && !all && t1 == t0 && p1 != p0)
+    ov = scan_pieces({pts, blocks, {p1, t0, v}, lo, hi, r, first_only});
   return ov;
 }
 
@@ -271,7 +274,8 @@ bool ConstraintPath::maybe_near(const Vec2& p0, double t0, const Vec2& p1, doubl
 }
 
 std::optional<TimeInterval> ConstraintPath::scan(const Vec2& p0, double t0, const Vec2& p1, double t1,
-                                                 double r, bool first_only) const {
+                                                 double r, bool first_only,
+                                                 std::vector<TimeInterval>* all) const {
   // Cheapest rejects first: disjoint time windows, boxes apart over the whole
   // window, then the boxes of the blocks of pieces that meet the motion's time.
   const double lo = std::max(t0, t_from_);
@@ -280,7 +284,7 @@ std::optional<TimeInterval> ConstraintPath::scan(const Vec2& p0, double t0, cons
   const Box window{centre_box_.min - Vec2(r, r), centre_box_.max + Vec2(r, r)};
   if (apart(box_of(p0, p1), window)) return std::nullopt;
   if (!maybe_near(p0, t0, p1, t1, lo, hi, r)) return std::nullopt;
-  return scan_motion(points_, &blocks_, t_from_, t_to_, r, p0, t0, p1, t1, first_only);
+  return scan_motion(points_, &blocks_, t_from_, t_to_, r, p0, t0, p1, t1, first_only, all);
 }
 
 std::optional<TimeInterval> ConstraintPath::overlap(const Vec2& p0, double t0, const Vec2& p1, double t1,
@@ -297,14 +301,8 @@ bool ConstraintPath::violated(const Vec2& p0, double t0, const Vec2& p1, double 
 void ConstraintPath::parked_overlaps(const Vec2& p, double t_lo, double r,
                                      std::vector<TimeInterval>& out) const {
   check_motion("ConstraintIndex::parked_overlaps", p, t_lo, p, t_lo);
-  // One walk over the pieces from t_lo on gives every maximal overlap in turn
-  // (the rejects of scan() first).
-  const double lo = std::max(t_lo, t_from_);
-  const double hi = t_to_;
-  if (!(lo <= hi)) return;
-  const Box window{centre_box_.min - Vec2(r, r), centre_box_.max + Vec2(r, r)};
-  if (apart(box_of(p, p), window) || !maybe_near(p, t_lo, p, kInfinity, lo, hi, r)) return;
-  scan_pieces({points_, &blocks_, {p, t_lo, Vec2::Zero()}, lo, hi, r, false, &out});
+  // One walk over the pieces from t_lo on gives every maximal overlap in turn.
+  scan(p, t_lo, p, kInfinity, r, false, &out);
 }
 
 void ConstraintPath::blocked_departures(const Vec2& a, const Vec2& b, double duration, double y_lo,

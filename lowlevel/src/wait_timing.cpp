@@ -43,13 +43,17 @@ double timing_radius(const ConstraintIndex& d) {
   return d.radius() * (1.0 + kTimingSlack);
 }
 
+// h combined with the hash of x (the boost hash_combine step).
+std::size_t combined(std::size_t h, double x) {
+  return h ^ (std::hash<double>()(x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
+}
+
 }  // namespace
 
 WaitTiming::WaitTiming(const MotionValidator& validator) : validator_(&validator) {}
 
 std::size_t WaitTiming::PointHash::operator()(const Vec2& p) const {
-  const std::size_t hx = std::hash<double>()(p.x());
-  return hx ^ (std::hash<double>()(p.y()) + 0x9e3779b97f4a7c15ULL + (hx << 6) + (hx >> 2));
+  return combined(std::hash<double>()(p.x()), p.y());
 }
 
 const std::vector<TimeInterval>& WaitTiming::safe_intervals(const Vec2& p) const {
@@ -128,7 +132,7 @@ std::optional<double> WaitTiming::earliest_departure(const Pose& a, const Pose& 
 
 std::size_t WaitTiming::DepartureHash::operator()(const DepartureKey& k) const {
   std::size_t h = 0;
-  for (const double x : k.v) h ^= std::hash<double>()(x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  for (const double x : k.v) h = combined(h, x);
   return h;
 }
 

@@ -116,8 +116,11 @@ class ConstraintPath {
                           std::vector<TimeInterval>& out) const;
 
  private:
+  // The first maximal overlap of the motion (the first overlapping piece's
+  // with first_only), after the cheap rejects; with `all` every maximal
+  // overlap is appended there instead and nullopt returned.
   std::optional<TimeInterval> scan(const Vec2& p0, double t0, const Vec2& p1, double t1, double r,
-                                   bool first_only) const;
+                                   bool first_only, std::vector<TimeInterval>* all = nullptr) const;
   // False if no block of pieces meeting [lo, hi] comes within r of the
   // candidate's box over [lo, hi] (then there is no overlap).
   bool maybe_near(const Vec2& p0, double t0, const Vec2& p1, double t1, double lo, double hi, double r) const;
