@@ -200,7 +200,8 @@ class PpSolver final : public PlanningSolver {
     // The improvement stages plan on the same planner, so its count of failed calls includes theirs.
     return {{"pp_orders", count(s.expanded)},
             {"pp_restarts", count(s.expanded > 0 ? s.expanded - 1 : 0)},
-            {"pp_failed_calls", count(sequence_ ? sequence_->failed_calls() : 0)}};
+            {"pp_failed_calls", count(sequence_ ? sequence_->failed_calls() : 0)},
+            {"pp_batch_replans", count(sequence_ ? sequence_->batch_replans() : 0)}};
   }
 
  private:

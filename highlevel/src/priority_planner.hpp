@@ -41,10 +41,20 @@ class PriorityPlanner {
   // of one trajectory_constraint per such agent. The entries of `order` in
   // `plans` must be null; each is set when its agent is planned. Agent k's
   // low-level call draws from derive_seed(seed, k).
+  //
+  // With PpSettings::batch = b > 1 the order is taken b agents at a time: each
+  // agent of a batch is first planned against the plans made before the batch
+  // (on two threads with HighLevelSettings::threads = 2), and one whose plan
+  // meets (first_conflict) the plan of an agent ahead of it in the batch is
+  // planned again against every plan kept before it. The result is the same on
+  // one thread and two, and every agent's plan is clear of every earlier one's.
+  // An agent without a plan against the plans before its batch fails there.
   Outcome plan_in_order(const std::vector<int>& order, std::vector<std::shared_ptr<const PlannedPath>>& plans,
                         std::uint64_t seed);
 
   std::uint64_t failed_calls() const { return failed_calls_; }
+  // Agents of a batch planned again because their first plan met a batch-mate's.
+  std::uint64_t batch_replans() const { return batch_replans_; }
   const LowLevelPlanner& planner() const { return *planner_; }
 
   // A planner of the same scenario, settings (so the same objective), stop
@@ -58,6 +68,15 @@ class PriorityPlanner {
   }
 
  private:
+  struct Call {
+    LowLevelResult result;
+    double seconds = 0.0;
+  };
+  // Agent k's low-level call against the bodies in the index now.
+  Call plan_one(int k, std::uint64_t seed) const;
+  // True if agent k moving along `mine` meets agent j's trajectory in the index.
+  bool meets(int k, const Trajectory& mine, int j) const;
+
   const Scenario* scenario_;
   const SolverSettings* settings_;
   const LowLevelPlanner* planner_;
@@ -65,6 +84,7 @@ class PriorityPlanner {
   HighLevelStats* stats_;
   std::shared_ptr<MovingBodies> bodies_;
   std::uint64_t failed_calls_ = 0;
+  std::uint64_t batch_replans_ = 0;
 };
 
 }  // namespace cecbs

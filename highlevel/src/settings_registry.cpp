@@ -336,6 +336,7 @@ constexpr auto kImprove = SettingPart::Improvement;
 constexpr auto kTree = SettingPart::Tree;
 constexpr auto kPriority = SettingPart::Priority;
 constexpr auto kGrid = SettingPart::Grid;
+constexpr auto kThreads = SettingPart::Threads;
 
 // Every setting, in the order solutions record them. The defaults are the
 // structs' (solver_settings.hpp and the modules' settings headers, which give
@@ -385,7 +386,9 @@ std::vector<Spec> declare() {
        "other agent, and that plan is kept if it costs at most (1 + E) x as much (auto: W - 1)"},
       [](S & s) -> auto& { return s.high.conflict_avoidance; }));
   v.push_back(per_run(field(
-      "threads", {kTree, "", "1 or 2", "the two children of a node planned on two threads (the same result)"},
+      "threads",
+      {kThreads, "", "1 or 2",
+       "the two children of a node, or two agents of a `pp_batch`, planned on two threads (the same result)"},
       [](S & s) -> auto& { return s.high.threads; })));
   v.push_back(field(
       "anytime",
@@ -420,6 +423,13 @@ std::vector<Spec> declare() {
        "the next order when an agent finds no plan: that agent lifted over the earlier agents "
        "that block it, or a random order"},
       kRestart, [](S & s) -> auto& { return s.pp.restart; }));
+  v.push_back(field(
+      "pp_batch",
+      {kPriority, "agents", ">= 1",
+       "agents planned at once against the same earlier plans (on two threads with `threads` 2); "
+       "one that meets an earlier one of its batch is planned again (the same result on 1 and 2 "
+       "threads)"},
+      [](S & s) -> auto& { return s.pp.batch; }));
   v.push_back(per_run(field(
       "keep_tree", {kLow, "", "", "keep the final RRT* trees (for `--tree` pictures)"},
       [](S & s) -> auto& { return s.low.keep_tree; })));

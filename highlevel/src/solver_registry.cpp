@@ -9,11 +9,14 @@ const std::vector<AlgorithmEntry>& algorithm_entries() {
   using P = SettingPart;
   static const std::vector<AlgorithmEntry> entries{
       {{"auto", "auto", "expansions",
-        P::Search | P::Continuous | P::Improvement | P::Tree | P::Priority | P::Auto, true, true},
+        P::Search | P::Continuous | P::Improvement | P::Tree | P::Priority | P::Auto | P::Threads, true,
+        true},
        make_auto_solver},
-      {{"cecbs", "CE-CBS", "expansions", P::Search | P::Continuous | P::Improvement | P::Tree, true, true},
+      {{"cecbs", "CE-CBS", "expansions", P::Search | P::Continuous | P::Improvement | P::Tree | P::Threads,
+        true, true},
        make_cecbs_solver},
-      {{"pp", "PP", "order(s)", P::Search | P::Continuous | P::Improvement | P::Priority, false, true},
+      {{"pp", "PP", "order(s)", P::Search | P::Continuous | P::Improvement | P::Priority | P::Threads, false,
+        true},
        make_pp_solver},
       {{"grid-cbs", "grid CBS", "expansions", P::Search | P::Grid, false, false}, make_grid_cbs_solver},
   };

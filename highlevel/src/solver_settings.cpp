@@ -52,6 +52,10 @@ std::uint64_t LnsSettings::neighbourhood_for(std::size_t agents) const {
   return std::min<std::uint64_t>(neighbourhood, agents > 1 ? agents - 1 : 1);
 }
 
+void PpSettings::validate() const {
+  if (batch < 1) bad("pp_batch", "must be at least 1", batch);
+}
+
 void GridCbsSettings::validate() const {
   if (!std::isfinite(cell) || cell <= 0.0) bad("grid", "cell", "must be finite and > 0", cell);
 }
@@ -65,6 +69,7 @@ void SolverSettings::validate() const {
   algorithm_info(algorithm);  // throws for a name that is no algorithm
   high.validate();
   lns.validate();
+  pp.validate();
   if (lns.anytime && lns.iterations == 0 && !std::isfinite(high.time_limit_s))
     throw std::invalid_argument(
         "anytime needs a finite time_limit or lns_iterations > 0, else it would never stop");

@@ -134,6 +134,37 @@ TEST_CASE("pp: the same seed gives the same plan, another seed another", "[pp]")
   CHECK_FALSE(same_plans(a.solution, c.solution));
 }
 
+TEST_CASE("pp: a batch plans the same on one thread and two, and replans the agents that meet", "[pp]") {
+  // Two disks whose straight paths cross at the centre at the same time: planned
+  // blind to each other in one batch, they meet, and the second is planned again.
+  Scenario cross;
+  cross.map.bounds = {Vec2(0, 0), Vec2(100, 100)};
+  cross.agents = {make_agent("a0", {10, 50}, {90, 50}), make_agent("a1", {50, 10}, {50, 90})};
+  for (const int threads : {1, 2}) {
+    INFO("threads " << threads);
+    SolverSettings settings = scenario_order(quick_settings(1));
+    settings.pp.batch = 2;
+    settings.high.threads = threads;
+    const SolveResult r = solve_pp(cross, settings);
+    require_valid(cross, r);
+    CHECK(r.solution.counter("pp_batch_replans").value_or(-1) == 1);
+    CHECK(r.solution.counter("low_level_calls").value_or(-1) == 3);
+  }
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    INFO("seed " << seed);
+    const Scenario s = generated_room(seed, 10);
+    SolverSettings settings = quick_settings(seed);
+    settings.low.guide = false;
+    settings.pp.batch = 3;
+    const SolveResult one = solve_pp(s, settings);
+    settings.high.threads = 2;
+    const SolveResult two = solve_pp(s, settings);
+    require_valid(s, one);
+    require_valid(s, two);
+    CHECK(same_plans(one.solution, two.solution));
+  }
+}
+
 TEST_CASE("pp: shaped agents are planned with their bodies and kept apart", "[pp][shapes]") {
   // Two 12 x 4 boxes that turn with their paths cross an empty room at right
   // angles (their straight lines meet at the centre), and a disk crosses too.
@@ -149,10 +180,15 @@ TEST_CASE("pp: shaped agents are planned with their bodies and kept apart", "[pp
   s.agents = {a0, a1, make_agent("a2", {15, 15}, {85, 85})};
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     INFO("seed " << seed);
-    const SolveResult r = solve_pp(s, quick_settings(seed));
-    require_valid(s, r);
-    CHECK(r.solution.agents[0].has_heading);
-    CHECK(r.solution.agents[1].has_heading);
+    for (const std::uint64_t batch : {1, 3}) {
+      INFO("batch " << batch);
+      SolverSettings settings = quick_settings(seed);
+      settings.pp.batch = batch;
+      const SolveResult r = solve_pp(s, settings);
+      require_valid(s, r);
+      CHECK(r.solution.agents[0].has_heading);
+      CHECK(r.solution.agents[1].has_heading);
+    }
   }
 }
 
@@ -169,4 +205,7 @@ TEST_CASE("pp: bad settings are refused with the field named", "[pp]") {
   SolverSettings bad = quick_settings(1);
   bad.low.eta_min = 0;
   CHECK_THROWS_WITH(solve_pp(pocket_corridor(), bad), Catch::Contains("eta_min"));
+  SolverSettings no_batch = quick_settings(1);
+  no_batch.pp.batch = 0;
+  CHECK_THROWS_WITH(solve_pp(pocket_corridor(), no_batch), Catch::Contains("pp_batch"));
 }

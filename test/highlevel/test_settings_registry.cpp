@@ -59,6 +59,7 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_registry]"
                                    {"lns_iterations", "12"},
                                    {"pp_order", "scenario"},
                                    {"pp_restart", "random"},
+                                   {"pp_batch", "4"},
                                    {"keep_tree", "true"},
                                    {"waiting", "never"},
                                    {"eta_max", "8000"},
@@ -123,6 +124,8 @@ TEST_CASE("planner settings: every key reaches its field", "[settings_registry]"
                     Catch::Contains("anytime needs a finite time_limit or lns_iterations > 0"));
   CHECK(p.pp.order == PriorityOrder::Scenario);
   CHECK(p.pp.restart == PriorityRestart::Random);
+  CHECK(p.pp.batch == 4);
+  CHECK(SolverSettings{}.pp.batch == 1);
   CHECK(p.low.keep_tree);
   CHECK_FALSE(p.low.accept_raw_fallback);
   CHECK(p.low.waiting == Waiting::Never);
@@ -365,7 +368,7 @@ TEST_CASE("settings in force: what the algorithm reads, with the values it decid
   CHECK(pp.at("polish") == "false");  // auto: off for prioritized planning
   CHECK(pp.at("lns_neighbourhood") == "8");
   CHECK(pp.at("pp_order") == "shortest_first");
-  CHECK_FALSE(pp.count("threads"));
+  CHECK(pp.at("threads") == "1");  // the agents of a batch on two threads
   CHECK_FALSE(pp.count("suboptimality"));
   s.algorithm = "grid-cbs";
   std::vector<std::string> grid_keys;

@@ -213,11 +213,12 @@ TEST_CASE("flags are read as the planner block's values, and override it", "[sol
   CHECK_THROWS_WITH(
       resolve_settings(sc, zero),
       "--time-limit 0: high-level setting 'time_limit' must be > 0 seconds (.inf = none) (got 0)");
-  // pp plans on one thread: --threads means nothing to it.
+  // Grid CBS plans on one thread: --threads means nothing to it.
   SettingOverrides threads;
-  threads.set("algorithm", "pp");
+  threads.set("algorithm", "grid-cbs");
   threads.set("threads", "2");
-  CHECK_THROWS_WITH(resolve_settings(sc, threads), "--threads applies only to --algorithm auto and cecbs");
+  CHECK_THROWS_WITH(resolve_settings(sc, threads),
+                    "--threads applies only to --algorithm auto, cecbs and pp");
   CHECK_THROWS_WITH(threads.set("eta_mx", "1"), "unknown planner setting 'eta_mx' (did you mean 'eta_max'?)");
 }
 

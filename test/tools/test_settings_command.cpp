@@ -17,7 +17,7 @@ TEST_CASE("cecbs settings lists every setting with its flag and default", "[sett
     CHECK_THAT(r.out, Catch::Contains("default " + info.default_text + ";"));
   }
   CHECK_THAT(r.out,
-             Catch::Contains("threads (--threads): integer, 1 or 2; default 1; read by auto, cecbs\n"));
+             Catch::Contains("threads (--threads): integer, 1 or 2; default 1; read by auto, cecbs, pp\n"));
 }
 
 TEST_CASE("cecbs settings --markdown prints the README's table", "[settings][cli]") {

@@ -18,13 +18,15 @@
 //
 // Outcomes and guarantees are solve()'s (solve.hpp): Failed when an agent
 // planned first (no constraints) has no path within the low level's limits.
-// Its counters: pp_orders (orders tried), pp_restarts (orders - 1) and
+// Its counters: pp_orders (orders tried), pp_restarts (orders - 1),
 // pp_failed_calls (low-level calls that found no plan, the polish's tries left
-// out: they fail without harm), then solve()'s. The polish is off unless asked
+// out: they fail without harm) and pp_batch_replans (agents of a batch planned
+// again, PpSettings::batch), then solve()'s. The polish is off unless asked
 // for (LnsSettings::polish).
 //
 // Settings read (settings_registry.hpp): the search's, the continuous low
-// level's, the improvement's and the orders' (pp_order, pp_restart); one thread.
+// level's, the improvement's, the orders' (pp_order, pp_restart, pp_batch) and
+// threads (two agents of a batch at once; the same plans as on one thread).
 
 #include "cecbs/highlevel/solve.hpp"
 

@@ -33,6 +33,7 @@ enum class SettingPart : unsigned {
   Priority = 1u << 4,     // prioritized planning's orders (auto, pp)
   Grid = 1u << 5,         // grid CBS's grid (grid-cbs)
   Auto = 1u << 6,         // the default algorithm's split of the time limit (auto)
+  Threads = 1u << 7,      // the threads of the tree's children and of pp's batches (auto, cecbs, pp)
 };
 using SettingParts = unsigned;
 constexpr SettingParts operator|(SettingPart a, SettingPart b) {

@@ -133,6 +133,13 @@ struct PpSettings {
   // `pp_restart`: the next order. Default failed_first: the failed agent is the
   // one the order hurt; planned first it cannot fail for the same reason again.
   PriorityRestart restart = PriorityRestart::FailedFirst;
+  // `pp_batch`: agents planned at once against the same earlier plans (on two
+  // threads with `threads: 2`), each one that meets an earlier one of its batch
+  // planned again. Default 1, one at a time: a batch plans its agents blind to
+  // each other and pays a second call for each that meets another.
+  std::uint64_t batch = 1;
+
+  void validate() const;
 };
 
 // Grid CBS's grid (grid_cbs.hpp).
