@@ -1,6 +1,7 @@
 #include "priority_planner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <future>
 #include <stdexcept>
@@ -60,15 +61,18 @@ PriorityPlanner::Outcome PriorityPlanner::plan_in_order(
     // the calls only read the index of moving bodies, so two threads share it.
     const std::size_t size = std::min(batch, order.size() - pos);
     calls.assign(size, Call{});
-    auto work = [&](std::size_t first, std::size_t stride) {
-      for (std::size_t i = first; i < size; i += stride) calls[i] = plan_one(order[pos + i], seed);
+    // Each thread takes the next agent not taken yet: calls differ in cost by
+    // orders of magnitude, and which thread makes a call changes nothing in it.
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t i = next++; i < size; i = next++) calls[i] = plan_one(order[pos + i], seed);
     };
     if (two_threads && size > 1) {
-      auto other = std::async(std::launch::async, work, 1, 2);
-      work(0, 2);
+      auto other = std::async(std::launch::async, work);
+      work();
       other.get();
     } else {
-      work(0, 1);
+      work();
     }
     // In the batch's order, each plan is kept unless it meets the plan of an
     // agent ahead of it in the batch; then it is planned again against every
