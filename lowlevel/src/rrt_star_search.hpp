@@ -11,6 +11,7 @@
 
 #include "cecbs/lowlevel/nearest_neighbors.hpp"
 #include "cecbs/lowlevel/rrt_star.hpp"
+#include "rrt_sampler.hpp"
 
 namespace cecbs::rrt_detail {
 
@@ -24,43 +25,6 @@ constexpr std::uint64_t kIterationsPerNode = 20;
 inline std::uint64_t stall_limit(std::size_t nodes) {
   return std::max<std::uint64_t>(2000, 2 * static_cast<std::uint64_t>(nodes));
 }
-
-// What both searches (no waits, and safe intervals) sample and steer with.
-// The region where the reference point is sampled: the bounds shrunk by the
-// inflated body's radius (its inscribed radius for a body with a heading, which
-// may reach that close to the bounds when aligned with them; the point and edge
-// checks decide the rest).
-Rect sample_region(const MotionValidator& validator);
-// Where both searches draw their samples, and the guide they seed the tree
-// with. One draw decides: the goal with probability goal_bias, a point of the
-// guide's tube with probability guide_bias (only when there is a guide), else a
-// uniform point of the region (x before y, so the sequence is fixed). A tube
-// point is a uniform point of the guide by arc length, moved by a uniform
-// offset in the disk of half-width kTubeRadii x covering radius x tube, clamped
-// into the region.
-class Sampler {
- public:
-  Sampler(const MotionValidator& validator, const LowLevelSettings& settings, const Guide* guide,
-          double tube);
-  Vec2 operator()(Rng& rng) const;
-  const Rect& region() const { return region_; }
-  // The guide to seed the tree with, or null.
-  const Guide* guide() const { return guide_; }
-
- private:
-  Rect region_;
-  Vec2 goal_;
-  double goal_bias_;
-  double guide_bias_;
-  const Guide* guide_;
-  double half_width_;
-};
-// Why no tree can grow for the validator's agent (the bounds are too small for
-// the body, or its start or goal is not clear), or nullptr; logged at Debug by
-// the caller with its name.
-const char* unplannable(const MotionValidator& validator, const Rect& region);
-// `to`, or the point at distance `step` from `from` towards it.
-Vec2 steer_towards(const Vec2& from, const Vec2& to, double step);
 
 struct Node {
   Vec2 p;
