@@ -88,9 +88,7 @@ RrtResult RrtStar::plan(std::size_t eta_max, Rng& rng, const TerminationConditio
     return search.run();
   }
   rrt_detail::Search search(*validator_, settings_, options_, gamma_, eta_max, rng, stop, sampler);
-  RrtResult r = search.run();
-  r.arrival = r.cost / validator_->speed();
-  return r;
+  return search.run();
 }
 
 }  // namespace cecbs

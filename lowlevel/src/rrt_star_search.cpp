@@ -1,35 +1,18 @@
 #include "rrt_star_search.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <sstream>
-#include <string>
-
-#include "cecbs/core/logger.hpp"
+#include <vector>
 
 namespace cecbs::rrt_detail {
 
 Search::Search(const MotionValidator& validator, const LowLevelSettings& settings, const RrtOptions& options,
                double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop,
                const Sampler& sampler)
-    : validator_(validator),
-      settings_(settings),
-      options_(options),
-      gamma_(gamma),
-      eta_max_(eta_max),
-      rng_(rng),
-      stop_(stop),
-      sampler_(sampler),
-      speed_(validator.speed()),
-      start_(validator.agent().start),
-      goal_(validator.agent().goal),
-      sample_region_(sampler.region()),
-      turns_(validator.turns()),
-      timing_on_(options.measure_timings),
-      timing_(false) {}
+    : TreeSearch(validator, settings, options, gamma, eta_max, rng, stop, sampler, "RRT*",
+                 options.measure_timings) {}
 
-Vec2 Search::steer(const Vec2& from, const Vec2& to) const {
-  return steer_towards(from, to, settings_.step_length());
+std::optional<Node> Search::make_root() const {
+  return Node{start_, 0.0, 0.0, kNone, kNone, kNone};
 }
 
 bool Search::obstacle_free(std::size_t cand_index, const Vec2& x) {
@@ -44,45 +27,6 @@ bool Search::constraint_free(const Vec2& a, double cost_a, const Vec2& b) {
   return timed_check([&] { return validator_.segment_constraint_free(a, b, cost_a / speed_); });
 }
 
-bool Search::reversed_free(std::uint32_t j, const Vec2& x) {
-  return timed_check([&] { return validator_.segment_obstacle_free(x, nodes_[j].p); });
-}
-
-bool Search::turn_free(std::uint32_t at, double heading) {
-  if (!turns_ || at == 0) return true;
-  return timed_check([&] { return validator_.turn_clear(nodes_[at].p, nodes_[at].heading, heading); });
-}
-
-bool Search::children_turns_free(std::uint32_t j, double heading) {
-  if (!turns_) return true;
-  return timed_check([&] {
-    for (std::uint32_t c = nodes_[j].first_child; c != kNone; c = nodes_[c].next_sibling)
-      if (!validator_.turn_clear(nodes_[j].p, heading, nodes_[c].heading)) return false;
-    return true;
-  });
-}
-
-void Search::gather(const Vec2& x, std::uint32_t nearest) {
-  const double r = rrt_star_radius(gamma_, nodes_.size() + 1, settings_.neighbour_cap());
-  {
-    Stopwatch w(timing_, timings_.nearest_s);
-    nn_->within(x, r, near_);
-  }
-  Stopwatch w(timing_, wiring_s_);
-  cands_.clear();
-  bool has_nearest = false;
-  for (const Neighbor& nb : near_) {
-    const auto id = static_cast<std::uint32_t>(nb.id);
-    const double d = std::sqrt(nb.dist2);
-    cands_.push_back({id, d, nodes_[id].cost + d, -1});
-    has_nearest = has_nearest || id == nearest;
-  }
-  if (!has_nearest) {
-    const double d = (nodes_[nearest].p - x).norm();
-    cands_.push_back({nearest, d, nodes_[nearest].cost + d, -1});
-  }
-}
-
 bool Search::parent_valid(std::size_t cand_index, const Vec2& x) {
   const std::uint32_t id = cands_[cand_index].id;
   const Node& n = nodes_[id];
@@ -95,7 +39,7 @@ std::optional<std::size_t> Search::choose_parent(const Vec2& x) {
   // Order: cost through the candidate, ties by id (so it is not the neighbour
   // structure's listing order that decides).
   const auto before = [](const Candidate& a, const Candidate& b) {
-    return a.total < b.total || (a.total == b.total && a.id < b.id);
+    return a.via < b.via || (a.via == b.via && a.id < b.id);
   };
   const auto best = std::min_element(cands_.begin(), cands_.end(), before);
   const auto best_index = static_cast<std::size_t>(best - cands_.begin());
@@ -109,19 +53,11 @@ std::optional<std::size_t> Search::choose_parent(const Vec2& x) {
 
 std::uint32_t Search::add_node(const Vec2& x, std::size_t parent_cand) {
   const Candidate& c = cands_[parent_cand];
-  const auto id = static_cast<std::uint32_t>(nodes_.size());
   Node n;
   n.p = x;
   n.cost = nodes_[c.id].cost + c.dist;
   n.edge = c.dist;
-  n.parent = c.id;
-  if (turns_) n.heading = validator_.edge_heading(nodes_[c.id].p, x);
-  n.next_sibling = nodes_[c.id].first_child;
-  nodes_[c.id].first_child = id;
-  nodes_.push_back(n);
-  Stopwatch w(timing_, timings_.nearest_s);
-  nn_->add(x);
-  return id;
+  return attach(n, c.id);
 }
 
 bool Search::subtree_constraint_free(std::uint32_t x, double delta) {
@@ -148,15 +84,8 @@ bool Search::subtree_constraint_free(std::uint32_t x, double delta) {
 }
 
 void Search::reparent(std::uint32_t x, std::uint32_t parent, double edge) {
-  Node& n = nodes_[x];
-  // Unlink x from its old parent's child list.
-  std::uint32_t* link = &nodes_[n.parent].first_child;
-  while (*link != x) link = &nodes_[*link].next_sibling;
-  *link = n.next_sibling;
-  n.parent = parent;
-  n.edge = edge;
-  n.next_sibling = nodes_[parent].first_child;
-  nodes_[parent].first_child = x;
+  relink(x, parent);
+  nodes_[x].edge = edge;
   // Costs of the subtree: parent cost + edge, top down.
   stack_.clear();
   stack_.push_back(x);
@@ -191,19 +120,7 @@ void Search::rewire(std::uint32_t x, std::uint32_t parent) {
   }
 }
 
-void Search::note_goal_connection(std::uint32_t id) {
-  const Vec2& p = nodes_[id].p;
-  const double d = (p - goal_).norm();
-  if (d > rrt_star_radius(gamma_, nodes_.size(), settings_.neighbour_cap())) return;
-  bool ok = d == 0.0;
-  if (!ok) {
-    Stopwatch w(timing_, timings_.collision_s);
-    ok = validator_.segment_obstacle_free(p, goal_);
-  }
-  if (ok) goal_nodes_.push_back(id);
-}
-
-std::optional<std::uint32_t> Search::best_goal() {
+std::optional<GoalPick> Search::best_goal() {
   struct Option {
     double total;
     std::uint32_t id;
@@ -224,7 +141,7 @@ std::optional<std::uint32_t> Search::best_goal() {
     const double h_goal = n.p != goal_ ? validator_.edge_heading(n.p, goal_) : n.heading;
     if (n.p != goal_ && !turn_free(o.id, h_goal)) continue;
     if (!validator_.arrival_valid(o.total / speed_, h_goal)) continue;
-    return o.id;
+    return GoalPick{o.id, o.total / speed_};
   }
   return std::nullopt;
 }
@@ -238,101 +155,6 @@ std::optional<std::uint32_t> Search::insert(const Vec2& x, std::uint32_t nearest
   rewire(id, parent_id);
   note_goal_connection(id);
   return id;
-}
-
-void Search::seed() {
-  const Guide* guide = sampler_.guide();
-  if (!guide) return;
-  std::uint32_t last = 0;  // the latest guide point in the tree (the root at first)
-  for (std::size_t k = 1; k < guide->points.size() && nodes_.size() < eta_max_; ++k) {
-    const Vec2& x = guide->points[k];
-    if (x == nodes_[last].p || !validator_.point_clear(x)) continue;
-    if (const std::optional<std::uint32_t> id = insert(x, last)) last = *id;
-  }
-}
-
-bool Search::iterate() {
-  const Vec2 s = sampler_(rng_);
-  std::uint32_t nearest = 0;
-  {
-    Stopwatch w(timing_, timings_.nearest_s);
-    nearest = static_cast<std::uint32_t>(nn_->nearest(s));
-  }
-  const Vec2 x = steer(nodes_[nearest].p, s);
-  if (x == nodes_[nearest].p) return false;
-  // A sample inside an obstacle (a quarter of them on the benchmark maps) is
-  // rejected by one point check, before any neighbour query.
-  {
-    Stopwatch w(timing_, timings_.collision_s);
-    if (!validator_.point_clear(x)) return false;
-  }
-  return insert(x, nearest).has_value();
-}
-
-RrtResult Search::run() {
-  const auto t_begin = Stopwatch::Clock::now();
-  const auto done = [&](Status status) {
-    timing_ = false;  // the final goal selection is in the total only
-    RrtResult r = finish(status);
-    r.timings.total_s = std::chrono::duration<double>(Stopwatch::Clock::now() - t_begin).count();
-    return r;
-  };
-  if (const char* why = unplannable(validator_, sample_region_)) {
-    log(LogLevel::Debug, std::string("RRT*: ") + why);
-    return done(Status::Infeasible);
-  }
-  const double cell = options_.grid_cell > 0.0 ? options_.grid_cell : 0.5 * settings_.neighbour_cap();
-  nn_ = make_nearest_neighbors(options_.neighbors, sample_region_, cell);
-  nodes_.reserve(eta_max_);
-  nodes_.push_back(Node{start_, 0.0, 0.0, kNone, kNone, kNone});
-  nn_->add(start_);
-  note_goal_connection(0);
-  if (start_ == goal_ && validator_.arrival_valid(0.0)) return done(Status::Solved);  // nothing can beat 0
-  seed();
-  const std::uint64_t max_iterations = kIterationsPerNode * eta_max_;
-  std::uint64_t last_added = 0;
-  while (nodes_.size() < eta_max_ && iterations_ < max_iterations) {
-    if (iterations_ % kStopCheckEvery == 0 && stop_.should_stop())
-      return done(stop_.reason().value_or(Status::Timeout));
-    ++iterations_;
-    timing_ = timing_on_ && iterations_ % kTimedEvery == 0;
-    timed_iterations_ += timing_ ? 1 : 0;
-    if (iterate()) last_added = iterations_;
-    // A tree that has not reached the goal and stopped growing is boxed in.
-    if (goal_nodes_.empty() && iterations_ - last_added > stall_limit(nodes_.size())) break;
-  }
-  return done(Status::Solved);
-}
-
-RrtResult Search::finish(Status status) {
-  RrtResult r;
-  r.nodes = nodes_.size();
-  r.iterations = iterations_;
-  const std::optional<std::uint32_t> best = nodes_.empty() ? std::nullopt : best_goal();
-  if (best) {
-    for (std::uint32_t v = *best; v != kNone; v = nodes_[v].parent) r.path.push_back(nodes_[v].p);
-    std::reverse(r.path.begin(), r.path.end());
-    if (r.path.back() != goal_) r.path.push_back(goal_);
-    for (std::size_t k = 1; k < r.path.size(); ++k) r.cost += (r.path[k] - r.path[k - 1]).norm();
-  }
-  r.status = (status == Status::Solved && !best) ? Status::Infeasible : status;
-  if (settings_.keep_tree) {
-    r.tree_edges.reserve(nodes_.size());
-    for (const Node& n : nodes_)
-      if (n.parent != kNone) r.tree_edges.emplace_back(nodes_[n.parent].p, n.p);
-  }
-  // Scale the timed iterations' split up to all iterations.
-  const double scale =
-      timed_iterations_ > 0 ? static_cast<double>(iterations_) / static_cast<double>(timed_iterations_) : 0.0;
-  r.timings.nearest_s = scale * timings_.nearest_s;
-  r.timings.collision_s = scale * timings_.collision_s;
-  r.timings.rewire_s = scale * std::max(0.0, wiring_s_ - wiring_collision_s_);
-  if (r.status == Status::Infeasible) {
-    std::ostringstream msg;
-    msg << "RRT*: no goal connection after " << iterations_ << " iterations (" << nodes_.size() << " nodes)";
-    log(LogLevel::Debug, msg.str());
-  }
-  return r;
 }
 
 }  // namespace cecbs::rrt_detail

@@ -22,18 +22,15 @@
 //    path through such a vertex can reach the goal before T, since arrivals
 //    only fall and the straight line is the fastest way on, so only work that
 //    cannot improve the result is skipped.
-// The iteration count, node budget and stop checks are those of the search
-// without waits (rrt_star.hpp).
+// The loop (iteration count, node budget, stop checks) is TreeSearch's.
 
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <optional>
 #include <vector>
 
-#include "cecbs/lowlevel/rrt_star.hpp"
 #include "cecbs/lowlevel/wait_timing.hpp"
-#include "rrt_star_search.hpp"
+#include "rrt_tree_search.hpp"
 
 namespace cecbs::rrt_detail {
 
@@ -49,86 +46,65 @@ struct SiNode {
   std::uint32_t next_sibling = kNone;
 };
 
-class SiSearch {
+class SiSearch : public TreeSearch<SiSearch, SiNode> {
  public:
   SiSearch(const MotionValidator& validator, const LowLevelSettings& settings, const RrtOptions& options,
            double gamma, std::size_t eta_max, Rng& rng, const TerminationCondition& stop,
            const Sampler& sampler);
-  RrtResult run();
 
  private:
-  struct Near {
-    std::uint32_t id;
-    double dist;
-    double bound;      // arrival through it if it never waited
-    std::int8_t free;  // segment to the new point: -1 unknown, 0 blocked, 1 clear
-  };
+  friend class TreeSearch<SiSearch, SiNode>;
+  static constexpr bool kWaits = true;
+
   struct Arrival {
     double arrive;
     double depart;
   };
 
-  bool iterate();
+  // The root in the start's first safe interval, which must hold t = 0; reads
+  // the goal's intervals (nullopt when no arrival can park there).
+  std::optional<SiNode> make_root();
+  bool may_stay_at_start() const;
+  // Once the goal is reached, a sample that cannot improve on it.
+  bool pruned(const Vec2& x);
+  void added_none();
+  void before_iteration();
+  void on_goal_connection(std::uint32_t id);
+  bool reached_goal() const;
+  // A lower bound on the arrival at x through node id: if it never waited.
+  double cost_through(std::uint32_t id, double dist) const { return nodes_[id].arrive + dist / speed_; }
   // Adds a vertex at x for each of its safe intervals that some neighbour (or
   // `nearest`, always a candidate) reaches, then rewires; the vertex of the
   // earliest interval added, if any.
   std::optional<std::uint32_t> insert(const Vec2& x, std::uint32_t nearest);
-  // Puts the guide's points into the tree (RrtStar's constructor states how).
-  void seed();
-  void gather(const Vec2& x, std::uint32_t nearest);
   // The earliest arrival at x inside `window` leaving node `from`, if one
   // arrives no later than `cap` (nullopt if none). A caller that keeps only an
   // arrival earlier than one it has passes that one as the cap, so the search
   // for a departure ends there instead of scanning the window's later ones.
   std::optional<Arrival> arrival_from(std::uint32_t from, const Vec2& x, const TimeInterval& window,
                                       double cap = std::numeric_limits<double>::infinity());
-  bool edge_free(Near& c, const Vec2& x);
+  bool edge_free(Candidate& c, const Vec2& x);
   std::uint32_t add_node(const Vec2& x, const TimeInterval& window, std::uint32_t parent, const Arrival& a,
                          double edge);
   void rewire(std::uint32_t x);
-  void relink(std::uint32_t x, std::uint32_t parent);
   void propagate(std::uint32_t x);
-  bool turn_free(std::uint32_t at, double heading) const;
-  bool children_turns_free(std::uint32_t j, double heading) const;
-  void note_goal_connection(std::uint32_t id);
   // The goal's arrival through vertex id (the final edge timed into the
   // goal's last interval when parking), if it can reach the goal.
-  std::optional<double> goal_arrival(std::uint32_t id) const;
-  std::optional<std::pair<std::uint32_t, double>> best_goal();
+  std::optional<double> goal_arrival(std::uint32_t id);
+  // The earliest goal arrival over the goal-connected vertices (and
+  // best_arrival_ lowered to it).
+  std::optional<GoalPick> best_goal();
   // The straight-line time from p to the goal: no path from p arrives sooner.
   double to_goal(const Vec2& p) const { return (p - goal_).norm() / speed_; }
-  RrtResult finish(Status status);
 
-  const MotionValidator& validator_;
-  WaitTiming timing_;
-  const LowLevelSettings& settings_;
-  const RrtOptions& options_;
-  double gamma_;
-  std::size_t eta_max_;
-  Rng& rng_;
-  const TerminationCondition& stop_;
-  const Sampler& sampler_;
-  double speed_;
-  Vec2 start_;
-  Vec2 goal_;
-  Rect sample_region_;
-  bool turns_;
+  WaitTiming wait_timing_;
   bool has_heading_;
   bool park_;
-
-  std::vector<SiNode> nodes_;
-  std::unique_ptr<NearestNeighbors> nn_;
-  std::vector<Neighbor> near_;
-  std::vector<Near> cands_;
-  std::vector<std::uint32_t> stack_;
-  std::vector<std::uint32_t> goal_nodes_;
   std::vector<TimeInterval> goal_windows_;
   // The earliest goal arrival found so far (an upper bound on the result:
   // arrivals only fall); refreshed when a vertex connects to the goal and
   // every kRefreshEvery iterations, as rewiring lowers it unseen.
   double best_arrival_ = std::numeric_limits<double>::infinity();
-  std::size_t spent_ = 0;  // samples after the goal was reached that added no vertex
-  std::uint64_t iterations_ = 0;
 };
 
 }  // namespace cecbs::rrt_detail
