@@ -12,7 +12,9 @@ Search::Search(const MotionValidator& validator, const LowLevelSettings& setting
                  options.measure_timings) {}
 
 std::optional<Node> Search::make_root() const {
-  return Node{start_, 0.0, 0.0, kNone, kNone, kNone};
+  // No cost, no edge, no heading of its own (0, as arrival_valid takes it
+  // when the start is the goal), no parent and no children.
+  return Node{.p = start_};
 }
 
 bool Search::obstacle_free(std::size_t cand_index, const Vec2& x) {
