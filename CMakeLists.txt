@@ -4,6 +4,9 @@ project(cecbs VERSION 0.1.0 LANGUAGES CXX)
 # Continuous-Environment Conflict-Based Search (Janovska & Surynek).
 # Modules, with dependencies flowing one way:
 #   core <- collision <- lowlevel, smoothing <- highlevel <- tools
+# and, inside core/, two libraries of their own: core <- free_space (shortest paths,
+# reachability, the lower bound; read by lowlevel and above) <- formats (every reader
+# and writer; read by highlevel and above).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -41,7 +44,7 @@ find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
-# libyaml (Debian's libyaml-dev) is private to cecbs_core: its event parser checks every YAML
+# libyaml (Debian's libyaml-dev) is private to cecbs_formats: its event parser checks every YAML
 # text before yaml-cpp reads it and reads solution files, both in time and memory linear in the text.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET yaml-0.1)

@@ -27,9 +27,9 @@ function(cecbs_module name)
     set_target_properties(cecbs_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   endif()
   cecbs_warnings(cecbs_${name})
-  # The readers (core) and the planner block (highlevel) get libFuzzer's coverage
+  # The readers (core, formats) and the planner block (highlevel) get libFuzzer's coverage
   # instrumentation; the other modules are not fuzzed and stay as fast as before.
-  if(CECBS_FUZZ AND name MATCHES "^(core|highlevel)$")
+  if(CECBS_FUZZ AND name MATCHES "^(core|formats|highlevel)$")
     target_compile_options(cecbs_${name} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
   install(TARGETS cecbs_${name} EXPORT cecbsTargets

@@ -1,5 +1,5 @@
-# One Catch2 executable per test file (test/<module>/test_<file>.cpp mirrors
-# <module>/src/<file>.cpp), so one file's failure to build never hides the rest.
+# One Catch2 executable per test file (test/<folder>/test_<file>.cpp mirrors
+# <folder>/src/<file>.cpp), so one file's failure to build never hides the rest.
 # Tests may read the shipped data (CECBS_SOURCE_DIR) and ../shared (CECBS_SHARED_DIR).
 
 # Per-test limits [s], sized for the sanitizer build (about 10x slower than
@@ -8,16 +8,22 @@
 set(CECBS_TEST_TIMEOUT 180)
 set(CECBS_SLOW_TEST_TIMEOUT 900)
 
+# cecbs_tests(MODULE [FOLDER f] [DEPS ...]): the tests of cecbs_<MODULE>, whose sources
+# are in <f>/src (f is MODULE unless given); DEPS are what some of its tests also read.
 function(cecbs_tests module)
-  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
+  cmake_parse_arguments(T "" "FOLDER" "DEPS" ${ARGN})
+  if(NOT T_FOLDER)
+    set(T_FOLDER ${module})
+  endif()
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${T_FOLDER}/test_*.cpp)
   foreach(src ${test_sources})
     get_filename_component(stem ${src} NAME_WE)
     set(name ${module}_${stem})
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE cecbs_${module} ${ARGN} Catch2::Catch2WithMain)
+    target_link_libraries(${name} PRIVATE cecbs_${module} ${T_DEPS} Catch2::Catch2WithMain)
     # White-box tests may include their module's private headers (e.g. collision's
     # FCL settings, which are not installed: only collision/ sees FCL).
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/${module}/src)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/${T_FOLDER}/src)
     target_compile_definitions(${name} PRIVATE
       CECBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       CECBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
@@ -39,11 +45,13 @@ function(cecbs_tests module)
 endfunction()
 
 cecbs_tests(core)
-cecbs_tests(collision)
+cecbs_tests(free_space FOLDER core/free_space DEPS cecbs_formats)
+cecbs_tests(formats FOLDER core/formats)
+cecbs_tests(collision DEPS cecbs_formats)
 cecbs_tests(smoothing)
 cecbs_tests(lowlevel)
 cecbs_tests(highlevel)
-cecbs_tests(tools tinyxml2)
+cecbs_tests(tools DEPS tinyxml2::tinyxml2)
 
 add_subdirectory(bench)
 if(CECBS_FUZZ)

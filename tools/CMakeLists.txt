@@ -1,6 +1,5 @@
 # cecbs_tools: the subcommands of the command-line program (as functions tests can
 # call), pictures of plans, and batch running. The `cecbs` program is a thin main.
-# tinyxml2 (CCBS instances for `import`) is private: no installed header includes it.
 file(GLOB tools_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 
 # Video frames are drawn with cairo (Debian: libcairo2-dev). Without it the
@@ -20,7 +19,7 @@ endif()
 cecbs_module(tools
   SOURCES ${tools_sources}
   PUBLIC_DEPS cecbs_highlevel
-  PRIVATE_DEPS CLI11::CLI11 tinyxml2::tinyxml2 $<$<BOOL:${CAIRO_FOUND}>:PkgConfig::CAIRO>)
+  PRIVATE_DEPS CLI11::CLI11 $<$<BOOL:${CAIRO_FOUND}>:PkgConfig::CAIRO>)
 if(CAIRO_FOUND)
   target_compile_definitions(cecbs_tools PRIVATE CECBS_HAVE_CAIRO)
 endif()

@@ -15,7 +15,7 @@ build_dir=${BUILD_DIR:-build}
 build_type=${BUILD_TYPE:-Release}
 jobs=${JOBS:-$(nproc)}
 
-# libyaml-dev: libyaml's event parser, private to cecbs_core (reads solutions, checks YAML before yaml-cpp).
+# libyaml-dev: libyaml's event parser, private to cecbs_formats (reads solutions, checks YAML before yaml-cpp).
 # libcairo2-dev draws the frames of `--video`, ffmpeg encodes them (and its ffprobe checks them in the tests).
 # The third line is the Python module (tools/python) and its tests.
 packages=(build-essential cmake git pkg-config libfcl-dev libccd-dev libeigen3-dev libyaml-cpp-dev libyaml-dev catch2

@@ -1,6 +1,6 @@
 #pragma once
 // Private to core: the pairs of axis-aligned boxes that meet, by sort and sweep,
-// for the scenario checks (scenario_io.cpp), which would otherwise compare
+// for the scenario checks (scenario_check.cpp), which would otherwise compare
 // every agent with every agent and every obstacle.
 
 #include <cstddef>

@@ -43,7 +43,7 @@ inline bool operator<(const GridCost& a, const GridCost& b) {
 GridCost octile_cost(int dx, int dy);
 
 // One grid for one clearance (0: bodies ignored; r: inflated for radius r). Not
-// the MovingAI map (cecbs::GridMap, core/movingai.hpp): this is the free-cell
+// the MovingAI map (cecbs::GridMap, formats/movingai.hpp): this is the free-cell
 // graph grid CBS searches, built from a scenario's rectangles.
 class GridCbsMap {
  public:

@@ -10,7 +10,7 @@
 
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
 
 namespace cecbs {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
 
 namespace cecbs {

@@ -16,7 +16,7 @@
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/logger.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
 #include "cecbs/lowlevel/guide.hpp"
 #include "priority_planner.hpp"
 #include "solver.hpp"

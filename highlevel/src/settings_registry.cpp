@@ -19,7 +19,7 @@
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/suggest.hpp"
-#include "cecbs/core/yaml_check.hpp"
+#include "cecbs/formats/yaml_check.hpp"
 #include "cecbs/highlevel/solve.hpp"
 
 namespace cecbs {

@@ -12,8 +12,8 @@
 
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/logger.hpp"
-#include "cecbs/core/scenario_io.hpp"
-#include "cecbs/highlevel/reachability.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/free_space/reachability.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "lns_improver.hpp"
 #include "planning_frame.hpp"

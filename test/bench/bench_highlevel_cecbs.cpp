@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "cecbs/core/random.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/free_space/reachability.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
-#include "cecbs/highlevel/reachability.hpp"
 
 using namespace cecbs;
 

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/highlevel/grid_cbs.hpp"
 
 using namespace cecbs;

@@ -1,4 +1,4 @@
-// Benchmark of the lower bound (highlevel/lower_bound.hpp): the time of one
+// Benchmark of the lower bound (free_space/lower_bound.hpp): the time of one
 // lower_bound() call, which builds the tangent graph once per radius and runs
 // one query per agent, on the bundled star3 scene, on imported MovingAI maps
 // with 10 random agents, and on generated maps of growing obstacle counts.
@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "cecbs/core/disk_shortest_path.hpp"
-#include "cecbs/core/movingai.hpp"
-#include "cecbs/core/scenario_generator.hpp"
-#include "cecbs/core/scenario_io.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/formats/movingai.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/free_space/disk_shortest_path.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
+#include "cecbs/free_space/scenario_generator.hpp"
 
 using namespace cecbs;
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 
 using namespace cecbs;

@@ -13,8 +13,8 @@
 
 #include "../support/median.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/core/scenario_generator.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
+#include "cecbs/free_space/scenario_generator.hpp"
 #include "cecbs/highlevel/pp_solver.hpp"
 
 using namespace cecbs;

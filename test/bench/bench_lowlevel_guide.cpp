@@ -28,9 +28,9 @@
 #include "../support/bench_clock.hpp"
 #include "../support/median.hpp"
 #include "cecbs/collision/collision_world.hpp"
-#include "cecbs/core/disk_shortest_path.hpp"
-#include "cecbs/core/movingai.hpp"
 #include "cecbs/core/random.hpp"
+#include "cecbs/formats/movingai.hpp"
+#include "cecbs/free_space/disk_shortest_path.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 
 using namespace cecbs;

@@ -21,7 +21,7 @@
 
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/core/scenario_generator.hpp"
+#include "cecbs/free_space/scenario_generator.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 
 using namespace cecbs;

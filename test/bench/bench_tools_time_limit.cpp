@@ -13,7 +13,7 @@
 #include <fstream>
 #include <string>
 
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/tools/checked_solve.hpp"
 
 using namespace cecbs;

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "cecbs/collision/plan_validator.hpp"
-#include "cecbs/core/scenario_io.hpp"
-#include "cecbs/core/solution_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/formats/solution_io.hpp"
 
 using namespace cecbs;
 

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "cecbs/core/errors.hpp"
-#include "cecbs/core/movingai.hpp"
+#include "cecbs/formats/movingai.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "fuzz_round_trip.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "cecbs/core/solution_io.hpp"
+#include "cecbs/formats/solution_io.hpp"
 #include "fuzz_round_trip.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -14,10 +14,10 @@
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario.hpp"
-#include "cecbs/core/scenario_generator.hpp"
 #include "cecbs/core/solution.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
+#include "cecbs/free_space/scenario_generator.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
 #include "solver.hpp"
 

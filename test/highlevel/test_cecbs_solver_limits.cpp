@@ -5,8 +5,8 @@
 #include <memory>
 #include <thread>
 
+#include "cecbs/free_space/reachability.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
-#include "cecbs/highlevel/reachability.hpp"
 #include "solver_test_support.hpp"
 
 using namespace cecbs;

@@ -10,8 +10,8 @@
 
 #include "../support/same_plans.hpp"
 #include "cecbs/collision/plan_validator.hpp"
-#include "cecbs/core/scenario_generator.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/free_space/scenario_generator.hpp"
 #include "grid_cbs_internal.hpp"
 #include "solver_checks.hpp"
 

@@ -13,9 +13,9 @@
 
 #include "../support/same_plans.hpp"
 #include "cecbs/collision/plan_validator.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/highlevel/pp_solver.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
 #include "solver_checks.hpp"

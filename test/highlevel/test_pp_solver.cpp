@@ -7,8 +7,8 @@
 #include "../support/same_plans.hpp"
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/core/scenario_generator.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
+#include "cecbs/free_space/scenario_generator.hpp"
 #include "cecbs/highlevel/pp_solver.hpp"
 #include "solver_test_support.hpp"
 

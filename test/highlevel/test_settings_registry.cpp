@@ -8,7 +8,7 @@
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
 #include "cecbs/highlevel/solve.hpp"
 

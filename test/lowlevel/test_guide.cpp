@@ -6,8 +6,8 @@
 #include "../support/disk_agent.hpp"
 #include "../support/square_map.hpp"
 #include "cecbs/collision/collision_world.hpp"
-#include "cecbs/core/disk_shortest_path.hpp"
 #include "cecbs/core/random.hpp"
+#include "cecbs/free_space/disk_shortest_path.hpp"
 #include "cecbs/lowlevel/guide.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 

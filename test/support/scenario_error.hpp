@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cecbs/core/errors.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 
 namespace cecbs::test {
 

@@ -5,7 +5,7 @@
 // plans against it.
 //
 // A thin forwarder to the product code, cecbs::shortest_disk_path
-// (core/disk_shortest_path.hpp: the tangent graph over the rounded corners that
+// (free_space/disk_shortest_path.hpp: the tangent graph over the rounded corners that
 // also gives `cecbs bound` its lower bound), so tests, benchmarks and the bound
 // use one yardstick. It lives in core rather than highlevel because the tests and
 // benchmarks of the lower modules link only their own module and what is below it.
@@ -14,9 +14,9 @@
 // obstacles count) and is within ~1e-9 relative of it; +infinity when no path
 // exists. Waypoints: start, the tangent points in order, goal (arcs not sampled).
 
-#include "cecbs/core/disk_shortest_path.hpp"
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/scenario.hpp"
+#include "cecbs/free_space/disk_shortest_path.hpp"
 
 namespace cecbs::test_support {
 

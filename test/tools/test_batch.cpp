@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "../support/scratch_files.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/tools/batch.hpp"
 #include "cecbs/tools/csv.hpp"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cecbs/collision/plan_validator.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/tools/checked_solve.hpp"
 
 #include "../support/disk_agent.hpp"

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "../support/cecbs_run.hpp"
-#include "ccbs_reader.hpp"
-#include "cecbs/core/grid_instance.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/ccbs_reader.hpp"
+#include "cecbs/formats/grid_instance.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 
 using namespace cecbs;
 
@@ -58,7 +58,7 @@ TEST_CASE("cecbs import: a CCBS instance keeps its agents and blocked cells and 
   REQUIRE(r.status == 0);
   CHECK(r.out == "wrote " + dir + "/ccbs.yaml: 2 obstacles, 3 agents\n");
   const Scenario s = load_scenario(dir + "/ccbs.yaml");
-  const GridMap grid = tools::parse_ccbs_map(read_input_file(kData + "ccbs_map.xml"), "map.xml");
+  const GridMap grid = parse_ccbs_map(read_input_file(kData + "ccbs_map.xml"), "map.xml");
   check_blocked_cells(s, grid);
   // task.xml: (start_i, start_j) -> (goal_i, goal_j); row i of 5 is y = 5 - i - 1/2.
   REQUIRE(s.agents.size() == 3);

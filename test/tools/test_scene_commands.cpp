@@ -8,7 +8,7 @@
 #include <string>
 
 #include "../support/cecbs_run.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 
 using namespace cecbs;
 

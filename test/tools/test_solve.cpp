@@ -16,8 +16,8 @@
 #include "../support/same_plans.hpp"
 #include "../support/scratch_files.hpp"
 #include "cecbs/collision/plan_validator.hpp"
-#include "cecbs/core/scenario_io.hpp"
-#include "cecbs/core/solution_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/formats/solution_io.hpp"
 #include "cecbs/tools/checked_solve.hpp"
 
 using namespace cecbs;

@@ -25,8 +25,8 @@
 #include <thread>
 
 #include "cecbs/core/errors.hpp"
-#include "cecbs/core/scenario_io.hpp"
-#include "cecbs/core/solution_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/formats/solution_io.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
 #include "cecbs/tools/csv.hpp"
 #include "output_check.hpp"

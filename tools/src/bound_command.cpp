@@ -1,4 +1,4 @@
-// `cecbs bound SCENARIO [--yaml]`: the lower bound of highlevel/lower_bound.hpp,
+// `cecbs bound SCENARIO [--yaml]`: the lower bound of free_space/lower_bound.hpp,
 // per agent and summed, on the objective the scenario's planner block solves
 // for (flowtime with waits, the sum of lengths without), the other beside it. Exit status: 0 computed (also
 // when an agent is unreachable: its bound is inf), 2 unreadable or unusable input.
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "cecbs/core/errors.hpp"
-#include "cecbs/core/scenario_io.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/user_error.hpp"

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "cecbs/core/logger.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
 #include "cecbs/highlevel/auto_solver.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
 
 namespace cecbs::tools {
 
@@ -128,7 +128,7 @@ namespace {
 void add_lower_bound(const Scenario& scenario, Solution& sol, Objective objective,
                      const TerminationCondition& stop, bool anytime) {
   // The yardstick of every plan: the sum of each agent's shortest path around
-  // the inflated obstacles, other agents ignored (highlevel/lower_bound.hpp),
+  // the inflated obstacles, other agents ignored (free_space/lower_bound.hpp),
   // in the objective's terms (lengths, or the times to drive them). Its
   // tangent graphs grow with the square of the obstacle corners, so it is left
   // out once the caller's time is up, except after an anytime run, which

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cecbs/core/atomic_write.hpp"
+#include "cecbs/formats/atomic_write.hpp"
 #include "cecbs/tools/svg_render.hpp"
 
 namespace cecbs::tools {

@@ -1,6 +1,6 @@
 // `cecbs generate --seed S --size W H --obstacles N --obstacle-size MIN MAX
 // --agents K (--radius R | --radius-range MIN MAX) --speed V [-o FILE.yaml]`:
-// a random scenario (core/scenario_generator.hpp) whose goals are reachable by
+// a random scenario (free_space/scenario_generator.hpp) whose goals are reachable by
 // the lower bound's test. The same options give the same file, byte for byte.
 // Exit status: 0 written, 2 bad options, a scenario that cannot be placed, or
 // an output that cannot be written.
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/reachable_scenario.hpp"
 #include "cecbs/tools/user_error.hpp"

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cecbs/core/atomic_write.hpp"
+#include "cecbs/formats/atomic_write.hpp"
 
 namespace cecbs::tools {
 

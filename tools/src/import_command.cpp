@@ -1,9 +1,9 @@
 // `cecbs import MAP [AGENTS] --cell C --radius R --agents N --seed S
 // [-o FILE.yaml]`: a grid MAPF instance as a continuous scenario, blocked cells
-// merged into rectangles, agents at cell centres (core/movingai.hpp). MAP is a
+// merged into rectangles, agents at cell centres (formats/movingai.hpp). MAP is a
 // MovingAI .map (AGENTS its .scen), a Continuous-CBS map.xml (AGENTS its
 // task.xml; ccbs_reader.hpp) or a libMultiRobotPlanning .yaml with its agents
-// (core/grid_instance.hpp), told apart by the extension, else by the content.
+// (formats/grid_instance.hpp), told apart by the extension, else by the content.
 // Without AGENTS a MovingAI or CCBS map gets N random free cells whose goals
 // lie in their start's 4-connected free component (exact reachability).
 // Exit status: 0 written, 2 an invalid input (file and line named), bad
@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "ccbs_reader.hpp"
 #include "cecbs/core/errors.hpp"
-#include "cecbs/core/grid_instance.hpp"
-#include "cecbs/core/movingai.hpp"
-#include "cecbs/core/scenario_io.hpp"
+#include "cecbs/formats/ccbs_reader.hpp"
+#include "cecbs/formats/grid_instance.hpp"
+#include "cecbs/formats/movingai.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/user_error.hpp"
 #include "option_checks.hpp"

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "cecbs/core/atomic_write.hpp"
+#include "cecbs/formats/atomic_write.hpp"
 
 namespace cecbs::tools {
 

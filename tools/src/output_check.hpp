@@ -16,7 +16,7 @@ struct NamedPath {
 };
 
 // Throws std::invalid_argument, naming the option and the path, if
-//  - an output cannot be written (check_output_path of core/atomic_write.hpp:
+//  - an output cannot be written (check_output_path of formats/atomic_write.hpp:
 //    empty, a directory, a socket, a link to nothing, a missing or unwritable
 //    folder, ...);
 //  - an output that is a regular file is the same file as an input (same device

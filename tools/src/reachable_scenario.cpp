@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "cecbs/core/random.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
 
 namespace cecbs::tools {
 

@@ -15,8 +15,8 @@
 
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/errors.hpp"
-#include "cecbs/core/scenario_io.hpp"
-#include "cecbs/core/solution_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/formats/solution_io.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/curve_svg.hpp"
 #include "cecbs/tools/html_render.hpp"

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "cecbs/core/atomic_write.hpp"
 #include "cecbs/core/input_limits.hpp"
+#include "cecbs/formats/atomic_write.hpp"
 
 namespace cecbs::tools {
 

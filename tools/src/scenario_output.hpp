@@ -10,7 +10,7 @@ namespace cecbs::tools {
 // "inf", "-inf", "nan" for the others, or ".inf", "-.inf", ".nan" when `yaml`.
 std::string shortest_number(double value, bool yaml = false);
 
-// Writes `text` to `path` with write_file_atomically (cecbs/core/atomic_write.hpp),
+// Writes `text` to `path` with write_file_atomically (cecbs/formats/atomic_write.hpp),
 // so a failed run never leaves half a file; "-" writes to stdout. Throws
 // std::runtime_error naming the path and the reason.
 void write_text_file(const std::string& path, const std::string& text);

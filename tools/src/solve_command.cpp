@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "cecbs/core/scenario_io.hpp"
-#include "cecbs/core/solution_io.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/formats/solution_io.hpp"
 #include "cecbs/highlevel/auto_solver.hpp"
 #include "cecbs/tools/checked_solve.hpp"
 #include "cecbs/tools/commands.hpp"

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "cecbs/collision/plan_validator.hpp"
-#include "cecbs/core/atomic_write.hpp"
+#include "cecbs/formats/atomic_write.hpp"
 #include "svg_parts.hpp"
 
 namespace cecbs::tools {

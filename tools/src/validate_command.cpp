@@ -6,9 +6,9 @@
 
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/errors.hpp"
-#include "cecbs/core/scenario_io.hpp"
-#include "cecbs/core/solution_io.hpp"
 #include "cecbs/core/status.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/formats/solution_io.hpp"
 #include "cecbs/tools/commands.hpp"
 
 namespace cecbs::tools {

@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cecbs/core/atomic_write.hpp"
+#include "cecbs/formats/atomic_write.hpp"
 #include "child_process.hpp"
 #include "picture_marks.hpp"
 #ifdef CECBS_HAVE_CAIRO

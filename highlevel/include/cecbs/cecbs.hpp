@@ -11,7 +11,7 @@
 //    heading = HeadingMode::Tangent (turns with its path) or Fixed at theta
 //    (core/agent.hpp; the guarantee per shape: README "Robot shapes").
 //    check_scenario / find_scenario_problems
-//    (core/scenario_io.hpp) say what is wrong with it; load_scenario and
+//    (formats/scenario_io.hpp) say what is wrong with it; load_scenario and
 //    scenario_to_yaml read and write the YAML form.
 //  - solving (highlevel/solve.hpp): solve(scenario, SolverSettings,
 //    TerminationCondition) -> SolveResult with the algorithm SolverSettings::algorithm
@@ -26,8 +26,8 @@
 //  - the plan (core/solution.hpp): Solution::status, and when Solved one AgentPlan per
 //    agent, in scenario order, whose Trajectory (core/trajectory.hpp) gives
 //    position_at(t) and heading_at(t) [rad] for any t >= 0 (before its start at the
-//    start, after its end parked at the goal). write_solution / read_solution (core/solution_io.hpp).
-//  - the yardstick (highlevel/lower_bound.hpp): objective_bound(scenario,
+//    start, after its end parked at the goal). write_solution / read_solution (formats/solution_io.hpp).
+//  - the yardstick (free_space/lower_bound.hpp): objective_bound(scenario,
 //    lower_bound(scenario), objective_of(settings.low.waiting)), which no valid
 //    plan's sum_of_costs is below (the shortest paths' lengths, or with waits
 //    allowed their driving times).
@@ -37,7 +37,7 @@
 //  - logging (core/logger.hpp): the library never prints; warnings and errors go to
 //    stderr unless set_log_sink / set_log_level say otherwise.
 //  - files, as `cecbs solve` writes them: the solution YAML with
-//    write_solution(path, solution) (core/solution_io.hpp; read_solution reads it
+//    write_solution(path, solution) (formats/solution_io.hpp; read_solution reads it
 //    back, and that of another planner); a picture and an animation with
 //    cecbs::tools::write_svg(path, scenario, &solution, RenderOptions{}) and
 //    cecbs::tools::write_html(path, scenario, solution, RenderOptions{})
@@ -68,16 +68,16 @@
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/logger.hpp"
 #include "cecbs/core/scenario.hpp"
-#include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/solution.hpp"
-#include "cecbs/core/solution_io.hpp"
 #include "cecbs/core/status.hpp"
 #include "cecbs/core/termination.hpp"
 #include "cecbs/core/trajectory.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/formats/solution_io.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
 #include "cecbs/highlevel/auto_solver.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/grid_cbs.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
 #include "cecbs/highlevel/pp_solver.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
 #include "cecbs/highlevel/solve.hpp"

@@ -1,4 +1,4 @@
-# Bad input for test/core/test_scenario_io.cpp: the first agent starts inside
+# Bad input for test/core/formats/test_scenario_io.cpp: the first agent starts inside
 # the obstacle; the loader must point at the start on line 9.
 map:
   bounds: [[0, 0], [540, 540]]

@@ -1,4 +1,4 @@
-# Bad input for test/core/test_scenario_io.cpp: the second agent misspells
+# Bad input for test/core/formats/test_scenario_io.cpp: the second agent misspells
 # `speed` as `sped`; the loader must name it and suggest the right key.
 map:
   bounds: [[0, 0], [540, 540]]

@@ -58,7 +58,7 @@ cecbs::Scenario crossing_scenario() {
 // plan.yaml is still valid.
 int write_files(const std::string& dir, const cecbs::Scenario& scenario, const cecbs::Solution& plan,
                 cecbs::AtGoal at_goal) {
-  cecbs::write_solution(dir + "/plan.yaml", plan);  // core/solution_io.hpp
+  cecbs::write_solution(dir + "/plan.yaml", plan);  // formats/solution_io.hpp
   cecbs::tools::RenderOptions pictures;             // tools/svg_render.hpp: size, raw paths, ...
   cecbs::tools::write_svg(dir + "/plan.svg", scenario, &plan, pictures);
   cecbs::tools::write_html(dir + "/plan.html", scenario, plan, pictures);  // tools/html_render.hpp

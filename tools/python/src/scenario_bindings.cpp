@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "cecbs/core/scenario_io.hpp"
 #include "cecbs/core/suggest.hpp"
-#include "cecbs/highlevel/lower_bound.hpp"
+#include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/free_space/lower_bound.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
 #include "cecbs/tools/reachable_scenario.hpp"
 

@@ -11,7 +11,7 @@
 #include "cecbs/collision/plan_validator.hpp"
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/solution.hpp"
-#include "cecbs/core/solution_io.hpp"
+#include "cecbs/formats/solution_io.hpp"
 #include "output_check.hpp"
 
 namespace cecbs::python {

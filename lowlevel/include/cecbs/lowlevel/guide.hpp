@@ -1,6 +1,6 @@
 #pragma once
 // The guide of an agent: the exact shortest path of a disk that covers its body
-// among the obstacles (core/disk_shortest_path.hpp, the search the lower bound
+// among the obstacles (free_space/disk_shortest_path.hpp, the search the lower bound
 // uses), other agents ignored. RRT* (rrt_star.hpp) puts it into its tree before
 // sampling, so a search without constraints returns a path no longer than the
 // guide, and samples around it; it still samples the whole free space, so other
@@ -22,9 +22,9 @@
 #include <tuple>
 #include <vector>
 
-#include "cecbs/core/disk_shortest_path.hpp"
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/scenario.hpp"
+#include "cecbs/free_space/disk_shortest_path.hpp"
 
 namespace cecbs {
 

@@ -33,7 +33,7 @@ Command add_validate_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 
 // `cecbs bound SCENARIO [--yaml]`: each agent's lower bound and their sum
-// (highlevel/lower_bound.hpp): 0 computed, 2 unreadable input.
+// (free_space/lower_bound.hpp): 0 computed, 2 unreadable input.
 Command add_bound_command(CLI::App& app);
 
 // `cecbs generate --seed S --size W H --obstacles N --obstacle-size MIN MAX

@@ -45,7 +45,7 @@ namespace cecbs::tools {
 // names the agent).
 std::string render_html(const Scenario& scenario, const Solution& solution, const RenderOptions& options);
 
-// render_html written with write_file_atomically (cecbs/core/atomic_write.hpp).
+// render_html written with write_file_atomically (cecbs/formats/atomic_write.hpp).
 void write_html(const std::string& path, const Scenario& scenario, const Solution& solution,
                 const RenderOptions& options);
 

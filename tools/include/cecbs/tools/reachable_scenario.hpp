@@ -1,13 +1,13 @@
 #pragma once
 // What `cecbs generate` makes, for every caller (the command, the Python
 // module): a random scenario whose goals pass the lower bound's reachability
-// test (highlevel/lower_bound.hpp).
+// test (free_space/lower_bound.hpp).
 
 #include <cstddef>
 #include <cstdint>
 
 #include "cecbs/core/scenario.hpp"
-#include "cecbs/core/scenario_generator.hpp"
+#include "cecbs/free_space/scenario_generator.hpp"
 
 namespace cecbs::tools {
 

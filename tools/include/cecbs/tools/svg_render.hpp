@@ -93,7 +93,7 @@ std::string render_svg(const Scenario& scenario, const Solution* solution, const
                        const TreeEdges* tree_edges = nullptr);
 
 // render_svg written to `path` with write_file_atomically
-// (cecbs/core/atomic_write.hpp), so a crash never leaves half a picture. Throws
+// (cecbs/formats/atomic_write.hpp), so a crash never leaves half a picture. Throws
 // std::runtime_error naming the path if it cannot be written, and what
 // render_svg throws.
 void write_svg(const std::string& path, const Scenario& scenario, const Solution* solution,

@@ -21,7 +21,7 @@
 //
 // MP4 is H.264 (yuv420p, what every player reads); GIF uses a palette made
 // from the frames. The file is encoded into a private temporary folder, then
-// written to `path` with write_file_atomically (cecbs/core/atomic_write.hpp),
+// written to `path` with write_file_atomically (cecbs/formats/atomic_write.hpp),
 // by the same rules as every other output.
 
 #include <cstddef>

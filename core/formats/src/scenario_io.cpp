@@ -1,0 +1,65 @@
+// scenario_to_yaml, the writer of the scenario format. The reader is
+// yaml_scenario_reader.cpp; the checks are core's (cecbs/core/scenario_check.hpp).
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "cecbs/formats/scenario_io.hpp"
+#include "yaml_util_internal.hpp"
+
+namespace cecbs {
+
+namespace {
+
+// theta [rad] as degrees that read back (deg * pi / 180) to the same double:
+// the nearest decimal first, then its neighbours an ulp at a time.
+std::string theta_degrees(double theta) {
+  const double deg = theta * 180.0 / std::numbers::pi;
+  double up = deg;
+  double down = deg;
+  for (int k = 0; k < 64; ++k) {
+    if (up * std::numbers::pi / 180.0 == theta) return format_number(up);
+    if (down * std::numbers::pi / 180.0 == theta) return format_number(down);
+    up = std::nextafter(up, std::numeric_limits<double>::infinity());
+    down = std::nextafter(down, -std::numeric_limits<double>::infinity());
+  }
+  return format_number(deg);  // no exact preimage nearby: the nearest degrees
+}
+
+// radius: R, or shape: {...}; then heading and theta when they differ from
+// the reader's defaults.
+std::string body_yaml(const Agent& a) {
+  std::string out;
+  if (a.body.is_disk()) {
+    out = "radius: " + format_number(a.body.radius());
+  } else {
+    out = "shape: {type: polygon, vertices: [";
+    const std::vector<Vec2>& v = a.body.vertices();
+    for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + format_point(v[k]);
+    out += "]}";
+  }
+  if (a.heading == HeadingMode::Fixed) out += ", heading: fixed, theta: " + theta_degrees(a.theta);
+  return out;
+}
+
+}  // namespace
+
+std::string scenario_to_yaml(const Scenario& scenario) {
+  std::string out = "map:\n  bounds: " + format_rect(scenario.map.bounds) + "\n";
+  if (scenario.map.obstacles.empty()) out += "  obstacles: []\n";
+  if (!scenario.map.obstacles.empty()) out += "  obstacles:\n";
+  for (const Rect& o : scenario.map.obstacles)
+    out += "    - {min: " + format_point(o.min) + ", max: " + format_point(o.max) + "}\n";
+  out += scenario.agents.empty() ? "agents: []\n" : "agents:\n";
+  for (const Agent& a : scenario.agents)
+    out += "  - {name: " + yaml_io::format_string(a.name) + ", start: " + format_point(a.start) +
+           ", goal: " + format_point(a.goal) + ", " + body_yaml(a) + ", speed: " + format_number(a.speed) +
+           "}\n";
+  if (!scenario.planner.empty()) out += "planner:\n";
+  for (const auto& [key, setting] : scenario.planner)
+    out += "  " + yaml_io::format_string(key) + ": " + yaml_io::format_raw_value(setting.yaml) + "\n";
+  return out;
+}
+
+}  // namespace cecbs

@@ -1,0 +1,18 @@
+#pragma once
+// The 4-connected components of the free cells of a grid: the reachability of
+// the MovingAI importer (formats/movingai.hpp) and of the reachable-cell grid
+// (disk_reachable_grid.hpp).
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace cecbs {
+
+// Cells are row-major, `width` to a row (blocked.size() a multiple of it), a
+// non-zero byte marks a blocked cell. label[c] is the component of cell c,
+// numbered 0, 1, ... in row-major order of their first cell, or -1 for a blocked
+// cell. O(cells) time; the flood fill's stack holds at most every free cell once.
+std::vector<int> free_cell_labels(const std::vector<std::uint8_t>& blocked, std::size_t width);
+
+}  // namespace cecbs

@@ -1,0 +1,289 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "cecbs/core/random.hpp"
+#include "cecbs/formats/movingai.hpp"
+#include "cecbs/free_space/disk_shortest_path.hpp"
+
+using namespace cecbs;
+
+// The exact answer is checked against two independent polygon versions of the
+// problem: each rounded rectangle (a rectangle inflated by r) is replaced by an
+// inscribed polygon (vertices on its corner arcs: more free space, so a shorter
+// or equal shortest path) and by a circumscribed one (edges tangent to the arcs:
+// less free space, and its shortest path is a valid path of the disk). The exact
+// length must lie between the two. Polygon shortest paths come from a plain
+// visibility graph over the polygon vertices.
+//
+//        inscribed   rounded    circumscribed
+//          ____       ____        ______
+//         /    |     /    )      /      |
+//        |     |    (     )     |       |
+//         ~~~~        ~~~~        ~~~~~~
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Polygon = std::vector<Vec2>;  // convex, counter-clockwise
+
+Vec2 unit(double phi) {
+  return {std::cos(phi), std::sin(phi)};
+}
+
+Polygon rounded_polygon(const Rect& rc, double r, int k, bool outer) {
+  const Vec2 corners[4] = {rc.max, {rc.min.x(), rc.max.y()}, rc.min, {rc.max.x(), rc.min.y()}};
+  const double h = std::numbers::pi / 2.0, step = h / k;
+  Polygon out;
+  for (int q = 0; q < 4; ++q) {
+    const double phi0 = q * h;
+    if (!outer) {
+      for (int i = 0; i <= k; ++i) out.push_back(corners[q] + r * unit(phi0 + i * step));
+      continue;
+    }
+    // Consecutive tangent lines meet at radius r / cos(step / 2).
+    out.push_back(corners[q] + r * unit(phi0));
+    for (int i = 0; i < k; ++i)
+      out.push_back(corners[q] + r / std::cos(step / 2) * unit(phi0 + (i + 0.5) * step));
+    out.push_back(corners[q] + r * unit(phi0 + h));
+  }
+  return out;
+}
+
+// Outward normal of edge i (counter-clockwise polygon), and the signed distance.
+double edge_side(const Polygon& p, std::size_t i, const Vec2& x) {
+  const Vec2 e = p[(i + 1) % p.size()] - p[i];
+  const double len = e.norm();
+  if (len <= 0.0) return -kInf;  // a repeated vertex adds no constraint
+  return Vec2(e.y(), -e.x()).dot(x - p[i]) / len;
+}
+
+// Does segment [a, b] pass through the open interior (deeper than eps)? Cyrus-Beck clipping.
+bool crosses_interior(const Vec2& a, const Vec2& b, const Polygon& p, double eps) {
+  double t0 = 0.0, t1 = 1.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double fa = edge_side(p, i, a) + eps, fb = edge_side(p, i, b) + eps;
+    if (fa == -kInf) continue;
+    if (fa >= 0.0 && fb >= 0.0) return false;
+    if (fa < 0.0 && fb < 0.0) continue;
+    const double t = fa / (fa - fb);
+    if (fa >= 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+    if (t0 >= t1) return false;
+  }
+  return true;
+}
+
+bool inside(const Vec2& x, const Polygon& p, double eps) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (edge_side(p, i, x) + eps >= 0.0) return false;
+  return true;
+}
+
+double polygon_shortest(const Map& map, double r, const Vec2& s, const Vec2& g, int k, bool outer) {
+  const double eps = 1e-9;
+  std::vector<Polygon> polys;
+  for (const Rect& rc : map.obstacles) polys.push_back(rounded_polygon(rc, r, k, outer));
+  const Rect& b = map.bounds;
+  auto in_bounds = [&](const Vec2& x) {
+    return x.x() >= b.min.x() + r - eps && x.x() <= b.max.x() - r + eps && x.y() >= b.min.y() + r - eps &&
+           x.y() <= b.max.y() - r + eps;
+  };
+  std::vector<Vec2> nodes{s, g};
+  for (const Polygon& p : polys)
+    for (const Vec2& v : p)
+      if (in_bounds(v) &&
+          std::none_of(polys.begin(), polys.end(), [&](const Polygon& q) { return inside(v, q, eps); }))
+        nodes.push_back(v);
+  auto visible = [&](const Vec2& x, const Vec2& y) {
+    return std::none_of(polys.begin(), polys.end(),
+                        [&](const Polygon& q) { return crosses_interior(x, y, q, eps); });
+  };
+  // Dense Dijkstra.
+  std::vector<double> dist(nodes.size(), kInf);
+  std::vector<char> done(nodes.size(), 0);
+  dist[0] = 0.0;
+  for (;;) {
+    std::size_t u = nodes.size();
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      if (!done[i] && dist[i] < kInf && (u == nodes.size() || dist[i] < dist[u])) u = i;
+    if (u == nodes.size() || u == 1) break;
+    done[u] = 1;
+    for (std::size_t v = 0; v < nodes.size(); ++v)
+      if (!done[v] && dist[u] + (nodes[v] - nodes[u]).norm() < dist[v] && visible(nodes[u], nodes[v]))
+        dist[v] = dist[u] + (nodes[v] - nodes[u]).norm();
+  }
+  return dist[1];
+}
+
+bool exactly_free(const Map& map, double r, const Vec2& p, double tol) {
+  const Rect& b = map.bounds;
+  if (p.x() < b.min.x() + r - tol || p.x() > b.max.x() - r + tol || p.y() < b.min.y() + r - tol ||
+      p.y() > b.max.y() - r + tol)
+    return false;
+  return std::all_of(map.obstacles.begin(), map.obstacles.end(),
+                     [&](const Rect& o) { return o.distance(p) >= r - tol; });
+}
+
+Map random_map(Rng& rng, int n) {
+  Map map;
+  map.bounds = {Vec2(0, 0), Vec2(100, 60)};
+  for (int i = 0; i < n; ++i) {
+    const Vec2 lo(uniform(rng, -5, 95), uniform(rng, -5, 55));
+    map.obstacles.push_back({lo, lo + Vec2(uniform(rng, 2, 25), uniform(rng, 2, 25))});
+  }
+  return map;
+}
+
+// A point whose disk is clear by 1e-6, with x in the part [x0, x1] (fractions) of the bounds.
+Vec2 random_free_point(Rng& rng, const Map& map, double r, double x0 = 0.0, double x1 = 1.0) {
+  const Rect& b = map.bounds;
+  for (;;) {
+    const Vec2 p(b.min.x() + b.width() * uniform(rng, x0, x1), uniform(rng, b.min.y(), b.max.y()));
+    if (exactly_free(map, r, p, -1e-6)) return p;
+  }
+}
+
+void check_between_polygons(const Map& map, double r, const Vec2& s, const Vec2& g) {
+  const ShortestPath exact = shortest_disk_path(map, r, s, g);
+  const double lower = polygon_shortest(map, r, s, g, 6, false);
+  const double upper = polygon_shortest(map, r, s, g, 6, true);
+  INFO("s " << s.transpose() << " g " << g.transpose() << " r " << r);
+  CHECK(exact.length >= lower - 1e-6);
+  CHECK(exact.length <= upper + 1e-6);
+  if (std::isfinite(upper)) CHECK(std::isfinite(exact.length));
+  if (!std::isfinite(lower)) CHECK_FALSE(std::isfinite(exact.length));
+}
+
+}  // namespace
+
+TEST_CASE("the exact length lies between the inscribed and the circumscribed polygon answers", "[shortest]") {
+  Rng rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    // Starts on the left, goals on the right, so that most paths bend.
+    const Map map = random_map(rng, 6);
+    const double r = uniform(rng, 0.5, 4.0);
+    check_between_polygons(map, r, random_free_point(rng, map, r, 0.0, 0.3),
+                           random_free_point(rng, map, r, 0.7, 1.0));
+  }
+}
+
+TEST_CASE("grid maps with flush rectangles: between the polygon answers too", "[shortest]") {
+  // Cells meet edge to edge and corner to corner, so many corner arcs are
+  // covered by the neighbours (the exactly dropped corners):
+  //   . . . @ . . . .
+  //   . @ . @ . @ @ .
+  //   . @ . . . @ . .
+  //   . @ @ @ . @ . @
+  //   . . . @ . . . .
+  //   @ @ . @ @ @ . .
+  //   . . . . . @ . .
+  const GridMap grid = parse_movingai_map(
+      "type octile\nheight 7\nwidth "
+      "8\nmap\n...@....\n.@.@.@@.\n.@...@..\n.@@@.@.@\n...@....\n@@.@@@..\n.....@..\n",
+      "maze.map");
+  const Scenario sc = grid_to_scenario(grid, {});
+  const double r = std::sqrt(2.0) / 4.0;
+  const int cells[][4] = {{0, 0, 7, 6}, {2, 2, 6, 2}, {0, 6, 7, 0}, {4, 3, 6, 6}, {2, 0, 0, 4}};
+  for (const auto& c : cells)
+    check_between_polygons(sc.map, r, cell_centre(grid, 1.0, c[0], c[1]), cell_centre(grid, 1.0, c[2], c[3]));
+}
+
+TEST_CASE("paths are symmetric, do not shrink with the radius, and reuse the graph", "[shortest]") {
+  Rng rng(5);
+  for (int trial = 0; trial < 60; ++trial) {
+    const Map map = random_map(rng, 8);
+    const double r = uniform(rng, 0.5, 3.0);
+    const Vec2 s = random_free_point(rng, map, 1.5 * r), g = random_free_point(rng, map, 1.5 * r);
+    const DiskShortestPaths paths(map, r);
+    const ShortestPath there = paths.shortest_path(s, g);
+    const ShortestPath back = paths.shortest_path(g, s);
+    INFO("trial " << trial);
+    if (!std::isfinite(there.length)) {
+      CHECK_FALSE(std::isfinite(back.length));
+      continue;
+    }
+    CHECK(back.length == Approx(there.length).epsilon(1e-12).margin(1e-9));
+    CHECK(there.length >= (g - s).norm() - 1e-12);
+    // A larger disk never has a shorter way (its free space is a subset).
+    const double wider = shortest_disk_path(map, 1.5 * r, s, g).length;
+    CHECK(wider >= there.length - 1e-9);
+    // The same answer as a graph built for this query alone.
+    CHECK(shortest_disk_path(map, r, s, g).length == there.length);
+    // Waypoints: start first, goal last, each one free; joined by chords no
+    // longer than the arcs they cut.
+    REQUIRE(there.waypoints.size() >= 2);
+    CHECK(there.waypoints.front() == s);
+    CHECK(there.waypoints.back() == g);
+    double chords = 0.0;
+    for (std::size_t i = 0; i < there.waypoints.size(); ++i) {
+      CHECK(exactly_free(map, r, there.waypoints[i], 1e-6));
+      if (i > 0) chords += (there.waypoints[i] - there.waypoints[i - 1]).norm();
+    }
+    CHECK(chords <= there.length + 1e-9);
+  }
+}
+
+TEST_CASE("trivial queries: same point, blocked ends, open map", "[shortest]") {
+  // +----------------+   100 x 50, one obstacle [40, 60] x [10, 40]
+  // |     +----+     |
+  // |  s  |    |  g  |
+  // |     +----+     |
+  // +----------------+
+  Map map;
+  map.bounds = {Vec2(0, 0), Vec2(100, 50)};
+  map.obstacles.push_back({Vec2(40, 10), Vec2(60, 40)});
+  const DiskShortestPaths paths(map, 2.0);
+  CHECK(paths.shortest_path(Vec2(10, 25), Vec2(10, 25)).length == 0.0);
+  CHECK(paths.shortest_path(Vec2(10, 5), Vec2(90, 5)).length == Approx(80.0));
+  CHECK_FALSE(std::isfinite(paths.shortest_path(Vec2(50, 25), Vec2(90, 5)).length));  // start in the obstacle
+  CHECK_FALSE(
+      std::isfinite(paths.shortest_path(Vec2(10, 5), Vec2(99, 5)).length));  // goal body leaves the bounds
+  CHECK(paths.shortest_path(Vec2(10, 5), Vec2(99, 5)).waypoints.empty());
+  CHECK(paths.radius() == 2.0);
+  CHECK(paths.corner_count() == 4);
+  CHECK(paths.node_count() > 0);
+  CHECK(paths.edge_count() > 0);
+}
+
+TEST_CASE("den520d: a thousand-rectangle map answers in one graph", "[shortest]") {
+  const GridMap grid = load_movingai_map(std::string(CECBS_SHARED_DIR) + "/movingai/den520d.map");
+  const Scenario sc = grid_to_scenario(grid, {});
+  const double r = std::sqrt(2.0) / 4.0;
+  const DiskShortestPaths paths(sc.map, r);
+  CHECK(paths.corner_count() < 4 * sc.map.obstacles.size());
+  Rng rng(2);
+  int found = 0;
+  for (int i = 0; i < 20; ++i) {
+    const Vec2 s = random_free_point(rng, sc.map, r), g = random_free_point(rng, sc.map, r);
+    const ShortestPath p = paths.shortest_path(s, g);
+    if (!std::isfinite(p.length)) continue;
+    ++found;
+    CHECK(p.length >= (g - s).norm() - 1e-9);
+    for (const Vec2& w : p.waypoints) CHECK(exactly_free(sc.map, r, w, 1e-6));
+  }
+  CHECK(found > 0);
+}
+
+TEST_CASE("bad maps and radii are refused with the value named", "[shortest][errors]") {
+  Map map;
+  map.bounds = {Vec2(0, 0), Vec2(10, 10)};
+  CHECK_THROWS_WITH(DiskShortestPaths(map, 0.0), "DiskShortestPaths: radius must be finite and > 0 (got 0)");
+  CHECK_THROWS_WITH(DiskShortestPaths(map, std::nan("")),
+                    "DiskShortestPaths: radius must be finite and > 0 (got .nan)");
+  map.obstacles.push_back({Vec2(5, 5), Vec2(4, 6)});
+  CHECK_THROWS_WITH(DiskShortestPaths(map, 1.0),
+                    "DiskShortestPaths: obstacle 0 must be finite with min <= max");
+  map.obstacles.clear();
+  map.bounds.max = Vec2(0, 10);
+  CHECK_THROWS_WITH(DiskShortestPaths(map, 1.0),
+                    "DiskShortestPaths: the bounds must be finite with min < max");
+}
