@@ -18,6 +18,7 @@
 #include <type_traits>
 
 #include "cecbs/core/errors.hpp"
+#include "cecbs/core/number_text.hpp"
 #include "cecbs/core/suggest.hpp"
 #include "cecbs/formats/yaml_check.hpp"
 #include "cecbs/highlevel/solve.hpp"
@@ -178,14 +179,9 @@ std::string choice_name(E value, const std::array<std::pair<std::string_view, E>
   throw std::logic_error("settings_to_pairs: enum value without a name");
 }
 
-// Shortest text that reads back as the same double (std::to_chars), in YAML's spelling of infinity.
+// The recorded settings spell infinity as YAML does; integral values stay integers ("5").
 std::string number_text(double v) {
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  if (std::isnan(v)) return ".nan";
-  std::array<char, 64> buf{};
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  if (ec != std::errc()) throw std::logic_error("settings_to_pairs: cannot format a number");
-  return std::string(buf.data(), end);
+  return shortest_number(v, NonFinite::Yaml);
 }
 
 std::string auto_or_number(const std::optional<double>& v) {

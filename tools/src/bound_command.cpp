@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cecbs/core/errors.hpp"
+#include "cecbs/core/number_text.hpp"
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/free_space/lower_bound.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
@@ -66,7 +67,7 @@ const char* objective_name(Objective o) {
 void print_yaml(const Scenario& s, const LowerBound& b, const Bounds& in) {
   const bool all =
       std::all_of(b.agents.begin(), b.agents.end(), [](const AgentBound& a) { return a.reachable; });
-  auto n = [](double v) { return shortest_number(v, true); };
+  auto n = [](double v) { return shortest_number(v, NonFinite::Yaml); };
   std::cout << "objective: " << objective_name(in.objective) << "\n"
             << "lower_bound: " << n(in.in_force()) << "\n"
             << "flowtime: " << n(in.flowtime) << "\n"

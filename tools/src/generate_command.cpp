@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cecbs/core/number_text.hpp"
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/reachable_scenario.hpp"

@@ -1,11 +1,11 @@
 #include "cecbs/tools/html_render.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
+#include "cecbs/core/number_text.hpp"
 #include "cecbs/formats/atomic_write.hpp"
 
 namespace cecbs::tools {
@@ -213,12 +213,9 @@ svg { display: block; width: 100%; height: calc(100vh - 64px); min-height: 240px
 .body.waiting .wait-ring { visibility: visible; }
 )CSS";
 
-// Shortest decimal text that reads back to the same double (JSON has no inf/nan;
-// callers check finiteness first).
+// JSON has no inf or NaN: callers check finiteness first.
 std::string json_number(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
+  return shortest_number(v);
 }
 
 // A JSON string literal; '<', '>' and '&' are written as \u escapes so the JSON

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cecbs/core/errors.hpp"
+#include "cecbs/core/number_text.hpp"
 #include "cecbs/formats/ccbs_reader.hpp"
 #include "cecbs/formats/grid_instance.hpp"
 #include "cecbs/formats/movingai.hpp"

@@ -1,6 +1,5 @@
 #include "scenario_output.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
@@ -10,14 +9,6 @@
 #include "cecbs/formats/atomic_write.hpp"
 
 namespace cecbs::tools {
-
-std::string shortest_number(double value, bool yaml) {
-  if (std::isnan(value)) return yaml ? ".nan" : "nan";
-  if (std::isinf(value)) return std::string(value < 0 ? "-" : "") + (yaml ? ".inf" : "inf");
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, value);
-  return std::string(buf, res.ptr);
-}
 
 void write_text_file(const std::string& path, const std::string& text) {
   if (path == "-") {

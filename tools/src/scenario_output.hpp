@@ -6,10 +6,6 @@
 
 namespace cecbs::tools {
 
-// The shortest decimal text that reads back to the same double (std::to_chars);
-// "inf", "-inf", "nan" for the others, or ".inf", "-.inf", ".nan" when `yaml`.
-std::string shortest_number(double value, bool yaml = false);
-
 // Writes `text` to `path` with write_file_atomically (cecbs/formats/atomic_write.hpp),
 // so a failed run never leaves half a file; "-" writes to stdout. Throws
 // std::runtime_error naming the path and the reason.

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cecbs/core/number_text.hpp"
 #include "cecbs/formats/atomic_write.hpp"
 #include "child_process.hpp"
 #include "picture_marks.hpp"
@@ -37,9 +37,7 @@ std::optional<VideoFormat> format_of(const std::string& path) {
 
 #ifdef CECBS_HAVE_CAIRO
 std::string number(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
+  return shortest_number(v);
 }
 
 // A private folder for ffmpeg's output, removed with everything in it.

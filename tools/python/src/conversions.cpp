@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "cecbs/core/number_text.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
 
 namespace cecbs::python {
@@ -16,11 +17,7 @@ namespace cecbs::python {
 namespace {
 
 std::string shortest(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  char buf[32];
-  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
-  std::string text(buf, end);
+  std::string text = shortest_number(v, NonFinite::Yaml);
   // "5" would read back as an integer; a float setting stays a float.
   if (text.find_first_of(".eE") == std::string::npos) text += ".0";
   return text;

@@ -2,11 +2,14 @@
 // Numbers as text: the one place that turns a double into its shortest exact
 // decimal form, and that chooses how each written format spells infinity and NaN.
 //
-// Every writer goes through shortest_number: a scenario's or a solution's YAML,
-// the recorded planner settings, the batch's CSV and settings text, the picture's
-// JSON, the Python bindings and the messages that quote a number. The finite text
-// is the same everywhere; only the spelling of inf and NaN (and, for YAML floats,
-// ".0" before an exponent) is a property of the format, chosen by the caller.
+// Every writer of exact numbers goes through shortest_number: the scenario and
+// solution YAML, the recorded planner settings, `cecbs bound` and `import`, the
+// picture's JSON, the video's ffmpeg arguments, the Python bindings and the
+// messages that quote a number. The finite text is the same everywhere; only the
+// spelling of inf and NaN (and, for YAML floats, ".0" before an exponent) belongs
+// to the format, and the caller chooses it here by name. (Rounded figures, such as
+// the batch CSV's 12 digits or the pictures' fixed decimals, are not exact numbers
+// and are not written here.)
 
 #include <string>
 
