@@ -2,32 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 namespace cecbs {
-
-// Liang-Barsky: the segment a + t (b - a), t in [0, 1], is clipped against the
-// slab min[k] <= x_k <= max[k] of each axis; it meets the rectangle iff the
-// clipped parameter interval [t0, t1] stays non-empty. Closed slabs, so a segment
-// that only grazes an edge or a corner intersects.
-bool segment_intersects_rect(const Vec2& a, const Vec2& b, const Rect& rect) {
-  double t0 = 0.0;
-  double t1 = 1.0;
-  for (int k = 0; k < 2; ++k) {
-    const double d = b[k] - a[k];
-    if (d == 0.0) {
-      if (a[k] < rect.min[k] || a[k] > rect.max[k]) return false;
-      continue;
-    }
-    double t_near = (rect.min[k] - a[k]) / d;
-    double t_far = (rect.max[k] - a[k]) / d;
-    if (t_near > t_far) std::swap(t_near, t_far);
-    t0 = std::max(t0, t_near);
-    t1 = std::min(t1, t_far);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
 
 // When the segment and the rectangle are disjoint, their distance is attained
 // at a vertex of one of them: the distance between disjoint convex polygons is

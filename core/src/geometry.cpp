@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace cecbs {
 
@@ -44,6 +45,25 @@ double interior_angle_deg(const Vec2& a, const Vec2& b, const Vec2& c) {
   if (nv <= 0.0 || nw <= 0.0) return 180.0;
   const double cosang = std::clamp(v.dot(w) / (nv * nw), -1.0, 1.0);
   return std::acos(cosang) * 180.0 / std::numbers::pi;
+}
+
+bool segment_intersects_rect(const Vec2& a, const Vec2& b, const Rect& rect) {
+  double t0 = 0.0;
+  double t1 = 1.0;
+  for (int k = 0; k < 2; ++k) {
+    const double d = b[k] - a[k];
+    if (d == 0.0) {
+      if (a[k] < rect.min[k] || a[k] > rect.max[k]) return false;
+      continue;
+    }
+    double t_near = (rect.min[k] - a[k]) / d;
+    double t_far = (rect.max[k] - a[k]) / d;
+    if (t_near > t_far) std::swap(t_near, t_far);
+    t0 = std::max(t0, t_near);
+    t1 = std::min(t1, t_far);
+    if (t0 > t1) return false;
+  }
+  return true;
 }
 
 }  // namespace cecbs

@@ -30,24 +30,6 @@ double point_segment_distance2(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (a + t * d - p).squaredNorm();
 }
 
-// Does segment [a, b] meet the closed rectangle? (Liang-Barsky clipping.)
-bool segment_meets_rect(const Vec2& a, const Vec2& b, const Rect& rc) {
-  double t0 = 0.0, t1 = 1.0;
-  for (int k = 0; k < 2; ++k) {
-    const double d = b[k] - a[k];
-    if (d == 0.0) {
-      if (a[k] < rc.min[k] || a[k] > rc.max[k]) return false;
-      continue;
-    }
-    double lo = (rc.min[k] - a[k]) / d, hi = (rc.max[k] - a[k]) / d;
-    if (lo > hi) std::swap(lo, hi);
-    t0 = std::max(t0, lo);
-    t1 = std::min(t1, hi);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
 // dist(segment, rectangle) < r: for disjoint convex sets the distance is taken
 // at a vertex of one of them, so the ends against the box and the box corners
 // against the segment decide.
@@ -56,7 +38,7 @@ bool segment_near_rect(const Vec2& a, const Vec2& b, const Rect& rc, double r) {
   if (lo.x() >= rc.max.x() + r || hi.x() <= rc.min.x() - r || lo.y() >= rc.max.y() + r ||
       hi.y() <= rc.min.y() - r)
     return false;
-  if (segment_meets_rect(a, b, rc)) return true;
+  if (segment_intersects_rect(a, b, rc)) return true;
   const double r2 = r * r;
   if (point_rect_distance2(a, rc) < r2 || point_rect_distance2(b, rc) < r2) return true;
   for (int q = 0; q < 4; ++q)

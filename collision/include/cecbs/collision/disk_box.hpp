@@ -19,9 +19,8 @@
 
 namespace cecbs {
 
-// True iff the closed segment [a, b] and the closed rectangle share a point
-// (Liang-Barsky clipping of the segment against the two slabs of the rectangle).
-bool segment_intersects_rect(const Vec2& a, const Vec2& b, const Rect& rect);
+// The segment-rectangle intersection test is core's segment_intersects_rect
+// (cecbs/core/geometry.hpp).
 
 // d(seg, R)^2, exact up to rounding; 0 when they intersect.
 double segment_rect_distance_sq(const Vec2& a, const Vec2& b, const Rect& rect);

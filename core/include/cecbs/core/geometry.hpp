@@ -37,6 +37,14 @@ Vec2 closest_point_on_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 // Distance between point p and segment [a, b].
 double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b);
 
+// True iff the closed segment [a, b] (a == b allowed) and the closed rectangle
+// share a point; grazing an edge or a corner counts. Liang-Barsky clipping: the
+// segment a + t (b - a), t in [0, 1], is clipped against the slab
+// min[k] <= x_k <= max[k] of each axis, and it meets the rectangle iff the
+// clipped interval [t0, t1] stays non-empty. Exact but for the rounding of the
+// two divisions per axis.
+bool segment_intersects_rect(const Vec2& a, const Vec2& b, const Rect& rect);
+
 // Minimum distance between segments [a0, a1] and [b0, b1] (0 if they intersect).
 double segment_segment_distance(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1);
 
