@@ -4,7 +4,9 @@
 
 namespace cecbs {
 
-std::vector<int> free_cell_labels(const std::vector<std::uint8_t>& blocked, std::size_t width) {
+std::vector<int> free_cell_labels(const std::vector<std::uint8_t>& blocked, std::size_t width,
+                                  CellNeighbours neighbours) {
+  const bool corners = neighbours == CellNeighbours::SidesAndCorners;
   const std::size_t cells = blocked.size();
   std::vector<int> label(cells, -1);
   std::vector<std::size_t> stack;
@@ -22,10 +24,16 @@ std::vector<int> free_cell_labels(const std::vector<std::uint8_t>& blocked, std:
         label[n] = next;
         stack.push_back(n);
       };
-      if (x + 1 < width) visit(c + 1);
-      if (x > 0) visit(c - 1);
-      if (c + width < cells) visit(c + width);
-      if (c >= width) visit(c - width);
+      const bool right = x + 1 < width, left = x > 0, below = c + width < cells, above = c >= width;
+      if (right) visit(c + 1);
+      if (left) visit(c - 1);
+      if (below) visit(c + width);
+      if (above) visit(c - width);
+      if (!corners) continue;
+      if (below && right) visit(c + width + 1);
+      if (below && left) visit(c + width - 1);
+      if (above && right) visit(c - width + 1);
+      if (above && left) visit(c - width - 1);
     }
     ++next;
   }

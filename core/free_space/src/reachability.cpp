@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "cecbs/free_space/cell_components.hpp"
 
 namespace cecbs {
 
@@ -96,33 +97,7 @@ void FreeSpaceGrid::block_obstacle(const Rect& obstacle, double radius, double t
 }
 
 void FreeSpaceGrid::label_components() {
-  // Breadth-first flood fill with 8-connectivity: closed cells that share only a
-  // corner share that corner point, through which a free path may pass.
-  label_.assign(blocked_.size(), -1);
-  int next = 0;
-  std::deque<std::pair<int, int>> queue;
-  for (int sy = 0; sy < ny_; ++sy) {
-    for (int sx = 0; sx < nx_; ++sx) {
-      if (blocked(sx, sy) || label_[index(sx, sy)] >= 0) continue;
-      label_[index(sx, sy)] = next;
-      queue.emplace_back(sx, sy);
-      while (!queue.empty()) {
-        const auto [x, y] = queue.front();
-        queue.pop_front();
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int qx = x + dx;
-            const int qy = y + dy;
-            if (qx < 0 || qy < 0 || qx >= nx_ || qy >= ny_) continue;
-            if (blocked(qx, qy) || label_[index(qx, qy)] >= 0) continue;
-            label_[index(qx, qy)] = next;
-            queue.emplace_back(qx, qy);
-          }
-        }
-      }
-      ++next;
-    }
-  }
+  label_ = free_cell_labels(blocked_, static_cast<std::size_t>(nx_), CellNeighbours::SidesAndCorners);
 }
 
 std::pair<int, int> FreeSpaceGrid::cell_of(const Vec2& p) const {
