@@ -1,6 +1,7 @@
 #include "cecbs/core/agent.hpp"
 
 #include <cstdio>
+#include <sstream>
 
 namespace cecbs {
 
@@ -18,6 +19,13 @@ std::optional<std::string> agent_name_problem(std::string_view name) {
     }
   }
   return std::nullopt;
+}
+
+std::string default_agent_name(std::size_t index) {
+  // Through a stream: GCC 12 gives a false -Wrestrict on "a" + std::to_string(index).
+  std::ostringstream out;
+  out << 'a' << index;
+  return out.str();
 }
 
 }  // namespace cecbs

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "cecbs/core/agent.hpp"
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/input_limits.hpp"
 #include "cecbs/formats/grid_instance.hpp"
@@ -19,13 +19,6 @@
 namespace cecbs {
 
 namespace {
-
-// "a<i>". Through a stream: GCC 12 gives a false -Wrestrict on "a" + std::to_string(i).
-std::string agent_name(std::size_t i) {
-  std::ostringstream out;
-  out << 'a' << i;
-  return out.str();
-}
 
 [[noreturn]] void bad(const std::string& what, const std::string& rule, double got) {
   throw std::invalid_argument("import: " + what + " must be " + rule + " (got " + format_number(got) + ")");
@@ -38,7 +31,7 @@ std::string cell_text(int x, int y) {
 Agent cell_agent(const GridMap& grid, const GridImportSettings& s, std::size_t index, int sx, int sy, int gx,
                  int gy) {
   Agent a;
-  a.name = agent_name(index);
+  a.name = default_agent_name(index);
   a.start = cell_centre(grid, s.cell, sx, sy);
   a.goal = cell_centre(grid, s.cell, gx, gy);
   a.body = Body::disk(s.agent_radius());

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "cecbs/core/agent.hpp"
 #include "cecbs/core/input_limits.hpp"
 #include "cecbs/core/number_text.hpp"
 #include "disk_free_space.hpp"
@@ -18,13 +18,6 @@
 namespace cecbs {
 
 namespace {
-
-// "a<i>". Through a stream: GCC 12 gives a false -Wrestrict on "a" + std::to_string(i).
-std::string agent_name(std::size_t i) {
-  std::ostringstream out;
-  out << 'a' << i;
-  return out.str();
-}
 
 [[noreturn]] void bad(const std::string& what, const std::string& rule, double got) {
   throw std::invalid_argument("generate: " + what + " must be " + rule + " (got " + format_number(got) + ")");
@@ -87,7 +80,7 @@ Agent place_agent(const GeneratorSettings& s, const Map& map, const disk_path::R
                   const std::vector<Agent>& placed, Rng& rng, const ReachabilityCheck& reachable,
                   ReachabilityRefusal refusal) {
   Agent a;
-  a.name = agent_name(placed.size());
+  a.name = default_agent_name(placed.size());
   a.speed = s.speed;
   const double r = s.radius_min == s.radius_max ? s.radius_min : uniform(rng, s.radius_min, s.radius_max);
   a.body = Body::disk(r);

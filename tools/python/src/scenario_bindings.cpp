@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "cecbs/core/agent.hpp"
 #include "cecbs/core/suggest.hpp"
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/free_space/lower_bound.hpp"
@@ -90,7 +91,7 @@ Agent agent_from_dict(const py::handle& item, std::size_t i) {
   const py::dict d = py::reinterpret_borrow<py::dict>(item);
   check_keys(d, {"name", "start", "goal", "radius", "shape", "speed", "heading", "theta"}, field);
   Agent a;
-  a.name = d.contains("name") ? std::string(py::str(d["name"])) : "a" + std::to_string(i);
+  a.name = d.contains("name") ? std::string(py::str(d["name"])) : default_agent_name(i);
   a.start = to_point(required(d, "start", field), field + ".start");
   a.goal = to_point(required(d, "goal", field), field + ".goal");
   if (d.contains("radius") == d.contains("shape"))

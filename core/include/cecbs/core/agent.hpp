@@ -45,4 +45,8 @@ inline constexpr std::size_t kMaxAgentNameBytes = 256;
 // solution writer apply this one rule, so every name written reads back.
 std::optional<std::string> agent_name_problem(std::string_view name);
 
+// "a<index>": the name of an agent that its source does not name (generated
+// scenarios, imported grid instances, Python dicts without a name).
+std::string default_agent_name(std::size_t index);
+
 }  // namespace cecbs
