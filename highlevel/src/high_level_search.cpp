@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <future>
 #include <sstream>
 #include <utility>
 
@@ -115,19 +114,11 @@ bool HighLevelSearch::plan_root(std::vector<std::shared_ptr<const PlannedPath>>&
                                 SearchOutcome& failure) {
   const int n = static_cast<int>(scenario_->agents.size());
   std::vector<Child> results(static_cast<std::size_t>(n));
-  auto work = [&](int first, int stride) {
-    for (int k = first; k < n; k += stride)
-      results[static_cast<std::size_t>(k)] =
-          plan_agent(k, {}, derive_seed(settings_->high.seed, kRootStream + static_cast<std::uint64_t>(k)));
-  };
   const auto t0 = Clock::now();
-  if (settings_->high.threads == 2 && n > 1) {
-    auto other = std::async(std::launch::async, work, 1, 2);
-    work(0, 2);
-    other.get();
-  } else {
-    work(0, 1);
-  }
+  run_indexed(results.size(), settings_->high.threads == 2, [&](std::size_t k) {
+    results[k] = plan_agent(static_cast<int>(k), {},
+                            derive_seed(settings_->high.seed, kRootStream + static_cast<std::uint64_t>(k)));
+  });
   batch_wall_s_ += seconds_since(t0);
   for (const Child& r : results) account(r);
   // One agent failing alone outranks a stop: more time would not change it (the

@@ -1,9 +1,7 @@
 #include "priority_planner.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <future>
 #include <stdexcept>
 #include <utility>
 
@@ -61,19 +59,7 @@ PriorityPlanner::Outcome PriorityPlanner::plan_in_order(
     // the calls only read the index of moving bodies, so two threads share it.
     const std::size_t size = std::min(batch, order.size() - pos);
     calls.assign(size, Call{});
-    // Each thread takes the next agent not taken yet: calls differ in cost by
-    // orders of magnitude, and which thread makes a call changes nothing in it.
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t i = next++; i < size; i = next++) calls[i] = plan_one(order[pos + i], seed);
-    };
-    if (two_threads && size > 1) {
-      auto other = std::async(std::launch::async, work);
-      work();
-      other.get();
-    } else {
-      work();
-    }
+    run_indexed(size, two_threads, [&](std::size_t i) { calls[i] = plan_one(order[pos + i], seed); });
     // In the batch's order, each plan is kept unless it meets the plan of an
     // agent ahead of it in the batch; then it is planned again against every
     // plan kept so far, as if planned alone after them.

@@ -1,5 +1,7 @@
 #include "solver_parts.hpp"
 
+#include <atomic>
+#include <future>
 #include <sstream>
 #include <utility>
 
@@ -54,6 +56,20 @@ void follow_plans(MovingBodies& bodies, const std::vector<std::shared_ptr<const 
       bodies.set(agent, now);
     else
       bodies.erase(agent);
+  }
+}
+
+void run_indexed(std::size_t n, bool two_threads, const std::function<void(std::size_t)>& job) {
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) job(i);
+  };
+  if (two_threads && n > 1) {
+    auto other = std::async(std::launch::async, work);
+    work();
+    other.get();
+  } else {
+    work();
   }
 }
 

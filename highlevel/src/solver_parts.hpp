@@ -2,9 +2,12 @@
 // Pieces that every continuous solver of highlevel/ (CE-CBS, prioritized
 // planning) uses the same way: the message of an unreachable goal, a low-level
 // result turned into a PlannedPath, the low level's counters added to the
-// stats, the other agents' plans as moving bodies, and the solved plans
-// written into the result (internal to cecbs_highlevel).
+// stats, the other agents' plans as moving bodies, independent calls on one or
+// two threads, and the solved plans written into the result (internal to
+// cecbs_highlevel).
 
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +40,12 @@ void add_low_level(HighLevelStats& stats, const LowLevelStats& low, int calls, d
 // exactly the agents whose trajectory differs from the one indexed, so the
 // cost is that of the plans that changed.
 void follow_plans(MovingBodies& bodies, const std::vector<std::shared_ptr<const PlannedPath>>& plans);
+
+// Runs job(0) ... job(n - 1), on two threads when `two_threads` (each thread
+// takes the next index not taken yet: the jobs' costs differ by orders of
+// magnitude). The jobs must be independent; which thread runs one changes
+// nothing in it, so the results are those of one thread.
+void run_indexed(std::size_t n, bool two_threads, const std::function<void(std::size_t)>& job);
 
 // Writes plans[k] (scenario order, none null) into result.solution.agents and,
 // with settings.low.keep_tree, their trees into result.trees; then the costs.
