@@ -145,7 +145,7 @@ struct CollisionWorld::Impl {
 CollisionWorld::Impl::Impl(const Map& m, CollisionWorldOptions o) : map(m), options(o) {
   validate_rect(map.bounds, "bounds");
   for (std::size_t i = 0; i < map.obstacles.size(); ++i) {
-    validate_rect(map.obstacles[i], "obstacle " + std::to_string(i));
+    validate_rect(map.obstacles[i].box(), "obstacle " + std::to_string(i));
   }
   const int n = static_cast<int>(map.obstacles.size());
   broadphase = options.broadphase;
@@ -154,17 +154,17 @@ CollisionWorld::Impl::Impl(const Map& m, CollisionWorldOptions o) : map(m), opti
   }
   thickness = fcl_box_thickness(std::max(map.bounds.width(), map.bounds.height()));
   boxes.reserve(map.obstacles.size());
-  for (const Rect& rect : map.obstacles) boxes.push_back(fcl_box(rect, thickness));
+  for (const Obstacle& o : map.obstacles) boxes.push_back(fcl_box(o.box(), thickness));
   std::vector<fcl::CollisionObjectd*> raw;
   for (int i = 0; i < n; ++i) {
     objects.push_back(
-        std::make_unique<fcl::CollisionObjectd>(borrow(boxes[i]), fcl_box_pose(map.obstacles[i])));
+        std::make_unique<fcl::CollisionObjectd>(borrow(boxes[i]), fcl_box_pose(map.obstacles[i].box())));
     objects.back()->setUserData(index_to_user_data(i));
     raw.push_back(objects.back().get());
   }
   manager.registerObjects(raw);
   manager.setup();
-  if (broadphase == Broadphase::Grid) grid = RectGrid(map.obstacles);
+  if (broadphase == Broadphase::Grid) grid = RectGrid(bounding_boxes(map.obstacles));
 }
 
 CollisionWorld::Impl::Query CollisionWorld::Impl::make_query(const Vec2& a, const Vec2& b, double r,
@@ -208,7 +208,7 @@ bool CollisionWorld::Impl::clear_of_bounds(const Vec2& p, double r) const {
 // The same bounding-box reject as capsule_touches_rect's, inline, before the
 // narrowphase: most candidates of a loop or a grid cell are far from the capsule.
 bool CollisionWorld::Impl::candidate_touches(const Query& q, int i) const {
-  const Rect& o = map.obstacles[i];
+  const Rect& o = map.obstacles[i].box();
   if (o.min.x() > q.hi.x() || o.max.x() < q.lo.x() || o.min.y() > q.hi.y() || o.max.y() < q.lo.y())
     return false;
   return touches(q, i);
@@ -216,7 +216,7 @@ bool CollisionWorld::Impl::candidate_touches(const Query& q, int i) const {
 
 bool CollisionWorld::Impl::touches(const Query& q, int i) const {
   if (options.narrowphase == Narrowphase::ClosedForm)
-    return capsule_touches_rect(q.a, q.b, q.r, map.obstacles[i]);
+    return capsule_touches_rect(q.a, q.b, q.r, map.obstacles[i].box());
   fcl::CollisionResultd result;
   fcl::collide(&q.swept->geometry(), q.swept->pose, &boxes[i], objects[i]->getTransform(), collision_request,
                result);
@@ -225,7 +225,7 @@ bool CollisionWorld::Impl::touches(const Query& q, int i) const {
 
 double CollisionWorld::Impl::distance(const Query& q, int i) const {
   if (options.narrowphase == Narrowphase::ClosedForm)
-    return capsule_rect_distance(q.a, q.b, q.r, map.obstacles[i]);
+    return capsule_rect_distance(q.a, q.b, q.r, map.obstacles[i].box());
   fcl::DistanceResultd result;
   fcl::distance(&q.swept->geometry(), q.swept->pose, &boxes[i], objects[i]->getTransform(), distance_request,
                 result);
@@ -245,7 +245,7 @@ fcl::AABBd CollisionWorld::Impl::query_aabb(const Query& q) const {
 std::vector<int> CollisionWorld::Impl::candidates(const Vec2& lo, const Vec2& hi) const {
   std::vector<int> out;
   const auto meets = [&](int i) {
-    const Rect& o = map.obstacles[static_cast<std::size_t>(i)];
+    const Rect& o = map.obstacles[static_cast<std::size_t>(i)].box();
     return o.min.x() <= hi.x() && o.max.x() >= lo.x() && o.min.y() <= hi.y() && o.max.y() >= lo.y();
   };
   if (broadphase == Broadphase::BruteForce) {
@@ -322,7 +322,7 @@ double CollisionWorld::Impl::min_distance(Query& q) const {
     for (int i = 0; i < static_cast<int>(boxes.size()) && q.best > 0.0; ++i) {
       // The gap between the capsule's bounding box and the rectangle is a lower
       // bound of their distance: skip rectangles that cannot beat the best.
-      const Rect& o = map.obstacles[i];
+      const Rect& o = map.obstacles[i].box();
       const double dx = std::max({0.0, o.min.x() - q.hi.x(), q.lo.x() - o.max.x()});
       const double dy = std::max({0.0, o.min.y() - q.hi.y(), q.lo.y() - o.max.y()});
       if (dx * dx + dy * dy >= q.best * q.best) continue;

@@ -41,7 +41,7 @@ bool fcl_polygon_motion_clear(const Map& map, const std::vector<int>& candidates
   // candidates it checks only what FCL is not asked here.
   if (!polygon_motion_clear(map, {}, body, a, b, true)) return false;
   std::vector<Rect> rects;
-  for (int i : candidates) rects.push_back(map.obstacles[static_cast<std::size_t>(i)]);
+  for (int i : candidates) rects.push_back(map.obstacles[static_cast<std::size_t>(i)].box());
   const std::shared_ptr<fcl::Convexd> prism = fcl_prism(body.vertices(), thickness);
   const fcl::ContinuousCollisionRequestd request = fcl_shaped_ccd_request();
   const int pieces =

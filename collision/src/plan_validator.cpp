@@ -173,7 +173,7 @@ class Checker {
         reported_speed = true;
       }
       if (auto hit = world_.first_obstacle_hit(ag.body, a.p, b.p)) {
-        const Rect& r = sc_.map.obstacles[static_cast<std::size_t>(*hit)];
+        const Rect& r = sc_.map.obstacles[static_cast<std::size_t>(*hit)].box();
         const double t = closest_time_to_rect(a, b, r);
         const Vec2 p = tr.position_at(t);
         std::ostringstream m;
@@ -202,7 +202,8 @@ class Checker {
         << " t=" << b.t << " (segment " << k << ")";
       for (int i = 0; i < static_cast<int>(sc_.map.obstacles.size()); ++i) {
         if (detail::polygon_motion_clear(sc_.map, {i}, ag.body, pa, pb, false)) continue;
-        m << " touches obstacle " << i << " " << fmt_rect(sc_.map.obstacles[static_cast<std::size_t>(i)]);
+        m << " touches obstacle " << i << " "
+          << fmt_rect(sc_.map.obstacles[static_cast<std::size_t>(i)].box());
         report_.violations.push_back({Violation::Kind::ObstacleContact, ag.name, "", a.t, a.p, i, m.str()});
         return;  // one report per agent is enough to act on
       }

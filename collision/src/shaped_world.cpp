@@ -116,7 +116,7 @@ bool polygon_pose_clear(const Map& map, const std::vector<int>& candidates, cons
   const std::vector<Vec2> outline = body.outline(q.p, q.theta);
   if (!inside(outline, map.bounds)) return false;
   return std::none_of(candidates.begin(), candidates.end(), [&](int i) {
-    return convex_distance(outline, rect_polygon(map.obstacles[static_cast<std::size_t>(i)])) == 0.0;
+    return convex_distance(outline, rect_polygon(map.obstacles[static_cast<std::size_t>(i)].box())) == 0.0;
   });
 }
 
@@ -132,7 +132,7 @@ bool polygon_motion_clear(const Map& map, const std::vector<int>& candidates, co
     ends.insert(ends.end(), out_b.begin(), out_b.end());
     const std::vector<Vec2> hull = convex_hull(std::move(ends));
     return std::none_of(candidates.begin(), candidates.end(), [&](int i) {
-      return convex_distance(hull, rect_polygon(map.obstacles[static_cast<std::size_t>(i)])) == 0.0;
+      return convex_distance(hull, rect_polygon(map.obstacles[static_cast<std::size_t>(i)].box())) == 0.0;
     });
   }
   // Turning: conservative advancement against the candidates and the slabs
@@ -141,7 +141,7 @@ bool polygon_motion_clear(const Map& map, const std::vector<int>& candidates, co
   Vec2 hi;
   swept_box(body, a, b, lo, hi);
   std::vector<std::vector<Vec2>> rects;
-  for (int i : candidates) rects.push_back(rect_polygon(map.obstacles[static_cast<std::size_t>(i)]));
+  for (int i : candidates) rects.push_back(rect_polygon(map.obstacles[static_cast<std::size_t>(i)].box()));
   const double thick = std::max({map.bounds.width(), map.bounds.height(), body.bounding_radius()});
   for (const Rect& slab : bound_slabs(map.bounds, thick))
     if (with_bounds && overlaps(slab, lo, hi)) rects.push_back(rect_polygon(slab));

@@ -1,5 +1,7 @@
 #include "cecbs/core/body.hpp"
 
+#include "cecbs/core/convex_polygon.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,64 +13,20 @@ namespace cecbs {
 
 namespace {
 
-// Relative collinearity threshold of Body::polygon (see body.hpp).
-constexpr double kCollinear = 1e-12;
 // Vertices of the disk outline (Body::outline).
 constexpr int kDiskOutlineSides = 32;
 
-[[noreturn]] void polygon_error(const std::string& what) {
-  throw std::invalid_argument("Body::polygon: " + what);
-}
-
-std::string show(const Vec2& p) {
-  std::ostringstream out;
-  out << "(" << p.x() << ", " << p.y() << ")";
-  return out.str();
-}
-
 // The checks of Body::polygon, in the order of its contract.
 void check_polygon(const std::vector<Vec2>& v) {
+  check_convex_outline(v, "Body::polygon");
   const std::size_t n = v.size();
-  if (n < 3) polygon_error("needs at least 3 vertices (got " + std::to_string(n) + ")");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!v[i].allFinite()) polygon_error("vertex " + std::to_string(i) + " " + show(v[i]) + " is not finite");
-  for (std::size_t i = 0; i < n; ++i)
-    if (v[i] == v[(i + 1) % n])
-      polygon_error("vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
-                    " coincide at " + show(v[i]));
-  // Turn at vertex i: from edge (i-1 -> i) to edge (i -> i+1).
-  int left = 0;
-  int right = 0;
-  double turning = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 e_prev = v[i] - v[(i + n - 1) % n];
-    const Vec2 e_next = v[(i + 1) % n] - v[i];
-    const double c = cross(e_prev, e_next);
-    if (std::abs(c) <= kCollinear * e_prev.norm() * e_next.norm())
-      polygon_error("vertex " + std::to_string(i) + " " + show(v[i]) + " is collinear with its neighbours");
-    (c > 0.0 ? left : right) += 1;
-    turning += std::atan2(c, e_prev.dot(e_next));
-  }
-  if (left == 0) polygon_error("vertices are in clockwise order (expected counter-clockwise)");
-  if (right > 0) {
-    // Name the first vertex that turns against the majority.
-    for (std::size_t i = 0; i < n; ++i) {
-      const double c = cross(v[i] - v[(i + n - 1) % n], v[(i + 1) % n] - v[i]);
-      if ((c < 0.0) == (left >= right))
-        polygon_error("not convex at vertex " + std::to_string(i) + " " + show(v[i]));
-    }
-  }
-  // All turns left: a simple convex outline turns exactly 2 pi, a star that
-  // winds k times turns 2 pi k.
-  if (turning > 3.0 * std::numbers::pi)
-    polygon_error("the outline intersects itself (it winds " +
-                  std::to_string(static_cast<int>(std::lround(turning / (2.0 * std::numbers::pi)))) +
-                  " times around)");
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 e = v[(i + 1) % n] - v[i];
     if (cross(e, -v[i]) <= 0.0)
-      polygon_error(
-          "the reference point (0, 0) is not strictly inside: it is on or outside the edge from vertex " +
+      throw std::invalid_argument(
+          "Body::polygon: the reference point (0, 0) is not strictly inside: it is on or outside the edge "
+          "from "
+          "vertex " +
           std::to_string(i) + " to vertex " + std::to_string((i + 1) % n));
   }
 }

@@ -50,9 +50,17 @@ bool leaves(const Footprint& f, const Rect& b) {
 }
 
 // Obstacles are closed and touching counts.
-bool touches(const Footprint& f, const Rect& o) {
+bool touches(const Footprint& f, const Obstacle& o) {
   if (f.outline.empty()) return o.distance(f.centre) <= f.r;
-  return convex_distance(f.outline, rect_polygon(o)) == 0.0;
+  switch (o.kind()) {
+    case Obstacle::Kind::Box:
+      return convex_distance(f.outline, rect_polygon(o.box())) == 0.0;
+    case Obstacle::Kind::Circle:
+      return convex_point_distance(f.outline, o.center()) <= o.radius();
+    case Obstacle::Kind::Polygon:
+      return convex_distance(f.outline, o.vertices()) == 0.0;
+  }
+  return true;
 }
 
 // The least distance between two footprints (0 when they touch or overlap);
@@ -75,9 +83,19 @@ void check_map(const Map& map, std::vector<ScenarioProblem>& out) {
   else if (!(b.min.x() < b.max.x() && b.min.y() < b.max.y()))
     out.push_back({"map.bounds", "bounds need min < max in x and y (got " + format_rect(b) + ")"});
   for (std::size_t k = 0; k < map.obstacles.size(); ++k) {
-    const Rect& o = map.obstacles[k];
     const std::string field = "map.obstacles[" + std::to_string(k) + "]";
     const int index = static_cast<int>(k);
+    // Circles and polygons are checked when they are made (Obstacle).
+    const Rect o = map.obstacles[k].bounding_box();
+    if (!map.obstacles[k].is_box()) {
+      if (bounds_usable(b) &&
+          (o.max.x() < b.min.x() || o.min.x() > b.max.x() || o.max.y() < b.min.y() || o.min.y() > b.max.y()))
+        out.push_back({field,
+                       "obstacle " + map.obstacles[k].describe() + " lies wholly outside the bounds " +
+                           format_rect(b) + " (it could never block an agent)",
+                       -1, index});
+      continue;
+    }
     if (!o.min.allFinite() || !o.max.allFinite())
       out.push_back({field, "obstacle must be finite (got " + format_rect(o) + ")", -1, index});
     else if (o.min.x() > o.max.x() || o.min.y() > o.max.y())
@@ -119,7 +137,8 @@ std::vector<Rect> end_boxes(const Scenario& s, Vec2 Agent::*end) {
 // For each agent, the obstacles (ascending) whose boxes meet the box of its `end` footprint.
 std::vector<std::vector<std::size_t>> obstacles_near(const Scenario& s, Vec2 Agent::*end) {
   std::vector<std::vector<std::size_t>> out(s.agents.size());
-  for (const auto& [agent, obstacle] : detail::meeting_boxes(end_boxes(s, end), s.map.obstacles, false))
+  for (const auto& [agent, obstacle] :
+       detail::meeting_boxes(end_boxes(s, end), bounding_boxes(s.map.obstacles), false))
     out[agent].push_back(obstacle);
   return out;
 }
@@ -143,12 +162,12 @@ void check_endpoint(const Scenario& s, std::size_t i, const Vec2& p, const char*
     out.push_back(
         {field, body_text(a) + " at " + format_point(p) + " leaves the bounds " + format_rect(b), agent});
   for (const std::size_t k : near) {
-    const Rect& o = s.map.obstacles[k];
+    const Obstacle& o = s.map.obstacles[k];
     // Obstacles are closed: a body at distance exactly r touches it, which counts.
     if (touches(f, o))
       out.push_back({field,
                      body_text(a) + " at " + format_point(p) + " touches or overlaps map.obstacles[" +
-                         std::to_string(k) + "] " + format_rect(o),
+                         std::to_string(k) + "] " + o.describe(),
                      agent, static_cast<int>(k)});
   }
 }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "cecbs/collision/disk_box.hpp"
+#include "cecbs/core/convex_polygon.hpp"
 #include "grid_cbs_internal.hpp"
 
 namespace cecbs {
@@ -122,17 +123,43 @@ int GridCbsMap::blocked_cells() const {
   return static_cast<int>(std::count(free_.begin(), free_.end(), std::uint8_t{0}));
 }
 
+namespace {
+
+// Whether the closed obstacle meets the open cell [lo, lo + side]^2's interior.
+bool reaches_into(const Obstacle& obstacle, const Vec2& lo, double side) {
+  const Rect cell{lo, lo + Vec2(side, side)};
+  switch (obstacle.kind()) {
+    case Obstacle::Kind::Box: {
+      // The closed rectangle [a, b] meets the open interval (lo, hi) iff a < hi and b > lo.
+      const Rect& o = obstacle.box();
+      return o.min.x() < cell.max.x() && o.max.x() > cell.min.x() && o.min.y() < cell.max.y() &&
+             o.max.y() > cell.min.y();
+    }
+    case Obstacle::Kind::Circle:
+      return cell.distance(obstacle.center()) < obstacle.radius();
+    case Obstacle::Kind::Polygon:
+      return convex_interiors_overlap(obstacle.vertices(), rect_polygon(cell));
+  }
+  return true;
+}
+
+}  // namespace
+
+bool segment_touches(const Vec2& a, const Vec2& b, double r, const Obstacle& obstacle) {
+  if (obstacle.is_box()) return capsule_touches_rect(a, b, r, obstacle.box());
+  return !(obstacle.segment_distance(a, b) > r);
+}
+
 void GridCbsMap::block_obstacle_cells(const Map& map) {
-  // The closed rectangle [a, b] meets the open interval (lo, hi) iff a < hi and b > lo.
-  for (const Rect& o : map.obstacles) {
+  for (const Obstacle& obstacle : map.obstacles) {
+    const Rect o = obstacle.bounding_box();
     const auto [c0, c1] = candidate_range(o.min.x(), o.max.x(), 0.0, origin_.x(), cell_, cols_);
     const auto [r0, r1] = candidate_range(o.min.y(), o.max.y(), 0.0, origin_.y(), cell_, rows_);
     for (int r = r0; r <= r1; ++r) {
       const double y_lo = origin_.y() + r * cell_;
-      if (!(o.min.y() < y_lo + cell_ && o.max.y() > y_lo)) continue;
       for (int c = c0; c <= c1; ++c) {
         const double x_lo = origin_.x() + c * cell_;
-        if (o.min.x() < x_lo + cell_ && o.max.x() > x_lo) free_[static_cast<std::size_t>(index(c, r))] = 0;
+        if (reaches_into(obstacle, Vec2(x_lo, y_lo), cell_)) free_[static_cast<std::size_t>(index(c, r))] = 0;
       }
     }
   }
@@ -148,12 +175,14 @@ void GridCbsMap::block_inflated_cells(const Map& map) {
         b.max.y() - p.y() < r_body)
       free_[static_cast<std::size_t>(idx)] = 0;
   }
-  for (const Rect& o : map.obstacles) {
+  for (const Obstacle& obstacle : map.obstacles) {
+    const Rect o = obstacle.bounding_box();
     const auto [c0, c1] = candidate_range(o.min.x(), o.max.x(), r_body, origin_.x(), cell_, cols_);
     const auto [r0, r1] = candidate_range(o.min.y(), o.max.y(), r_body, origin_.y(), cell_, rows_);
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c)
-        if (o.distance(centre(index(c, r))) <= r_body) free_[static_cast<std::size_t>(index(c, r))] = 0;
+        if (obstacle.distance(centre(index(c, r))) <= r_body)
+          free_[static_cast<std::size_t>(index(c, r))] = 0;
   }
 }
 
@@ -180,7 +209,8 @@ void GridCbsMap::forbid_touching_moves(const Map& map) {
   // A move whose segment comes within the clearance of an obstacle has both end
   // centres within clearance + sqrt(2) cell of it, so these ranges hold them all.
   const double reach = clearance_ + 1.5 * cell_;
-  for (const Rect& o : map.obstacles) {
+  for (const Obstacle& obstacle : map.obstacles) {
+    const Rect o = obstacle.bounding_box();
     const auto [c0, c1] = candidate_range(o.min.x(), o.max.x(), reach, origin_.x(), cell_, cols_);
     const auto [r0, r1] = candidate_range(o.min.y(), o.max.y(), reach, origin_.y(), cell_, rows_);
     for (int r = r0; r <= r1; ++r) {
@@ -189,7 +219,7 @@ void GridCbsMap::forbid_touching_moves(const Map& map) {
         std::uint8_t& bits = moves_[static_cast<std::size_t>(idx)];
         for (int d = 0; d < kDirections; ++d) {
           if (!((bits >> d) & 1U)) continue;
-          if (capsule_touches_rect(centre(idx), centre(neighbour(idx, d)), clearance_, o))
+          if (segment_touches(centre(idx), centre(neighbour(idx, d)), clearance_, obstacle))
             bits = static_cast<std::uint8_t>(bits & ~(1U << d));
         }
       }

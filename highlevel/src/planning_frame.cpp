@@ -65,10 +65,8 @@ PlanningFrame::PlanningFrame(const Scenario& user, const SolverSettings& setting
   Scenario s = user;
   s.map.bounds = Rect{point(b.min) + Vec2(step, step), point(b.max) - Vec2(step, step)};
   if (!(s.map.bounds.min.x() < s.map.bounds.max.x() && s.map.bounds.min.y() < s.map.bounds.max.y())) return;
-  for (std::size_t k = 0; k < s.map.obstacles.size(); ++k) {
-    const Rect& r = user.map.obstacles[k];
-    s.map.obstacles[k] = Rect{point(r.min), point(r.max)};
-  }
+  for (std::size_t k = 0; k < s.map.obstacles.size(); ++k)
+    s.map.obstacles[k] = user.map.obstacles[k].mapped(point, coord);
   try {
     for (std::size_t k = 0; k < s.agents.size(); ++k) {
       const Agent& u = user.agents[k];

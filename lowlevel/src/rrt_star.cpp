@@ -21,7 +21,8 @@ double free_space_area(const Map& map, double radius) {
   std::vector<Rect> boxes;
   std::vector<double> xs{free.min.x(), free.max.x()};
   std::vector<double> ys{free.min.y(), free.max.y()};
-  for (const Rect& o : map.obstacles) {
+  for (const Obstacle& obstacle : map.obstacles) {
+    const Rect o = obstacle.bounding_box();
     const Rect b{(o.min - g).cwiseMax(free.min), (o.max + g).cwiseMin(free.max)};
     if (!(b.min.x() < b.max.x() && b.min.y() < b.max.y())) continue;
     boxes.push_back(b);

@@ -94,7 +94,7 @@ Scenario random_instance(int agents, std::uint64_t seed) {
   const double r = 5.0;
   auto clear = [&](const Vec2& p, bool goal) {
     if (p.x() < r || p.y() < r || p.x() > 540 - r || p.y() > 540 - r) return false;
-    for (const Rect& o : s.map.obstacles)
+    for (const Rect& o : bounding_boxes(s.map.obstacles))
       if (o.distance(p) <= r + 1.0) return false;
     for (const Agent& a : s.agents)
       if (((goal ? a.goal : a.start) - p).norm() <= 3.0 * r) return false;

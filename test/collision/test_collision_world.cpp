@@ -21,7 +21,7 @@ Rect rect(double x0, double y0, double x1, double y1) {
 Map make_map(std::vector<Rect> obstacles, Rect bounds = rect(0, 0, 100, 100)) {
   Map map;
   map.bounds = bounds;
-  map.obstacles = std::move(obstacles);
+  map.obstacles.assign(obstacles.begin(), obstacles.end());
   return map;
 }
 
@@ -242,12 +242,12 @@ TEST_CASE("all variants agree on random queries", "[collision_world][fcl]") {
       double exact = std::numeric_limits<double>::infinity();
       int lowest = -1;
       for (int i = 0; i < n_rects; ++i) {
-        exact = std::min(exact, capsule_rect_distance(a, b, r, map.obstacles[i]));
-        if (lowest < 0 && capsule_touches_rect(a, b, r, map.obstacles[i])) lowest = i;
+        exact = std::min(exact, capsule_rect_distance(a, b, r, map.obstacles[i].box()));
+        if (lowest < 0 && capsule_touches_rect(a, b, r, map.obstacles[i].box())) lowest = i;
       }
       double gap = std::numeric_limits<double>::infinity();  // signed distance to touching
       bool any_near = false;                                 // some obstacle within FCL's band
-      for (const Rect& o : map.obstacles) {
+      for (const Rect& o : bounding_boxes(map.obstacles)) {
         const double g = segment_rect_distance(a, b, o) - r;
         gap = std::min(gap, g);
         any_near = any_near || std::abs(g) <= 1e-8 * kExtent;

@@ -20,7 +20,7 @@ constexpr double kPi = std::numbers::pi;
 Map make_map(std::vector<Rect> obstacles, Rect bounds = Rect{{0, 0}, {100, 100}}) {
   Map map;
   map.bounds = bounds;
-  map.obstacles = std::move(obstacles);
+  map.obstacles.assign(obstacles.begin(), obstacles.end());
   return map;
 }
 
@@ -40,7 +40,7 @@ double clearance_at(const Map& map, const Body& body, const Pose& q) {
                   map.bounds.max.y() - v.y()});
   }
   d = std::max(d, 0.0);
-  for (const Rect& r : map.obstacles) d = std::min(d, convex_distance(o, rect_polygon(r)));
+  for (const Rect& r : bounding_boxes(map.obstacles)) d = std::min(d, convex_distance(o, rect_polygon(r)));
   return d;
 }
 

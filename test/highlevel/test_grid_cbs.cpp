@@ -29,7 +29,7 @@ Agent agent(const std::string& name, Vec2 start, Vec2 goal, double r = 0.25, dou
 Scenario scene(double w, double h, std::vector<Rect> obstacles, std::vector<Agent> agents) {
   Scenario s;
   s.map.bounds = {Vec2(0, 0), Vec2(w, h)};
-  s.map.obstacles = std::move(obstacles);
+  s.map.obstacles.assign(obstacles.begin(), obstacles.end());
   s.agents = std::move(agents);
   return s;
 }

@@ -16,7 +16,7 @@ namespace {
 Map room(double w, double h, std::vector<Rect> obstacles = {}) {
   Map m;
   m.bounds = {Vec2(0, 0), Vec2(w, h)};
-  m.obstacles = std::move(obstacles);
+  m.obstacles.assign(obstacles.begin(), obstacles.end());
   return m;
 }
 

@@ -29,7 +29,8 @@ Body scaled(const Body& b, double f) {
 // Every length times f; speeds too, so times (and the time-valued margins) stay.
 Scenario scaled(Scenario s, double f) {
   s.map.bounds = Rect{s.map.bounds.min * f, s.map.bounds.max * f};
-  for (Rect& r : s.map.obstacles) r = Rect{r.min * f, r.max * f};
+  for (Obstacle& o : s.map.obstacles)
+    o = o.mapped([&](const Vec2& p) { return Vec2(p * f); }, [&](double x) { return x * f; });
   for (Agent& a : s.agents) {
     a.start *= f;
     a.goal *= f;

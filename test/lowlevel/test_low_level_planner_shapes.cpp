@@ -41,7 +41,7 @@ void check_shaped_plan(const LowLevelResult& res, const Map& map, const Agent& a
   int hits = 0, off_heading = 0;
   double worst = 0.0;
   for (std::size_t k = 0; k < tr.size(); ++k) {
-    for (const Rect& r : map.obstacles)
+    for (const Rect& r : bounding_boxes(map.obstacles))
       hits += test::separation(agent.body, tr[k].p, tr[k].theta, r) > 0.0 ? 0 : 1;
     if (agent.heading == HeadingMode::Fixed) {
       off_heading += tr[k].theta == agent.theta ? 0 : 1;

@@ -11,7 +11,7 @@ namespace cecbs::test {
 inline Map square_map(double side, std::vector<Rect> obstacles = {}) {
   Map m;
   m.bounds = Rect{{0.0, 0.0}, {side, side}};
-  m.obstacles = std::move(obstacles);
+  m.obstacles.assign(obstacles.begin(), obstacles.end());
   return m;
 }
 

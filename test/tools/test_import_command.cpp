@@ -26,7 +26,7 @@ std::string scratch_dir() {
 const std::string kData = std::string(CECBS_SOURCE_DIR) + "/test/data/import/";
 
 bool inside_some(const Scenario& s, const Vec2& p) {
-  for (const Rect& r : s.map.obstacles)
+  for (const Rect& r : bounding_boxes(s.map.obstacles))
     if (p.x() > r.min.x() && p.x() < r.max.x() && p.y() > r.min.y() && p.y() < r.max.y()) return true;
   return false;
 }
@@ -90,7 +90,7 @@ TEST_CASE("cecbs import: a libMultiRobotPlanning instance keeps its agents and c
   // The same file given to solve is refused with the rectangle form and the way to convert it.
   const test::CommandRun direct = cecbs_run("solve " + kData + "libmrp.yaml -o " + dir + "/direct.yaml");
   CHECK(direct.status == 2);
-  CHECK(direct.err.find("map.obstacles[0]: expected a rectangle {min: [x0, y0], max: [x1, y1]}") !=
+  CHECK(direct.err.find("map.obstacles[0]: expected an obstacle {min: [x0, y0], max: [x1, y1]}") !=
         std::string::npos);
 }
 

@@ -35,6 +35,12 @@ inline constexpr double kPauseRadius = 6.5;  // [px]
 std::string svg_pause_mark(const char* cls, const Vec2& c, const std::string& colour,
                            const std::string& attrs);
 
+// An obstacle's outline as an SVG element of class `cls`: <rect> for a box,
+// <circle> for a circle, <polygon> for a polygon; `attrs` are more attributes
+// (fill, stroke, data-...), each with a leading space.
+std::string svg_obstacle(const char* cls, const Obstacle& obstacle, const PixelFrame& f,
+                         const std::string& attrs);
+
 // A label to be placed near `anchor` (pixels), at least `clearance` from it.
 struct LabelRequest {
   Vec2 anchor{0.0, 0.0};

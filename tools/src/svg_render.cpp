@@ -88,10 +88,10 @@ void draw_map(std::string& out, const Scenario& sc, const PixelFrame& f, LabelPl
          "\" height=\"" + svg_px(b.height() * f.scale) +
          "\" fill=\"#fbfbf8\" stroke=\"#222222\" stroke-width=\"1.5\"/>\n";
   out += "<g class=\"obstacles\">\n";
-  for (const Rect& r : sc.map.obstacles) {
+  for (const Obstacle& obstacle : sc.map.obstacles) {
+    out += svg_obstacle("obstacle", obstacle, f, " fill=\"#6e6e6e\" stroke=\"#3a3a3a\"");
+    const Rect r = obstacle.bounding_box();
     const Vec2 tl = f.to_px({r.min.x(), r.max.y()});
-    out += "<rect class=\"obstacle\"" + attr_xy("x", "y", tl) + " width=\"" + svg_px(r.width() * f.scale) +
-           "\" height=\"" + svg_px(r.height() * f.scale) + "\" fill=\"#6e6e6e\" stroke=\"#3a3a3a\"/>\n";
     if (sc.map.obstacles.size() <= kAvoidedObstacles)
       placer.avoid(PxBox{tl.x(), tl.y(), tl.x() + r.width() * f.scale, tl.y() + r.height() * f.scale});
   }
@@ -268,6 +268,35 @@ std::string point_text(const Vec2& p) {
 
 std::string svg_px(double v) {
   return format_fixed(v, 2);
+}
+
+std::string svg_obstacle(const char* cls, const Obstacle& obstacle, const PixelFrame& f,
+                         const std::string& attrs) {
+  const std::string head = "<" +
+                           std::string(obstacle.is_box()      ? "rect"
+                                       : obstacle.is_circle() ? "circle"
+                                                              : "polygon") +
+                           " class=\"" + cls + "\"";
+  switch (obstacle.kind()) {
+    case Obstacle::Kind::Box: {
+      const Rect& r = obstacle.box();
+      return head + attr_xy("x", "y", f.to_px({r.min.x(), r.max.y()})) + " width=\"" +
+             svg_px(r.width() * f.scale) + "\" height=\"" + svg_px(r.height() * f.scale) + "\"" + attrs +
+             "/>\n";
+    }
+    case Obstacle::Kind::Circle:
+      return head + attr_xy("cx", "cy", f.to_px(obstacle.center())) + " r=\"" +
+             svg_px(obstacle.radius() * f.scale) + "\"" + attrs + "/>\n";
+    case Obstacle::Kind::Polygon: {
+      std::string points;
+      for (const Vec2& v : obstacle.vertices()) {
+        const Vec2 q = f.to_px(v);
+        points += (points.empty() ? "" : " ") + svg_px(q.x()) + "," + svg_px(q.y());
+      }
+      return head + " points=\"" + points + "\"" + attrs + "/>\n";
+    }
+  }
+  return "";
 }
 
 std::string svg_text(const char* cls, const Vec2& at, std::string_view body, const std::string& style) {

@@ -167,12 +167,10 @@ int svg_violations(std::string& out, const Scenario& scenario, const ValidationR
     const bool known_obstacle =
         v.obstacle >= 0 && static_cast<std::size_t>(v.obstacle) < scenario.map.obstacles.size();
     if (v.kind == Violation::Kind::ObstacleContact && known_obstacle && outlined.insert(v.obstacle).second) {
-      const Rect& r = scenario.map.obstacles[static_cast<std::size_t>(v.obstacle)];
-      const Vec2 tl = f.to_px({r.min.x(), r.max.y()});
-      obstacles += "<rect class=\"violation-obstacle\" data-obstacle=\"" + std::to_string(v.obstacle) +
-                   "\" x=\"" + svg_px(tl.x()) + "\" y=\"" + svg_px(tl.y()) + "\" width=\"" +
-                   svg_px(r.width() * f.scale) + "\" height=\"" + svg_px(r.height() * f.scale) +
-                   "\" fill=\"none\" stroke=\"" + kRedColour + "\" stroke-width=\"2.5\"/>\n";
+      obstacles +=
+          svg_obstacle("violation-obstacle", scenario.map.obstacles[static_cast<std::size_t>(v.obstacle)], f,
+                       " data-obstacle=\"" + std::to_string(v.obstacle) + "\" fill=\"none\" stroke=\"" +
+                           kRedColour + "\" stroke-width=\"2.5\"");
     }
   }
   if (drawn > 0) out += "<g class=\"violations\">\n" + obstacles + rings + "</g>\n";

@@ -151,6 +151,30 @@ struct VideoFrames::Impl {
     cairo_rectangle(cr, tl.x(), tl.y(), r.width() * f.scale, r.height() * f.scale);
   }
 
+  // The obstacle's outline added to the current path, as a closed sub-path.
+  void obstacle_path(const Obstacle& o) {
+    switch (o.kind()) {
+      case Obstacle::Kind::Box:
+        rect(o.box());
+        return;
+      case Obstacle::Kind::Circle: {
+        const Vec2 c = f.to_px(o.center());
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, c.x(), c.y(), o.radius() * f.scale, 0.0, 2.0 * M_PI);
+        cairo_close_path(cr);
+        return;
+      }
+      case Obstacle::Kind::Polygon:
+        cairo_new_sub_path(cr);
+        for (const Vec2& v : o.vertices()) {
+          const Vec2 q = f.to_px(v);
+          cairo_line_to(cr, q.x(), q.y());
+        }
+        cairo_close_path(cr);
+        return;
+    }
+  }
+
   // The body's outline at pose (p, theta) as the current path.
   void body_path(const Body& body, const Vec2& p, double theta) {
     cairo_new_path(cr);
@@ -175,7 +199,7 @@ struct VideoFrames::Impl {
     set_colour(rgb(kInkColour), 1.0);
     cairo_set_line_width(cr, 1.5);
     cairo_stroke(cr);
-    for (const Rect& r : scenario.map.obstacles) rect(r);
+    for (const Obstacle& o : scenario.map.obstacles) obstacle_path(o);
     set_colour(rgb("#6e6e6e"), 1.0);
     cairo_fill(cr);
   }

@@ -49,8 +49,12 @@ std::string scenario_to_yaml(const Scenario& scenario) {
   std::string out = "map:\n  bounds: " + format_rect(scenario.map.bounds) + "\n";
   if (scenario.map.obstacles.empty()) out += "  obstacles: []\n";
   if (!scenario.map.obstacles.empty()) out += "  obstacles:\n";
-  for (const Rect& o : scenario.map.obstacles)
-    out += "    - {min: " + format_point(o.min) + ", max: " + format_point(o.max) + "}\n";
+  for (const Obstacle& o : scenario.map.obstacles) {
+    if (o.is_box())
+      out += "    - {min: " + format_point(o.box().min) + ", max: " + format_point(o.box().max) + "}\n";
+    else
+      out += "    - " + o.describe() + "\n";
+  }
   out += scenario.agents.empty() ? "agents: []\n" : "agents:\n";
   for (const Agent& a : scenario.agents)
     out += "  - {name: " + yaml_io::format_string(a.name) + ", start: " + format_point(a.start) +

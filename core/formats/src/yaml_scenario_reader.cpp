@@ -3,6 +3,7 @@
 // geometrically by find_scenario_problems, whose fields are mapped back to the
 // place in the file where they were written.
 
+#include <algorithm>
 #include <map>
 #include <optional>
 
@@ -20,7 +21,7 @@ using yaml_io::YamlContext;
 
 const std::vector<std::string> kTopKeys{"map", "defaults", "agents", "planner"};
 const std::vector<std::string> kMapKeys{"bounds", "dimensions", "obstacles"};
-const std::vector<std::string> kObstacleKeys{"min", "max"};
+const std::vector<std::string> kObstacleKeys{"type", "min", "max", "center", "radius", "vertices"};
 const std::vector<std::string> kDefaultsKeys{"radius", "speed", "shape", "heading", "theta"};
 const std::vector<std::string> kAgentKeys{"name",  "start", "goal",    "radius",
                                           "speed", "shape", "heading", "theta"};
@@ -82,7 +83,10 @@ Rect read_bounds(const YamlContext& ctx, const MapView& map, MarkTable& marks) {
 // maps, which `cecbs import` converts) or corners [x0, y0, x1, y1].
 [[noreturn]] void fail_listed_obstacle(const YamlContext& ctx, const YAML::Node& item,
                                        const std::string& field) {
-  std::string message = "expected a rectangle {min: [x0, y0], max: [x1, y1]}, got " + yaml_io::describe(item);
+  std::string message =
+      "expected an obstacle {min: [x0, y0], max: [x1, y1]}, {type: circle, center: [x, y], radius: r} or "
+      "{type: polygon, vertices: [[x, y], ...]}, got " +
+      yaml_io::describe(item);
   if (item.size() == 2)
     message +=
         " (a grid cell [x, y]? a grid map such as libMultiRobotPlanning's is converted by "
@@ -90,8 +94,52 @@ Rect read_bounds(const YamlContext& ctx, const MapView& map, MarkTable& marks) {
   ctx.fail(item, field, message);
 }
 
-std::vector<Rect> read_obstacles(const YamlContext& ctx, const MapView& map, MarkTable& marks) {
-  std::vector<Rect> out;
+// Only the keys of the obstacle's own type may appear.
+void expect_obstacle_keys(const YamlContext& ctx, const MapView& obstacle, const std::string& type,
+                          const std::vector<std::string>& keys) {
+  for (const MapView::Entry& e : obstacle.entries()) {
+    if (e.key == "type" || std::find(keys.begin(), keys.end(), e.key) != keys.end()) continue;
+    std::string takes;
+    for (std::size_t i = 0; i < keys.size(); ++i) takes += (i ? " and '" : "'") + keys[i] + "'";
+    ctx.fail(
+        e.key_node, obstacle.field(e.key),
+        "key '" + e.key + "' does not belong to an obstacle of type " + type + " (it takes " + takes + ")");
+  }
+}
+
+Obstacle read_obstacle(const YamlContext& ctx, const MapView& obstacle) {
+  std::string type = "box";
+  if (const YAML::Node* type_node = obstacle.find("type")) {
+    type = yaml_io::read_text(ctx, *type_node, obstacle.field("type"));
+    if (type != "box" && type != "circle" && type != "polygon")
+      ctx.fail(*type_node, obstacle.field("type"),
+               "unknown obstacle type '" + type + "' (expected box, circle or polygon)");
+  }
+  if (type == "box") {
+    expect_obstacle_keys(ctx, obstacle, type, {"min", "max"});
+    return Rect{yaml_io::read_point(ctx, obstacle.require("min"), obstacle.field("min")),
+                yaml_io::read_point(ctx, obstacle.require("max"), obstacle.field("max"))};
+  }
+  if (type == "circle") {
+    expect_obstacle_keys(ctx, obstacle, type, {"center", "radius"});
+    const Vec2 center = yaml_io::read_point(ctx, obstacle.require("center"), obstacle.field("center"));
+    const double radius =
+        yaml_io::read_positive(ctx, obstacle.require("radius"), obstacle.field("radius"), "radius");
+    return Obstacle::circle(center, radius);
+  }
+  expect_obstacle_keys(ctx, obstacle, type, {"vertices"});
+  const YAML::Node& list = obstacle.require("vertices");
+  std::vector<Vec2> vertices = yaml_io::read_point_list(ctx, list, obstacle.field("vertices"),
+                                                        limits::kMaxPolygonVertices, "vertices");
+  try {
+    return Obstacle::polygon(std::move(vertices));
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(list, obstacle.field("vertices"), e.what());
+  }
+}
+
+std::vector<Obstacle> read_obstacles(const YamlContext& ctx, const MapView& map, MarkTable& marks) {
+  std::vector<Obstacle> out;
   const YAML::Node* list = map.find("obstacles");
   if (!list || list->IsNull()) return out;  // "may be empty or absent"
   const std::string field = map.field("obstacles");
@@ -101,11 +149,8 @@ std::vector<Rect> read_obstacles(const YamlContext& ctx, const MapView& map, Mar
     const YAML::Node item = (*list)[k];
     if (item.IsSequence()) fail_listed_obstacle(ctx, item, yaml_io::field_index(field, k));
     const MapView obstacle(ctx, item, yaml_io::field_index(field, k), &kObstacleKeys);
-    Rect rect;
-    rect.min = yaml_io::read_point(ctx, obstacle.require("min"), obstacle.field("min"));
-    rect.max = yaml_io::read_point(ctx, obstacle.require("max"), obstacle.field("max"));
+    out.push_back(read_obstacle(ctx, obstacle));
     marks.add(obstacle.field(), ctx.mark(item));
-    out.push_back(rect);
   }
   return out;
 }

@@ -186,7 +186,7 @@ FreeSpace::FreeSpace(const Map& map, double radius)
       // Relative to the map, and never more than a millionth of the radius.
       slack_(std::min(1e-9 * std::max({1.0, map.bounds.width(), map.bounds.height()}), 1e-6 * radius)),
       r_in_(radius - slack_),
-      grid_(map.obstacles, map.bounds, radius) {}
+      grid_(bounding_boxes(map.obstacles), map.bounds, radius) {}
 
 bool FreeSpace::in_bounds(const Vec2& p) const {
   const Rect& b = map_->bounds;
@@ -198,7 +198,7 @@ bool FreeSpace::point_free(const Vec2& p) const {
   if (!in_bounds(p)) return false;
   const double r2 = r_in_ * r_in_;
   return !grid_.any_in_box(p, p, [&](int i) {
-    return point_rect_distance2(p, map_->obstacles[static_cast<std::size_t>(i)]) < r2;
+    return point_rect_distance2(p, map_->obstacles[static_cast<std::size_t>(i)].box()) < r2;
   });
 }
 
@@ -210,7 +210,7 @@ bool FreeSpace::segment_free(const Vec2& a, const Vec2& b, Scratch& scratch) con
   const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / grid_.cell())));
   auto blocks = [&](int i) {
     return scratch.first_visit(i) &&
-           segment_near_rect(a, b, map_->obstacles[static_cast<std::size_t>(i)], r_in_);
+           segment_near_rect(a, b, map_->obstacles[static_cast<std::size_t>(i)].box(), r_in_);
   };
   for (int k = 0; k < pieces; ++k) {
     const Vec2 p0 = a + (b - a) * (static_cast<double>(k) / pieces);
@@ -221,13 +221,13 @@ bool FreeSpace::segment_free(const Vec2& a, const Vec2& b, Scratch& scratch) con
 }
 
 std::vector<Interval> FreeSpace::corner_arc(int rect, int q, Scratch& scratch) const {
-  const Vec2 c = rect_corner(map_->obstacles[static_cast<std::size_t>(rect)], q);
+  const Vec2 c = rect_corner(map_->obstacles[static_cast<std::size_t>(rect)].box(), q);
   const double r = r_;
   std::vector<Interval> blocked;
   scratch.next_test();
   const bool dropped = grid_.any_in_box(c - Vec2(r, r), c + Vec2(r, r), [&](int i) {
     if (i == rect || !scratch.first_visit(i)) return false;
-    const Rect& b = map_->obstacles[static_cast<std::size_t>(i)];
+    const Rect& b = map_->obstacles[static_cast<std::size_t>(i)].box();
     if (b.contains(c) && quarter_misses_normal_cone(b, c, q)) return true;
     if (b.distance(c) >= r + r_in_) return false;  // the arc stays within r of c
     // The open rounded rectangle: two crossing boxes and four corner disks.

@@ -81,7 +81,7 @@ double checked_radius(const Map& m, double radius) {
   if (!finite_rect(b) || !(b.min.x() < b.max.x() && b.min.y() < b.max.y()))
     throw std::invalid_argument("DiskShortestPaths: the bounds must be finite with min < max");
   for (std::size_t i = 0; i < m.obstacles.size(); ++i) {
-    const Rect& o = m.obstacles[i];
+    const Rect& o = m.obstacles[i].box();
     if (!finite_rect(o) || o.min.x() > o.max.x() || o.min.y() > o.max.y())
       throw std::invalid_argument("DiskShortestPaths: obstacle " + std::to_string(i) +
                                   " must be finite with min <= max");
@@ -104,7 +104,8 @@ void Graph::build_corners() {
   for (std::size_t i = 0; i < map.obstacles.size(); ++i)
     for (int q = 0; q < 4; ++q) {
       std::vector<Interval> free = fs.corner_arc(static_cast<int>(i), q, scratch);
-      if (!free.empty()) corners.push_back({disk_path::rect_corner(map.obstacles[i], q), q, std::move(free)});
+      if (!free.empty())
+        corners.push_back({disk_path::rect_corner(map.obstacles[i].box(), q), q, std::move(free)});
     }
 }
 

@@ -110,7 +110,8 @@ std::vector<std::uint8_t> DiskReachableGrid::Impl::blocked_cells() const {
   auto at = [&](int ix, int iy) -> std::int32_t& {
     return count[static_cast<std::size_t>(iy) * w + static_cast<std::size_t>(ix)];
   };
-  for (const Rect& o : map.obstacles) {
+  for (const Obstacle& obstacle : map.obstacles) {
+    const Rect& o = obstacle.box();
     const int x0 = x.first_reaching(o.min.x() - reach), x1 = x.last_from(o.max.x() + reach);
     const int y0 = y.first_reaching(o.min.y() - reach), y1 = y.last_from(o.max.y() + reach);
     if (x0 > x1 || y0 > y1) continue;

@@ -23,7 +23,7 @@ bool same_rect(const Rect& a, const Rect& b) {
 bool same_map(const Map& a, const Map& b) {
   if (!same_rect(a.bounds, b.bounds) || a.obstacles.size() != b.obstacles.size()) return false;
   for (std::size_t i = 0; i < a.obstacles.size(); ++i)
-    if (!same_rect(a.obstacles[i], b.obstacles[i])) return false;
+    if (!(a.obstacles[i] == b.obstacles[i])) return false;
   return true;
 }
 

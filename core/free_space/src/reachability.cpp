@@ -54,7 +54,7 @@ FreeSpaceGrid::FreeSpaceGrid(const Map& map, double radius, double cell)
   blocked_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
   const double tol = blocking_tolerance(map.bounds, radius);
   block_out_of_bounds(map.bounds, radius, tol);
-  for (const Rect& obstacle : map.obstacles) block_obstacle(obstacle, radius, tol);
+  for (const Obstacle& obstacle : map.obstacles) block_obstacle(obstacle.box(), radius, tol);
   label_components();
 }
 

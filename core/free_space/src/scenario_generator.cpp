@@ -141,7 +141,7 @@ Scenario generate_scenario(const GeneratorSettings& settings, Rng& rng, const Re
   Scenario out;
   out.map.bounds = {Vec2(0.0, 0.0), Vec2(settings.width, settings.height)};
   for (int k = 0; k < settings.obstacles; ++k) out.map.obstacles.push_back(random_obstacle(settings, rng));
-  const disk_path::RectGrid index(out.map.obstacles, out.map.bounds, 0.0);
+  const disk_path::RectGrid index(bounding_boxes(out.map.obstacles), out.map.bounds, 0.0);
   for (int i = 0; i < settings.agents; ++i)
     out.agents.push_back(place_agent(settings, out.map, index, out.agents, rng, reachable, refusal));
   return out;

@@ -43,8 +43,8 @@ TEST_CASE("libMRP: cells are y up, agents keep their names", "[libmrp]") {
   CHECK(s.agents[0].start == Vec2(0.5, 0.5));
   CHECK(s.agents[0].goal == Vec2(2.5, 0.5));
   REQUIRE(s.map.obstacles.size() == 1);
-  CHECK(s.map.obstacles[0].min == Vec2(1, 1));
-  CHECK(s.map.obstacles[0].max == Vec2(2, 2));
+  CHECK(s.map.obstacles[0].box().min == Vec2(1, 1));
+  CHECK(s.map.obstacles[0].box().max == Vec2(2, 2));
 }
 
 TEST_CASE("libMRP: malformed files name file, line and field", "[libmrp][reject]") {

@@ -157,10 +157,10 @@ TEST_CASE("cell (x, y) of the file is the square [x, x+1] x [H-1-y, H-y] times t
   CHECK(sc.map.bounds.min == Vec2(0, 0));
   CHECK(sc.map.bounds.max == Vec2(6, 4));
   REQUIRE(sc.map.obstacles.size() == 2);
-  CHECK(sc.map.obstacles[0].min == Vec2(0, 2));
-  CHECK(sc.map.obstacles[0].max == Vec2(2, 4));
-  CHECK(sc.map.obstacles[1].min == Vec2(4, 0));
-  CHECK(sc.map.obstacles[1].max == Vec2(6, 2));
+  CHECK(sc.map.obstacles[0].box().min == Vec2(0, 2));
+  CHECK(sc.map.obstacles[0].box().max == Vec2(2, 4));
+  CHECK(sc.map.obstacles[1].box().min == Vec2(4, 0));
+  CHECK(sc.map.obstacles[1].box().max == Vec2(6, 2));
   CHECK(cell_centre(g, 2.0, 1, 0) == Vec2(3, 3));
   CHECK(cell_centre(g, 2.0, 0, 1) == Vec2(1, 1));
   CHECK(s.agent_radius() == Approx(std::sqrt(2.0) / 2.0));
@@ -207,7 +207,7 @@ TEST_CASE("a .scen file gives its first N entries as agents at the cell centres"
     CHECK(sc.agents[i].radius() == Approx(std::sqrt(2.0) / 4.0));
     // The picked cells are free in the file and lie outside every obstacle.
     CHECK_FALSE(terrain_blocked(g.terrain(e.start_x, e.start_y), false));
-    for (const Rect& o : sc.map.obstacles) CHECK_FALSE(o.contains(sc.agents[i].start));
+    for (const Rect& o : bounding_boxes(sc.map.obstacles)) CHECK_FALSE(o.contains(sc.agents[i].start));
   }
 }
 

@@ -47,7 +47,7 @@ TEST_CASE("a valid scenario is read field by field", "[scenario_io]") {
   CHECK(s.map.bounds.min == Vec2(0, 0));
   CHECK(s.map.bounds.max == Vec2(100, 100));
   REQUIRE(s.map.obstacles.size() == 1);
-  CHECK(s.map.obstacles[0].min == Vec2(40, 40));
+  CHECK(s.map.obstacles[0].box().min == Vec2(40, 40));
   REQUIRE(s.agents.size() == 2);
   CHECK(s.agents[0].name == "a0");
   CHECK(s.agents[0].body == Body::disk(5.0));  // from defaults
@@ -211,11 +211,15 @@ TEST_CASE("rejected: obstacles given as grid cells or corner lists name the rect
   const std::string agents = "agents: [{name: a, start: [5, 5], goal: [8, 8], radius: 1, speed: 1}]\n";
   const std::string map = "map:\n  dimensions: [10, 10]\n  obstacles:\n";
   CHECK(test::scenario_error(map + "    - [2, 1]\n" + agents) ==
-        "s.yaml:4:7: map.obstacles[0]: expected a rectangle {min: [x0, y0], max: [x1, y1]}, got a list of 2 "
+        "s.yaml:4:7: map.obstacles[0]: expected an obstacle {min: [x0, y0], max: [x1, y1]}, {type: circle, "
+        "center: [x, y], "
+        "radius: r} or {type: polygon, vertices: [[x, y], ...]}, got a list of 2 "
         "items (a grid cell [x, y]? a grid map such as libMultiRobotPlanning's is converted by `cecbs import "
         "FILE -o scenario.yaml`)");
   CHECK(test::scenario_error(map + "    - {min: [0, 0], max: [1, 1]}\n    - [0, 0, 1, 1]\n" + agents) ==
-        "s.yaml:5:7: map.obstacles[1]: expected a rectangle {min: [x0, y0], max: [x1, y1]}, got a list of 4 "
+        "s.yaml:5:7: map.obstacles[1]: expected an obstacle {min: [x0, y0], max: [x1, y1]}, {type: circle, "
+        "center: [x, y], "
+        "radius: r} or {type: polygon, vertices: [[x, y], ...]}, got a list of 4 "
         "items");
 }
 
@@ -397,8 +401,8 @@ TEST_CASE("scenario_to_yaml round-trips through parse_scenario bit for bit", "[s
     CHECK(same_bits(back.map.bounds.max.y(), s.map.bounds.max.y()));
     REQUIRE(back.map.obstacles.size() == s.map.obstacles.size());
     for (std::size_t k = 0; k < s.map.obstacles.size(); ++k) {
-      CHECK(back.map.obstacles[k].min == s.map.obstacles[k].min);
-      CHECK(back.map.obstacles[k].max == s.map.obstacles[k].max);
+      CHECK(back.map.obstacles[k].box().min == s.map.obstacles[k].box().min);
+      CHECK(back.map.obstacles[k].box().max == s.map.obstacles[k].box().max);
     }
     REQUIRE(back.agents.size() == s.agents.size());
     for (std::size_t i = 0; i < s.agents.size(); ++i) {

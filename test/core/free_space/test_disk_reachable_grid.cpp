@@ -32,7 +32,7 @@ bool free_point(const Map& m, const Vec2& p, double r) {
   if (p.x() - b.min.x() < r || b.max.x() - p.x() < r || p.y() - b.min.y() < r || b.max.y() - p.y() < r)
     return false;
   return std::none_of(m.obstacles.begin(), m.obstacles.end(),
-                      [&](const Rect& o) { return o.distance(p) <= r; });
+                      [&](const Obstacle& o) { return o.distance(p) <= r; });
 }
 
 Vec2 random_free_point(Rng& rng, const Map& m, double r) {
@@ -117,7 +117,7 @@ TEST_CASE("reachable grid: every point of a clear cell is a free centre", "[reac
         const Rect cell{Vec2(s * ix, s * iy), Vec2(s * (ix + 1), s * (iy + 1))};
         bool ok =
             cell.min.x() >= r && cell.min.y() >= r && cell.max.x() <= 80.0 - r && cell.max.y() <= 60.0 - r;
-        for (const Rect& o : m.obstacles) {
+        for (const Rect& o : bounding_boxes(m.obstacles)) {
           const Vec2 gap(std::max({0.0, o.min.x() - cell.max.x(), cell.min.x() - o.max.x()}),
                          std::max({0.0, o.min.y() - cell.max.y(), cell.min.y() - o.max.y()}));
           ok = ok && gap.norm() > r;
@@ -143,7 +143,7 @@ TEST_CASE("reachable grid: open space is connected, a wall splits it", "[reachab
   CHECK(DiskReachableGrid(m, 5.0).connected(Vec2(20, 20), Vec2(80, 20)));
   // A point in contact with the wall lies in no clear cell but attaches to one.
   CHECK(DiskReachableGrid(m, 5.0).connected(Vec2(39.9, 20), Vec2(80, 20)));
-  m.obstacles[0].max.y() = 100;
+  m.obstacles[0] = Rect{Vec2(45, 0), Vec2(55, 100)};
   CHECK_FALSE(DiskReachableGrid(m, 5.0).connected(Vec2(20, 20), Vec2(80, 20)));
   CHECK(DiskReachableGrid(m, 5.0).connected(Vec2(20, 20), Vec2(20, 80)));
   // Points that are not free attach to nothing.

@@ -91,7 +91,7 @@ bool inside(const Vec2& x, const Polygon& p, double eps) {
 double polygon_shortest(const Map& map, double r, const Vec2& s, const Vec2& g, int k, bool outer) {
   const double eps = 1e-9;
   std::vector<Polygon> polys;
-  for (const Rect& rc : map.obstacles) polys.push_back(rounded_polygon(rc, r, k, outer));
+  for (const Rect& rc : bounding_boxes(map.obstacles)) polys.push_back(rounded_polygon(rc, r, k, outer));
   const Rect& b = map.bounds;
   auto in_bounds = [&](const Vec2& x) {
     return x.x() >= b.min.x() + r - eps && x.x() <= b.max.x() - r + eps && x.y() >= b.min.y() + r - eps &&
@@ -130,7 +130,7 @@ bool exactly_free(const Map& map, double r, const Vec2& p, double tol) {
       p.y() > b.max.y() - r + tol)
     return false;
   return std::all_of(map.obstacles.begin(), map.obstacles.end(),
-                     [&](const Rect& o) { return o.distance(p) >= r - tol; });
+                     [&](const Obstacle& o) { return o.distance(p) >= r - tol; });
 }
 
 Map random_map(Rng& rng, int n) {

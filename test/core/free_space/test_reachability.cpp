@@ -22,7 +22,7 @@ bool point_free(const Map& map, const Vec2& p, double r) {
   const Rect& b = map.bounds;
   if (p.x() - r < b.min.x() || p.x() + r > b.max.x() || p.y() - r < b.min.y() || p.y() + r > b.max.y())
     return false;
-  for (const Rect& o : map.obstacles)
+  for (const Rect& o : bounding_boxes(map.obstacles))
     if (o.distance(p) <= r) return false;
   return true;
 }
@@ -37,7 +37,7 @@ double segment_rect_distance(const Vec2& a, const Vec2& b, const Rect& o) {
 // The swept disk along [a, b] is free (bounds are convex, so the end points decide them).
 bool segment_free(const Map& map, const Vec2& a, const Vec2& b, double r) {
   if (!point_free(map, a, r) || !point_free(map, b, r)) return false;
-  for (const Rect& o : map.obstacles)
+  for (const Rect& o : bounding_boxes(map.obstacles))
     if (segment_rect_distance(a, b, o) <= r) return false;
   return true;
 }

@@ -45,7 +45,7 @@ TEST_CASE("generated scenarios pass the scenario checks", "[generator]") {
     REQUIRE(sc.map.obstacles.size() == 25);
     CHECK(sc.map.bounds.min == Vec2(0, 0));
     CHECK(sc.map.bounds.max == Vec2(300, 200));
-    for (const Rect& o : sc.map.obstacles) {
+    for (const Rect& o : bounding_boxes(sc.map.obstacles)) {
       CHECK(o.width() >= 5);
       CHECK(o.width() <= 40);
       CHECK(o.height() >= 5);
@@ -98,7 +98,7 @@ Scenario scan_everything(const GeneratorSettings& s, Rng& rng) {
         const auto [x, y] = uniform_xy(rng, r, s.width - r, r, s.height - r);
         const Vec2 p(x, y);
         const bool clear = std::none_of(out.map.obstacles.begin(), out.map.obstacles.end(),
-                                        [&](const Rect& o) { return o.distance(p) <= r; }) &&
+                                        [&](const Obstacle& o) { return o.distance(p) <= r; }) &&
                            std::none_of(out.agents.begin(), out.agents.end(),
                                         [&](const Agent& b) { return (b.*end - p).norm() < b.radius() + r; });
         if (clear) return p;

@@ -117,8 +117,8 @@ Agent agent_from_dict(const py::handle& item, std::size_t i) {
   return a;
 }
 
-std::vector<Rect> obstacles_from(const py::handle& value) {
-  std::vector<Rect> out;
+std::vector<Obstacle> obstacles_from(const py::handle& value) {
+  std::vector<Obstacle> out;
   if (value.is_none()) return out;
   std::size_t k = 0;
   for (const py::handle row : value) {
@@ -126,7 +126,8 @@ std::vector<Rect> obstacles_from(const py::handle& value) {
     if (py::isinstance<py::str>(row) || !py::hasattr(row, "__len__") || py::len(row) != 4)
       throw std::invalid_argument(field + ": expected [x0, y0, x1, y1]");
     const py::sequence s = py::reinterpret_borrow<py::sequence>(row);
-    out.push_back({{number(s[0], field), number(s[1], field)}, {number(s[2], field), number(s[3], field)}});
+    out.push_back(
+        Rect{{number(s[0], field), number(s[1], field)}, {number(s[2], field), number(s[3], field)}});
   }
   return out;
 }
@@ -177,7 +178,7 @@ py::array_t<double> obstacles_array(const Map& map) {
   py::array_t<double> out({static_cast<py::ssize_t>(map.obstacles.size()), py::ssize_t{4}});
   auto a = out.mutable_unchecked<2>();
   for (std::size_t k = 0; k < map.obstacles.size(); ++k) {
-    const Rect& r = map.obstacles[k];
+    const Rect& r = map.obstacles[k].box();
     a(k, 0) = r.min.x();
     a(k, 1) = r.min.y();
     a(k, 2) = r.max.x();

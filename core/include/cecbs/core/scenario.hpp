@@ -1,5 +1,5 @@
 #pragma once
-// A continuous multi-agent problem: the map (bounds and rectangular obstacles),
+// A continuous multi-agent problem: the map (bounds and convex obstacles),
 // the agents, and the raw `planner:` settings, which the modules that own them
 // parse (core holds no planner defaults).
 
@@ -9,13 +9,14 @@
 
 #include "cecbs/core/agent.hpp"
 #include "cecbs/core/geometry.hpp"
+#include "cecbs/core/obstacle.hpp"
 #include "cecbs/core/source_mark.hpp"
 
 namespace cecbs {
 
 struct Map {
-  Rect bounds;                  // every body must stay inside
-  std::vector<Rect> obstacles;  // closed axis-aligned rectangles
+  Rect bounds;                      // every body must stay inside
+  std::vector<Obstacle> obstacles;  // closed convex sets (boxes, circles, polygons)
 };
 
 // One `planner:` entry kept as YAML text with where it was written, so that the

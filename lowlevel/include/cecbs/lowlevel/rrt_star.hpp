@@ -91,9 +91,10 @@ struct RrtOptions {
 };
 
 // Area of the free configuration space of a disk centre of radius `radius`:
-// the bounds shrunk by the radius minus the union of the obstacles grown by the
-// radius (as boxes, so the rounded corners count as obstacle: a slight
-// under-estimate of the free area). Exact union by coordinate compression.
+// the bounds shrunk by the radius minus the union of the obstacles' bounding
+// boxes grown by the radius (as boxes, so the rounded corners, and a circle's or
+// polygon's box beyond its outline, count as obstacle: an under-estimate of the
+// free area). Exact union by coordinate compression.
 double free_space_area(const Map& map, double radius);
 // Karaman & Frazzoli's gamma for d = 2, 1% above the bound sqrt(3 area / pi).
 double rrt_star_gamma(double free_area);
