@@ -35,8 +35,8 @@ Obstacle Obstacle::circle(const Vec2& center, double radius) {
     throw std::invalid_argument("Obstacle::circle: the centre " + format_point(center) + " is not finite");
   }
   if (!std::isfinite(radius) || radius <= 0.0) {
-    throw std::invalid_argument("Obstacle::circle: radius must be finite and > 0 (got " + format_number(radius) +
-                                ")");
+    throw std::invalid_argument("Obstacle::circle: radius must be finite and > 0 (got " +
+                                format_number(radius) + ")");
   }
   Obstacle o;
   o.kind_ = Kind::Circle;

@@ -479,3 +479,54 @@ TEST_CASE("rejected: inputs beyond the limits of core/input_limits.hpp", "[scena
                                        vertices + "]}")) ==
         "s.yaml:3:91: agents[0].shape.vertices: a list of 1001 vertices, more than the limit of 1000");
 }
+
+TEST_CASE("obstacles: circles and convex polygons are read, written and read back exactly", "[scenario_io]") {
+  const std::string text = R"(map:
+  bounds: [[0, 0], [100, 100]]
+  obstacles:
+    - {min: [10, 10], max: [20, 30]}
+    - {type: box, min: [60, 60], max: [61, 70]}
+    - {type: circle, center: [50, 50], radius: 8.125}
+    - {type: polygon, vertices: [[70, 10], [90, 10], [80, 30.1]]}
+agents: [{name: a, start: [5, 5], goal: [95, 95], radius: 1, speed: 1}]
+)";
+  const Scenario s = parse_scenario(text, "s.yaml");
+  REQUIRE(s.map.obstacles.size() == 4);
+  CHECK(s.map.obstacles[0] == Obstacle(Vec2(10, 10), Vec2(20, 30)));
+  CHECK(s.map.obstacles[1] == Obstacle(Vec2(60, 60), Vec2(61, 70)));
+  CHECK(s.map.obstacles[2] == Obstacle::circle(Vec2(50, 50), 8.125));
+  CHECK(s.map.obstacles[3] == Obstacle::polygon({{70, 10}, {90, 10}, {80, 30.1}}));
+  const std::string written = scenario_to_yaml(s);
+  CHECK(written.find("    - {type: circle, center: [50, 50], radius: 8.125}\n") != std::string::npos);
+  CHECK(written.find("    - {type: polygon, vertices: [[70, 10], [90, 10], [80, 30.1]]}\n") !=
+        std::string::npos);
+  const Scenario back = parse_scenario(written, "back.yaml");
+  REQUIRE(back.map.obstacles.size() == 4);
+  for (std::size_t k = 0; k < 4; ++k) CHECK(back.map.obstacles[k] == s.map.obstacles[k]);
+}
+
+TEST_CASE("rejected: bad circles and polygons name the file, line, field and vertex",
+          "[scenario_io][reject]") {
+  const std::string agents = "agents: [{name: a, start: [5, 5], goal: [8, 8], radius: 1, speed: 1}]\n";
+  const std::string map = "map:\n  dimensions: [100, 100]\n  obstacles:\n";
+  CHECK(test::scenario_error(map + "    - {type: circle, center: [50, 50], radius: 0}\n" + agents) ==
+        "s.yaml:4:48: map.obstacles[0].radius: radius must be > 0 (got 0)");
+  CHECK(test::scenario_error(map + "    - {type: circle, center: [50, 50]}\n" + agents) ==
+        "s.yaml:4:7: map.obstacles[0]: missing key 'radius'");
+  CHECK(
+      test::scenario_error(map + "    - {type: polygon, vertices: [[0, 0], [0, 1], [1, 0]]}\n" + agents) ==
+      "s.yaml:4:33: map.obstacles[0].vertices: Obstacle::polygon: vertices are in clockwise order (expected "
+      "counter-clockwise)");
+  CHECK(test::scenario_error(
+            map + "    - {type: polygon, vertices: [[0, 0], [2, 0], [1, 0.5], [2, 2], [0, 2]]}\n" + agents) ==
+        "s.yaml:4:33: map.obstacles[0].vertices: Obstacle::polygon: not convex at vertex 2 (1, 0.5)");
+  CHECK(
+      test::scenario_error(map + "    - {type: circle, center: [5, 5], radius: 1, max: [1, 1]}\n" + agents) ==
+      "s.yaml:4:49: map.obstacles[0].max: key 'max' does not belong to an obstacle of type circle (it takes "
+      "'center' and 'radius')");
+  CHECK(test::scenario_error(map + "    - {type: ellipse, center: [5, 5]}\n" + agents) ==
+        "s.yaml:4:14: map.obstacles[0].type: unknown obstacle type 'ellipse' (expected box, circle or "
+        "polygon)");
+  CHECK(test::scenario_error(map + "    - {type: circle, centre: [5, 5], radius: 1}\n" + agents)
+            .find("map.obstacles[0].centre: unknown key 'centre'") != std::string::npos);
+}
