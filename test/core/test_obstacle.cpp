@@ -49,7 +49,8 @@ Obstacle random_obstacle(Rng& rng, int kind) {
     const Vec2 a(uniform(rng, -5, 5), uniform(rng, -5, 5));
     return Rect{a, a + Vec2(uniform(rng, 0, 3), uniform(rng, 0, 3))};
   }
-  if (kind == 1) return Obstacle::circle(Vec2(uniform(rng, -5, 5), uniform(rng, -5, 5)), uniform(rng, 0.1, 3));
+  if (kind == 1)
+    return Obstacle::circle(Vec2(uniform(rng, -5, 5), uniform(rng, -5, 5)), uniform(rng, 0.1, 3));
   return random_polygon(rng);
 }
 
@@ -92,7 +93,8 @@ TEST_CASE("Obstacle: bad circles and polygons name the problem and the vertex", 
         "Obstacle::polygon: vertex 1 (1, 0) is collinear with its neighbours");
   CHECK(polygon_error({{0, 0}, {2, 0}, {1, 0.5}, {2, 2}, {0, 2}}) ==
         "Obstacle::polygon: not convex at vertex 2 (1, 0.5)");
-  CHECK(polygon_error({{0, 0}, {1, 0}, {1, 0}, {0, 1}}) == "Obstacle::polygon: vertices 1 and 2 coincide at (1, 0)");
+  CHECK(polygon_error({{0, 0}, {1, 0}, {1, 0}, {0, 1}}) ==
+        "Obstacle::polygon: vertices 1 and 2 coincide at (1, 0)");
   // A polygon need not contain the origin (unlike a body).
   CHECK(polygon_error({{10, 10}, {12, 10}, {11, 12}}) == "(accepted)");
 }

@@ -30,8 +30,15 @@ def plot(ax, scenario, solution=None, t=None, *, colors=None, show_paths=True):
 
     (x0, y0), (x1, y1) = scenario.bounds
     ax.add_patch(patches.Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, edgecolor="black", lw=1.0))
-    for ox0, oy0, ox1, oy1 in scenario.obstacles:
-        ax.add_patch(patches.Rectangle((ox0, oy0), ox1 - ox0, oy1 - oy0, facecolor="0.55", edgecolor="0.3"))
+    for obstacle in scenario.obstacles:
+        style = dict(facecolor="0.55", edgecolor="0.3")
+        if obstacle["type"] == "circle":
+            ax.add_patch(patches.Circle(obstacle["center"], obstacle["radius"], **style))
+        elif obstacle["type"] == "polygon":
+            ax.add_patch(patches.Polygon(obstacle["vertices"], closed=True, **style))
+        else:
+            (ox0, oy0), (ox1, oy1) = obstacle["min"], obstacle["max"]
+            ax.add_patch(patches.Rectangle((ox0, oy0), ox1 - ox0, oy1 - oy0, **style))
     # tab20's dark shades first (ten distinct hues), then its light ones.
     palette = colors or [plt.cm.tab20((2 * k) % 20 + (k // 10) % 2) for k in range(len(scenario))]
     has_plan = solution is not None and solution.status in ("solved", "solved_on_grid")

@@ -117,14 +117,45 @@ Agent agent_from_dict(const py::handle& item, std::size_t i) {
   return a;
 }
 
+// {type: box, min, max} (type optional) | {type: circle, center, radius} |
+// {type: polygon, vertices}, as in the scenario format.
+Obstacle obstacle_from_dict(const py::dict& d, const std::string& field) {
+  const std::string type = d.contains("type") ? std::string(py::str(d["type"])) : "box";
+  if (type == "box") {
+    check_keys(d, {"type", "min", "max"}, field);
+    return Rect{to_point(required(d, "min", field), field + ".min"),
+                to_point(required(d, "max", field), field + ".max")};
+  }
+  if (type == "circle") {
+    check_keys(d, {"type", "center", "radius"}, field);
+    const Vec2 center = to_point(required(d, "center", field), field + ".center");
+    const double radius = number(required(d, "radius", field), field + ".radius");
+    return in_field(field, [&] { return Obstacle::circle(center, radius); });
+  }
+  if (type == "polygon") {
+    check_keys(d, {"type", "vertices"}, field);
+    std::vector<Vec2> vertices = point_list(required(d, "vertices", field), field + ".vertices");
+    return in_field(field + ".vertices", [&] { return Obstacle::polygon(std::move(vertices)); });
+  }
+  throw std::invalid_argument(field + ".type: " + unknown_key_message(type, {"box", "circle", "polygon"}));
+}
+
+// Rows x0, y0, x1, y1 (boxes; a (k, 4) array serves) or dicts of any shape.
 std::vector<Obstacle> obstacles_from(const py::handle& value) {
   std::vector<Obstacle> out;
   if (value.is_none()) return out;
   std::size_t k = 0;
   for (const py::handle row : value) {
     const std::string field = "map.obstacles[" + std::to_string(k++) + "]";
+    if (py::isinstance<py::dict>(row)) {
+      out.push_back(obstacle_from_dict(py::reinterpret_borrow<py::dict>(row), field));
+      continue;
+    }
     if (py::isinstance<py::str>(row) || !py::hasattr(row, "__len__") || py::len(row) != 4)
-      throw std::invalid_argument(field + ": expected [x0, y0, x1, y1]");
+      throw std::invalid_argument(
+          field +
+          ": expected [x0, y0, x1, y1] or a dict such as {'type': 'circle', 'center': "
+          "[x, y], 'radius': r}");
     const py::sequence s = py::reinterpret_borrow<py::sequence>(row);
     out.push_back(
         Rect{{number(s[0], field), number(s[1], field)}, {number(s[2], field), number(s[3], field)}});
@@ -174,11 +205,38 @@ py::dict agent_dict(const Agent& a) {
   return d;
 }
 
-py::array_t<double> obstacles_array(const Map& map) {
+// Each obstacle as the dict obstacles_from takes.
+py::list obstacle_dicts(const Map& map) {
+  py::list out;
+  for (const Obstacle& o : map.obstacles) {
+    py::dict d;
+    switch (o.kind()) {
+      case Obstacle::Kind::Box:
+        d["type"] = "box";
+        d["min"] = py::make_tuple(o.box().min.x(), o.box().min.y());
+        d["max"] = py::make_tuple(o.box().max.x(), o.box().max.y());
+        break;
+      case Obstacle::Kind::Circle:
+        d["type"] = "circle";
+        d["center"] = py::make_tuple(o.center().x(), o.center().y());
+        d["radius"] = o.radius();
+        break;
+      case Obstacle::Kind::Polygon:
+        d["type"] = "polygon";
+        d["vertices"] = points_array(o.vertices());
+        break;
+    }
+    out.append(d);
+  }
+  return out;
+}
+
+// The obstacles' bounding boxes as rows x0, y0, x1, y1 (a box's is itself).
+py::array_t<double> bounding_box_array(const Map& map) {
   py::array_t<double> out({static_cast<py::ssize_t>(map.obstacles.size()), py::ssize_t{4}});
   auto a = out.mutable_unchecked<2>();
   for (std::size_t k = 0; k < map.obstacles.size(); ++k) {
-    const Rect& r = map.obstacles[k].box();
+    const Rect r = map.obstacles[k].bounding_box();
     a(k, 0) = r.min.x();
     a(k, 1) = r.min.y();
     a(k, 2) = r.max.x();
@@ -236,12 +294,16 @@ Scenario generate(std::uint64_t seed, std::pair<double, double> size, int obstac
 }  // namespace
 
 void bind_scenario(py::module_& m) {
-  py::class_<Scenario>(m, "Scenario", "A map (bounds, rectangular obstacles) and the agents that cross it.")
+  py::class_<Scenario>(
+      m, "Scenario", "A map (bounds; box, circle and convex polygon obstacles) and the agents that cross it.")
       .def(py::init(&make_scenario), py::arg("agents"), py::kw_only(), py::arg("width") = py::none(),
            py::arg("height") = py::none(), py::arg("bounds") = py::none(), py::arg("obstacles") = py::none(),
            py::arg("planner") = py::none(),
            "agents: dicts with start, goal, radius or shape, speed (default 1), name (default a<i>),\n"
-           "heading ('tangent' | 'fixed') and theta (degrees) for shapes; obstacles: rows x0, y0, x1, y1.\n"
+           "heading ('tangent' | 'fixed') and theta (degrees) for shapes; obstacles: boxes as rows\n"
+           "x0, y0, x1, y1 (a (k, 4) array serves) and/or dicts as in the scenario format:\n"
+           "{'min': [x, y], 'max': [x, y]}, {'type': 'circle', 'center': [x, y], 'radius': r},\n"
+           "{'type': 'polygon', 'vertices': [[x, y], ...]} (counter-clockwise, convex).\n"
            "Raises ValueError naming the field on bad input, as the scenario reader does.")
       .def_property_readonly("bounds",
                              [](const Scenario& s) {
@@ -250,8 +312,12 @@ void bind_scenario(py::module_& m) {
                                                      py::make_tuple(b.max.x(), b.max.y()));
                              })
       .def_property_readonly(
-          "obstacles", [](const Scenario& s) { return obstacles_array(s.map); },
-          "(k, 4) array of x0, y0, x1, y1")
+          "obstacles", [](const Scenario& s) { return obstacle_dicts(s.map); },
+          "list of dicts: {'type': 'box', 'min', 'max'}, {'type': 'circle', 'center', 'radius'} or "
+          "{'type': 'polygon', 'vertices': (k, 2) array}")
+      .def_property_readonly(
+          "obstacle_boxes", [](const Scenario& s) { return bounding_box_array(s.map); },
+          "(k, 4) array of each obstacle's bounding box x0, y0, x1, y1")
       .def_property_readonly("agents",
                              [](const Scenario& s) {
                                py::list out;

@@ -17,7 +17,8 @@ def disk(start, goal, **more):
 def test_load_scenario_reads_the_bundled_scenes(data):
     scenario = cecbs.load_scenario(str(data / "boxes_crossing.yaml"))
     assert len(scenario) == 3 and scenario.bounds == ((0, 0), (200, 200))
-    assert scenario.obstacles.shape == (2, 4)
+    assert len(scenario.obstacles) == 2 and scenario.obstacle_boxes.shape == (2, 4)
+    assert scenario.obstacles[0]["type"] == "box"
     b2 = scenario.agents[2]
     assert b2["shape"]["type"] == "polygon" and b2["shape"]["vertices"].shape == (4, 2)
     assert b2["heading"] == "tangent"
@@ -145,4 +146,37 @@ def test_bound_and_generate_match_the_cli(data, cli):
         cecbs.generate(size=(20, 20), agents=50, radius=3)
     assert "obstacle_max" not in str(refused.value)
     small = cecbs.generate(size=(30, 25), obstacles=2, agents=1, radius=1)
-    assert all(x1 - x0 <= 25 and y1 - y0 <= 25 for x0, y0, x1, y1 in small.obstacles)
+    assert all(x1 - x0 <= 25 and y1 - y0 <= 25 for x0, y0, x1, y1 in small.obstacle_boxes)
+
+
+def test_obstacles_of_every_shape_from_dicts_and_rows(tmp_path):
+    obstacles = [
+        [10, 10, 20, 30],
+        {"min": [60, 60], "max": [61, 70]},
+        {"type": "circle", "center": [50, 50], "radius": 8},
+        {"type": "polygon", "vertices": [[70, 10], [90, 10], [80, 30]]},
+    ]
+    scenario = cecbs.Scenario(width=100, height=100, obstacles=obstacles,
+                              agents=[disk((5, 5), (95, 95))])
+    kinds = [o["type"] for o in scenario.obstacles]
+    assert kinds == ["box", "box", "circle", "polygon"]
+    assert scenario.obstacles[2]["center"] == (50, 50) and scenario.obstacles[2]["radius"] == 8
+    assert scenario.obstacles[3]["vertices"].shape == (3, 2)
+    assert scenario.obstacle_boxes[2].tolist() == [42, 42, 58, 58]
+    path = tmp_path / "shapes.yaml"
+    path.write_text(scenario.to_yaml())
+    back = cecbs.load_scenario(str(path))
+    assert back.to_yaml() == scenario.to_yaml()
+    fig, ax = plt.subplots()
+    cecbs.plot(ax, back)
+    assert len(ax.patches) == 1 + 4 + 1  # bounds, obstacles, body
+    with pytest.raises(ValueError, match=r"map.obstacles\[0\].vertices: Obstacle::polygon: vertices are in "
+                                         r"clockwise order"):
+        cecbs.Scenario(width=10, height=10, agents=[disk((5, 5), (6, 6))],
+                       obstacles=[{"type": "polygon", "vertices": [[0, 0], [0, 1], [1, 0]]}])
+    with pytest.raises(ValueError, match=r"map.obstacles\[0\]: Obstacle::circle: radius must be finite and > 0"):
+        cecbs.Scenario(width=10, height=10, agents=[disk((5, 5), (6, 6))],
+                       obstacles=[{"type": "circle", "center": [1, 1], "radius": 0}])
+    with pytest.raises(ValueError, match=r"map.obstacles\[0\].centre: unknown key"):
+        cecbs.Scenario(width=10, height=10, agents=[disk((5, 5), (6, 6))],
+                       obstacles=[{"type": "circle", "centre": [1, 1], "radius": 1}])

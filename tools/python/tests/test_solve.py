@@ -111,7 +111,7 @@ def test_a_scene_built_from_numpy_arrays_solves():
         {"name": "right", "start": (90, 40), "goal": (10, 40), "radius": 3},
     ]
     scenario = cecbs.Scenario(width=100, height=100, obstacles=obstacles, agents=agents)
-    assert np.array_equal(scenario.obstacles, obstacles)
+    assert np.array_equal(scenario.obstacle_boxes, obstacles)
     solution = cecbs.solve(scenario, seed=1, time_limit=60)
     assert solution.status == "solved"
     assert cecbs.validate(scenario, solution).valid
