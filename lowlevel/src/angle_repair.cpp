@@ -1,9 +1,9 @@
-#include "cecbs/lowlevel/angle_repair.hpp"
+#include "angle_repair.hpp"
 
 #include <sstream>
 #include <stdexcept>
 
-#include "cecbs/lowlevel/path_shortcut.hpp"
+#include "path_shortcut.hpp"
 
 namespace cecbs {
 

@@ -8,13 +8,14 @@
 #include <stdexcept>
 
 #include "cecbs/core/logger.hpp"
-#include "cecbs/lowlevel/angle_repair.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
-#include "cecbs/lowlevel/path_shortcut.hpp"
-#include "cecbs/lowlevel/rrt_star.hpp"
-#include "cecbs/lowlevel/timed_shortcut.hpp"
-#include "cecbs/lowlevel/wait_timing.hpp"
 #include "cecbs/smoothing/path_smoother.hpp"
+
+#include "angle_repair.hpp"
+#include "motion_validator.hpp"
+#include "path_shortcut.hpp"
+#include "rrt_star.hpp"
+#include "timed_shortcut.hpp"
+#include "wait_timing.hpp"
 
 namespace cecbs {
 

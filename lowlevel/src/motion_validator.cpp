@@ -1,4 +1,4 @@
-#include "cecbs/lowlevel/motion_validator.hpp"
+#include "motion_validator.hpp"
 
 #include "space_time_index.hpp"
 

@@ -1,4 +1,4 @@
-#include "cecbs/lowlevel/nearest_neighbors.hpp"
+#include "nearest_neighbors.hpp"
 
 #include <limits>
 #include <sstream>

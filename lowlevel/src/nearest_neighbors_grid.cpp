@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cecbs/lowlevel/nearest_neighbors.hpp"
+#include "nearest_neighbors.hpp"
 
 namespace cecbs {
 

@@ -14,7 +14,7 @@
 #include <nanoflann.hpp>
 #pragma GCC diagnostic pop
 
-#include "cecbs/lowlevel/nearest_neighbors.hpp"
+#include "nearest_neighbors.hpp"
 
 namespace cecbs {
 

@@ -1,4 +1,4 @@
-#include "cecbs/lowlevel/path_shortcut.hpp"
+#include "path_shortcut.hpp"
 
 #include <algorithm>
 #include <limits>

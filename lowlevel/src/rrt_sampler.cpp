@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "cecbs/lowlevel/rrt_star.hpp"
+#include "rrt_star.hpp"
 
 namespace cecbs::rrt_detail {
 

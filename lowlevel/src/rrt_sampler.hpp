@@ -5,7 +5,8 @@
 #include "cecbs/core/random.hpp"
 #include "cecbs/lowlevel/guide.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
+
+#include "motion_validator.hpp"
 
 namespace cecbs::rrt_detail {
 

@@ -1,4 +1,4 @@
-#include "cecbs/lowlevel/rrt_star.hpp"
+#include "rrt_star.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -34,9 +34,9 @@
 #include <vector>
 
 #include "cecbs/core/logger.hpp"
-#include "cecbs/lowlevel/nearest_neighbors.hpp"
-#include "cecbs/lowlevel/rrt_star.hpp"
+#include "nearest_neighbors.hpp"
 #include "rrt_sampler.hpp"
+#include "rrt_star.hpp"
 #include "rrt_stopwatch.hpp"
 
 namespace cecbs::rrt_detail {

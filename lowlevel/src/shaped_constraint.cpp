@@ -1,4 +1,4 @@
-#include "cecbs/lowlevel/shaped_constraint.hpp"
+#include "shaped_constraint.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -29,8 +29,8 @@
 #include <optional>
 #include <vector>
 
-#include "cecbs/lowlevel/wait_timing.hpp"
 #include "rrt_tree_search.hpp"
+#include "wait_timing.hpp"
 
 namespace cecbs::rrt_detail {
 

@@ -1,10 +1,10 @@
-#include "cecbs/lowlevel/timed_shortcut.hpp"
+#include "timed_shortcut.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <optional>
 
-#include "cecbs/lowlevel/path_shortcut.hpp"
+#include "path_shortcut.hpp"
 
 namespace cecbs {
 

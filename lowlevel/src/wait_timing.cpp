@@ -1,4 +1,4 @@
-#include "cecbs/lowlevel/wait_timing.hpp"
+#include "wait_timing.hpp"
 
 #include <algorithm>
 #include <cmath>

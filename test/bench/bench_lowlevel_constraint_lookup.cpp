@@ -39,9 +39,10 @@
 #include "../support/moving_crowd.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
 #include "cecbs/lowlevel/moving_bodies.hpp"
-#include "cecbs/lowlevel/wait_timing.hpp"
+
+#include "motion_validator.hpp"
+#include "wait_timing.hpp"
 
 using namespace cecbs;
 using Clock = std::chrono::steady_clock;

@@ -19,12 +19,13 @@
 #include "../support/shortest_path_reference.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/lowlevel/angle_repair.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
-#include "cecbs/lowlevel/path_shortcut.hpp"
-#include "cecbs/lowlevel/rrt_star.hpp"
 #include "cecbs/smoothing/path_smoother.hpp"
+
+#include "angle_repair.hpp"
+#include "motion_validator.hpp"
+#include "path_shortcut.hpp"
+#include "rrt_star.hpp"
 
 using namespace cecbs;
 using Clock = std::chrono::steady_clock;

@@ -21,8 +21,9 @@
 #include "../support/shortest_path_reference.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
-#include "cecbs/lowlevel/rrt_star.hpp"
+
+#include "motion_validator.hpp"
+#include "rrt_star.hpp"
 
 using namespace cecbs;
 

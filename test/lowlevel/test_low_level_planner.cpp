@@ -11,12 +11,13 @@
 #include "../support/square_map.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/lowlevel/angle_repair.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
 #include "cecbs/smoothing/bspline_curve.hpp"
 #include "cecbs/smoothing/path_smoother.hpp"
+
+#include "angle_repair.hpp"
+#include "motion_validator.hpp"
 
 using namespace cecbs;
 using cecbs::test::square_map;

@@ -10,8 +10,9 @@
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
 #include "cecbs/smoothing/path_smoother.hpp"
+
+#include "motion_validator.hpp"
 
 using namespace cecbs;
 

@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "../support/shape_scenes.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
+
+#include "motion_validator.hpp"
 
 using namespace cecbs;
 

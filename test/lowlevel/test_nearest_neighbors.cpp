@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "cecbs/core/random.hpp"
-#include "cecbs/lowlevel/nearest_neighbors.hpp"
+
+#include "nearest_neighbors.hpp"
 
 using namespace cecbs;
 

@@ -9,10 +9,11 @@
 #include "../support/square_map.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/lowlevel/angle_repair.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
-#include "cecbs/lowlevel/path_shortcut.hpp"
+
+#include "angle_repair.hpp"
+#include "motion_validator.hpp"
+#include "path_shortcut.hpp"
 
 using namespace cecbs;
 using cecbs::test::square_map;

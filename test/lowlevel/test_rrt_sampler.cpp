@@ -3,7 +3,7 @@
 #include <string>
 
 #include "cecbs/collision/collision_world.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
+#include "motion_validator.hpp"
 #include "rrt_sampler.hpp"
 
 using namespace cecbs;

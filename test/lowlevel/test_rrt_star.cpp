@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "../support/shortest_path_reference.hpp"
-#include "cecbs/lowlevel/rrt_star.hpp"
+
+#include "rrt_star.hpp"
 
 using namespace cecbs;
 

@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "../support/shape_separation.hpp"
-#include "cecbs/lowlevel/shaped_constraint.hpp"
+
+#include "shaped_constraint.hpp"
 
 using namespace cecbs;
 

@@ -11,9 +11,9 @@
 #include "../support/disk_agent.hpp"
 #include "../support/moving_crowd.hpp"
 #include "cecbs/collision/collision_world.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
-#include "cecbs/lowlevel/wait_timing.hpp"
+#include "motion_validator.hpp"
 #include "space_time_index.hpp"
+#include "wait_timing.hpp"
 
 using namespace cecbs;
 using namespace cecbs::test;

@@ -13,10 +13,11 @@
 #include "cecbs/core/random.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
-#include "cecbs/lowlevel/path_shortcut.hpp"
-#include "cecbs/lowlevel/timed_shortcut.hpp"
-#include "cecbs/lowlevel/wait_timing.hpp"
+
+#include "motion_validator.hpp"
+#include "path_shortcut.hpp"
+#include "timed_shortcut.hpp"
+#include "wait_timing.hpp"
 
 using namespace cecbs;
 

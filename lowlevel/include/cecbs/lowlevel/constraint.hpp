@@ -12,7 +12,7 @@
 // constrained agent or the other is not a disk, the forbidden region is that
 // body itself, moving along `path` with the headings of its points
 // (TimedPoint::theta), and the constrained agent's own body must not touch it
-// (shaped_constraint.hpp; `radius` is then unused). Otherwise (two disks, or
+// (lowlevel/src/shaped_constraint.hpp; `radius` is then unused). Otherwise (two disks, or
 // no body: a relaxed constraint on the agent's own reference point) the disk
 // of `radius` above is the region, checked in closed form as below.
 //
@@ -44,7 +44,7 @@ struct Constraint {
   std::optional<Body> body;  // the other agent's body (see the header comment)
 };
 
-// True if c is checked with the bodies themselves (shaped_constraint.hpp) for
+// True if c is checked with the bodies themselves ("Shapes" above) for
 // an agent of body `self`, false if with the disk of c.radius.
 bool is_shaped(const Constraint& c, const Body& self);
 

@@ -1,7 +1,7 @@
 #pragma once
 // The guide of an agent: the exact shortest path of a disk that covers its body
 // among the obstacles (free_space/disk_shortest_path.hpp, the search the lower bound
-// uses), other agents ignored. RRT* (rrt_star.hpp) puts it into its tree before
+// uses), other agents ignored. RRT* (lowlevel/src/rrt_star.hpp) puts it into its tree before
 // sampling, so a search without constraints returns a path no longer than the
 // guide, and samples around it; it still samples the whole free space, so other
 // homotopy classes stay reachable when constraints block the guide.

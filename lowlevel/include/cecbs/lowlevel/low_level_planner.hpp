@@ -2,7 +2,10 @@
 // The single-agent planner of CE-CBS: RRT* under constraints with the
 // minimum-angle rule and its repairs, then B-spline smoothing, resampling and
 // re-validation, retrying smoothing settings and then replanning with a smaller
-// node budget (down to eta_min, then fresh samples at eta_min).
+// node budget (down to eta_min, then fresh samples at eta_min). The steps'
+// headers named below (rrt_star.hpp, path_shortcut.hpp, angle_repair.hpp,
+// motion_validator.hpp, wait_timing.hpp, timed_shortcut.hpp) are internal to
+// cecbs_lowlevel, in lowlevel/src/.
 //
 // One call, in order (Janovska & Surynek, "Path validation" and "Path
 // smoothing"):

@@ -32,7 +32,7 @@ inline constexpr double kAutoSmoothingClearanceRadii = 0.02;
 struct LowLevelSettings {
   // `waiting`: `allowed` (default: every robot can stop, and a one-lane
   // corridor needs it) or `never` (the CE-CBS paper's model). With waits an
-  // agent that has constraints is planned over safe intervals (wait_timing.hpp);
+  // agent that has constraints is planned over safe intervals (lowlevel/src/wait_timing.hpp);
   // one without constraints never gains by waiting and is planned as with
   // `never`.
   Waiting waiting = Waiting::Allowed;

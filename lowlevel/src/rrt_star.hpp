@@ -50,8 +50,9 @@
 #include "cecbs/core/termination.hpp"
 #include "cecbs/lowlevel/guide.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
-#include "cecbs/lowlevel/nearest_neighbors.hpp"
+
+#include "motion_validator.hpp"
+#include "nearest_neighbors.hpp"
 
 namespace cecbs {
 

@@ -30,7 +30,8 @@
 
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/termination.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
+
+#include "motion_validator.hpp"
 
 namespace cecbs {
 

@@ -31,7 +31,8 @@
 #include "cecbs/collision/relative_motion.hpp"
 #include "cecbs/collision/shaped_motion.hpp"
 #include "cecbs/core/trajectory.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
+
+#include "motion_validator.hpp"
 
 namespace cecbs {
 

@@ -48,7 +48,8 @@
 #include "cecbs/core/trajectory.hpp"
 #include "cecbs/lowlevel/constraint.hpp"
 #include "cecbs/lowlevel/moving_bodies.hpp"
-#include "cecbs/lowlevel/shaped_constraint.hpp"
+
+#include "shaped_constraint.hpp"
 
 namespace cecbs {
 

@@ -16,8 +16,9 @@
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/termination.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
-#include "cecbs/lowlevel/wait_timing.hpp"
+
+#include "motion_validator.hpp"
+#include "wait_timing.hpp"
 
 namespace cecbs {
 

@@ -29,7 +29,8 @@
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/termination.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
-#include "cecbs/lowlevel/motion_validator.hpp"
+
+#include "motion_validator.hpp"
 
 namespace cecbs {
 
