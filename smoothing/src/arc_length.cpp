@@ -1,4 +1,4 @@
-#include "cecbs/smoothing/arc_length.hpp"
+#include "arc_length.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cecbs/smoothing/bspline_basis.hpp"
+#include "bspline_basis.hpp"
 
 namespace cecbs {
 

@@ -1,4 +1,4 @@
-#include "cecbs/smoothing/banded_spd_matrix.hpp"
+#include "banded_spd_matrix.hpp"
 
 #include <algorithm>
 #include <cmath>

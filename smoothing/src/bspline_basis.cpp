@@ -1,4 +1,4 @@
-#include "cecbs/smoothing/bspline_basis.hpp"
+#include "bspline_basis.hpp"
 
 #include <algorithm>
 #include <array>

@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "cecbs/smoothing/bspline_basis.hpp"
+#include "bspline_basis.hpp"
 
 namespace cecbs {
 

@@ -1,4 +1,4 @@
-#include "cecbs/smoothing/control_polygon.hpp"
+#include "control_polygon.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "cecbs/smoothing/knot_vector.hpp"
+#include "knot_vector.hpp"
 
 namespace cecbs {
 

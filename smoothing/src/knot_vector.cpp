@@ -1,4 +1,4 @@
-#include "cecbs/smoothing/knot_vector.hpp"
+#include "knot_vector.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -8,9 +8,9 @@
 #include <string>
 #include <utility>
 
-#include "cecbs/smoothing/arc_length.hpp"
-#include "cecbs/smoothing/control_polygon.hpp"
-#include "cecbs/smoothing/smoothing_fit.hpp"
+#include "arc_length.hpp"
+#include "control_polygon.hpp"
+#include "smoothing_fit.hpp"
 
 namespace cecbs {
 

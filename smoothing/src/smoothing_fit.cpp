@@ -1,4 +1,4 @@
-#include "cecbs/smoothing/smoothing_fit.hpp"
+#include "smoothing_fit.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,8 +10,9 @@
 #include <utility>
 
 #include "cecbs/core/logger.hpp"
-#include "cecbs/smoothing/bspline_basis.hpp"
-#include "cecbs/smoothing/knot_vector.hpp"
+
+#include "bspline_basis.hpp"
+#include "knot_vector.hpp"
 
 namespace cecbs {
 

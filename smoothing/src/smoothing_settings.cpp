@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "cecbs/smoothing/bspline_basis.hpp"
+#include "bspline_basis.hpp"
 
 namespace cecbs {
 

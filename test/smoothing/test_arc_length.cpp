@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
+#include "arc_length.hpp"
 #include "cecbs/core/trajectory.hpp"
-#include "cecbs/smoothing/arc_length.hpp"
-#include "cecbs/smoothing/control_polygon.hpp"
+#include "control_polygon.hpp"
 #include "smoothing_test_util.hpp"
 
 using namespace cecbs;

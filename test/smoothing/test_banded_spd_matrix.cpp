@@ -4,7 +4,8 @@
 #include <Eigen/Cholesky>
 
 #include "cecbs/core/random.hpp"
-#include "cecbs/smoothing/banded_spd_matrix.hpp"
+
+#include "banded_spd_matrix.hpp"
 
 using namespace cecbs;
 

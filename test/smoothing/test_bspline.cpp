@@ -6,10 +6,10 @@
 #include <cmath>
 #include <vector>
 
+#include "bspline_basis.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/smoothing/bspline_basis.hpp"
 #include "cecbs/smoothing/bspline_curve.hpp"
-#include "cecbs/smoothing/knot_vector.hpp"
+#include "knot_vector.hpp"
 #include "smoothing_test_util.hpp"
 
 using namespace cecbs;

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "cecbs/smoothing/control_polygon.hpp"
+#include "control_polygon.hpp"
 #include "smoothing_test_util.hpp"
 
 using namespace cecbs;

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
-#include "cecbs/smoothing/knot_vector.hpp"
-#include "cecbs/smoothing/smoothing_fit.hpp"
+#include "knot_vector.hpp"
+#include "smoothing_fit.hpp"
 #include "smoothing_test_util.hpp"
 
 using namespace cecbs;

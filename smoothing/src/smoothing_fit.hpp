@@ -21,9 +21,10 @@
 #include <vector>
 
 #include "cecbs/core/geometry.hpp"
-#include "cecbs/smoothing/banded_spd_matrix.hpp"
 #include "cecbs/smoothing/bspline_curve.hpp"
 #include "cecbs/smoothing/smoothing_settings.hpp"
+
+#include "banded_spd_matrix.hpp"
 
 namespace cecbs {
 
