@@ -1,4 +1,4 @@
-#include "cecbs/highlevel/conflict_constraint.hpp"
+#include "conflict_constraint.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -52,8 +52,9 @@
 
 #include "cecbs/core/status.hpp"
 #include "cecbs/core/termination.hpp"
-#include "cecbs/highlevel/constraint_tree.hpp"
 #include "cecbs/highlevel/solve.hpp"
+
+#include "constraint_tree.hpp"
 
 namespace cecbs {
 

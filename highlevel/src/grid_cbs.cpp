@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "cecbs/collision/disk_box.hpp"
-#include "cecbs/highlevel/constraint_tree.hpp"
+#include "constraint_tree.hpp"
 #include "solver.hpp"
 
 namespace cecbs {

@@ -24,10 +24,10 @@
 
 #include "cecbs/collision/conflict_detector.hpp"
 #include "cecbs/core/scenario.hpp"
-#include "cecbs/highlevel/constraint_tree.hpp"
 #include "cecbs/highlevel/solve.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "cecbs/lowlevel/moving_bodies.hpp"
+#include "constraint_tree.hpp"
 #include "constraint_tree_search.hpp"
 
 namespace cecbs {

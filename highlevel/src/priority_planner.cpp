@@ -7,7 +7,7 @@
 
 #include "cecbs/collision/conflict.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/highlevel/conflict_constraint.hpp"
+#include "conflict_constraint.hpp"
 #include "solver_parts.hpp"
 
 namespace cecbs {

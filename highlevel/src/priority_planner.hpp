@@ -13,10 +13,11 @@
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/status.hpp"
 #include "cecbs/core/termination.hpp"
-#include "cecbs/highlevel/constraint_tree.hpp"
 #include "cecbs/highlevel/solve.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "cecbs/lowlevel/moving_bodies.hpp"
+
+#include "constraint_tree.hpp"
 
 namespace cecbs {
 

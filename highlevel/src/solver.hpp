@@ -17,8 +17,9 @@
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/status.hpp"
 #include "cecbs/core/termination.hpp"
-#include "cecbs/highlevel/constraint_tree.hpp"
 #include "cecbs/highlevel/solve.hpp"
+
+#include "constraint_tree.hpp"
 
 namespace cecbs {
 

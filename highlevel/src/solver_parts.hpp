@@ -13,11 +13,12 @@
 #include <vector>
 
 #include "cecbs/core/scenario.hpp"
-#include "cecbs/highlevel/conflict_constraint.hpp"
-#include "cecbs/highlevel/constraint_tree.hpp"
 #include "cecbs/highlevel/solve.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "cecbs/lowlevel/moving_bodies.hpp"
+
+#include "conflict_constraint.hpp"
+#include "constraint_tree.hpp"
 
 namespace cecbs {
 

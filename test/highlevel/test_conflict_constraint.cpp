@@ -6,7 +6,8 @@
 
 #include "cecbs/collision/conflict.hpp"
 #include "cecbs/core/random.hpp"
-#include "cecbs/highlevel/conflict_constraint.hpp"
+
+#include "conflict_constraint.hpp"
 
 using namespace cecbs;
 

@@ -3,7 +3,7 @@
 #include <memory>
 #include <vector>
 
-#include "cecbs/highlevel/constraint_tree.hpp"
+#include "constraint_tree.hpp"
 
 using namespace cecbs;
 

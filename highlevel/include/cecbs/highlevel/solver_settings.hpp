@@ -39,7 +39,7 @@ struct HighLevelSettings {
   std::optional<double> unsafe_margin;
   // `relax_on_failure`: a child whose agent cannot keep clear of the other's body
   // within the low level's limits is retried once with the relaxed constraint of
-  // conflict_constraint.hpp (step half the way off its own old path) before it
+  // highlevel/src/conflict_constraint.hpp (step half the way off its own old path) before it
   // is dropped; false drops it at once. Needed for meetings in corridors that fit
   // two bodies side by side only when both step aside.
   bool relax_on_failure = true;

@@ -10,7 +10,7 @@
 // trajectory's pieces, not a rebuild.
 //
 // For the agent being planned, agent j is the constraint that prioritized
-// planning puts on it (conflict_constraint.hpp, trajectory_constraint): j's
+// planning puts on it (trajectory_constraint, highlevel/src/conflict_constraint.hpp): j's
 // body moving along its trajectory from its first time on, before which it
 // stands at its first point, and parked at its last point for ever after
 // (AtGoal::Park) or gone on arrival (AtGoal::Vanish). The checks
