@@ -2,7 +2,7 @@
 // boxes, their 4-connected components, and the attachment of a query point to
 // a clear cell next to it (disk_reachable_grid.hpp states what is guaranteed).
 
-#include "cecbs/free_space/disk_reachable_grid.hpp"
+#include "disk_reachable_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // lower_bound and make_reachability_check: per-agent shortest disk paths
 // (free_space/disk_shortest_path.hpp), one tangent graph per distinct radius, and for
-// reachability first the reachable-cell grid (free_space/disk_reachable_grid.hpp). A
+// reachability first the reachable-cell grid (disk_reachable_grid.hpp). A
 // body that is not a disk is bounded by its inscribed disk (lower_bound.hpp).
 
 #include "cecbs/free_space/lower_bound.hpp"
@@ -9,8 +9,9 @@
 #include <map>
 #include <memory>
 
-#include "cecbs/free_space/disk_reachable_grid.hpp"
 #include "cecbs/free_space/disk_shortest_path.hpp"
+
+#include "disk_reachable_grid.hpp"
 
 namespace cecbs {
 

@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "cecbs/core/random.hpp"
-#include "cecbs/free_space/disk_reachable_grid.hpp"
 #include "cecbs/free_space/disk_shortest_path.hpp"
+
+#include "disk_reachable_grid.hpp"
 
 using namespace cecbs;
 
