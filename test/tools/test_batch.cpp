@@ -16,7 +16,8 @@
 #include "../support/scratch_files.hpp"
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/tools/batch.hpp"
-#include "cecbs/tools/csv.hpp"
+
+#include "csv.hpp"
 
 extern char** environ;
 

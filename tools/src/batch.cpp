@@ -28,7 +28,7 @@
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/formats/solution_io.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
-#include "cecbs/tools/csv.hpp"
+#include "csv.hpp"
 #include "output_check.hpp"
 
 namespace fs = std::filesystem;

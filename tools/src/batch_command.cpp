@@ -6,7 +6,7 @@
 
 #include "cecbs/tools/batch.hpp"
 #include "cecbs/tools/commands.hpp"
-#include "cecbs/tools/interrupt.hpp"
+#include "interrupt.hpp"
 #include "option_checks.hpp"
 
 namespace cecbs::tools {

@@ -1,4 +1,4 @@
-#include "cecbs/tools/csv.hpp"
+#include "csv.hpp"
 
 namespace cecbs::tools {
 

@@ -1,4 +1,4 @@
-#include "cecbs/tools/interrupt.hpp"
+#include "interrupt.hpp"
 
 #include <csignal>
 
