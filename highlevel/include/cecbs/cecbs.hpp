@@ -15,10 +15,12 @@
 //    scenario_to_yaml read and write the YAML form.
 //  - solving (highlevel/solve.hpp): solve(scenario, SolverSettings,
 //    TerminationCondition) -> SolveResult with the algorithm SolverSettings::algorithm
-//    names: "cecbs" (the default, highlevel/cecbs_solver.hpp), "pp" (prioritized
-//    planning, highlevel/pp_solver.hpp: far faster for many agents, with no bound on
-//    cost) or "grid-cbs" (the discrete baseline, highlevel/grid_cbs.hpp); solve_cecbs,
-//    solve_pp and solve_grid_cbs are solve with that name. The settings are plain
+//    names: "auto" (the default: CE-CBS, then prioritized planning when CE-CBS runs
+//    out of time or nodes, highlevel/auto_solver.hpp), "cecbs" (CE-CBS alone,
+//    highlevel/cecbs_solver.hpp), "pp" (prioritized planning, highlevel/pp_solver.hpp:
+//    far faster for many agents, with no bound on cost) or "grid-cbs" (the discrete
+//    baseline, highlevel/grid_cbs.hpp); solve_auto, solve_cecbs, solve_pp and
+//    solve_grid_cbs are solve with that name. The settings are plain
 //    structs with defaults (highlevel/solver_settings.hpp), or settings_from_scenario for
 //    a `planner:` block (highlevel/settings_registry.hpp, which lists every setting). The
 //    stop condition (core/termination.hpp) is a time limit, a cancel flag, a predicate, or
