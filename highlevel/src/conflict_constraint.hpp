@@ -33,7 +33,7 @@ Trajectory trajectory_piece(const Trajectory& trajectory, double t_from, double 
 Constraint constraint_for(int agent, double r_agent, int other, double r_other, const Trajectory& other_traj,
                           double t_enter, double t_exit, double unsafe_margin, AtGoal at_goal);
 
-// The same with the agents' bodies (issue 6): radius = the sum of their bounding
+// The same with the agents' bodies: radius = the sum of their bounding
 // radii, and Constraint::body = body_other, so that the constraint forbids the
 // other's moving body itself whenever either body is not a disk (two disks are
 // checked with the radius, exactly as above). For shaped agents t_exit is the

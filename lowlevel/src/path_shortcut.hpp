@@ -1,6 +1,6 @@
 #pragma once
 // Shortcutting of a raw RRT* path under the agent's obstacles and constraints
-// (issue 3, "after the search, shortcut the path"), and the timed-path checks it
+// (after the search, shortcut the path), and the timed-path checks it
 // shares with the minimum-angle repair (angle_repair.hpp).
 //
 // A path is a polyline traversed from its first point at t = 0 at the agent's

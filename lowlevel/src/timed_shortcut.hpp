@@ -28,9 +28,9 @@ namespace cecbs {
 // settings.corner_cut_passes passes of corner cutting (path_shortcut.hpp's cut,
 // kept when the path is timed no later), each followed by elimination. Bodies
 // with a heading get no cuts: each cut's timing checks the real shapes against
-// every constraint, 12 bisection steps per vertex: on generated scenes of 20
-// box robots that made solves 1.5-3x slower, or ended them at the time limit,
-// for about 0.05 % in cost. `free` checks obstacles (its
+// every constraint, 12 bisection steps per vertex, which costs box robots far
+// more time than it saves them in cost (data/experiments/README.md, section
+// 15). `free` checks obstacles (its
 // constraints are not used); `timing` times the candidates. Checks `stop`
 // between changes and returns what it has when it fires.
 std::vector<Vec2> shortcut_timed_path(const std::vector<Vec2>& path, const MotionValidator& free,

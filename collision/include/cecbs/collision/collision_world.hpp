@@ -18,8 +18,8 @@
 //     bounding-box reject; or a uniform grid of obstacle indices (rect_grid.hpp;
 //     clearance() then uses FCL's tree: the grid does not bound a nearest
 //     search). Auto (default) takes the loop for maps of at most
-//     kBruteForceMaxObstacles obstacles, where it measured about twice as fast
-//     as FCL's tree (bench_collision_world), and FCL's tree for every larger map.
+//     kBruteForceMaxObstacles obstacles, where testing every bounding box costs
+//     less than walking FCL's tree, and FCL's tree for every larger map.
 //
 // Bodies: the point and segment queries use body.radius(), which throws
 // std::logic_error for a polygon; pose_clear and motion_clear take any body.

@@ -27,9 +27,9 @@
 // 2 eps for a long way) and then answers "contact" at the current time: the
 // safe side, never "clear".
 //
-// FCL's own conservative advancement (collision/src/fcl_settings.hpp) was measured against
-// this and against dense sampling (test_shaped_motion.cpp); why it is not the
-// default is written in fcl_settings.cpp.
+// FCL's own conservative advancement (Narrowphase::Fcl, collision/src/fcl_settings.hpp)
+// serves as a cross-check of this one (test_shaped_motion.cpp compares both with dense
+// sampling); why it is not the default is written in fcl_settings.cpp.
 
 #include <optional>
 

@@ -39,9 +39,9 @@ struct HighLevelSettings {
   std::optional<double> unsafe_margin;
   // `relax_on_failure`: a child whose agent cannot keep clear of the other's body
   // within the low level's limits is retried once with the relaxed constraint of
-  // highlevel/src/conflict_constraint.hpp (step half the way off its own old path) before it
-  // is dropped; false drops it at once. Needed for meetings in corridors that fit
-  // two bodies side by side only when both step aside.
+  // highlevel/src/conflict_constraint.hpp (step half the way off its own old
+  // path) before it is dropped; false drops it at once. Needed for meetings in
+  // corridors that fit two bodies side by side only when both step aside.
   bool relax_on_failure = true;
   // `suboptimality`: bound W of focal search (ECBS, Barer et al. 2014), finite
   // and >= 1 (unitless). The tree expands, among the open nodes whose cost is at

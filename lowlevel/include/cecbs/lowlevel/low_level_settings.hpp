@@ -52,8 +52,8 @@ struct LowLevelSettings {
   std::size_t eta_cap = 0;
   // Length settings: nullopt (YAML `auto`, the default) is a multiple of the
   // agent's covering radius R (Body::bounding_radius), so a scene scaled by any
-  // factor is planned alike; a number is an absolute length. The multiples give
-  // the former absolute defaults at R = 5 (the paper's scenes).
+  // factor is planned alike; a number is an absolute length. The multiples were
+  // chosen on the paper's scenes, where R = 5.
   // `step`: maximum steering length [length units], > 0; auto = 4 R.
   std::optional<double> step;
   // `goal_bias`: probability of sampling the goal, in [0, 1).
@@ -83,15 +83,15 @@ struct LowLevelSettings {
   // for the raw path (RRT*, shortcutting and angle repair), so that a smoothed
   // curve may stray this far from the raw path towards an obstacle and still be
   // valid; the smoothed trajectory itself is validated with safety_margin only.
-  // Without it the shortcut path touches the obstacles and every curve that
-  // cuts a corner collides (measured: no plan smoothed, each call replanning
-  // down to the raw fallback). The smoothing's closest attempt strays at most
-  // sqrt(min s_schedule) + 1 / (20 samples_per_unit) (path_smoother.hpp, 0.37 at R = 5
-  // with the defaults), but that bound is the control hull's; the curve cuts
-  // corners far less: with 0.05 and 0.1 every benchmark plan was smoothed. A
-  // passage narrower than the body plus twice this is closed to the raw path
-  // (a gap that measured +0.65% length at 0.5, nothing at 0.1), and when RRT*
-  // finds no path with it the call goes on without it. auto = 0.02 R (0.1 at R = 5).
+  // Without it the shortcut path touches the obstacles, every curve that cuts a
+  // corner collides, and each call replans down to the raw fallback. The
+  // smoothing's closest attempt strays at most sqrt(min s_schedule) + 1 / (20
+  // samples_per_unit) (path_smoother.hpp, 0.37 at R = 5 with the defaults), but
+  // that bound is the control hull's; the curve cuts corners far less, so a small
+  // fraction of R lets every curve pass. A passage narrower than the body plus
+  // twice this is closed to the raw path, so a larger value lengthens paths
+  // through gaps, and when RRT* finds no path with it the call goes on without
+  // it. auto = 0.02 R (0.1 at R = 5).
   std::optional<double> smoothing_clearance;
   // `keep_tree`: keep the sampled tree's edges in the result (for pictures).
   bool keep_tree = false;

@@ -1,6 +1,6 @@
 #pragma once
-// An animated picture of a plan: one self-contained HTML page (issue 4,
-// "Pictures", `--html FILE`). It needs no network: the picture is an inline SVG
+// An animated picture of a plan: one self-contained HTML page (`--html FILE`).
+// It needs no network: the picture is an inline SVG
 // (render_svg_element of svg_render.hpp, same marks and colours), the plan is an
 // inline JSON block, the player is inline JavaScript, and there are no external
 // scripts, style sheets, fonts or links.

@@ -15,10 +15,8 @@
 // whose bodies never touch the obstacles or leave the bounds has paths inside
 // this free space, each no shorter than its bound.
 //
-// Cost: one tangent graph per distinct radius, then one A* query per agent.
-// Measured (bench_highlevel_lower_bound, Release, one core): 0.03 ms for
-// data/star3.yaml, 23 ms for random-32-32-10 and 125 ms for den520d (618
-// rectangles) with 10 agents each.
+// Cost: one tangent graph per distinct radius, which grows with the square of
+// the obstacles' corners, then one A* query per agent.
 
 #include <cstddef>
 #include <limits>
