@@ -94,6 +94,30 @@ TEST_CASE("cecbs import: a libMultiRobotPlanning instance keeps its agents and c
         std::string::npos);
 }
 
+TEST_CASE("cecbs import: an SI-RRT* instance keeps its circles, boxes and robots exactly",
+          "[commands][import]") {
+  const std::string dir = scratch_dir();
+  const test::CommandRun r = cecbs_run("import " + kData + "sirrt.yaml -o " + dir + "/sirrt.yaml");
+  CHECK(r.err.empty());
+  REQUIRE(r.status == 0);
+  CHECK(r.out == "wrote " + dir + "/sirrt.yaml: 3 obstacles, 3 agents\n");
+  const Scenario s = load_scenario(dir + "/sirrt.yaml");
+  REQUIRE(s.map.obstacles.size() == 3);
+  CHECK(s.map.obstacles[0] == Obstacle::circle(Vec2(20, 20), 3.5));
+  CHECK(s.map.obstacles[1] == Obstacle(Vec2(8, 29), Vec2(12, 31)));
+  CHECK(s.map.obstacles[2] == Obstacle::circle(Vec2(30, 12), 1.25));
+  REQUIRE(s.agents.size() == 3);
+  CHECK(s.agents[2].start == Vec2(20, 4));
+  CHECK(s.agents[2].goal == Vec2(20, 36));
+  CHECK(s.agents[0].radius() == 0.5);
+  CHECK(s.agents[0].speed == 0.5);
+  // Its conventions are fixed: grid options are refused, not ignored.
+  const test::CommandRun cell = cecbs_run("import " + kData + "sirrt.yaml --radius 1");
+  CHECK(cell.status == 2);
+  CHECK(cell.err.find("--radius applies to grid instances; an SI-RRT* instance is continuous") !=
+        std::string::npos);
+}
+
 TEST_CASE("cecbs import: bad peer instances exit 2 naming file and line", "[commands][import][errors]") {
   const std::string dir = scratch_dir();
   test::CommandRun r = cecbs_run("import " + kData + "libmrp.yaml " + kData + "ccbs_task.xml");

@@ -3,7 +3,9 @@
 // merged into rectangles, agents at cell centres (formats/movingai.hpp). MAP is a
 // MovingAI .map (AGENTS its .scen), a Continuous-CBS map.xml (AGENTS its
 // task.xml; ccbs_reader.hpp) or a libMultiRobotPlanning .yaml with its agents
-// (formats/grid_instance.hpp), told apart by the extension, else by the content.
+// (formats/grid_instance.hpp), told apart by the extension, else by the content;
+// or an SI-RRT* benchmark instance (a .yaml with `startPoints`;
+// formats/sirrt_reader.hpp), converted exactly, circles included.
 // Without AGENTS a MovingAI or CCBS map gets N random free cells whose goals
 // lie in their start's 4-connected free component (exact reachability).
 // Exit status: 0 written, 2 an invalid input (file and line named), bad
@@ -21,6 +23,7 @@
 #include "cecbs/formats/grid_instance.hpp"
 #include "cecbs/formats/movingai.hpp"
 #include "cecbs/formats/scenario_io.hpp"
+#include "cecbs/formats/sirrt_reader.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "cecbs/tools/user_error.hpp"
 #include "option_checks.hpp"
@@ -70,6 +73,7 @@ struct ImportOptions {
   GridImportSettings settings;
   std::string output = "-";
   bool quiet = false;
+  std::vector<std::string> grid_options;  // the grid-only options given (--cell, --radius, ...)
 };
 
 // The inputs and options in a fixed order, for the comment at the top of the file.
@@ -108,6 +112,28 @@ Scenario import_scenario(const ImportOptions& opt, GridFormat format, const std:
   return import_movingai_scen(grid, tasks, opt.settings);
 }
 
+// An SI-RRT* instance: exact, its conventions fixed (sirrt_reader.hpp), so no
+// grid option applies.
+void import_sirrt(const ImportOptions& opt, const std::string& text) {
+  if (!opt.scen.empty())
+    throw InputError({opt.scen, 0, 0}, "agents", "an SI-RRT* instance holds its own agents; give it alone");
+  if (!opt.grid_options.empty())
+    throw std::invalid_argument(opt.grid_options.front() +
+                                " applies to grid instances; an SI-RRT* instance is continuous, with the "
+                                "radius " +
+                                shortest_number(kSiRrtRadius) + " and speed " + shortest_number(kSiRrtSpeed) +
+                                " its program fixes");
+  const Scenario scenario = parse_sirrt_instance(text, opt.map);
+  const std::string header = "# cecbs import " + opt.map +
+                             "\n# SI-RRT* instance: every robot a disk of radius " +
+                             shortest_number(kSiRrtRadius) + " at speed " + shortest_number(kSiRrtSpeed) +
+                             " (SI-RRT*'s src/main.cpp), exact obstacles\n";
+  write_scenario_file(opt.output, header + scenario_to_yaml(scenario));
+  if (!opt.quiet && opt.output != "-")
+    std::cout << "wrote " << opt.output << ": " << scenario.map.obstacles.size() << " obstacles, "
+              << scenario.agents.size() << " agents\n";
+}
+
 int run_import(const ImportOptions& opt) {
   try {
     std::vector<NamedPath> inputs{{"the map", opt.map}};
@@ -115,6 +141,10 @@ int run_import(const ImportOptions& opt) {
     check_outputs({{"-o", opt.output}}, inputs);
     const std::string map_text = read_input_file(opt.map);
     const GridFormat format = detect_format(opt.map, map_text);
+    if (format == GridFormat::Libmrp && looks_like_sirrt_instance(map_text)) {
+      import_sirrt(opt, map_text);
+      return 0;
+    }
     GridMap grid;
     const Scenario scenario = import_scenario(opt, format, map_text, grid);
     const std::string header =
@@ -138,10 +168,12 @@ int run_import(const ImportOptions& opt) {
 Command add_import_command(CLI::App& app) {
   auto opt = std::make_shared<ImportOptions>();
   GridImportSettings& s = opt->settings;
-  CLI::App* sub = app.add_subcommand("import",
-                                     "Convert a grid instance (MovingAI .map/.scen, CCBS map.xml/task.xml, "
-                                     "libMultiRobotPlanning .yaml) into a scenario");
-  sub->add_option("map", opt->map, "MovingAI .map, CCBS map .xml or libMultiRobotPlanning .yaml file")
+  CLI::App* sub = app.add_subcommand(
+      "import",
+      "Convert a grid instance (MovingAI .map/.scen, CCBS map.xml/task.xml, "
+      "libMultiRobotPlanning .yaml), or an SI-RRT* benchmark .yaml exactly, into a scenario");
+  sub->add_option("map", opt->map,
+                  "MovingAI .map, CCBS map .xml, libMultiRobotPlanning .yaml or SI-RRT* instance .yaml file")
       ->required();
   sub->add_option("agents", opt->scen,
                   "MovingAI .scen or CCBS task .xml file (omit for random agents; none for a "
@@ -161,7 +193,13 @@ Command add_import_command(CLI::App& app) {
       ->capture_default_str()
       ->check(output_path_check());
   sub->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
-  return [sub, opt]() -> int { return sub->parsed() ? run_import(*opt) : -1; };
+  return [sub, opt]() -> int {
+    if (!sub->parsed()) return -1;
+    for (const char* name :
+         {"--cell", "--radius", "--agents", "--seed", "--speed", "--max-attempts", "--sw-passable"})
+      if (sub->count(name) > 0) opt->grid_options.push_back(name);
+    return run_import(*opt);
+  };
 }
 
 }  // namespace cecbs::tools
