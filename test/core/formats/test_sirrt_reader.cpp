@@ -68,18 +68,21 @@ TEST_CASE("SI-RRT* instances: circles and centred boxes exactly, its robots' rad
 TEST_CASE("rejected: SI-RRT* instances name the file, line and field", "[sirrt_reader][reject]") {
   CHECK(error_of("agentNum: 3\nstartPoints: [[1, 1]]\ngoalPoints: [[2, 2]]\n") ==
         "i.yaml:2:14: startPoints: 1 points for agentNum 3 robots (SI-RRT* needs one per robot)");
-  CHECK(error_of("agentNum: 1\nstartPoints: [[1, 1]]\ngoalPoints: [[2, 2]]\nobstacles: [{center: [5, 5]}]\n") ==
-        "i.yaml:4:13: obstacles[0]: missing key 'radius' (a circle) or 'width' and 'height' (a box)");
-  CHECK(error_of("agentNum: 1\nstartPoints: [[1, 1]]\ngoalPoints: [[2, 2]]\n"
-                 "obstacles: [{center: [5, 5], radius: 1, width: 2}]\n") ==
-        "i.yaml:4:13: obstacles[0]: give either 'radius' (a circle) or 'width' and 'height' (a box), not both");
+  CHECK(
+      error_of("agentNum: 1\nstartPoints: [[1, 1]]\ngoalPoints: [[2, 2]]\nobstacles: [{center: [5, 5]}]\n") ==
+      "i.yaml:4:13: obstacles[0]: missing key 'radius' (a circle) or 'width' and 'height' (a box)");
+  CHECK(
+      error_of("agentNum: 1\nstartPoints: [[1, 1]]\ngoalPoints: [[2, 2]]\n"
+               "obstacles: [{center: [5, 5], radius: 1, width: 2}]\n") ==
+      "i.yaml:4:13: obstacles[0]: give either 'radius' (a circle) or 'width' and 'height' (a box), not both");
   CHECK(error_of("agentNum: 1\nstartPoints: [[1, 1]]\ngoalPoints: [[2, 2]]\n"
                  "obstacles: [{center: [5, 5], radius: 0}]\n") ==
         "i.yaml:4:38: obstacles[0].radius: radius must be > 0 (got 0)");
   CHECK(error_of("agentNum: 1\nstartPoints: [[1, 1]]\ngoalPoints: [[2, 2]]\nwidth: 40.5\n") ==
-        "i.yaml:4:8: width: expected a positive whole number (SI-RRT* reads the width as an integer), got 40.5");
-  CHECK(error_of("agentNum: 1\nstartPoints: [[1, 1]]\ngoalPoints: [[2, 2]]\nradius: 1\n").find(
-            "radius: unknown key 'radius'") != std::string::npos);
+        "i.yaml:4:8: width: expected a positive whole number (SI-RRT* reads the width as an integer), got "
+        "40.5");
+  CHECK(error_of("agentNum: 1\nstartPoints: [[1, 1]]\ngoalPoints: [[2, 2]]\nradius: 1\n")
+            .find("radius: unknown key 'radius'") != std::string::npos);
   // A start on an obstacle is named as the instance's point.
   CHECK(error_of("agentNum: 1\nstartPoints: [[5, 5]]\ngoalPoints: [[20, 20]]\n"
                  "obstacles: [{center: [5, 5.5], radius: 1}]\n")
