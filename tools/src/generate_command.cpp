@@ -1,9 +1,8 @@
 // `cecbs generate --seed S --size W H --obstacles N --obstacle-size MIN MAX
-// --agents K (--radius R | --radius-range MIN MAX) --speed V [-o FILE.yaml]`:
-// a random scenario (free_space/scenario_generator.hpp) whose goals are reachable by
-// the lower bound's test. The same options give the same file, byte for byte.
-// Exit status: 0 written, 2 bad options, a scenario that cannot be placed, or
-// an output that cannot be written.
+// [--obstacle-shape box|circle|polygon|mixed] --agents K (--radius R | --radius-range MIN MAX) --speed V [-o
+// FILE.yaml]`: a random scenario (free_space/scenario_generator.hpp) whose goals are reachable by the lower
+// bound's test. The same options give the same file, byte for byte. Exit status: 0 written, 2 bad options, a
+// scenario that cannot be placed, or an output that cannot be written.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <iostream>
@@ -31,6 +30,7 @@ struct GenerateOptions {
   std::vector<double> obstacle_size;  // empty: default_obstacle_size of the map
   std::vector<double> radius_range;
   double radius = 5.0;
+  std::string obstacle_shape = "box";
   GeneratorSettings settings;
   std::string output = "-";
   bool quiet = false;
@@ -45,7 +45,10 @@ std::string command_line(const GenerateOptions& o) {
          " --obstacles " + std::to_string(s.obstacles) + " --obstacle-size " + n(s.obstacle_min) + " " +
          n(s.obstacle_max) + " --agents " + std::to_string(s.agents) + " --radius-range " + n(s.radius_min) +
          " " + n(s.radius_max) + " --speed " + n(s.speed) + " --max-attempts " +
-         std::to_string(s.max_attempts);
+         std::to_string(s.max_attempts) +
+         (s.obstacle_shape == ObstacleShape::Box
+              ? ""
+              : std::string(" --obstacle-shape ") + obstacle_shape_name(s.obstacle_shape));
 }
 
 int run_generate(GenerateOptions& opt) {
@@ -57,6 +60,9 @@ int run_generate(GenerateOptions& opt) {
   s.obstacle_max = opt.obstacle_size.empty() ? fitted.second : opt.obstacle_size[1];
   s.radius_min = opt.radius_range.empty() ? opt.radius : opt.radius_range[0];
   s.radius_max = opt.radius_range.empty() ? opt.radius : opt.radius_range[1];
+  for (ObstacleShape shape :
+       {ObstacleShape::Box, ObstacleShape::Circle, ObstacleShape::Polygon, ObstacleShape::Mixed})
+    if (opt.obstacle_shape == obstacle_shape_name(shape)) s.obstacle_shape = shape;
   try {
     check_outputs({{"-o", opt.output}}, {});
     const Scenario scenario = generate_reachable_scenario(s, opt.seed);
@@ -78,18 +84,22 @@ Command add_generate_command(CLI::App& app) {
   GeneratorSettings& s = opt->settings;
   CLI::App* sub = app.add_subcommand(
       "generate",
-      "Random scenario from a seed: rectangles, agents clear of them and of each other, reachable goals");
+      "Random scenario from a seed: obstacles, agents clear of them and of each other, reachable goals");
   sub->add_option("--seed", opt->seed, "Random seed (the same seed and options give the same file)")
       ->capture_default_str()
       ->transform(unsigned_check<std::uint64_t>());
   sub->add_option("--size", opt->size, "Map width and height: bounds [0, W] x [0, H]")
       ->expected(2)
       ->capture_default_str();
-  sub->add_option("--obstacles", s.obstacles, "Number of rectangles (they may overlap)")
+  sub->add_option("--obstacles", s.obstacles, "Number of obstacles (they may overlap)")
       ->capture_default_str();
-  sub->add_option(
-         "--obstacle-size", opt->obstacle_size,
-         "Range of each rectangle side, MIN MAX [default: 10 60, each at most the map's shorter side]")
+  sub->add_option("--obstacle-shape", opt->obstacle_shape,
+                  "box, circle, convex polygon, or mixed (each obstacle's shape drawn at random)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"box", "circle", "polygon", "mixed"}));
+  sub->add_option("--obstacle-size", opt->obstacle_size,
+                  "Range of each box side, circle diameter or polygon's box side, MIN MAX [default: 10 60, "
+                  "each at most the map's shorter side]")
       ->expected(2);
   sub->add_option("--agents", s.agents, "Number of agents (a0, a1, ...)")->capture_default_str();
   CLI::Option* radius =

@@ -1,4 +1,4 @@
-// generate_scenario: random rectangles, then agents placed one by one by
+// generate_scenario: random obstacles, then agents placed one by one by
 // rejection sampling (scenario_generator.hpp states the order of the draws,
 // which is what makes a seed reproduce the file).
 
@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -49,12 +50,48 @@ bool apart(const std::vector<Agent>& placed, Vec2 Agent::*end, const Vec2& p, do
                       [&](const Agent& a) { return (a.*end - p).norm() < a.radius() + r; });
 }
 
-Rect random_obstacle(const GeneratorSettings& s, Rng& rng) {
+Rect random_box(const GeneratorSettings& s, Rng& rng) {
   const double w = uniform(rng, s.obstacle_min, s.obstacle_max);
   const double h = uniform(rng, s.obstacle_min, s.obstacle_max);
   const auto [x, y] = uniform_xy(rng, 0.0, s.width - w, 0.0, s.height - h);
   const Vec2 lo(x, y);
   return {lo, lo + Vec2(w, h)};
+}
+
+Obstacle random_circle(const GeneratorSettings& s, Rng& rng) {
+  const double d = uniform(rng, s.obstacle_min, s.obstacle_max);
+  const auto [x, y] = uniform_xy(rng, 0.0, s.width - d, 0.0, s.height - d);
+  return Obstacle::circle(Vec2(x + d / 2, y + d / 2), d / 2);
+}
+
+// Points on the ellipse inscribed in a random box at increasing angles, one in
+// each n-th of the turn and at least a tenth of it from that part's ends: a
+// convex polygon whose consecutive vertices are apart and never collinear.
+Obstacle random_polygon(const GeneratorSettings& s, Rng& rng) {
+  const Rect box = random_box(s, rng);
+  const int n = 3 + static_cast<int>(std::min(5.0, std::floor(uniform(rng, 0.0, 6.0))));
+  const Vec2 c = 0.5 * (box.min + box.max);
+  const Vec2 half = 0.5 * (box.max - box.min);
+  std::vector<Vec2> v;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2.0 * std::numbers::pi * (k + uniform(rng, 0.1, 0.9)) / n;
+    v.emplace_back(c.x() + half.x() * std::cos(a), c.y() + half.y() * std::sin(a));
+  }
+  return Obstacle::polygon(std::move(v));
+}
+
+Obstacle random_obstacle(const GeneratorSettings& s, Rng& rng) {
+  ObstacleShape shape = s.obstacle_shape;
+  if (shape == ObstacleShape::Mixed)
+    shape = static_cast<ObstacleShape>(std::min(2.0, std::floor(uniform(rng, 0.0, 3.0))));
+  switch (shape) {
+    case ObstacleShape::Circle:
+      return random_circle(s, rng);
+    case ObstacleShape::Polygon:
+      return random_polygon(s, rng);
+    default:
+      return random_box(s, rng);
+  }
 }
 
 // A centre whose body is clear of the map and of the earlier agents' `end`
@@ -100,6 +137,20 @@ Agent place_agent(const GeneratorSettings& s, const Map& map, const disk_path::R
 }
 
 }  // namespace
+
+const char* obstacle_shape_name(ObstacleShape shape) {
+  switch (shape) {
+    case ObstacleShape::Box:
+      return "box";
+    case ObstacleShape::Circle:
+      return "circle";
+    case ObstacleShape::Polygon:
+      return "polygon";
+    case ObstacleShape::Mixed:
+      return "mixed";
+  }
+  return "?";
+}
 
 void GeneratorSettings::validate() const {
   const std::string in_range =

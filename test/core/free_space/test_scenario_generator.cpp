@@ -236,3 +236,44 @@ TEST_CASE("generator settings reject nonsense with the value named", "[generator
   CHECK_THROWS_WITH(generate_scenario(GeneratorSettings{}, rng, ReachabilityCheck{}),
                     "generate: no reachability check given");
 }
+
+TEST_CASE("generated obstacles of every shape fit their size range and the map", "[generator]") {
+  for (const ObstacleShape shape :
+       {ObstacleShape::Box, ObstacleShape::Circle, ObstacleShape::Polygon, ObstacleShape::Mixed}) {
+    INFO(obstacle_shape_name(shape));
+    GeneratorSettings s = crowded();
+    s.obstacles = 40;
+    s.obstacle_shape = shape;
+    Rng rng(5);
+    const Scenario sc = generate_scenario(s, rng, kAlways);
+    CHECK(find_scenario_problems(sc).empty());
+    REQUIRE(sc.map.obstacles.size() == 40);
+    int kinds[3] = {0, 0, 0};
+    for (const Obstacle& o : sc.map.obstacles) {
+      ++kinds[static_cast<int>(o.kind())];
+      const Rect b = o.bounding_box();
+      CHECK(b.min.x() >= 0);
+      CHECK(b.max.x() <= 300);
+      CHECK(b.min.y() >= 0);
+      CHECK(b.max.y() <= 200);
+      if (o.is_circle()) {
+        CHECK(2 * o.radius() >= 5);
+        CHECK(2 * o.radius() <= 40);
+      }
+      if (o.is_polygon()) {
+        CHECK(o.vertices().size() >= 3);
+        CHECK(o.vertices().size() <= 8);
+        CHECK(b.width() <= 40);
+        CHECK(b.height() <= 40);
+      }
+    }
+    if (shape == ObstacleShape::Mixed) {
+      for (int k : kinds) CHECK(k > 0);
+    } else {
+      CHECK(kinds[static_cast<int>(shape)] == 40);
+    }
+    // The same seed gives the same file.
+    Rng again(5);
+    CHECK(scenario_to_yaml(generate_scenario(s, again, kAlways)) == scenario_to_yaml(sc));
+  }
+}

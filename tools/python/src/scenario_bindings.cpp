@@ -275,8 +275,19 @@ py::dict bound_dict(const Scenario& sc) {
 
 Scenario generate(std::uint64_t seed, std::pair<double, double> size, int obstacles,
                   std::optional<std::pair<double, double>> obstacle_size, int agents, double radius,
-                  std::optional<std::pair<double, double>> radius_range, double speed, int max_attempts) {
+                  std::optional<std::pair<double, double>> radius_range, double speed, int max_attempts,
+                  const std::string& obstacle_shape) {
   GeneratorSettings s;
+  bool known = false;
+  for (ObstacleShape shape :
+       {ObstacleShape::Box, ObstacleShape::Circle, ObstacleShape::Polygon, ObstacleShape::Mixed})
+    if (obstacle_shape == obstacle_shape_name(shape)) {
+      s.obstacle_shape = shape;
+      known = true;
+    }
+  if (!known)
+    throw std::invalid_argument("generate: obstacle_shape: " +
+                                unknown_key_message(obstacle_shape, {"box", "circle", "polygon", "mixed"}));
   s.width = size.first;
   s.height = size.second;
   s.obstacles = obstacles;
@@ -361,9 +372,10 @@ void bind_scenario(py::module_& m) {
         py::arg("size") = std::pair{d.width, d.height}, py::arg("obstacles") = d.obstacles,
         py::arg("obstacle_size") = py::none(), py::arg("agents") = d.agents, py::arg("radius") = d.radius_min,
         py::arg("radius_range") = py::none(), py::arg("speed") = d.speed,
-        py::arg("max_attempts") = d.max_attempts,
+        py::arg("max_attempts") = d.max_attempts, py::arg("obstacle_shape") = "box",
         "A random scenario, as `cecbs generate` with the same options and seed writes it "
-        "(obstacle_size: default (10, 60), each at most the map's shorter side).");
+        "(obstacle_size: default (10, 60), each at most the map's shorter side; obstacle_shape: "
+        "'box', 'circle', 'polygon' or 'mixed').");
   m.def("bound", &bound_dict, py::arg("scenario"),
         "The lower bound of `cecbs bound --yaml`: {'objective', 'lower_bound' (on the objective), "
         "'flowtime', 'sum_of_lengths', 'all_reachable', 'agents': [{'name', 'lower_bound', 'arrival_time', "

@@ -1,6 +1,6 @@
 #pragma once
 // Random scenarios from a seed (`cecbs generate`): a rectangular map with random
-// axis-aligned rectangles, and agents whose starts and goals clear the obstacles
+// obstacles (boxes, circles, convex polygons or a mix), and agents whose starts and goals clear the obstacles
 // and each other and whose goals are reachable.
 //
 // Reachability is the caller's test, a callback, so that the caller picks an
@@ -27,16 +27,23 @@ using ReachabilityCheck = std::function<bool(const Map& map, const Agent& agent)
 // confirm that it is reachable (a one-sided check that may refuse reachable goals).
 enum class ReachabilityRefusal { Unreachable, NotConfirmed };
 
+// The obstacles' shapes: every one a box, a circle or a convex polygon, or
+// each one of the three drawn at random.
+enum class ObstacleShape { Box, Circle, Polygon, Mixed };
+// "box", "circle", "polygon", "mixed".
+const char* obstacle_shape_name(ObstacleShape shape);
+
 // The generator's parameters. Lengths in map units, speed in length units per time unit.
 struct GeneratorSettings {
   double width = 540.0;  // bounds are [0, width] x [0, height]
   double height = 540.0;
-  int obstacles = 0;           // number of rectangles (they may overlap one another)
-  double obstacle_min = 10.0;  // side lengths are drawn uniform in [obstacle_min, obstacle_max]
-  double obstacle_max = 60.0;  // (each side on its own)
-  int agents = 3;              // agents named a0, a1, ...
-  double radius_min = 5.0;     // radii are drawn uniform in [radius_min, radius_max];
-  double radius_max = 5.0;     // equal values give every agent that radius
+  int obstacles = 0;           // number of obstacles (they may overlap one another)
+  double obstacle_min = 10.0;  // sizes are drawn uniform in [obstacle_min, obstacle_max]: a box's
+  double obstacle_max = 60.0;  // sides (each on its own), a circle's diameter, a polygon's box
+  ObstacleShape obstacle_shape = ObstacleShape::Box;
+  int agents = 3;           // agents named a0, a1, ...
+  double radius_min = 5.0;  // radii are drawn uniform in [radius_min, radius_max];
+  double radius_max = 5.0;  // equal values give every agent that radius
   double speed = 1.0;
   int max_attempts = 1000;  // draws of (start, goal) per agent before giving up
 
@@ -56,23 +63,23 @@ struct GeneratorSettings {
 std::pair<double, double> default_obstacle_size(double width, double height);
 
 // A random scenario. Draws, in this order and only through `rng` (core/random.hpp):
-// each obstacle's two sides, then its lower-left corner (uniform, so that it lies
-// inside the bounds); then per agent its radius (no draw when radius_min ==
-// radius_max) and (start, goal) pairs. A start (or goal) is drawn until its body
-// is inside the bounds and clear of every obstacle (distance > r, as
-// find_scenario_problems demands) and of the earlier agents' starts (goals)
-// (distance >= r_i + r_j); the pair is kept if `reachable(map, agent)`, else
-// both are drawn again. max_attempts bounds the draws of one point and the pairs
-// tried. The same settings and seed give the same scenario, bit for bit (and so
-// the same scenario_to_yaml text).
-// Guaranteed: find_scenario_problems(result) is empty and every agent passed
-// `reachable`. Throws std::invalid_argument as validate() (and for an empty
-// `reachable`), and std::runtime_error when an agent cannot be placed ("generate:
-// agent a4 (radius 5): no start and goal found in 1000 attempts (every goal drawn
-// was unreachable from its start); use fewer or smaller obstacles or agents, or a
-// larger map"; with ReachabilityRefusal::NotConfirmed the reason reads "no goal
-// drawn could be confirmed reachable from its start"). Each draw's clearance test
-// looks only at the obstacles near it (a uniform grid of them).
+// per obstacle, with Mixed its shape (one draw), then for a box its two sides
+// and its lower-left corner (uniform, so that it lies inside the bounds); for a
+// circle its diameter and the corner of its bounding square; for a polygon the
+// two sides and corner of a box, its vertex count n in [3, 8] and n angles, one
+// in each n-th of the turn (away from its ends), whose points on the ellipse
+// inscribed in that box are its vertices (so it is convex); then per agent its radius (no draw when
+// radius_min == radius_max) and (start, goal) pairs. A start (or goal) is drawn until its body is inside the
+// bounds and clear of every obstacle (distance > r, as find_scenario_problems demands) and of the earlier
+// agents' starts (goals) (distance >= r_i + r_j); the pair is kept if `reachable(map, agent)`, else both are
+// drawn again. max_attempts bounds the draws of one point and the pairs tried. The same settings and seed
+// give the same scenario, bit for bit (and so the same scenario_to_yaml text). Guaranteed:
+// find_scenario_problems(result) is empty and every agent passed `reachable`. Throws std::invalid_argument as
+// validate() (and for an empty `reachable`), and std::runtime_error when an agent cannot be placed
+// ("generate: agent a4 (radius 5): no start and goal found in 1000 attempts (every goal drawn was unreachable
+// from its start); use fewer or smaller obstacles or agents, or a larger map"; with
+// ReachabilityRefusal::NotConfirmed the reason reads "no goal drawn could be confirmed reachable from its
+// start"). Each draw's clearance test looks only at the obstacles near it (a uniform grid of them).
 Scenario generate_scenario(const GeneratorSettings& settings, Rng& rng, const ReachabilityCheck& reachable,
                            ReachabilityRefusal refusal = ReachabilityRefusal::Unreachable);
 
