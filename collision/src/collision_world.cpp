@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "cecbs/collision/disk_box.hpp"
+#include "cecbs/collision/disk_obstacle.hpp"
 #include "fcl_settings.hpp"
 #include "fcl_shaped.hpp"
 #include "rect_grid.hpp"
@@ -98,8 +98,8 @@ struct CollisionWorld::Impl {
   double thickness = 1.0;
   fcl::CollisionRequestd collision_request = fcl_collision_request();
   fcl::DistanceRequestd distance_request = fcl_distance_request();
-  std::vector<fcl::Boxd> boxes;  // fixed size after construction: stable addresses
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  std::vector<Rect> bounding;  // each obstacle's bounding box (a box's is itself)
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // each obstacle's FCL shape (fcl_obstacle)
   fcl::DynamicAABBTreeCollisionManagerd manager;  // built whatever the broadphase: clearance uses it
   RectGrid grid;                                  // built for Broadphase::Grid only
 
@@ -123,7 +123,7 @@ struct CollisionWorld::Impl {
   Query make_query(const Vec2& a, const Vec2& b, double r, bool stop_at_first) const;
   int hit(const Vec2& a, const Vec2& b, double r, bool stop_at_first) const;
   double nearest(const Vec2& a, const Vec2& b, double r) const;
-  // Every obstacle whose rectangle meets the box [lo, hi] (closed), ascending.
+  // Every obstacle whose bounding box meets the box [lo, hi] (closed), ascending.
   std::vector<int> candidates(const Vec2& lo, const Vec2& hi) const;
   bool clear_of_bounds(const Vec2& p, double r) const;
 
@@ -144,8 +144,9 @@ struct CollisionWorld::Impl {
 
 CollisionWorld::Impl::Impl(const Map& m, CollisionWorldOptions o) : map(m), options(o) {
   validate_rect(map.bounds, "bounds");
+  // Circles and polygons are valid by construction (Obstacle checks them).
   for (std::size_t i = 0; i < map.obstacles.size(); ++i) {
-    validate_rect(map.obstacles[i].box(), "obstacle " + std::to_string(i));
+    if (map.obstacles[i].is_box()) validate_rect(map.obstacles[i].box(), "obstacle " + std::to_string(i));
   }
   const int n = static_cast<int>(map.obstacles.size());
   broadphase = options.broadphase;
@@ -153,18 +154,18 @@ CollisionWorld::Impl::Impl(const Map& m, CollisionWorldOptions o) : map(m), opti
     broadphase = n <= kBruteForceMaxObstacles ? Broadphase::BruteForce : Broadphase::FclTree;
   }
   thickness = fcl_box_thickness(std::max(map.bounds.width(), map.bounds.height()));
-  boxes.reserve(map.obstacles.size());
-  for (const Obstacle& o : map.obstacles) boxes.push_back(fcl_box(o.box(), thickness));
+  bounding = bounding_boxes(map.obstacles);
   std::vector<fcl::CollisionObjectd*> raw;
   for (int i = 0; i < n; ++i) {
+    const Obstacle& o = map.obstacles[i];
     objects.push_back(
-        std::make_unique<fcl::CollisionObjectd>(borrow(boxes[i]), fcl_box_pose(map.obstacles[i].box())));
+        std::make_unique<fcl::CollisionObjectd>(fcl_obstacle(o, thickness), fcl_obstacle_pose(o)));
     objects.back()->setUserData(index_to_user_data(i));
     raw.push_back(objects.back().get());
   }
   manager.registerObjects(raw);
   manager.setup();
-  if (broadphase == Broadphase::Grid) grid = RectGrid(bounding_boxes(map.obstacles));
+  if (broadphase == Broadphase::Grid) grid = RectGrid(bounding);
 }
 
 CollisionWorld::Impl::Query CollisionWorld::Impl::make_query(const Vec2& a, const Vec2& b, double r,
@@ -206,9 +207,11 @@ bool CollisionWorld::Impl::clear_of_bounds(const Vec2& p, double r) const {
 }
 
 // The same bounding-box reject as capsule_touches_rect's, inline, before the
-// narrowphase: most candidates of a loop or a grid cell are far from the capsule.
+// narrowphase: most candidates of a loop or a grid cell are far from the
+// capsule. An obstacle lies in its bounding box, so the reject is sound for
+// every shape.
 bool CollisionWorld::Impl::candidate_touches(const Query& q, int i) const {
-  const Rect& o = map.obstacles[i].box();
+  const Rect& o = bounding[i];
   if (o.min.x() > q.hi.x() || o.max.x() < q.lo.x() || o.min.y() > q.hi.y() || o.max.y() < q.lo.y())
     return false;
   return touches(q, i);
@@ -216,19 +219,19 @@ bool CollisionWorld::Impl::candidate_touches(const Query& q, int i) const {
 
 bool CollisionWorld::Impl::touches(const Query& q, int i) const {
   if (options.narrowphase == Narrowphase::ClosedForm)
-    return capsule_touches_rect(q.a, q.b, q.r, map.obstacles[i].box());
+    return capsule_touches_obstacle(q.a, q.b, q.r, map.obstacles[i]);
   fcl::CollisionResultd result;
-  fcl::collide(&q.swept->geometry(), q.swept->pose, &boxes[i], objects[i]->getTransform(), collision_request,
-               result);
+  fcl::collide(&q.swept->geometry(), q.swept->pose, objects[i]->collisionGeometry().get(),
+               objects[i]->getTransform(), collision_request, result);
   return result.isCollision();
 }
 
 double CollisionWorld::Impl::distance(const Query& q, int i) const {
   if (options.narrowphase == Narrowphase::ClosedForm)
-    return capsule_rect_distance(q.a, q.b, q.r, map.obstacles[i].box());
+    return capsule_obstacle_distance(q.a, q.b, q.r, map.obstacles[i]);
   fcl::DistanceResultd result;
-  fcl::distance(&q.swept->geometry(), q.swept->pose, &boxes[i], objects[i]->getTransform(), distance_request,
-                result);
+  fcl::distance(&q.swept->geometry(), q.swept->pose, objects[i]->collisionGeometry().get(),
+                objects[i]->getTransform(), distance_request, result);
   return std::max(0.0, result.min_distance);  // FCL reports a negative value when overlapping
 }
 
@@ -245,7 +248,7 @@ fcl::AABBd CollisionWorld::Impl::query_aabb(const Query& q) const {
 std::vector<int> CollisionWorld::Impl::candidates(const Vec2& lo, const Vec2& hi) const {
   std::vector<int> out;
   const auto meets = [&](int i) {
-    const Rect& o = map.obstacles[static_cast<std::size_t>(i)].box();
+    const Rect& o = bounding[static_cast<std::size_t>(i)];
     return o.min.x() <= hi.x() && o.max.x() >= lo.x() && o.min.y() <= hi.y() && o.max.y() >= lo.y();
   };
   if (broadphase == Broadphase::BruteForce) {
@@ -258,7 +261,7 @@ std::vector<int> CollisionWorld::Impl::candidates(const Vec2& lo, const Vec2& hi
       if (meets(i)) out.push_back(i);
       return false;
     });
-  } else if (!boxes.empty()) {
+  } else if (!objects.empty()) {
     // The tree reports every leaf whose AABB overlaps the query box (padded
     // as query_aabb pads); the exact box test above decides.
     Query q = make_query(lo, hi, 0.0, false);
@@ -307,7 +310,7 @@ void CollisionWorld::Impl::find_hits(Query& q) const {
     });
     return;
   }
-  if (boxes.empty()) return;
+  if (objects.empty()) return;
   if (options.narrowphase == Narrowphase::Fcl) {
     fcl::CollisionObjectd query(borrow(q.swept->geometry()), q.swept->pose);
     manager.collide(&query, &q, collide_callback);
@@ -319,10 +322,10 @@ void CollisionWorld::Impl::find_hits(Query& q) const {
 
 double CollisionWorld::Impl::min_distance(Query& q) const {
   if (broadphase == Broadphase::BruteForce) {
-    for (int i = 0; i < static_cast<int>(boxes.size()) && q.best > 0.0; ++i) {
-      // The gap between the capsule's bounding box and the rectangle is a lower
-      // bound of their distance: skip rectangles that cannot beat the best.
-      const Rect& o = map.obstacles[i].box();
+    for (int i = 0; i < static_cast<int>(objects.size()) && q.best > 0.0; ++i) {
+      // The gap between the capsule's bounding box and the obstacle's is a
+      // lower bound of their distance: skip obstacles that cannot beat the best.
+      const Rect& o = bounding[i];
       const double dx = std::max({0.0, o.min.x() - q.hi.x(), q.lo.x() - o.max.x()});
       const double dy = std::max({0.0, o.min.y() - q.hi.y(), q.lo.y() - o.max.y()});
       if (dx * dx + dy * dy >= q.best * q.best) continue;
@@ -330,7 +333,7 @@ double CollisionWorld::Impl::min_distance(Query& q) const {
     }
     return q.best;
   }
-  if (boxes.empty()) return q.best;
+  if (objects.empty()) return q.best;
   // FCL's traversal skips a subtree whose AABB is at least the best distance so
   // far from the query object's AABB. The capsule lies inside that AABB (for the
   // FCL variant FCL's own bounding cube of the capsule), so the AABB distance

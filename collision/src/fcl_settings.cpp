@@ -123,6 +123,39 @@ fcl::Transform3d fcl_box_pose(const Rect& rect) {
   return pose;
 }
 
+namespace {
+
+Vec2 bounding_centre(const Obstacle& obstacle) {
+  const Rect box = obstacle.bounding_box();
+  return 0.5 * (box.min + box.max);
+}
+
+}  // namespace
+
+std::shared_ptr<fcl::CollisionGeometryd> fcl_obstacle(const Obstacle& obstacle, double thickness) {
+  switch (obstacle.kind()) {
+    case Obstacle::Kind::Box:
+      return std::make_shared<fcl::Boxd>(fcl_box(obstacle.box(), thickness));
+    case Obstacle::Kind::Circle:
+      return std::make_shared<fcl::Cylinderd>(obstacle.radius(), thickness);
+    case Obstacle::Kind::Polygon: {
+      const Vec2 centre = bounding_centre(obstacle);
+      std::vector<Vec2> local;
+      for (const Vec2& v : obstacle.vertices()) local.push_back(v - centre);
+      return fcl_prism(local, thickness);
+    }
+  }
+  return nullptr;
+}
+
+fcl::Transform3d fcl_obstacle_pose(const Obstacle& obstacle) {
+  if (obstacle.is_box()) return fcl_box_pose(obstacle.box());
+  const Vec2 centre = obstacle.is_circle() ? obstacle.center() : bounding_centre(obstacle);
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+  pose.translation() = fcl::Vector3d(centre.x(), centre.y(), 0.0);
+  return pose;
+}
+
 std::shared_ptr<fcl::Convexd> fcl_prism(const std::vector<Vec2>& vertices, double thickness) {
   const int n = static_cast<int>(vertices.size());
   auto points = std::make_shared<std::vector<fcl::Vector3d>>();

@@ -9,6 +9,9 @@
 // The 2D -> 3D embedding:
 //   - an obstacle rectangle is an fcl::Box of the rectangle's width and height
 //     and some z thickness (fcl_box_thickness), centred at z = 0, unrotated;
+//     an obstacle circle an fcl::Cylinder of its radius and that thickness
+//     about the z axis through its centre; an obstacle polygon an fcl::Convex
+//     prism of that thickness (fcl_prism);
 //   - a disk of radius r at p is an fcl::Sphere at (p, 0);
 //   - a convex polygon body is an fcl::Convex prism (fcl_prism), posed by
 //     fcl_pose at (p, theta);
@@ -22,6 +25,7 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision_request.h>
 #include <fcl/narrowphase/continuous_collision_request.h>
@@ -31,6 +35,7 @@
 #include <vector>
 
 #include "cecbs/core/geometry.hpp"
+#include "cecbs/core/obstacle.hpp"
 
 namespace cecbs {
 
@@ -57,6 +62,12 @@ double fcl_box_thickness(double map_extent);
 // The box of `rect` (thickness > 0) and its pose (translation to the centre).
 fcl::Boxd fcl_box(const Rect& rect, double thickness);
 fcl::Transform3d fcl_box_pose(const Rect& rect);
+
+// The obstacle's shape of the embedding above (thickness > 0) and its pose: a
+// box exactly fcl_box and fcl_box_pose; a polygon's prism is built about the
+// centre of its bounding box (GJK is better conditioned near the origin).
+std::shared_ptr<fcl::CollisionGeometryd> fcl_obstacle(const Obstacle& obstacle, double thickness);
+fcl::Transform3d fcl_obstacle_pose(const Obstacle& obstacle);
 
 // A convex polygon (body frame, counter-clockwise) as an fcl::Convex prism
 // from z = -thickness/2 to +thickness/2, faces outward; it meets z = 0 in the

@@ -4,8 +4,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 #include <vector>
 
+#include "../support/random_obstacles.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/collision/disk_box.hpp"
 #include "cecbs/core/random.hpp"
@@ -22,6 +25,13 @@ Map make_map(std::vector<Rect> obstacles, Rect bounds = rect(0, 0, 100, 100)) {
   Map map;
   map.bounds = bounds;
   map.obstacles.assign(obstacles.begin(), obstacles.end());
+  return map;
+}
+
+Map mixed_map(std::vector<Obstacle> obstacles, Rect bounds = rect(0, 0, 100, 100)) {
+  Map map;
+  map.bounds = bounds;
+  map.obstacles = std::move(obstacles);
   return map;
 }
 
@@ -164,6 +174,33 @@ TEST_CASE("exact touching survives the broadphase's rounding", "[collision_world
   CHECK(checked > 1900);
 }
 
+// The disk of radius 2 on the line y = 55 passes the circle of radius 3 about
+// (50, 50) at exactly 5 = R + r; the line y = 25 passes the triangle's apex
+// (15, 20) at exactly 5.
+//   ---*---  y = 55         ----*----  y = 25
+//     (o)    circle             /\     triangle (10,10) (20,10) (15,20)
+TEST_CASE("a body grazing a circle or a polygon at exactly r collides, a hair less is clear",
+          "[collision_world]") {
+  const Map map = mixed_map(std::vector<Obstacle>{Obstacle::circle(Vec2(50, 50), 3.0),
+                                                  Obstacle::polygon({{10, 10}, {20, 10}, {15, 20}})});
+  const double hair = 0x1p-20;
+  for (const CollisionWorldOptions& options : exact_variants()) {
+    const CollisionWorld world(map, options);
+    INFO("broadphase " << static_cast<int>(options.broadphase));
+    for (const auto& [a, b, r, hit] :
+         {std::tuple{Vec2(40, 55), Vec2(60, 55), 2.0, 0}, std::tuple{Vec2(6, 25), Vec2(30, 25), 5.0, 1}}) {
+      CHECK_FALSE(world.segment_clear(Body::disk(r), a, b));
+      CHECK(world.first_obstacle_hit(Body::disk(r), a, b) == hit);
+      CHECK(world.clearance(Body::disk(r), a, b) == 0.0);
+      CHECK(world.segment_clear(Body::disk(r - hair), a, b));
+      CHECK_FALSE(world.first_obstacle_hit(Body::disk(r - hair), a, b));
+      CHECK(world.clearance(Body::disk(r - hair), a, b) == hair);
+    }
+    CHECK_FALSE(world.point_clear(Body::disk(2.0), Vec2(50, 55)));
+    CHECK(world.point_clear(Body::disk(2.0 - hair), Vec2(50, 55)));
+  }
+}
+
 TEST_CASE("an empty world is clear everywhere inside the bounds", "[collision_world]") {
   for (const CollisionWorldOptions& options : all_variants()) {
     const CollisionWorld world(make_map({}), options);
@@ -216,56 +253,83 @@ TEST_CASE("a moved world answers as the original did", "[collision_world]") {
         Approx(std::hypot(20.0, 30.0) - 1.0));
 }
 
-// On random maps (540 x 540 with 20 rectangles, as the planner's, and with 300)
-// and random segments (short, long, degenerate, grazing an obstacle): every
-// variant agrees with a loop over all obstacles with the closed form, which is
-// the definition. The FCL narrowphase is held to its measured accuracy
+namespace {
+
+// Random segments (short, long, degenerate, grazing an obstacle) on `map`:
+// every variant agrees with a loop over all obstacles with the definition of
+// d(seg, O) (the box closed form for boxes, Obstacle::segment_distance for the
+// other shapes). The FCL narrowphase is held to its measured accuracy
 // (test_disk_box.cpp): booleans equal except within 1e-8 of the extent of
 // touching, clearances to 1e-9 except within 1e-6 of the extent of contact.
+// Returns how many queries touched an obstacle.
+int check_random_queries(const Map& map, Rng& rng, int queries, double extent) {
+  std::vector<CollisionWorld> worlds;
+  for (const CollisionWorldOptions& options : all_variants()) worlds.emplace_back(map, options);
+  int hits = 0;
+  for (int k = 0; k < queries; ++k) {
+    const Body body = Body::disk(uniform(rng, 0.5, 15.0));
+    const double r = body.radius();
+    const Vec2 a(uniform(rng, 0, extent), uniform(rng, 0, extent));
+    const double len = std::array<double, 4>{0.0, 20.0, 100.0, 400.0}[uniform_index(rng, 4)];
+    const double angle = uniform(rng, 0, 6.283185307179586);
+    const Vec2 b = a + len * Vec2(std::cos(angle), std::sin(angle));
+    double exact = std::numeric_limits<double>::infinity();
+    double gap = std::numeric_limits<double>::infinity();  // signed distance to touching
+    bool any_near = false;                                 // some obstacle within FCL's band
+    int lowest = -1;
+    for (int i = 0; i < static_cast<int>(map.obstacles.size()); ++i) {
+      const Obstacle& o = map.obstacles[i];
+      const double d = o.is_box() ? segment_rect_distance(a, b, o.box()) : o.segment_distance(a, b);
+      const bool touching = o.is_box() ? capsule_touches_rect(a, b, r, o.box()) : d <= r;
+      exact = std::min(exact, std::max(0.0, d - r));
+      gap = std::min(gap, d - r);
+      any_near = any_near || std::abs(d - r) <= 1e-8 * extent;
+      if (lowest < 0 && touching) lowest = i;
+    }
+    hits += lowest >= 0;
+    const bool in_bounds = worlds[0].inside_bounds(body, a) && worlds[0].inside_bounds(body, b);
+    for (std::size_t v = 0; v < worlds.size(); ++v) {
+      const bool is_exact = worlds[v].options().narrowphase == Narrowphase::ClosedForm;
+      INFO("variant " << v << " query " << k << " a " << a.transpose() << " b " << b.transpose() << " r "
+                      << r);
+      if (is_exact || std::abs(gap) > 1e-8 * extent) {
+        REQUIRE(worlds[v].segment_clear(body, a, b) == (in_bounds && lowest < 0));
+      }
+      if (is_exact || !any_near) REQUIRE(worlds[v].first_obstacle_hit(body, a, b).value_or(-1) == lowest);
+      if (is_exact || std::abs(gap) > 1e-6 * extent) {
+        REQUIRE(worlds[v].clearance(body, a, b) == Approx(exact).margin(1e-9).epsilon(0));
+      }
+    }
+  }
+  return hits;
+}
+
+}  // namespace
+
+// Maps of 540 x 540 with 20 rectangles, as the planner's, and with 300.
 TEST_CASE("all variants agree on random queries", "[collision_world][fcl]") {
   constexpr double kExtent = 540.0;
   for (int n_rects : {20, 300}) {
     Rng rng(1000 + n_rects);
     const Map map =
         make_map(random_rects(rng, n_rects, kExtent, n_rects == 20 ? 80 : 30), rect(0, 0, kExtent, kExtent));
-    std::vector<CollisionWorld> worlds;
-    for (const CollisionWorldOptions& options : all_variants()) worlds.emplace_back(map, options);
-    const int queries = n_rects == 20 ? 3000 : 1500;
-    for (int k = 0; k < queries; ++k) {
-      const Body body = Body::disk(uniform(rng, 0.5, 15.0));
-      const double r = body.radius();
-      const Vec2 a(uniform(rng, 0, kExtent), uniform(rng, 0, kExtent));
-      const double len = std::array<double, 4>{0.0, 20.0, 100.0, 400.0}[uniform_index(rng, 4)];
-      const double angle = uniform(rng, 0, 6.283185307179586);
-      const Vec2 b = a + len * Vec2(std::cos(angle), std::sin(angle));
-      // The definition: every obstacle, closed form.
-      double exact = std::numeric_limits<double>::infinity();
-      int lowest = -1;
-      for (int i = 0; i < n_rects; ++i) {
-        exact = std::min(exact, capsule_rect_distance(a, b, r, map.obstacles[i].box()));
-        if (lowest < 0 && capsule_touches_rect(a, b, r, map.obstacles[i].box())) lowest = i;
-      }
-      double gap = std::numeric_limits<double>::infinity();  // signed distance to touching
-      bool any_near = false;                                 // some obstacle within FCL's band
-      for (const Rect& o : bounding_boxes(map.obstacles)) {
-        const double g = segment_rect_distance(a, b, o) - r;
-        gap = std::min(gap, g);
-        any_near = any_near || std::abs(g) <= 1e-8 * kExtent;
-      }
-      const bool in_bounds = worlds[0].inside_bounds(body, a) && worlds[0].inside_bounds(body, b);
-      for (std::size_t v = 0; v < worlds.size(); ++v) {
-        const bool is_exact = worlds[v].options().narrowphase == Narrowphase::ClosedForm;
-        INFO("variant " << v << " query " << k << " a " << a.transpose() << " b " << b.transpose() << " r "
-                        << r);
-        if (is_exact || std::abs(gap) > 1e-8 * kExtent) {
-          REQUIRE(worlds[v].segment_clear(body, a, b) == (in_bounds && lowest < 0));
-        }
-        if (is_exact || !any_near) REQUIRE(worlds[v].first_obstacle_hit(body, a, b).value_or(-1) == lowest);
-        if (is_exact || std::abs(gap) > 1e-6 * kExtent) {
-          REQUIRE(worlds[v].clearance(body, a, b) == Approx(exact).margin(1e-9).epsilon(0));
-        }
-      }
-    }
+    check_random_queries(map, rng, n_rects == 20 ? 3000 : 1500, kExtent);
+  }
+}
+
+// As above on maps of boxes, circles and polygons (the FCL narrowphase: box,
+// cylinder, convex prism), held to the same bands.
+TEST_CASE("all variants agree on random maps of mixed shapes", "[collision_world][fcl]") {
+  constexpr double kExtent = 540.0;
+  for (int n_obstacles : {20, 300}) {
+    Rng rng(2000 + n_obstacles);
+    const double size = n_obstacles == 20 ? 80 : 30;
+    const Map map = mixed_map(test::random_obstacles(rng, n_obstacles, 0, kExtent - size, size),
+                              rect(0, 0, kExtent, kExtent));
+    const int queries = n_obstacles == 20 ? 3000 : 1500;
+    const int hits = check_random_queries(map, rng, queries, kExtent);
+    CHECK(hits > queries / 10);
+    CHECK(hits < queries * 9 / 10);
   }
 }
 

@@ -2,20 +2,23 @@
 // The static world: the map's bounds and obstacles, with FCL's
 // DynamicAABBTreeCollisionManager as the broadphase (see collision/src/fcl_settings.hpp for
 // the pinned FCL settings). "Clear" means the body neither touches nor overlaps
-// any (closed) obstacle rectangle and stays inside the bounds; touching counts as
-// a collision. Disk and swept-disk (capsule) queries against boxes use an exact
-// closed-form narrowphase (disk_box.hpp), property-tested against FCL.
+// any (closed) obstacle (a box, circle or convex polygon, core/obstacle.hpp)
+// and stays inside the bounds; touching counts as a collision. Disk and
+// swept-disk (capsule) queries use an exact closed-form narrowphase for every
+// shape (disk_box.hpp for boxes, disk_obstacle.hpp for the others),
+// property-tested against FCL and dense sampling.
 //
 // For a disk body of radius r and a segment [a, b] (a == b: the disk at a):
 //   segment_clear  <=>  both end disks inside the bounds  and
-//                       dist([a, b], R) > r for every obstacle R.
+//                       dist([a, b], O) > r for every obstacle O.
 //
 // Variants (CollisionWorldOptions), for benchmarks and cross-checks; all give
 // the same answers up to the narrowphase's accuracy:
-//   - narrowphase: the exact closed form (default) or FCL's own capsule/sphere-box
-//     collide and distance (GJK; see fcl_settings.cpp for its accuracy);
+//   - narrowphase: the exact closed form (default) or FCL's own collide and
+//     distance of the capsule/sphere against the obstacle's FCL shape (box,
+//     cylinder or convex prism; GJK, see fcl_settings.cpp for its accuracy);
 //   - broadphase: FCL's AABB tree; a plain loop over the obstacles with a
-//     bounding-box reject; or a uniform grid of obstacle indices (rect_grid.hpp;
+//     bounding-box reject; or a uniform grid of the obstacles' bounding boxes (rect_grid.hpp;
 //     clearance() then uses FCL's tree: the grid does not bound a nearest
 //     search). Auto (default) takes the loop for maps of at most
 //     kBruteForceMaxObstacles obstacles, where it measured about twice as fast
@@ -30,12 +33,16 @@
 //   - at a pose and on a translation (equal headings): exact. The outline (at
 //     both ends) lies in the closed bounds, and the outline (the convex hull
 //     of both end outlines, which a translating convex body sweeps) touches
-//     no obstacle;
+//     no obstacle (a polygon or box: convex_distance > 0; a circle of centre
+//     c and radius R: convex_point_distance(outline, c) > R);
 //   - turning: against the obstacles and four slabs that surround the bounds
 //     (a body that starts inside leaves only through them); a turn in place
 //     by the least distance over the turn in closed form (each vertex on its
-//     arc against the other polygon's edges, both ways), a turn while moving
-//     by conservative advancement. First, a motion whose capsule of the
+//     arc against the other polygon's edges, both ways; a circle as its
+//     centre's arc seen from the body, minus R), a turn while moving by
+//     conservative advancement on the exact distance (to a circle:
+//     convex_point_distance - R), which shrinks no faster than the body's
+//     fastest point moves. First, a motion whose capsule of the
 //     bounding radius (grown by 1e-4 of it) is inside the bounds and clear of
 //     every obstacle is clear at once. "Clear" then means: the end outlines
 //     are inside the bounds and the body keeps a distance >= eps =
@@ -77,7 +84,9 @@ class CollisionWorld {
   static constexpr int kBruteForceMaxObstacles = 32;
 
   // Throws std::invalid_argument, naming the rectangle and its coordinates, if
-  // the bounds or an obstacle has a non-finite coordinate or min > max.
+  // the bounds or a box obstacle has a non-finite coordinate or min > max
+  // (circles and polygons are valid by construction). Every variant supports
+  // every obstacle shape.
   explicit CollisionWorld(const Map& map, CollisionWorldOptions options = {});
   ~CollisionWorld();
   CollisionWorld(CollisionWorld&&) noexcept;
