@@ -24,12 +24,13 @@ InterpMotion motion(const fcl::Transform3d& from, const fcl::Transform3d& to) {
                       fcl::Vector3d::Zero());
 }
 
-bool piece_hits(const fcl::Convexd& prism, const Pose& a, const Pose& b, const fcl::Boxd& box,
-                const fcl::Transform3d& box_pose, const fcl::ContinuousCollisionRequestd& request) {
+bool piece_hits(const fcl::Convexd& prism, const Pose& a, const Pose& b,
+                const fcl::CollisionGeometryd& obstacle, const fcl::Transform3d& obstacle_pose,
+                const fcl::ContinuousCollisionRequestd& request) {
   const InterpMotion body_motion = motion(fcl_pose(a.p, a.theta), fcl_pose(b.p, b.theta));
-  const InterpMotion box_motion = motion(box_pose, box_pose);
+  const InterpMotion obstacle_motion = motion(obstacle_pose, obstacle_pose);
   fcl::ContinuousCollisionResultd result;
-  fcl::continuousCollide(&prism, &body_motion, &box, &box_motion, request, result);
+  fcl::continuousCollide(&prism, &body_motion, &obstacle, &obstacle_motion, request, result);
   return result.is_collide;
 }
 
@@ -40,19 +41,18 @@ bool fcl_polygon_motion_clear(const Map& map, const std::vector<int>& candidates
   // The exact end checks and the slabs come from the default method: with no
   // candidates it checks only what FCL is not asked here.
   if (!polygon_motion_clear(map, {}, body, a, b, true)) return false;
-  std::vector<Rect> rects;
-  for (int i : candidates) rects.push_back(map.obstacles[static_cast<std::size_t>(i)].box());
   const std::shared_ptr<fcl::Convexd> prism = fcl_prism(body.vertices(), thickness);
   const fcl::ContinuousCollisionRequestd request = fcl_shaped_ccd_request();
   const int pieces =
       std::max(1, static_cast<int>(std::ceil(std::abs(b.theta - a.theta) / kFclMaxTurnPerPiece)));
-  for (const Rect& r : rects) {
-    const fcl::Boxd box = fcl_box(r, thickness);
-    const fcl::Transform3d box_pose = fcl_box_pose(r);
+  for (int i : candidates) {
+    const Obstacle& o = map.obstacles[static_cast<std::size_t>(i)];
+    const std::shared_ptr<fcl::CollisionGeometryd> shape = fcl_obstacle(o, thickness);
+    const fcl::Transform3d pose = fcl_obstacle_pose(o);
     for (int k = 0; k < pieces; ++k) {
       const Pose from = interpolate(a, b, static_cast<double>(k) / pieces);
       const Pose to = interpolate(a, b, static_cast<double>(k + 1) / pieces);
-      if (piece_hits(*prism, from, to, box, box_pose, request)) return false;
+      if (piece_hits(*prism, from, to, *shape, pose, request)) return false;
     }
   }
   return true;

@@ -36,6 +36,34 @@ bool overlaps(const Rect& r, const Vec2& lo, const Vec2& hi) {
 
 constexpr double kTwoPi = 6.283185307179586;
 
+// An obstacle as the polygon checks see it: the points within `radius` of a
+// convex polygon (a box: its four corners, radius 0; a polygon: its vertices,
+// radius 0; a circle: its centre alone, radius R). The distance from a convex
+// outline to it is then convex_distance(outline, polygon) - radius, exactly,
+// and a turning outline's least distance to it is turn_distance(...) - radius.
+struct Rounded {
+  std::vector<Vec2> polygon;
+  double radius = 0.0;
+};
+
+Rounded rounded(const Obstacle& obstacle) {
+  switch (obstacle.kind()) {
+    case Obstacle::Kind::Box:
+      return {rect_polygon(obstacle.box()), 0.0};
+    case Obstacle::Kind::Circle:
+      return {{obstacle.center()}, obstacle.radius()};
+    case Obstacle::Kind::Polygon:
+      return {obstacle.vertices(), 0.0};
+  }
+  return {};
+}
+
+// The outline touches or overlaps the obstacle (NaN counts as touching).
+bool touches(const std::vector<Vec2>& outline, const Obstacle& obstacle) {
+  const Rounded o = rounded(obstacle);
+  return !(convex_distance(outline, o.polygon) > o.radius);
+}
+
 // phi lies on the arc that starts at phi0 and turns by dphi (either way).
 bool on_arc(double phi, double phi0, double dphi) {
   if (std::abs(dphi) >= kTwoPi) return true;
@@ -115,9 +143,8 @@ bool polygon_pose_clear(const Map& map, const std::vector<int>& candidates, cons
   if (!finite(q)) return false;
   const std::vector<Vec2> outline = body.outline(q.p, q.theta);
   if (!inside(outline, map.bounds)) return false;
-  return std::none_of(candidates.begin(), candidates.end(), [&](int i) {
-    return convex_distance(outline, rect_polygon(map.obstacles[static_cast<std::size_t>(i)].box())) == 0.0;
-  });
+  return std::none_of(candidates.begin(), candidates.end(),
+                      [&](int i) { return touches(outline, map.obstacles[static_cast<std::size_t>(i)]); });
 }
 
 bool polygon_motion_clear(const Map& map, const std::vector<int>& candidates, const Body& body, const Pose& a,
@@ -131,33 +158,34 @@ bool polygon_motion_clear(const Map& map, const std::vector<int>& candidates, co
     std::vector<Vec2> ends = out_a;
     ends.insert(ends.end(), out_b.begin(), out_b.end());
     const std::vector<Vec2> hull = convex_hull(std::move(ends));
-    return std::none_of(candidates.begin(), candidates.end(), [&](int i) {
-      return convex_distance(hull, rect_polygon(map.obstacles[static_cast<std::size_t>(i)].box())) == 0.0;
-    });
+    return std::none_of(candidates.begin(), candidates.end(),
+                        [&](int i) { return touches(hull, map.obstacles[static_cast<std::size_t>(i)]); });
   }
   // Turning: conservative advancement against the candidates and the slabs
   // around the bounds that the swept box reaches.
   Vec2 lo;
   Vec2 hi;
   swept_box(body, a, b, lo, hi);
-  std::vector<std::vector<Vec2>> rects;
-  for (int i : candidates) rects.push_back(rect_polygon(map.obstacles[static_cast<std::size_t>(i)].box()));
+  std::vector<Rounded> fixed;
+  for (int i : candidates) fixed.push_back(rounded(map.obstacles[static_cast<std::size_t>(i)]));
   const double thick = std::max({map.bounds.width(), map.bounds.height(), body.bounding_radius()});
   for (const Rect& slab : bound_slabs(map.bounds, thick))
-    if (with_bounds && overlaps(slab, lo, hi)) rects.push_back(rect_polygon(slab));
-  if (rects.empty()) return true;
+    if (with_bounds && overlaps(slab, lo, hi)) fixed.push_back({rect_polygon(slab), 0.0});
+  if (fixed.empty()) return true;
   const double eps = kShapedClearance * body.bounding_radius();
   if (a.p == b.p) {
     // A turn in place: the least distance over the turn in closed form.
-    return std::all_of(rects.begin(), rects.end(), [&](const std::vector<Vec2>& r) {
-      return turn_distance(out_a, a.p, b.theta - a.theta, r) > 2.0 * eps;
+    return std::all_of(fixed.begin(), fixed.end(), [&](const Rounded& r) {
+      return turn_distance(out_a, a.p, b.theta - a.theta, r.polygon) - r.radius > 2.0 * eps;
     });
   }
+  // The exact distance to each obstacle; no point of the body moves faster
+  // than motion_bound, so neither does the distance to a fixed set shrink.
   const auto distance = [&](double s) {
     const Pose q = interpolate(a, b, s);
     const std::vector<Vec2> outline = body.outline(q.p, q.theta);
     double d = std::numeric_limits<double>::infinity();
-    for (const std::vector<Vec2>& r : rects) d = std::min(d, convex_distance(outline, r));
+    for (const Rounded& r : fixed) d = std::min(d, convex_distance(outline, r.polygon) - r.radius);
     return d;
   };
   return !advance(distance, motion_bound(body, a, b), eps, 2.0 * eps).has_value();

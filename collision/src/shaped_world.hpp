@@ -16,7 +16,7 @@ namespace cecbs::detail {
 void swept_box(const Body& body, const Pose& a, const Pose& b, Vec2& lo, Vec2& hi);
 
 // The polygon `body` at pose q: inside map.bounds (touching allowed) and
-// touching none of map.obstacles[i], i in `candidates`.
+// touching none of map.obstacles[i], i in `candidates` (any shape).
 bool polygon_pose_clear(const Map& map, const std::vector<int>& candidates, const Body& body, const Pose& q);
 
 // The least distance from the arc of the circle about c of radius rho that
@@ -26,8 +26,9 @@ double arc_segment_distance(const Vec2& c, double rho, double phi0, double dphi,
                             const Vec2& s1);
 
 // The least distance between the convex polygon `outline`, turning by dtheta
-// about `pivot`, and the convex polygon `other` over the turn (0 if they
-// overlap at some angle). Exact up to rounding.
+// about `pivot`, and the convex polygon `other` (one vertex: a point, as for
+// a circle's centre) over the turn (0 if they overlap at some angle). Exact
+// up to rounding.
 double turn_distance(const std::vector<Vec2>& outline, const Vec2& pivot, double dtheta,
                      const std::vector<Vec2>& other);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../../collision/src/shaped_world.hpp"
+#include "../support/random_obstacles.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/convex_polygon.hpp"
 #include "cecbs/core/random.hpp"
@@ -40,7 +41,13 @@ double clearance_at(const Map& map, const Body& body, const Pose& q) {
                   map.bounds.max.y() - v.y()});
   }
   d = std::max(d, 0.0);
-  for (const Rect& r : bounding_boxes(map.obstacles)) d = std::min(d, convex_distance(o, rect_polygon(r)));
+  for (const Obstacle& obstacle : map.obstacles) {
+    if (obstacle.is_circle())
+      d = std::min(d, std::max(0.0, convex_point_distance(o, obstacle.center()) - obstacle.radius()));
+    else
+      d = std::min(
+          d, convex_distance(o, obstacle.is_box() ? rect_polygon(obstacle.box()) : obstacle.vertices()));
+  }
   return d;
 }
 
@@ -89,21 +96,23 @@ TEST_CASE("polygons stay inside the bounds: touching from inside only while tran
   CHECK(world.motion_clear(Body::disk(5), {{5, 20}, 1.0}, {{5, 80}, 2.0}));
 }
 
-// Random maps, bodies and motions (turns in place, translations, both):
-// motion_clear is never clear where a dense sample touches, and never blocked
-// unless some sample comes within `band(lipschitz)` (plus the sampling gap).
+// Random maps (six boxes, or with `mixed` six boxes, circles or polygons),
+// bodies and motions (turns in place, translations, both): motion_clear is
+// never clear where a dense sample touches, and never blocked unless some
+// sample comes within `band(lipschitz)` (plus the sampling gap).
 template <class Band>
-void check_random_motions(Narrowphase narrowphase, std::uint64_t seed, const Band& band) {
+void check_random_motions(Narrowphase narrowphase, std::uint64_t seed, const Band& band, bool mixed = false) {
   Rng rng(seed);
   int clear = 0;
   int blocked = 0;
   for (int round = 0; round < 300; ++round) {
     std::vector<Rect> obstacles;
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < 6 && !mixed; ++i) {
       const Vec2 lo(uniform(rng, 0, 90), uniform(rng, 0, 90));
       obstacles.push_back(Rect{lo, lo + Vec2(uniform(rng, 1, 15), uniform(rng, 1, 15))});
     }
-    const Map map = make_map(obstacles);
+    Map map = make_map(obstacles);
+    if (mixed) map.obstacles = test::random_obstacles(rng, 6, 0, 90, 15);
     CollisionWorldOptions options = broadphases()[uniform_index(rng, 3)];
     options.narrowphase = narrowphase;
     const CollisionWorld world(map, options);
@@ -153,6 +162,58 @@ TEST_CASE("FCL's conservative advancement agrees with dense sampling, to 1e-4 of
   check_random_motions(Narrowphase::Fcl, 61, [](const Body& body, double lipschitz) {
     return 1e-4 * lipschitz + 2 * kShapedClearance * body.bounding_radius();
   });
+}
+
+TEST_CASE("motion_clear near circles and polygons never reports clear where a dense sample touches",
+          "[shaped_world][slow]") {
+  check_random_motions(
+      Narrowphase::ClosedForm, 62,
+      [](const Body& body, double) { return 2 * kShapedClearance * body.bounding_radius(); }, true);
+}
+
+TEST_CASE("FCL's advancement near circles and polygons agrees with dense sampling, to 1e-4 of the motion",
+          "[shaped_world][fcl][slow]") {
+  check_random_motions(
+      Narrowphase::Fcl, 62,
+      [](const Body& body, double lipschitz) {
+        return 1e-4 * lipschitz + 2 * kShapedClearance * body.bounding_radius();
+      },
+      true);
+}
+
+// A 10 x 2 box at (50, 50) turning from 0 to pi / 2: its corner (5, 1) swings
+// through straight up at sqrt(26) from the centre, above both end outlines
+// (y <= 51 lying, y <= 55 standing). A circle (R = 2) or a triangle's apex
+// just above that point is missed, just below it is hit, and only mid-turn.
+//        (o)  or  \/      at 50 + sqrt(26) + gap (+ R)
+//         .
+//     +---.---+   the box lying; the corner's arc
+TEST_CASE("a box turning in place sweeps its corner past a circle or a polygon above it", "[shaped_world]") {
+  const Body box = Body::box(10, 2);
+  const double reach = 50.0 + std::sqrt(26.0);
+  for (const double gap : {0.01, -0.01}) {
+    const std::vector<Obstacle> obstacles = {
+        Obstacle::circle(Vec2(50, reach + gap + 2.0), 2.0),
+        Obstacle::polygon({{50, reach + gap}, {53, reach + gap + 4}, {47, reach + gap + 4}})};
+    for (const Obstacle& obstacle : obstacles) {
+      Map map = make_map({});
+      map.obstacles = {obstacle};
+      for (const CollisionWorldOptions& options : broadphases()) {
+        const CollisionWorld world(map, options);
+        INFO("obstacle " << obstacle.describe() << " broadphase " << static_cast<int>(options.broadphase));
+        CHECK(world.pose_clear(box, {{50, 50}, 0.0}));
+        CHECK(world.pose_clear(box, {{50, 50}, kPi / 2}));
+        CHECK(world.motion_clear(box, {{50, 50}, 0.0}, {{50, 50}, kPi / 2}) == (gap > 0));
+        // The same turn while moving up by a hair: conservative advancement.
+        CHECK(world.motion_clear(box, {{50, 50}, 0.0}, {{50, 50 + 1e-9}, kPi / 2}) == (gap > 0));
+        // Translating up, standing: the top edge (y = 55 at the start) meets
+        // the obstacle's lowest point exactly when moved by its height.
+        const double lowest = reach + gap - 55.0;
+        CHECK_FALSE(world.motion_clear(box, {{50, 50}, kPi / 2}, {{50, 50 + lowest}, kPi / 2}));
+        CHECK(world.motion_clear(box, {{50, 50}, kPi / 2}, {{50, 50 + 0.9 * lowest}, kPi / 2}));
+      }
+    }
+  }
 }
 
 // The closed form of a turn in place against dense sampling of the exact
