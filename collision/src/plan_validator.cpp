@@ -31,14 +31,20 @@ std::string fmt_rect(const Rect& r) {
   return out.str();
 }
 
-// Time of the point of segment [a, b] (times ta, tb) closest to rectangle r.
+// An obstacle in a message: a box as fmt_rect, any other shape as its
+// describe() text.
+std::string fmt_obstacle(const Obstacle& o) {
+  return o.is_box() ? fmt_rect(o.box()) : o.describe();
+}
+
+// Time of the point of segment [a, b] (times ta, tb) closest to obstacle o.
 // Distance from a moving point to a convex set is convex in the parameter, so a
 // golden-section search finds it; this only locates a reported contact.
-double closest_time_to_rect(const TimedPoint& a, const TimedPoint& b, const Rect& r) {
+double closest_time_to_obstacle(const TimedPoint& a, const TimedPoint& b, const Obstacle& o) {
   double lo = 0.0;
   double hi = 1.0;
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-  auto f = [&](double u) { return r.distance(a.p + u * (b.p - a.p)); };
+  auto f = [&](double u) { return o.distance(a.p + u * (b.p - a.p)); };
   for (int it = 0; it < 100; ++it) {
     const double m1 = hi - g * (hi - lo);
     const double m2 = lo + g * (hi - lo);
@@ -173,13 +179,13 @@ class Checker {
         reported_speed = true;
       }
       if (auto hit = world_.first_obstacle_hit(ag.body, a.p, b.p)) {
-        const Rect& r = sc_.map.obstacles[static_cast<std::size_t>(*hit)].box();
-        const double t = closest_time_to_rect(a, b, r);
+        const Obstacle& o = sc_.map.obstacles[static_cast<std::size_t>(*hit)];
+        const double t = closest_time_to_obstacle(a, b, o);
         const Vec2 p = tr.position_at(t);
         std::ostringstream m;
         m.precision(10);
         m << "agent '" << ag.name << "': body (" << ag.body.describe() << ") touches obstacle " << *hit << " "
-          << fmt_rect(r) << " at " << fmt_point(p) << " t=" << t << " (segment " << k << ")";
+          << fmt_obstacle(o) << " at " << fmt_point(p) << " t=" << t << " (segment " << k << ")";
         Violation v{Violation::Kind::ObstacleContact, ag.name, "", t, p, *hit, m.str()};
         report_.violations.push_back(std::move(v));
       }
@@ -202,8 +208,7 @@ class Checker {
         << " t=" << b.t << " (segment " << k << ")";
       for (int i = 0; i < static_cast<int>(sc_.map.obstacles.size()); ++i) {
         if (detail::polygon_motion_clear(sc_.map, {i}, ag.body, pa, pb, false)) continue;
-        m << " touches obstacle " << i << " "
-          << fmt_rect(sc_.map.obstacles[static_cast<std::size_t>(i)].box());
+        m << " touches obstacle " << i << " " << fmt_obstacle(sc_.map.obstacles[static_cast<std::size_t>(i)]);
         report_.violations.push_back({Violation::Kind::ObstacleContact, ag.name, "", a.t, a.p, i, m.str()});
         return;  // one report per agent is enough to act on
       }

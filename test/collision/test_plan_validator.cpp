@@ -237,3 +237,37 @@ TEST_CASE("validator accepts waits and checks the objective of the plan's waitin
       "[{x: 1, y: 1, t: 0}, {x: 5, y: 1, t: 4}, {x: 5, y: 1, t: 7}, {x: 9, y: 1, t: 9}]";
   CHECK(has(check_plan_text(waiting_plan("sum_of_costs: 17", "", sprint)), K::TooFast, "speed 2 exceeds 1"));
 }
+
+// A disk (r = 1) and a 2 x 1 box drive along y = 5 past a circle (centre
+// (10, 7.5), R = 1.5) and under a triangle (apex (10, 6.5)): the disk's top
+// touches the circle's bottom at exactly y = 6; the box's top (y = 5.5) is 1
+// below the apex, and driving along y = 6 its top touches the apex exactly.
+// The messages name each obstacle by its describe() text.
+//        (o)       circle, bottom at y = 6
+//   a ======> b    y = 5
+TEST_CASE("validator names circles and polygons it is touched by, exactly", "[validator][shape]") {
+  const std::string circle = "{type: circle, center: [10, 7.5], radius: 1.5}";
+  const std::string triangle = "{type: polygon, vertices: [[10, 6.5], [12, 9], [8, 9]]}";
+  const auto scenario = [](const std::string& obstacle, const std::string& shape) {
+    return "map: {bounds: [[0, 0], [20, 10]], obstacles: [" + obstacle + "]}\nagents:\n" +
+           "  - {name: a, start: [2, 5], goal: [18, 5], speed: 1, shape: " + shape + "}\n";
+  };
+  const auto plan = [](double y) {
+    std::ostringstream out;
+    out.precision(17);
+    out << "status: solved\nstatistics: {sum_of_costs: 16}\nschedule:\n  a: [{x: 2, y: " << y
+        << ", t: 0, theta: 0}, {x: 18, y: " << y << ", t: 16, theta: 0}]\n";
+    return out.str();
+  };
+  const std::string disk = "{type: disk, radius: 1}";
+  const ValidationReport touch = check_text(scenario(circle, disk), plan(5.0));
+  CHECK(has(touch, Violation::Kind::ObstacleContact,
+            "touches obstacle 0 {type: circle, center: [10, 7.5], radius: 1.5} at ("));
+  CHECK(check_text(scenario(circle, disk), plan(5.0 - 0x1p-20)).valid());
+  const std::string box = "{type: box, size: [2, 1]}";
+  CHECK(check_text(scenario(triangle, box), plan(5.0)).valid());
+  CHECK(has(check_text(scenario(triangle, box), plan(6.0)), Violation::Kind::ObstacleContact,
+            "touches obstacle 0 {type: polygon, vertices: [[10, 6.5], [12, 9], [8, 9]]}"));
+  CHECK(has(check_text(scenario(circle, box), plan(6.0)), Violation::Kind::ObstacleContact,
+            "touches obstacle 0 {type: circle, center: [10, 7.5], radius: 1.5}"));
+}
