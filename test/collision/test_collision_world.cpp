@@ -201,6 +201,28 @@ TEST_CASE("a body grazing a circle or a polygon at exactly r collides, a hair le
   }
 }
 
+// As above for circles: a disk exactly R + r to the right of a circle's
+// centre (coordinates of few bits, so that the distance is exact) touches it
+// whatever FCL's rounding of the cylinder's bounding box.
+//   ( o )o    centre at c.x + R + r
+TEST_CASE("exact touching of a circle survives the broadphase's rounding", "[collision_world]") {
+  Rng rng(98);
+  const auto few_bits = [&](double lo, double hi) { return std::round(uniform(rng, lo, hi) * 1024) / 1024; };
+  for (int k = 0; k < 2000; ++k) {
+    const Obstacle circle = Obstacle::circle(Vec2(few_bits(50, 400), few_bits(50, 400)), few_bits(0.1, 40));
+    const double r = few_bits(0.1, 20);
+    const Vec2 p = circle.center() + Vec2(circle.radius() + r, 0.0);
+    for (const CollisionWorldOptions& options : exact_variants()) {
+      const CollisionWorld world(mixed_map({circle}, rect(0, 0, 540, 540)), options);
+      INFO("broadphase " << static_cast<int>(options.broadphase) << " circle " << circle.describe() << " r "
+                         << r);
+      REQUIRE_FALSE(world.point_clear(Body::disk(r), p));
+      REQUIRE(world.clearance(Body::disk(r), p, p) == 0.0);
+      REQUIRE(world.point_clear(Body::disk(r - 0x1p-20), p));
+    }
+  }
+}
+
 TEST_CASE("an empty world is clear everywhere inside the bounds", "[collision_world]") {
   for (const CollisionWorldOptions& options : all_variants()) {
     const CollisionWorld world(make_map({}), options);
