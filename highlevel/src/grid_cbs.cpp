@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cecbs/collision/disk_box.hpp"
+#include "cecbs/collision/disk_obstacle.hpp"
 #include "constraint_tree.hpp"
 #include "solver.hpp"
 
@@ -80,7 +80,7 @@ std::string endpoint_cell(const Scenario& scenario, const Grids& grids, std::siz
     return msg.str();
   }
   for (std::size_t o = 0; o < scenario.map.obstacles.size(); ++o) {
-    if (r > 0.0 && segment_touches(p, map.centre(cell), r, scenario.map.obstacles[o])) {
+    if (r > 0.0 && capsule_touches_obstacle(p, map.centre(cell), r, scenario.map.obstacles[o])) {
       msg << head << ": with inflate, the line to the centre " << point_text(map.centre(cell))
           << " of its cell " << cell_text(map, cell) << " comes within r=" << r << " of obstacle " << o;
       return msg.str();

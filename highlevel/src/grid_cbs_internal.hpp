@@ -102,10 +102,6 @@ class GridCbsMap {
 // True iff `to` can be reached from `from` by allowed moves (breadth-first search).
 bool grid_reachable(const GridCbsMap& map, int from, int to);
 
-// Whether the segment [a, b] comes within `r` of the closed obstacle (touching
-// counts).
-bool segment_touches(const Vec2& a, const Vec2& b, double r, const Obstacle& obstacle);
-
 // A cell path on the grid clock: path[t] is the cell at step t; after the last
 // step the agent stays at path.back() for ever.
 using GridPath = std::vector<int>;

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cecbs/collision/disk_box.hpp"
+#include "cecbs/collision/disk_obstacle.hpp"
 #include "cecbs/core/convex_polygon.hpp"
 #include "grid_cbs_internal.hpp"
 
@@ -145,10 +145,6 @@ bool reaches_into(const Obstacle& obstacle, const Vec2& lo, double side) {
 
 }  // namespace
 
-bool segment_touches(const Vec2& a, const Vec2& b, double r, const Obstacle& obstacle) {
-  if (obstacle.is_box()) return capsule_touches_rect(a, b, r, obstacle.box());
-  return !(obstacle.segment_distance(a, b) > r);
-}
 
 void GridCbsMap::block_obstacle_cells(const Map& map) {
   for (const Obstacle& obstacle : map.obstacles) {
@@ -219,7 +215,7 @@ void GridCbsMap::forbid_touching_moves(const Map& map) {
         std::uint8_t& bits = moves_[static_cast<std::size_t>(idx)];
         for (int d = 0; d < kDirections; ++d) {
           if (!((bits >> d) & 1U)) continue;
-          if (segment_touches(centre(idx), centre(neighbour(idx, d)), clearance_, obstacle))
+          if (capsule_touches_obstacle(centre(idx), centre(neighbour(idx, d)), clearance_, obstacle))
             bits = static_cast<std::uint8_t>(bits & ~(1U << d));
         }
       }
