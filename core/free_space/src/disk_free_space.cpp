@@ -1,5 +1,6 @@
-// The free space of a disk centre among rectangles: the permissive point,
-// segment and quarter-arc tests of disk_shortest_path.hpp, over a uniform grid.
+// The free space of a disk centre among obstacles: the permissive point and
+// segment tests of disk_shortest_path.hpp for every shape and the quarter-arc
+// test among boxes, over a uniform grid.
 
 #include "disk_free_space.hpp"
 
@@ -198,7 +199,8 @@ bool FreeSpace::point_free(const Vec2& p) const {
   if (!in_bounds(p)) return false;
   const double r2 = r_in_ * r_in_;
   return !grid_.any_in_box(p, p, [&](int i) {
-    return point_rect_distance2(p, map_->obstacles[static_cast<std::size_t>(i)].box()) < r2;
+    const Obstacle& o = map_->obstacles[static_cast<std::size_t>(i)];
+    return o.is_box() ? point_rect_distance2(p, o.box()) < r2 : o.distance(p) < r_in_;
   });
 }
 
@@ -209,8 +211,9 @@ bool FreeSpace::segment_free(const Vec2& a, const Vec2& b, Scratch& scratch) con
   // each meets at most 2 x 2 cells.
   const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / grid_.cell())));
   auto blocks = [&](int i) {
-    return scratch.first_visit(i) &&
-           segment_near_rect(a, b, map_->obstacles[static_cast<std::size_t>(i)].box(), r_in_);
+    if (!scratch.first_visit(i)) return false;
+    const Obstacle& o = map_->obstacles[static_cast<std::size_t>(i)];
+    return o.is_box() ? segment_near_rect(a, b, o.box(), r_in_) : o.segment_distance(a, b) < r_in_;
   };
   for (int k = 0; k < pieces; ++k) {
     const Vec2 p0 = a + (b - a) * (static_cast<double>(k) / pieces);

@@ -1,7 +1,7 @@
 #pragma once
-// Private to disk_shortest_path.cpp: the free space of a disk centre among
-// rectangles (disk_shortest_path.hpp states the tolerances), with a uniform
-// grid of rectangles as the broadphase of the point, segment and arc tests.
+// Private to free_space/src: the free space of a disk centre among obstacles
+// (disk_shortest_path.hpp states the tolerances), with a uniform grid of their
+// bounding boxes as the broadphase of the point, segment and arc tests.
 
 #include <algorithm>
 #include <cstdint>
@@ -84,8 +84,9 @@ class FreeSpace {
   double slack() const { return slack_; }
 
   // The permissive tests: rejected only when closer than r - slack to an
-  // obstacle or to the bounds (the bounds are convex, so a segment is inside
-  // them iff its ends are).
+  // obstacle of any shape (a box by its own exact test, a circle or a polygon
+  // by Obstacle::distance and Obstacle::segment_distance) or to the bounds (the
+  // bounds are convex, so a segment is inside them iff its ends are).
   bool point_free(const Vec2& p) const;
   bool segment_free(const Vec2& a, const Vec2& b, Scratch& scratch) const;
 
@@ -93,7 +94,8 @@ class FreeSpace {
   // `quadrant` of obstacle `rect` (0: max corner, arc angles [0, pi/2]; 1: (min.x,
   // max.y), [pi/2, pi]; 2: min corner; 3: (max.x, min.y)), as local angles in
   // [0, pi/2] measured from the quarter's first direction, in increasing order.
-  // Empty if the corner can be dropped.
+  // Empty if the corner can be dropped. Every obstacle of the map must be a
+  // box (Obstacle::box() throws std::logic_error otherwise).
   std::vector<Interval> corner_arc(int rect, int quadrant, Scratch& scratch) const;
 
  private:

@@ -1,5 +1,5 @@
 // DiskReachableGrid: clear cells by 2-D prefix sums of the obstacles' grown
-// boxes, their 4-connected components, and the attachment of a query point to
+// bounding boxes, their 4-connected components, and the attachment of a query point to
 // a clear cell next to it (disk_reachable_grid.hpp states what is guaranteed).
 
 #include "cecbs/free_space/disk_reachable_grid.hpp"
@@ -102,8 +102,10 @@ struct DiskReachableGrid::Impl {
 };
 
 std::vector<std::uint8_t> DiskReachableGrid::Impl::blocked_cells() const {
-  // count[c] = obstacles whose box grown by r + margin meets cell c: +1 / -1 at
-  // the corners of each obstacle's cell range, then 2-D prefix sums.
+  // count[c] = obstacles whose bounding box grown by r + margin meets cell c:
+  // +1 / -1 at the corners of each obstacle's cell range, then 2-D prefix sums.
+  // A cell clear of every grown bounding box is clear of every grown obstacle,
+  // which lies inside it.
   const double reach = r + margin;
   const std::size_t w = static_cast<std::size_t>(x.n) + 1;
   std::vector<std::int32_t> count(w * (static_cast<std::size_t>(y.n) + 1), 0);
@@ -111,7 +113,7 @@ std::vector<std::uint8_t> DiskReachableGrid::Impl::blocked_cells() const {
     return count[static_cast<std::size_t>(iy) * w + static_cast<std::size_t>(ix)];
   };
   for (const Obstacle& obstacle : map.obstacles) {
-    const Rect& o = obstacle.box();
+    const Rect o = obstacle.bounding_box();
     const int x0 = x.first_reaching(o.min.x() - reach), x1 = x.last_from(o.max.x() + reach);
     const int y0 = y.first_reaching(o.min.y() - reach), y1 = y.last_from(o.max.y() + reach);
     if (x0 > x1 || y0 > y1) continue;

@@ -54,7 +54,7 @@ FreeSpaceGrid::FreeSpaceGrid(const Map& map, double radius, double cell)
   blocked_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
   const double tol = blocking_tolerance(map.bounds, radius);
   block_out_of_bounds(map.bounds, radius, tol);
-  for (const Obstacle& obstacle : map.obstacles) block_obstacle(obstacle.box(), radius, tol);
+  for (const Obstacle& obstacle : map.obstacles) block_obstacle(obstacle, radius, tol);
   label_components();
 }
 
@@ -74,16 +74,19 @@ void FreeSpaceGrid::block_out_of_bounds(const Rect& bounds, double radius, doubl
   }
 }
 
-void FreeSpaceGrid::block_obstacle(const Rect& obstacle, double radius, double tol) {
-  // The obstacle inflated by r is the closed rounded rectangle
-  // { p : distance(p, obstacle) <= r }; p inside it touches the obstacle. It is
-  // convex, so a cell lies in it iff its four corners do.
+void FreeSpaceGrid::block_obstacle(const Obstacle& obstacle, double radius, double tol) {
+  // The obstacle inflated by r is the closed set { p : distance(p, obstacle) <= r }
+  // (a rounded rectangle, a disk of radius R + r, or a rounded polygon); p
+  // inside it touches the obstacle. It is convex because the obstacle is, so a
+  // cell lies in it iff its four corners do. It lies within the bounding box
+  // grown by r, which limits the cells to look at.
   const double limit = radius - tol;
   if (limit <= 0.0) return;
-  const int ix0 = clamp_index((obstacle.min.x() - radius - origin_.x()) / cell_, nx_);
-  const int ix1 = clamp_index((obstacle.max.x() + radius - origin_.x()) / cell_, nx_);
-  const int iy0 = clamp_index((obstacle.min.y() - radius - origin_.y()) / cell_, ny_);
-  const int iy1 = clamp_index((obstacle.max.y() + radius - origin_.y()) / cell_, ny_);
+  const Rect box = obstacle.bounding_box();
+  const int ix0 = clamp_index((box.min.x() - radius - origin_.x()) / cell_, nx_);
+  const int ix1 = clamp_index((box.max.x() + radius - origin_.x()) / cell_, nx_);
+  const int iy0 = clamp_index((box.min.y() - radius - origin_.y()) / cell_, ny_);
+  const int iy1 = clamp_index((box.max.y() + radius - origin_.y()) / cell_, ny_);
   for (int iy = iy0; iy <= iy1; ++iy) {
     for (int ix = ix0; ix <= ix1; ++ix) {
       const Vec2 c0 = origin_ + Vec2(cell_ * ix, cell_ * iy);

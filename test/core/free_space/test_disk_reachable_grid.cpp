@@ -9,6 +9,8 @@
 #include "cecbs/free_space/disk_reachable_grid.hpp"
 #include "cecbs/free_space/disk_shortest_path.hpp"
 
+#include "../../support/shape_maps.hpp"
+
 using namespace cecbs;
 
 namespace {
@@ -175,4 +177,44 @@ TEST_CASE("reachable grid: bad input is named", "[reachable_grid][errors]") {
                     "DiskReachableGrid: radius must be finite and > 0 (got nan)");
   m.bounds.max.x() = -1.0;
   CHECK_THROWS_WITH(DiskReachableGrid(m, 1.0), "DiskReachableGrid: the bounds must be finite with min < max");
+}
+
+TEST_CASE("reachable grid: on circle and polygon maps, clear cells are free and confirmed pairs joined",
+          "[reachable_grid][property][shapes]") {
+  // Clear cells sampled against the exact distances; every confirmed pair is
+  // joined by a lattice path (half-cell step, every node and edge checked
+  // exactly), which a chain of clear cells always holds.
+  Rng rng(41);
+  int confirmed = 0, refused = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Map m = test::random_shape_map(rng, 60.0, 40.0, 22, 6.0);
+    const double r = uniform(rng, 0.5, 2.0);
+    const DiskReachableGrid grid(m, r);
+    const double s = grid.cell();
+    int clear = 0;
+    for (int iy = 0; iy < grid.ny(); ++iy)
+      for (int ix = 0; ix < grid.nx(); ++ix) {
+        if (!grid.clear(ix, iy)) continue;
+        ++clear;
+        for (int k = 0; k < 4; ++k) {
+          const Vec2 p = s * Vec2(ix + (k < 2 ? k : uniform01(rng)), iy + (k < 2 ? k : uniform01(rng)));
+          if (!test::exact_point_free(m, p, r))
+            FAIL("trial " << trial << " cell " << ix << "," << iy << ": blocked point " << p.transpose());
+        }
+      }
+    CHECK(clear > 0);
+    const test::Lattice lattice(m, r, s / 2.0);
+    for (int q = 0; q < 10; ++q) {
+      const Vec2 a = test::random_free_point(rng, m, r), b = test::random_free_point(rng, m, r);
+      if (!grid.connected(a, b)) {
+        ++refused;
+        continue;
+      }
+      ++confirmed;
+      INFO("trial " << trial << " r " << r << " a (" << a.transpose() << ") b (" << b.transpose() << ")");
+      CHECK(std::isfinite(lattice.path_length(a, b)));
+    }
+  }
+  CHECK(confirmed > 60);
+  CHECK(refused > 10);
 }

@@ -9,6 +9,7 @@
 #include "cecbs/free_space/reachability.hpp"
 
 #include "../../support/disk_agent.hpp"
+#include "../../support/shape_maps.hpp"
 
 using namespace cecbs;
 
@@ -203,4 +204,55 @@ TEST_CASE("reachability: once the stop condition has fired no grid is built", "[
   const TerminationCondition fired = TerminationCondition::time_limit(0.0);
   CHECK(fired.should_stop());
   CHECK(unreachable_agents(s, fired).empty());  // incomplete: the caller sees the fired condition
+}
+
+TEST_CASE("reachability: circles and polygons block no free point", "[reachability][property][shapes]") {
+  // On maps of circles and convex polygons, sample the corners and random
+  // points of every blocked cell against the exact distances.
+  Rng rng(31);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Map map = test::random_shape_map(rng, 120.0, 80.0, 14, 12.0);
+    const double r = uniform(rng, 0.5, 5.0);
+    const FreeSpaceGrid grid(map, r, uniform(rng, 0.3, 2.0));
+    int blocked_inside = 0;
+    for (int iy = 0; iy < grid.ny(); ++iy)
+      for (int ix = 0; ix < grid.nx(); ++ix) {
+        if (!grid.blocked(ix, iy)) continue;
+        const Vec2 c0 = map.bounds.min + grid.cell() * Vec2(ix, iy);
+        if (c0.x() > r && c0.y() > r && c0.x() + grid.cell() < 120.0 - r && c0.y() + grid.cell() < 80.0 - r)
+          ++blocked_inside;  // blocked by an obstacle, not by the bounds
+        for (int k = 0; k < 6; ++k) {
+          const Vec2 p = c0 + grid.cell() * Vec2(k < 2 ? k : uniform01(rng), k < 2 ? k : uniform01(rng));
+          if (test::exact_point_free(map, p, r))
+            FAIL("trial " << trial << " cell " << ix << "," << iy << ": free point " << p.transpose());
+        }
+      }
+    CHECK(blocked_inside > 0);
+  }
+}
+
+TEST_CASE("reachability: never unreachable where an exactly checked lattice path exists",
+          "[reachability][property][shapes]") {
+  // Dense maps of circles and polygons, so that some pairs are cut off: every
+  // pair the brute-force lattice joins must be "maybe connected", and the grid
+  // must also prove some pairs unreachable (else the test says little).
+  Rng rng(32);
+  int joined = 0, proved = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Map map = test::random_shape_map(rng, 60.0, 40.0, 26, 6.0);
+    const double r = uniform(rng, 0.5, 2.0);
+    const FreeSpaceGrid grid(map, r, default_reachability_cell(map, r));
+    const test::Lattice lattice(map, r, 0.25);
+    for (int q = 0; q < 8; ++q) {
+      const Vec2 a = test::random_free_point(rng, map, r), b = test::random_free_point(rng, map, r);
+      const bool maybe = grid.maybe_connected(a, b);
+      if (!maybe) ++proved;
+      if (!std::isfinite(lattice.path_length(a, b))) continue;
+      ++joined;
+      INFO("trial " << trial << " r " << r << " a (" << a.transpose() << ") b (" << b.transpose() << ")");
+      CHECK(maybe);
+    }
+  }
+  CHECK(joined > 100);
+  CHECK(proved > 20);
 }

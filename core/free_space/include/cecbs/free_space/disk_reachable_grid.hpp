@@ -1,6 +1,6 @@
 #pragma once
-// A one-sided reachability test for the centre of a disk among axis-aligned
-// rectangles, built in time linear in the obstacles and the cells: it says
+// A one-sided reachability test for the centre of a disk among obstacles of
+// any shape (cecbs::Obstacle), built in time linear in the obstacles and the cells: it says
 // "connected" only when a free path certainly exists, so that the exact test
 // (DiskShortestPaths, disk_shortest_path.hpp) is needed only for the pairs it
 // cannot confirm.
@@ -11,11 +11,13 @@
 // clear when all of it is free with a margin m = 1e-9 of the map's scale (far
 // above rounding): it lies inside the bounds shrunk by r + m, and the square grown
 // by r + m on every side (a box, so corners are judged more strictly than the
-// rounded free space needs) meets no obstacle. Two clear cells that share a side
+// rounded free space needs) meets no obstacle's bounding box (so a circle or a
+// polygon is judged by its bounding box, which only confirms less). Two clear cells that share a side
 // form a rectangle of free points, so a chain of 4-neighbour clear cells holds a
 // free path between any two of its points. A point is attached to a clear cell of
 // its 3 x 3 neighbourhood when it lies in that cell or the segment to the cell's
-// nearest point keeps farther than r + m from the obstacles and inside the
+// nearest point keeps farther than r + m from the obstacles (exact distances to
+// each shape, Obstacle::segment_distance) and inside the
 // bounds shrunk by r + m. connected(a, b) is true only when a and b attach to
 // cells of one component: then a free path joins them and DiskShortestPaths
 // finds one too. False means "not confirmed", not "unreachable"; a passage

@@ -6,9 +6,12 @@
 // the bounds (contact allowed) and touches no obstacle }. FreeSpaceGrid is an
 // OVER-approximation of F on a grid of closed square cells: a cell is blocked
 // only if every point of it lies outside F for one single reason, i.e. inside one
-// obstacle inflated by r (a closed rounded rectangle) or in one side's
-// out-of-bounds band. Both sets are convex, so a cell is inside one iff its four
-// corners are; the corner tests keep a relative margin of 1e-9 so that rounding
+// obstacle inflated by r ({ p : dist(p, obstacle) <= r }: a closed rounded
+// rectangle for a box, a disk of radius R + r for a circle of radius R, a
+// rounded polygon for a convex polygon; all judged by Obstacle::distance) or in
+// one side's out-of-bounds band. Both sets are convex, so a cell is inside one
+// iff its four corners are; the corner tests keep a relative margin of 1e-9 (of
+// the map's scale, far above the rounding of the distances) so that rounding
 // never blocks a free point. Hence every free point lies only in unblocked cells,
 // a continuous free path visits a chain of 8-connected unblocked cells, and
 // "the goal's cell is not reached from the start's cell" is a proof that no
@@ -49,7 +52,7 @@ class FreeSpaceGrid {
     return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix);
   }
   void block_out_of_bounds(const Rect& bounds, double radius, double tol);
-  void block_obstacle(const Rect& obstacle, double radius, double tol);
+  void block_obstacle(const Obstacle& obstacle, double radius, double tol);
   void label_components();
 
   Vec2 origin_;
