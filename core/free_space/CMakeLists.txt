@@ -1,4 +1,4 @@
-# cecbs_free_space: the free space of a disk among rectangles, other agents ignored:
+# cecbs_free_space: the free space of a disk among obstacles, other agents ignored:
 # the exact shortest path (the lower bound's yardstick and the low level's guide),
 # the one-sided reachability tests, and the random scenario generator that needs them.
 file(GLOB free_space_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "../support/disk_agent.hpp"
+#include "../support/shape_maps.hpp"
 #include "../support/square_map.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
@@ -89,6 +90,30 @@ TEST_CASE("guide: the tangent polyline keeps clear of every inflated obstacle", 
   CHECK(with_arcs >= 10);
   CHECK_THROWS_AS(tangent_polyline(ShortestPath{}, r, 0.0), std::invalid_argument);
   CHECK(tangent_polyline(ShortestPath{}, r, 0.2).empty());
+}
+
+TEST_CASE("guide: on circle and polygon maps every edge keeps clear of the true shapes", "[guide][shapes]") {
+  // The guide searches among the bounding boxes there, so its polyline keeps
+  // the radius from every circle and polygon (exact segment distances).
+  Rng rng(61);
+  int guided = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Map map = test::random_shape_map(rng, 80.0, 60.0, 10, 6.0);
+    const double r = uniform(rng, 0.5, 2.0);
+    GuideCache cache(map);
+    const Vec2 s = test::random_free_point(rng, map, r + 0.1), g = test::random_free_point(rng, map, r + 0.1);
+    const auto guide = cache.guide(r, s, g);
+    if (!guide) continue;
+    ++guided;
+    CHECK(guide->points.front() == s);
+    CHECK(guide->points.back() == g);
+    for (std::size_t k = 0; k + 1 < guide->points.size(); ++k)
+      for (const Obstacle& o : map.obstacles) {
+        INFO("trial " << trial << " edge " << k << " obstacle " << o.describe());
+        CHECK(o.segment_distance(guide->points[k], guide->points[k + 1]) > r);
+      }
+  }
+  CHECK(guided > 15);
 }
 
 TEST_CASE("guide: computed once per radius, start and goal, and null when there is no path", "[guide]") {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cecbs/core/number_text.hpp"
+#include "cecbs/free_space/box_stand_ins.hpp"
 
 namespace cecbs::disk_path {
 
@@ -91,7 +92,7 @@ double checked_radius(const Map& m, double radius) {
 
 }  // namespace
 
-Graph::Graph(const Map& m, double radius) : map(m), r(checked_radius(m, radius)), fs(map, r) {
+Graph::Graph(const Map& m, double radius) : map(boxes_within(m)), r(checked_radius(map, radius)), fs(map, r) {
   EdgeList edges;
   build_corners();
   build_segments(edges);

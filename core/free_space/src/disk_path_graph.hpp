@@ -55,8 +55,9 @@ std::vector<Touch> point_tangents(const Vec2& p, const Vec2& c, double r);
 
 class Graph {
  public:
-  // Throws std::invalid_argument for a radius or map that cannot be used
-  // (DiskShortestPaths' constructor states the conditions).
+  // The graph of boxes_within(map) (box_stand_ins.hpp: `map` itself when it
+  // holds boxes only). Throws std::invalid_argument for a radius or map that
+  // cannot be used (DiskShortestPaths' constructor states the conditions).
   Graph(const Map& map, double radius);
   Graph(const Graph&) = delete;  // fs points into map
   Graph& operator=(const Graph&) = delete;
@@ -65,7 +66,7 @@ class Graph {
   // or the last one before it (!forward); -1 if none.
   int rail_neighbour(int k, int dir, double a, bool forward) const;
 
-  Map map;
+  Map map;  // boxes only
   double r;
   FreeSpace fs;
   std::vector<Corner> corners;

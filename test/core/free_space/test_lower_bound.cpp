@@ -14,6 +14,7 @@
 #include "cecbs/free_space/scenario_generator.hpp"
 
 #include "../../support/disk_agent.hpp"
+#include "../../support/shape_maps.hpp"
 
 using namespace cecbs;
 
@@ -286,4 +287,61 @@ TEST_CASE("generate places agents among 100000 obstacles", "[lower_bound][genera
       generate_scenario(g, rng, make_reachability_check(4000), ReachabilityRefusal::NotConfirmed);
   CHECK(s.agents.size() == 10);
   CHECK(find_scenario_problems(s).empty());
+}
+
+TEST_CASE("lower bound: on circle and polygon maps never above an exactly checked path",
+          "[lower_bound][property][shapes]") {
+  // The lattice path (every node and edge checked exactly against the true
+  // shapes) is a valid path, so no bound may exceed its length; and the bound
+  // must stay finite wherever that path exists.
+  Rng rng(51);
+  int compared = 0, detoured = 0;
+  for (int trial = 0; trial < 15; ++trial) {
+    Scenario s;
+    s.map = test::random_shape_map(rng, 60.0, 40.0, 18, 6.0);
+    const double r = uniform(rng, 0.5, 2.0);
+    const test::Lattice lattice(s.map, r, 0.25);
+    for (int q = 0; q < 6; ++q)
+      s.agents.push_back(disk_agent("a" + std::to_string(q), test::random_free_point(rng, s.map, r),
+                                    test::random_free_point(rng, s.map, r), r));
+    const LowerBound bound = lower_bound(s);
+    for (std::size_t k = 0; k < s.agents.size(); ++k) {
+      const double path = lattice.path_length(s.agents[k].start, s.agents[k].goal);
+      if (!std::isfinite(path)) continue;
+      ++compared;
+      const double straight = (s.agents[k].goal - s.agents[k].start).norm();
+      if (path > straight * 1.05) ++detoured;
+      INFO("trial " << trial << " agent " << k << " lattice " << path);
+      CHECK(bound.agents[k].reachable);
+      CHECK(bound.agents[k].length <= path);
+    }
+  }
+  CHECK(compared > 60);
+  CHECK(detoured > 10);  // obstacles are in the way, so the bound is not just the straight line
+}
+
+TEST_CASE("lower bound: the reachability check never confirms a pair on the stand-in boxes alone",
+          "[lower_bound][shapes]") {
+  // Two circles of radius 10 leave a gap of 2 for a disk of radius 2; their
+  // inscribed squares (half side 7.07) leave a gap of about 7.9, which the
+  // graph on the stand-ins passes: the check must not take that for a path.
+  //
+  //   +----------------------------+ 60
+  //   |          ( C1 )            |   C1 = (30, 49), C2 = (30, 11)
+  //   |   S        gap 2        G  |   the wall of circles is closed
+  //   |          ( C2 )            |   further by two boxes above and below
+  //   +----------------------------+ 0
+  Scenario s;
+  s.map.bounds = {Vec2(0, 0), Vec2(60, 60)};
+  s.map.obstacles = {Obstacle::circle(Vec2(30, 41), 10.0), Obstacle::circle(Vec2(30, 19), 10.0),
+                     Rect{Vec2(25, 45), Vec2(35, 60)}, Rect{Vec2(25, 0), Vec2(35, 15)}};
+  s.agents.push_back(disk_agent("a", Vec2(10, 30), Vec2(50, 30), 2.0));
+  const LowerBound bound = lower_bound(s);
+  CHECK(bound.agents[0].reachable);  // among the stand-ins: a lower bound, not a proof of a path
+  CHECK(bound.agents[0].length >= 40.0);
+  const ReachabilityCheck check = make_reachability_check();
+  CHECK_FALSE(check(s.map, s.agents[0]));
+  s.map.obstacles[0] = Obstacle::circle(Vec2(30, 44), 10.0);  // gap 5: the grid confirms it
+  s.map.obstacles[1] = Obstacle::circle(Vec2(30, 16), 10.0);
+  CHECK(check(s.map, s.agents[0]));
 }

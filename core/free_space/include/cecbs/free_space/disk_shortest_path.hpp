@@ -1,6 +1,7 @@
 #pragma once
-// The shortest path of a disk's centre among axis-aligned rectangles, other
-// agents ignored: the yardstick of the lower bound (free_space/lower_bound.hpp),
+// The shortest path of a disk's centre among axis-aligned rectangles (for other
+// obstacle shapes, a lower bound: see "Circles and polygons"), other agents
+// ignored: the yardstick of the lower bound (free_space/lower_bound.hpp),
 // the exact reachability test of the generator (for the goals that
 // disk_reachable_grid.hpp cannot confirm), and the reference of the planner's
 // tests. (The MovingAI importer judges reachability on the grid's own free cells.)
@@ -29,6 +30,16 @@
 // corner lies in another rectangle whose normal cone there misses the quarter's
 // open directions, as where two grid cells meet) or by those permissive tests.
 // Hence: length <= the exact infimum, and >= the infimum for radius r - slack.
+//
+// Circles and polygons: the graph is exact among boxes only. A map with other
+// obstacles is searched among boxes_within(map) (box_stand_ins.hpp: each circle
+// or polygon becomes an axis-aligned square inside it), a free space that
+// contains the true one. So the
+// length still never exceeds the true infimum, but it may be well below it,
+// and the waypoints and arcs may cross a circle or a polygon: a caller that
+// needs a valid path on such a map builds the graph on boxes_around(map)
+// instead (the guide of lowlevel/guide.hpp does), whose paths are valid but
+// not shortest. On a map of boxes only, nothing of this applies.
 //
 // Speed: the corner graph of one (map, radius) is built once (O(c^2) pairs of
 // kept corners, a uniform grid of rectangles for the segment tests) and then
@@ -65,9 +76,10 @@ std::vector<Vec2> tangent_polyline(const ShortestPath& path, double radius, doub
 class DiskShortestPaths {
  public:
   // Builds the corner graph of `map` for a disk of radius `radius` [length
-  // units]. Keeps a copy of the map. Throws std::invalid_argument unless radius
-  // is finite and > 0 and the bounds and obstacles are finite with min < max
-  // (bounds) and min <= max (obstacles).
+  // units]. Keeps a copy of boxes_within(map), which is map() (the map itself
+  // when it holds boxes only; see the header comment for the others). Throws std::invalid_argument unless
+  // radius is finite and > 0 and the bounds and obstacles are finite with min < max (bounds) and min <= max
+  // (obstacles).
   DiskShortestPaths(const Map& map, double radius);
   ~DiskShortestPaths();
   DiskShortestPaths(DiskShortestPaths&&) noexcept;
