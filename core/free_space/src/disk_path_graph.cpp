@@ -120,7 +120,11 @@ void Graph::build_segments(EdgeList& edges) {
     for (int j = k + 1; j < nc; ++j) {
       const Vec2 d = corners[j].c - corners[k].c;
       const double dist = d.norm();
-      if (dist <= 0.0) continue;
+      if (dist <= 0.0) {  // one circle: no tangent, but its quarters may meet
+        add_junction(k, j, edges);
+        add_junction(j, k, edges);
+        continue;
+      }
       const Vec2 u = d / dist;
       const Vec2 n(-u.y(), u.x());
       add_bitangent(k, n, j, n, scratch, edges);
@@ -154,6 +158,27 @@ void Graph::add_bitangent(int ka, const Vec2& ua, int kb, const Vec2& ub, Scratc
   nodes.push_back({pa, ka, -da, aa, ia});  // reaches A
   edges.push_back({base, {base + 1, w}});
   edges.push_back({base + 2, {base + 3, w}});
+}
+
+// Corners ka and kb share their centre (a box of zero width or height, or boxes
+// that share a corner point): when kb's quarter follows ka's counter-clockwise
+// and both are free where they meet, a path may go on round the one circle
+// from ka's arc to kb's, joined by edges of length 0 at the common point.
+void Graph::add_junction(int ka, int kb, EdgeList& edges) {
+  const Corner& A = corners[static_cast<std::size_t>(ka)];
+  const Corner& B = corners[static_cast<std::size_t>(kb)];
+  if (B.quadrant != (A.quadrant + 1) % 4) return;
+  double aa = kHalfPi, ab = 0.0;
+  const int ia = find_piece(A, aa), ib = find_piece(B, ab);
+  if (ia < 0 || ib < 0) return;
+  const Vec2 p = B.c + r * Vec2(std::cos(B.quadrant * kHalfPi), std::sin(B.quadrant * kHalfPi));
+  const int base = static_cast<int>(nodes.size());
+  nodes.push_back({p, ka, 1, aa, ia});   // reaches the end of A's arc counter-clockwise
+  nodes.push_back({p, kb, 1, ab, ib});   // goes on along B's
+  nodes.push_back({p, kb, -1, ab, ib});  // reaches the start of B's arc clockwise
+  nodes.push_back({p, ka, -1, aa, ia});  // goes on along A's
+  edges.push_back({base, {base + 1, 0.0}});
+  edges.push_back({base + 2, {base + 3, 0.0}});
 }
 
 // Orders the nodes of each (corner, direction) by angle and joins consecutive

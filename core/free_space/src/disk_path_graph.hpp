@@ -81,6 +81,7 @@ class Graph {
   void build_corners();
   void build_segments(EdgeList& edges);
   void add_bitangent(int ka, const Vec2& ua, int kb, const Vec2& ub, Scratch& scratch, EdgeList& edges);
+  void add_junction(int ka, int kb, EdgeList& edges);
   void build_rails(EdgeList& edges);
   void build_csr(const EdgeList& edges);
 };

@@ -287,3 +287,33 @@ TEST_CASE("bad maps and radii are refused with the value named", "[shortest][err
   CHECK_THROWS_WITH(DiskShortestPaths(map, 1.0),
                     "DiskShortestPaths: the bounds must be finite with min < max");
 }
+
+TEST_CASE("disk shortest path: a box of zero width is wrapped round its ends", "[disk_path]") {
+  // A wall of zero width x = 50, y in [20, 60], r = 5, from S = (30, 40) to
+  // G = (70, 40): up the tangent to the circle about C = (50, 60), round its
+  // top, down the mirror image (the corner circles of the wall's two top
+  // corners are this one circle, whose quarters must be joined).
+  //
+  //          .-C-.        C = (50, 60)
+  //         /  |  \       radius 5
+  //   S    /   |   \   G  S = (30, 40), G = (70, 40)
+  //            |          the wall
+  //   ---------+--------  y = 20
+  Map m;
+  m.bounds = {Vec2(0, 0), Vec2(100, 100)};
+  m.obstacles = {Rect{Vec2(50, 20), Vec2(50, 60)}};
+  const double d = std::sqrt(800.0);
+  // Direction from C to S is 225 deg; the tangent point is turned from it
+  // towards the top by acos(r / d); the two tangent points are symmetric about
+  // the vertical, so the arc sweeps 2 (225 deg - acos(r / d) - 90 deg).
+  const double half_sweep = 1.25 * std::numbers::pi - std::acos(5.0 / d) - std::numbers::pi / 2.0;
+  const double expected = 2.0 * std::sqrt(d * d - 25.0) + 2.0 * 5.0 * half_sweep;
+  const ShortestPath p = shortest_disk_path(m, 5.0, Vec2(30, 40), Vec2(70, 40));
+  CHECK(p.length == Approx(expected).epsilon(1e-12));
+  // A point obstacle: all four quarters of one circle.
+  m.obstacles = {Rect{Vec2(50, 40), Vec2(50, 40)}};
+  const double q = std::sqrt(400.0 - 25.0);
+  const double around = std::numbers::pi - 2.0 * std::acos(5.0 / 20.0);
+  CHECK(shortest_disk_path(m, 5.0, Vec2(30, 40), Vec2(70, 40)).length ==
+        Approx(2.0 * q + 2.0 * 5.0 * (around / 2.0)).epsilon(1e-12));
+}

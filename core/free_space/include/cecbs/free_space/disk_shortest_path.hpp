@@ -17,8 +17,11 @@
 // of a rounded rectangle is the outer tangent of two of its corner circles). The
 // graph has a node per tangent point and wrapping direction; its edges are the
 // common tangents of two corner circles, the tangents from the start and to the
-// goal, and the arcs between consecutive tangent points of one circle; A* with
-// the straight-line distance to the goal searches it.
+// goal, and the arcs between consecutive tangent points of one circle; corner
+// circles with one centre (a box of zero width or height, boxes that share a
+// corner point) are one circle, so where a quarter ends and the next begins,
+// both free, an edge of length 0 carries the path on. A* with the
+// straight-line distance to the goal searches the graph.
 //
 // Tolerances, all on the short side, so that the result never exceeds the true
 // infimum (the guarantee a lower bound needs): every test accepts what is within
