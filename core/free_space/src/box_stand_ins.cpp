@@ -13,7 +13,7 @@ namespace {
 
 // Moves the ends of [lo, hi] towards its middle by a relative 1e-12 of the
 // larger of its length and its distance from 0, far above the rounding of the
-// chord and square ends, so that the result lies inside the closed shape.
+// square's ends, so that the result lies inside the closed shape.
 Rect shrunk(const Rect& box) {
   const Vec2 mid = 0.5 * (box.min + box.max);
   const Vec2 half = 0.5 * (box.max - box.min);
@@ -36,23 +36,17 @@ double inscribed_half_side(const std::vector<Vec2>& poly, const Vec2& m) {
   return std::max(0.0, h);
 }
 
-// The stand-in boxes of one obstacle. A square that rounding shrinks to a
-// point is dropped rather than kept as a box of zero size (the tangent graph
-// needs boxes of positive width and height to wrap them; dropping an obstacle
-// only enlarges the free space).
+// The stand-in of one obstacle: a polygon's square, or nothing when rounding
+// shrinks it to a point (the tangent graph needs boxes of positive width and
+// height to wrap them; dropping an obstacle only enlarges the free space).
+// Boxes and circles are kept.
 std::vector<Obstacle> within(const Obstacle& o) {
-  if (o.is_box()) return {o};
+  if (!o.is_polygon()) return {o};
+  const std::vector<Vec2>& poly = o.vertices();
   Vec2 m = Vec2::Zero();
-  double h = 0.0;
-  if (o.is_circle()) {
-    m = o.center();
-    h = o.radius() / std::sqrt(2.0);
-  } else {
-    const std::vector<Vec2>& poly = o.vertices();
-    for (const Vec2& p : poly) m += p;
-    m /= static_cast<double>(poly.size());
-    h = inscribed_half_side(poly, m);
-  }
+  for (const Vec2& p : poly) m += p;
+  m /= static_cast<double>(poly.size());
+  const double h = inscribed_half_side(poly, m);
   const Rect square = shrunk(Rect{m - Vec2::Constant(h), m + Vec2::Constant(h)});
   if (!(square.min.x() < square.max.x() && square.min.y() < square.max.y())) return {};
   return {Obstacle(square)};
@@ -60,13 +54,13 @@ std::vector<Obstacle> within(const Obstacle& o) {
 
 }  // namespace
 
-bool only_boxes(const Map& map) {
-  return std::all_of(map.obstacles.begin(), map.obstacles.end(),
-                     [](const Obstacle& o) { return o.is_box(); });
+bool has_polygon(const Map& map) {
+  return std::any_of(map.obstacles.begin(), map.obstacles.end(),
+                     [](const Obstacle& o) { return o.is_polygon(); });
 }
 
 Map boxes_within(const Map& map) {
-  if (only_boxes(map)) return map;
+  if (!has_polygon(map)) return map;
   Map out = map;
   out.obstacles.clear();
   for (const Obstacle& o : map.obstacles)
@@ -75,9 +69,10 @@ Map boxes_within(const Map& map) {
 }
 
 Map boxes_around(const Map& map) {
-  if (only_boxes(map)) return map;
+  if (!has_polygon(map)) return map;
   Map out = map;
-  for (Obstacle& o : out.obstacles) o = Obstacle(o.bounding_box());
+  for (Obstacle& o : out.obstacles)
+    if (o.is_polygon()) o = Obstacle(o.bounding_box());
   return out;
 }
 

@@ -106,6 +106,30 @@ Interval disk_range(int q, const Vec2& c, double r, double r_in, const Vec2& p) 
   return {m - beta, m + beta};
 }
 
+// Angles where the arc point c + rho u(phi0 + a) is closer than `reach` to p, for
+// any reach (a circle obstacle of radius R blocks within R + r_in of its centre):
+// the range about the direction of p, with its copies a turn either way, since
+// it may be wider than pi and meet the quarter from both sides.
+void wide_disk_range(int q, const Vec2& c, double rho, double reach, const Vec2& p,
+                     std::vector<Interval>& out) {
+  const Vec2 d = p - c;
+  const double dist = d.norm();
+  if (dist <= 0.0) {
+    if (rho < reach) out.push_back({-kInf, kInf});
+    return;
+  }
+  const double k = (rho * rho + dist * dist - reach * reach) / (2.0 * rho * dist);
+  if (k >= 1.0) return;
+  if (k <= -1.0) {
+    out.push_back({-kInf, kInf});
+    return;
+  }
+  const double beta = std::acos(k);
+  const double m = std::atan2(d.y(), d.x()) - q * kHalfPi;
+  for (double turn : {-2.0, 0.0, 2.0})
+    out.push_back({m + turn * std::numbers::pi - beta, m + turn * std::numbers::pi + beta});
+}
+
 // Is every direction of the open quarter q outside the normal cone of b at c
 // (c in b)? Then every point of the arc is closer than r to b (|P - c| = r and
 // c is not P's nearest point of b), so the arc is blocked but for single points.
@@ -224,14 +248,22 @@ bool FreeSpace::segment_free(const Vec2& a, const Vec2& b, Scratch& scratch) con
 }
 
 std::vector<Interval> FreeSpace::corner_arc(int rect, int q, Scratch& scratch) const {
-  const Vec2 c = rect_corner(map_->obstacles[static_cast<std::size_t>(rect)].box(), q);
-  const double r = r_;
+  const Obstacle& own = map_->obstacles[static_cast<std::size_t>(rect)];
+  // A box corner's circle of radius r, or a circle obstacle's quarter of radius R + r.
+  const Vec2 c = own.is_box() ? rect_corner(own.box(), q) : own.center();
+  const double r = own.is_box() ? r_ : own.radius() + r_;
   std::vector<Interval> blocked;
   scratch.next_test();
   const bool dropped = grid_.any_in_box(c - Vec2(r, r), c + Vec2(r, r), [&](int i) {
     if (i == rect || !scratch.first_visit(i)) return false;
-    const Rect& b = map_->obstacles[static_cast<std::size_t>(i)].box();
-    if (b.contains(c) && quarter_misses_normal_cone(b, c, q)) return true;
+    const Obstacle& o = map_->obstacles[static_cast<std::size_t>(i)];
+    if (o.is_circle()) {
+      if (o.distance(c) >= r + r_in_) return false;  // the arc stays within r of c
+      wide_disk_range(q, c, r, o.radius() + r_in_, o.center(), blocked);
+      return false;
+    }
+    const Rect& b = o.box();
+    if (own.is_box() && b.contains(c) && quarter_misses_normal_cone(b, c, q)) return true;
     if (b.distance(c) >= r + r_in_) return false;  // the arc stays within r of c
     // The open rounded rectangle: two crossing boxes and four corner disks.
     blocked.push_back(box_range(q, c, r, b.min.x() - r_in_, b.max.x() + r_in_, b.min.y(), b.max.y()));

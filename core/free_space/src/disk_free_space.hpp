@@ -94,8 +94,10 @@ class FreeSpace {
   // `quadrant` of obstacle `rect` (0: max corner, arc angles [0, pi/2]; 1: (min.x,
   // max.y), [pi/2, pi]; 2: min corner; 3: (max.x, min.y)), as local angles in
   // [0, pi/2] measured from the quarter's first direction, in increasing order.
-  // Empty if the corner can be dropped. Every obstacle of the map must be a
-  // box (Obstacle::box() throws std::logic_error otherwise).
+  // Empty if the corner can be dropped. When obstacle `rect` is a circle of
+  // radius R, the arc is its quarter q of radius R + r about its centre
+  // instead. Every obstacle of the map must be a box or a circle
+  // (Obstacle::box() throws std::logic_error for a polygon).
   std::vector<Interval> corner_arc(int rect, int quadrant, Scratch& scratch) const;
 
  private:

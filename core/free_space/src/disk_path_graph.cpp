@@ -82,6 +82,7 @@ double checked_radius(const Map& m, double radius) {
   if (!finite_rect(b) || !(b.min.x() < b.max.x() && b.min.y() < b.max.y()))
     throw std::invalid_argument("DiskShortestPaths: the bounds must be finite with min < max");
   for (std::size_t i = 0; i < m.obstacles.size(); ++i) {
+    if (!m.obstacles[i].is_box()) continue;  // a circle is checked when it is made
     const Rect& o = m.obstacles[i].box();
     if (!finite_rect(o) || o.min.x() > o.max.x() || o.min.y() > o.max.y())
       throw std::invalid_argument("DiskShortestPaths: obstacle " + std::to_string(i) +
@@ -105,13 +106,18 @@ void Graph::build_corners() {
   for (std::size_t i = 0; i < map.obstacles.size(); ++i)
     for (int q = 0; q < 4; ++q) {
       std::vector<Interval> free = fs.corner_arc(static_cast<int>(i), q, scratch);
-      if (!free.empty())
-        corners.push_back({disk_path::rect_corner(map.obstacles[i].box(), q), q, std::move(free)});
+      if (free.empty()) continue;
+      const Obstacle& o = map.obstacles[i];
+      if (o.is_box())
+        corners.push_back({disk_path::rect_corner(o.box(), q), q, std::move(free), r});
+      else  // the circle's quarter q, joined to the next ones by junctions
+        corners.push_back({o.center(), q, std::move(free), o.radius() + r});
     }
 }
 
-// The common tangents of every pair of kept corner circles (equal radii: two
-// outer ones, and two inner ones when the circles are more than 2r apart) whose
+// The common tangents of every pair of kept corner circles (radii a and b at
+// distance D: two outer ones, whose unit normal w has w . u = (a - b) / D, when
+// D > |a - b|, and two inner ones, w . u = (a + b) / D, when D > a + b) whose
 // ends both lie on free pieces and whose segment is free.
 void Graph::build_segments(EdgeList& edges) {
   Scratch scratch(map.obstacles.size());
@@ -127,10 +133,19 @@ void Graph::build_segments(EdgeList& edges) {
       }
       const Vec2 u = d / dist;
       const Vec2 n(-u.y(), u.x());
-      add_bitangent(k, n, j, n, scratch, edges);
-      add_bitangent(k, -n, j, -n, scratch, edges);
-      if (dist <= 2.0 * r) continue;
-      const double ct = 2.0 * r / dist;  // u . w for the inner tangents of equal circles
+      const double ra = corners[k].rho, rb = corners[j].rho;
+      if (ra == rb) {
+        add_bitangent(k, n, j, n, scratch, edges);
+        add_bitangent(k, -n, j, -n, scratch, edges);
+      } else if (dist > std::abs(ra - rb)) {
+        const double co = (ra - rb) / dist, so = std::sqrt(1.0 - co * co);
+        for (double s : {-1.0, 1.0}) {
+          const Vec2 w = co * u + s * so * n;
+          add_bitangent(k, w, j, w, scratch, edges);
+        }
+      }
+      if (dist <= ra + rb) continue;
+      const double ct = (ra + rb) / dist;  // u . w for the inner tangents
       const double st = std::sqrt(1.0 - ct * ct);
       for (double s : {-1.0, 1.0}) {
         const Vec2 w = ct * u + s * st * n;
@@ -144,7 +159,7 @@ void Graph::add_bitangent(int ka, const Vec2& ua, int kb, const Vec2& ub, Scratc
   const Corner& A = corners[static_cast<std::size_t>(ka)];
   const Corner& B = corners[static_cast<std::size_t>(kb)];
   if (!in_quarter(A.quadrant, ua) || !in_quarter(B.quadrant, ub)) return;
-  const Vec2 pa = A.c + r * ua, pb = B.c + r * ub;
+  const Vec2 pa = A.c + A.rho * ua, pb = B.c + B.rho * ub;
   double aa = local_angle(A, pa), ab = local_angle(B, pb);
   const int ia = find_piece(A, aa), ib = find_piece(B, ab);
   if (ia < 0 || ib < 0 || !fs.segment_free(pa, pb, scratch)) return;
@@ -160,18 +175,18 @@ void Graph::add_bitangent(int ka, const Vec2& ua, int kb, const Vec2& ub, Scratc
   edges.push_back({base + 2, {base + 3, w}});
 }
 
-// Corners ka and kb share their centre (a box of zero width or height, or boxes
-// that share a corner point): when kb's quarter follows ka's counter-clockwise
-// and both are free where they meet, a path may go on round the one circle
-// from ka's arc to kb's, joined by edges of length 0 at the common point.
+// Corners ka and kb share their centre (a box of zero width or height, boxes
+// that share a corner point, the quarters of a circle obstacle): when kb's quarter follows ka's
+// counter-clockwise and both are free where they meet, a path may go on round the one circle from ka's arc to
+// kb's, joined by edges of length 0 at the common point.
 void Graph::add_junction(int ka, int kb, EdgeList& edges) {
   const Corner& A = corners[static_cast<std::size_t>(ka)];
   const Corner& B = corners[static_cast<std::size_t>(kb)];
-  if (B.quadrant != (A.quadrant + 1) % 4) return;
+  if (B.quadrant != (A.quadrant + 1) % 4 || A.rho != B.rho) return;
   double aa = kHalfPi, ab = 0.0;
   const int ia = find_piece(A, aa), ib = find_piece(B, ab);
   if (ia < 0 || ib < 0) return;
-  const Vec2 p = B.c + r * Vec2(std::cos(B.quadrant * kHalfPi), std::sin(B.quadrant * kHalfPi));
+  const Vec2 p = B.c + B.rho * Vec2(std::cos(B.quadrant * kHalfPi), std::sin(B.quadrant * kHalfPi));
   const int base = static_cast<int>(nodes.size());
   nodes.push_back({p, ka, 1, aa, ia});   // reaches the end of A's arc counter-clockwise
   nodes.push_back({p, kb, 1, ab, ib});   // goes on along B's
@@ -205,7 +220,7 @@ void Graph::build_rails(EdgeList& edges) {
       const Node& lo = nodes[static_cast<std::size_t>(*it)];
       const Node& hi = nodes[static_cast<std::size_t>(*(it + 1))];
       if (lo.piece != hi.piece) continue;
-      const double w = r * (hi.angle - lo.angle);
+      const double w = corners[static_cast<std::size_t>(lo.corner)].rho * (hi.angle - lo.angle);
       if (lo.dir > 0)
         edges.push_back({*it, {*(it + 1), w}});
       else

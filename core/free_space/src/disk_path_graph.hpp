@@ -12,11 +12,14 @@
 
 namespace cecbs::disk_path {
 
-// A corner circle kept in the graph: centre, quarter (disk_free_space.hpp), free pieces.
+// A corner circle kept in the graph: centre, quarter (disk_free_space.hpp), free
+// pieces, radius (r about a box corner, R + r for a quarter of a circle obstacle
+// of radius R).
 struct Corner {
   Vec2 c;
   int quadrant;
   std::vector<Interval> free;
+  double rho;
 };
 
 // A tangent point on a corner circle, wrapped counter-clockwise (dir +1) or
@@ -56,7 +59,7 @@ std::vector<Touch> point_tangents(const Vec2& p, const Vec2& c, double r);
 class Graph {
  public:
   // The graph of boxes_within(map) (box_stand_ins.hpp: `map` itself when it
-  // holds boxes only). Throws std::invalid_argument for a radius or map that
+  // holds no polygon). Throws std::invalid_argument for a radius or map that
   // cannot be used (DiskShortestPaths' constructor states the conditions).
   Graph(const Map& map, double radius);
   Graph(const Graph&) = delete;  // fs points into map
@@ -66,7 +69,7 @@ class Graph {
   // or the last one before it (!forward); -1 if none.
   int rail_neighbour(int k, int dir, double a, bool forward) const;
 
-  Map map;  // boxes only
+  Map map;  // boxes and circles only
   double r;
   FreeSpace fs;
   std::vector<Corner> corners;

@@ -82,8 +82,8 @@ class QueryGraph {
 void QueryGraph::join_end(int k, bool from_start, Scratch& scratch, std::vector<int>& added) {
   const Corner& cn = g_.corners[static_cast<std::size_t>(k)];
   const Vec2 p = node(from_start ? start() : goal()).p;
-  for (const Touch& t : disk_path::point_tangents(p, cn.c, g_.r)) {
-    if (!disk_path::in_quarter(cn.quadrant, (t.p - cn.c) / g_.r)) continue;
+  for (const Touch& t : disk_path::point_tangents(p, cn.c, cn.rho)) {
+    if (!disk_path::in_quarter(cn.quadrant, (t.p - cn.c) / cn.rho)) continue;
     double a = disk_path::local_angle(cn, t.p);
     const int piece = disk_path::find_piece(cn, a);
     if (piece < 0 || !g_.fs.segment_free(p, t.p, scratch)) continue;
@@ -105,7 +105,7 @@ void QueryGraph::join_on_rail(int v, bool from_start) {
   const Node& n = node(v);
   const int other = g_.rail_neighbour(n.corner, n.dir, n.angle, from_start);
   if (other < 0 || node(other).piece != n.piece) return;
-  const double w = g_.r * std::abs(node(other).angle - n.angle);
+  const double w = g_.corners[static_cast<std::size_t>(n.corner)].rho * std::abs(node(other).angle - n.angle);
   if (from_start)
     out_[static_cast<std::size_t>(v - base_)].push_back({other, w});
   else
@@ -125,7 +125,8 @@ void QueryGraph::join(Scratch& scratch) {
         const Node& b = node(t);
         const double sweep = (b.angle - a.angle) * a.dir;
         if (a.dir == b.dir && a.piece == b.piece && sweep >= 0.0)
-          out_[static_cast<std::size_t>(s - base_)].push_back({t, g_.r * sweep});
+          out_[static_cast<std::size_t>(s - base_)].push_back(
+              {t, g_.corners[static_cast<std::size_t>(k)].rho * sweep});
       }
   }
 }
@@ -167,14 +168,25 @@ void set_waypoints(const QueryGraph& q, const Graph& g, const std::vector<int>& 
   for (int v = q.goal(); v >= 0; v = prev[static_cast<std::size_t>(v)]) path.push_back(v);
   std::reverse(path.begin(), path.end());
   const Vec2 straight(kNaN, kNaN);
+  // Two corners of one circle (the graph joins them only by arcs and junctions)
+  // make one arc leg.
+  auto one_circle = [&](int a, int b) {
+    if (a == b) return true;
+    if (a < 0 || b < 0) return false;
+    const Corner& ka = g.corners[static_cast<std::size_t>(a)];
+    const Corner& kb = g.corners[static_cast<std::size_t>(b)];
+    return ka.c == kb.c && ka.rho == kb.rho;
+  };
   for (std::size_t i = 0; i < path.size(); ++i) {
     const int c = q.node(path[i]).corner;
-    const bool segment_in = i == 0 || q.node(path[i - 1]).corner != c;
-    const bool segment_out = i + 1 == path.size() || q.node(path[i + 1]).corner != c;
+    const bool segment_in = i == 0 || !one_circle(q.node(path[i - 1]).corner, c);
+    const bool segment_out = i + 1 == path.size() || !one_circle(q.node(path[i + 1]).corner, c);
     if (!segment_in && !segment_out) continue;
     // A waypoint reached along its corner's rail ends an arc leg.
-    if (!out.waypoints.empty())
+    if (!out.waypoints.empty()) {
       out.arc_centres.push_back(segment_in ? straight : g.corners[static_cast<std::size_t>(c)].c);
+      out.arc_obstacle_radii.push_back(segment_in ? kNaN : g.corners[static_cast<std::size_t>(c)].rho - g.r);
+    }
     out.waypoints.push_back(q.node(path[i]).p);
   }
 }
@@ -192,15 +204,17 @@ std::vector<Vec2> tangent_polyline(const ShortestPath& path, double radius, doub
     const Vec2& b = path.waypoints[k + 1];
     const Vec2 c = k < path.arc_centres.size() ? path.arc_centres[k] : Vec2(kNaN, kNaN);
     if (c.allFinite()) {
-      // The arc's tangent lines at n + 1 evenly spaced angles meet at radius
-      // r / cos(delta / 2), halfway between the angles.
+      // The radius about a box corner; larger by R about a circle obstacle.
+      const double rho = k < path.arc_obstacle_radii.size() && path.arc_obstacle_radii[k] > 0.0
+                             ? radius + path.arc_obstacle_radii[k]
+                             : radius;
       const Vec2 u = a - c;
       const Vec2 v = b - c;
       const double sweep = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
       const double n = std::ceil(std::abs(sweep) / max_turn);
       const double delta = sweep / n;
       const double a0 = std::atan2(u.y(), u.x());
-      const double reach = radius / std::cos(0.5 * delta);
+      const double reach = rho / std::cos(0.5 * delta);
       for (double i = 0.0; i < n; i += 1.0) {
         const double angle = a0 + (i + 0.5) * delta;
         out.push_back(c + reach * Vec2(std::cos(angle), std::sin(angle)));
@@ -237,6 +251,7 @@ ShortestPath DiskShortestPaths::shortest_path(const Vec2& start, const Vec2& goa
     out.length = (goal - start).norm();
     out.waypoints = {start, goal};
     out.arc_centres = {Vec2(kNaN, kNaN)};
+    out.arc_obstacle_radii = {kNaN};
     return out;
   }
   QueryGraph q(g, start, goal);

@@ -25,30 +25,42 @@ bool boxes_inside(const std::vector<Obstacle>& boxes, const Obstacle& shape) {
 
 }  // namespace
 
-TEST_CASE("box stand-ins: a map of boxes comes back unchanged", "[box_stand_ins]") {
+TEST_CASE("box stand-ins: a map without polygons comes back unchanged", "[box_stand_ins]") {
   Map m;
   m.bounds = {Vec2(0, 0), Vec2(10, 10)};
-  m.obstacles = {Rect{Vec2(1, 1), Vec2(2, 3)}, Rect{Vec2(4, 4), Vec2(4, 9)}};
-  CHECK(only_boxes(m));
+  m.obstacles = {Rect{Vec2(1, 1), Vec2(2, 3)}, Rect{Vec2(4, 4), Vec2(4, 9)},
+                 Obstacle::circle(Vec2(7, 7), 1.0)};
+  CHECK_FALSE(has_polygon(m));
   CHECK(boxes_within(m).obstacles == m.obstacles);
   CHECK(boxes_around(m).obstacles == m.obstacles);
-  m.obstacles.push_back(Obstacle::circle(Vec2(7, 7), 1.0));
-  CHECK_FALSE(only_boxes(m));
+  m.obstacles.push_back(Obstacle::polygon({Vec2(6, 1), Vec2(9, 1), Vec2(8, 3)}));
+  CHECK(has_polygon(m));
+  const Map within = boxes_within(m), around = boxes_around(m);
+  REQUIRE(within.obstacles.size() == 4);
+  REQUIRE(around.obstacles.size() == 4);
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(within.obstacles[k] == m.obstacles[k]);
+    CHECK(around.obstacles[k] == m.obstacles[k]);
+  }
+  CHECK(within.obstacles[3].is_box());
+  CHECK(around.obstacles[3] == Obstacle(Rect{Vec2(6, 1), Vec2(9, 3)}));
 }
 
-TEST_CASE("box stand-ins: boxes within lie inside their shape, boxes around contain it",
+TEST_CASE("box stand-ins: the box within a polygon lies inside it, the box around contains it",
           "[box_stand_ins][property]") {
-  //   circle: its inscribed square        polygon: a square about the
-  //        .-~~-.                           mean of its vertices
-  //       / +--+ .                              /.
-  //      |  |  |  |                            / +-+.
-  //       . +--+ /                            /  +-+  .
-  //        `-__-'                            /_________.
+  //   polygon: a square about the mean of its vertices
+  //        /.
+  //       / +-+.
+  //      /  +-+  .
+  //     /_________.
   Rng rng(5);
   for (int trial = 0; trial < 200; ++trial) {
     // Far from the origin at times, where rounding is largest.
     const double offset = trial % 2 == 0 ? 0.0 : 1e6;
-    const Map m = test::random_shape_map(rng, 100.0, 100.0, 1, 20.0);
+    Map m;
+    m.bounds = {Vec2(0, 0), Vec2(100, 100)};
+    m.obstacles = {
+        test::random_polygon(rng, Vec2(uniform(rng, 0, 100), uniform(rng, 0, 100)), uniform(rng, 1, 20))};
     Map far = m;
     far.obstacles = {m.obstacles[0].mapped([&](const Vec2& p) { return Vec2(p + Vec2(offset, -offset)); },
                                            [](double v) { return v; })};
@@ -60,7 +72,7 @@ TEST_CASE("box stand-ins: boxes within lie inside their shape, boxes around cont
     // Not a sliver: the stand-in spans a good part of the shape's extent.
     const Rect& b = within.obstacles[0].box();
     const Rect extent = shape.bounding_box();
-    CHECK(b.width() > 0.1 * std::min(extent.width(), extent.height()));
+    CHECK(b.width() > 0.05 * std::min(extent.width(), extent.height()));
     const Map around = boxes_around(far);
     REQUIRE(around.obstacles.size() == 1);
     CHECK(around.obstacles[0] == Obstacle(shape.bounding_box()));

@@ -11,6 +11,8 @@
 #include "cecbs/formats/movingai.hpp"
 #include "cecbs/free_space/disk_shortest_path.hpp"
 
+#include "../../support/shape_maps.hpp"
+
 using namespace cecbs;
 
 // The exact answer is checked against two independent polygon versions of the
@@ -316,4 +318,92 @@ TEST_CASE("disk shortest path: a box of zero width is wrapped round its ends", "
   const double around = std::numbers::pi - 2.0 * std::acos(5.0 / 20.0);
   CHECK(shortest_disk_path(m, 5.0, Vec2(30, 40), Vec2(70, 40)).length ==
         Approx(2.0 * q + 2.0 * 5.0 * (around / 2.0)).epsilon(1e-12));
+}
+
+TEST_CASE("disk shortest path: round one circle obstacle it is two tangents and an arc",
+          "[disk_path][shapes][property]") {
+  // A circle of radius R about C inflates to radius rho = R + r. With S and G
+  // at distances s and g from C and the angle delta between them at C, the
+  // path takes the tangents sqrt(s^2 - rho^2) and sqrt(g^2 - rho^2) and the
+  // arc between the tangent points, delta - acos(rho / s) - acos(rho / g):
+  //
+  //        T_S ____ T_G     the tangent points T_S, T_G
+  //       /  (  C  )  \    on the circle of radius rho
+  //      S    \___/    G   the start S and the goal G
+  Rng rng(71);
+  int wrapped = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Map m;
+    m.bounds = {Vec2(0, 0), Vec2(100, 100)};
+    const Vec2 c(uniform(rng, 40, 60), uniform(rng, 40, 60));
+    const double big_r = uniform(rng, 2, 15), r = uniform(rng, 0.5, 5), rho = big_r + r;
+    m.obstacles = {Obstacle::circle(c, big_r)};
+    auto around = [&](double dist) {
+      const double a = uniform(rng, 0, 2 * std::numbers::pi);
+      return Vec2(c + dist * Vec2(std::cos(a), std::sin(a)));
+    };
+    const Vec2 s = around(uniform(rng, rho * 1.01, 35)), g = around(uniform(rng, rho * 1.01, 35));
+    if (point_segment_distance(c, s, g) >= rho) continue;  // the straight line is free
+    ++wrapped;
+    const double ds = (s - c).norm(), dg = (g - c).norm();
+    const double delta = std::acos(std::clamp((s - c).dot(g - c) / (ds * dg), -1.0, 1.0));
+    const double expected = std::sqrt(ds * ds - rho * rho) + std::sqrt(dg * dg - rho * rho) +
+                            rho * (delta - std::acos(rho / ds) - std::acos(rho / dg));
+    const ShortestPath p = shortest_disk_path(m, r, s, g);
+    INFO("trial " << trial << " C " << c.transpose() << " R " << big_r << " r " << r);
+    CHECK(p.length == Approx(expected).epsilon(1e-9));
+    REQUIRE(p.arc_obstacle_radii.size() == p.arc_centres.size());
+    // One arc leg, about C with radius R + r; the polyline keeps outside it.
+    int arcs = 0;
+    for (std::size_t k = 0; k < p.arc_centres.size(); ++k)
+      if (p.arc_centres[k].allFinite()) {
+        ++arcs;
+        CHECK((p.arc_centres[k] - c).norm() == Approx(0.0).margin(1e-12));
+        CHECK(p.arc_obstacle_radii[k] + r == Approx(rho).epsilon(1e-15));
+      }
+    CHECK(arcs == 1);
+    const std::vector<Vec2> poly = tangent_polyline(p, r, 0.2);
+    for (std::size_t k = 0; k + 1 < poly.size(); ++k)
+      CHECK(m.obstacles[0].segment_distance(poly[k], poly[k + 1]) >= r * (1.0 - 1e-9));
+  }
+  CHECK(wrapped > 50);
+}
+
+TEST_CASE("disk shortest path: among circles and boxes it is bracketed by an exactly checked lattice path",
+          "[disk_path][shapes][property]") {
+  // The lattice path (step h, every node and edge checked exactly) is a valid
+  // path, so the shortest path is never longer. Its tangent polyline is a valid
+  // path too (checked exactly here) at most 0.34% longer than it, so it is
+  // never shorter than the true infimum by more than that either.
+  Rng rng(73);
+  int compared = 0, detoured = 0;
+  for (int trial = 0; trial < 15; ++trial) {
+    Map m = test::random_shape_map(rng, 60.0, 40.0, 14, 6.0);
+    for (Obstacle& o : m.obstacles)
+      if (o.is_polygon()) o = Obstacle(o.bounding_box());
+    const double r = uniform(rng, 0.5, 2.0);
+    const test::Lattice lattice(m, r, 0.2);
+    const DiskShortestPaths paths(m, r);
+    for (int q = 0; q < 6; ++q) {
+      const Vec2 a = test::random_free_point(rng, m, r), b = test::random_free_point(rng, m, r);
+      const double lat = lattice.path_length(a, b);
+      if (!std::isfinite(lat)) continue;
+      ++compared;
+      const ShortestPath p = paths.shortest_path(a, b);
+      if (p.length > (b - a).norm() * 1.02) ++detoured;
+      INFO("trial " << trial << " a (" << a.transpose() << ") b (" << b.transpose() << ") lattice " << lat);
+      CHECK(p.length <= lat);
+      const std::vector<Vec2> poly = tangent_polyline(p, r, 0.2);
+      double poly_length = 0.0;
+      for (std::size_t k = 0; k + 1 < poly.size(); ++k) {
+        poly_length += (poly[k + 1] - poly[k]).norm();
+        for (const Obstacle& o : m.obstacles)
+          CHECK(o.segment_distance(poly[k], poly[k + 1]) >= r * (1.0 - 1e-9));
+      }
+      CHECK(poly_length <= p.length * 1.0034);
+      CHECK(poly_length >= p.length * (1.0 - 1e-12));
+    }
+  }
+  CHECK(compared > 50);
+  CHECK(detoured > 10);
 }

@@ -322,26 +322,31 @@ TEST_CASE("lower bound: on circle and polygon maps never above an exactly checke
 
 TEST_CASE("lower bound: the reachability check never confirms a pair on the stand-in boxes alone",
           "[lower_bound][shapes]") {
-  // Two circles of radius 10 leave a gap of 2 for a disk of radius 2; their
-  // inscribed squares (half side 7.07) leave a gap of about 7.9, which the
-  // graph on the stand-ins passes: the check must not take that for a path.
+  // Two diamonds (half diagonal 10) whose tips leave a gap of 2 for a disk of
+  // radius 2; their stand-in squares (half side 5) leave a gap of 12, which
+  // the graph on the stand-ins passes: the check must not take that for a path.
   //
   //   +----------------------------+ 60
-  //   |          ( C1 )            |   C1 = (30, 49), C2 = (30, 11)
-  //   |   S        gap 2        G  |   the wall of circles is closed
-  //   |          ( C2 )            |   further by two boxes above and below
+  //   |            ###             |   boxes [25, 35] x [45, 60] and [25, 35] x [0, 15]
+  //   |            /\  D1          |   D1 about (30, 41), D2 about (30, 19)
+  //   |   S        ..  gap 2    G  |   tips at y = 31 and y = 29
+  //   |            \/  D2          |
+  //   |            ###             |
   //   +----------------------------+ 0
+  auto diamond = [](double cy) {
+    return Obstacle::polygon({Vec2(30, cy - 10), Vec2(40, cy), Vec2(30, cy + 10), Vec2(20, cy)});
+  };
   Scenario s;
   s.map.bounds = {Vec2(0, 0), Vec2(60, 60)};
-  s.map.obstacles = {Obstacle::circle(Vec2(30, 41), 10.0), Obstacle::circle(Vec2(30, 19), 10.0),
-                     Rect{Vec2(25, 45), Vec2(35, 60)}, Rect{Vec2(25, 0), Vec2(35, 15)}};
+  s.map.obstacles = {diamond(41), diamond(19), Rect{Vec2(25, 45), Vec2(35, 60)},
+                     Rect{Vec2(25, 0), Vec2(35, 15)}};
   s.agents.push_back(disk_agent("a", Vec2(10, 30), Vec2(50, 30), 2.0));
   const LowerBound bound = lower_bound(s);
   CHECK(bound.agents[0].reachable);  // among the stand-ins: a lower bound, not a proof of a path
   CHECK(bound.agents[0].length >= 40.0);
   const ReachabilityCheck check = make_reachability_check();
   CHECK_FALSE(check(s.map, s.agents[0]));
-  s.map.obstacles[0] = Obstacle::circle(Vec2(30, 44), 10.0);  // gap 5: the grid confirms it
-  s.map.obstacles[1] = Obstacle::circle(Vec2(30, 16), 10.0);
+  s.map.obstacles[0] = diamond(45);  // gap 10: the grid confirms it
+  s.map.obstacles[1] = diamond(15);
   CHECK(check(s.map, s.agents[0]));
 }

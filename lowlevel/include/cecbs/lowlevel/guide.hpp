@@ -13,10 +13,11 @@
 // exact checks. Its arcs become tangent polylines (tangent_polyline) turning at
 // most kGuideTurn per vertex: they lie outside the inflated obstacles, so every
 // edge of the guide is valid against obstacles and the tree keeps it whole
-// when there are no constraints. On a map with circles or polygons the search
-// runs among their bounding boxes (boxes_around, free_space/box_stand_ins.hpp),
-// so the guide still keeps clear of every obstacle; it is then no longer the
-// shortest path, and missing where only a bounding box closes the way.
+// when there are no constraints. Circles are searched exactly; on a map with
+// polygons the search runs among their bounding boxes (boxes_around,
+// free_space/box_stand_ins.hpp), so the guide still keeps clear of every
+// obstacle; it is then not always the shortest path, and missing where only a
+// bounding box closes the way.
 
 #include <cstddef>
 #include <map>
@@ -57,7 +58,7 @@ class GuideCache {
 
  private:
   using Key = std::tuple<double, double, double, double, double>;
-  Map map_;  // boxes_around(the map)
+  Map map_;  // boxes_around(the map): its polygons as bounding boxes
   std::mutex mutex_;
   std::map<double, std::shared_ptr<const DiskShortestPaths>> graphs_;
   std::map<Key, std::shared_ptr<const Guide>> guides_;

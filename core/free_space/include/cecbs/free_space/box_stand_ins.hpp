@@ -1,31 +1,32 @@
 #pragma once
-// Boxes that stand in for circles and polygons where a free-space computation
-// handles boxes only (the tangent graph of disk_shortest_path.hpp). Two
-// directions, each sound for one use:
-//   - boxes_within: every obstacle replaced by boxes inside it. The free space
+// Boxes that stand in for convex polygons where a free-space computation
+// handles boxes and circles only (the tangent graph of disk_shortest_path.hpp).
+// Two directions, each sound for one use:
+//   - boxes_within: every polygon replaced by a box inside it. The free space
 //     among them contains the true one, so a shortest path among them is never
 //     longer than the true one (a lower bound stays a lower bound), but it may
-//     cross a circle or a polygon.
-//   - boxes_around: every obstacle replaced by its bounding box. The free space
+//     cross a polygon.
+//   - boxes_around: every polygon replaced by its bounding box. The free space
 //     among them lies inside the true one, so a path among them is a valid path
 //     (a guide stays valid), but it may be longer than needed or not exist.
-// A box is kept as it is by both, so a map of boxes comes back unchanged.
+// Boxes and circles are kept as they are, so a map without polygons comes back
+// unchanged.
 
 #include "cecbs/core/scenario.hpp"
 
 namespace cecbs {
 
-// The map with each circle replaced by its inscribed axis-aligned square and
-// each convex polygon by the largest axis-aligned square about the mean of its
-// vertices that it contains, each shrunk towards its centre by a relative
-// 1e-12 so that rounding keeps it inside the shape (a square that this leaves
-// without area is dropped). Every stand-in has positive width and height.
+// The map with each convex polygon replaced by the largest axis-aligned square
+// about the mean of its vertices that it contains, shrunk towards its centre by
+// a relative 1e-12 so that rounding keeps it inside the polygon (a square that
+// this leaves without area is dropped). Every stand-in has positive width and
+// height.
 Map boxes_within(const Map& map);
 
-// The map with each obstacle replaced by Obstacle::bounding_box().
+// The map with each convex polygon replaced by Obstacle::bounding_box().
 Map boxes_around(const Map& map);
 
-// Whether every obstacle of the map is a box (then both functions above return it unchanged).
-bool only_boxes(const Map& map);
+// Whether the map holds a polygon (else both functions above return it unchanged).
+bool has_polygon(const Map& map);
 
 }  // namespace cecbs

@@ -1,48 +1,51 @@
 #pragma once
-// The shortest path of a disk's centre among axis-aligned rectangles (for other
-// obstacle shapes, a lower bound: see "Circles and polygons"), other agents
-// ignored: the yardstick of the lower bound (free_space/lower_bound.hpp),
-// the exact reachability test of the generator (for the goals that
+// The shortest path of a disk's centre among axis-aligned boxes and circles
+// (for polygons, a lower bound: see "Polygons"), other agents ignored: the
+// yardstick of the lower bound (free_space/lower_bound.hpp), the exact
+// reachability test of the generator (for the goals that
 // disk_reachable_grid.hpp cannot confirm), and the reference of the planner's
 // tests. (The MovingAI importer judges reachability on the grid's own free cells.)
 //
 // Free space. For a disk of radius r in map M, the centre may be anywhere in
 // F = { p : p in the bounds shrunk by r, dist(p, R) >= r for every obstacle R }
 // (touching counts as free, so F is closed and the length below is an infimum).
-// The obstacles inflated by r are rounded rectangles whose corners are quarter
-// circles of radius r about the rectangle corners.
+// The boxes inflated by r are rounded rectangles whose corners are quarter
+// circles of radius r about the rectangle corners; a circle of radius R
+// inflates to the circle of radius R + r, taken as four quarters.
 //
 // Method (exact, no polygonal approximation): a shortest path in F is made of
 // straight segments tangent to those corner circles and arcs of them (a flat side
 // of a rounded rectangle is the outer tangent of two of its corner circles). The
 // graph has a node per tangent point and wrapping direction; its edges are the
-// common tangents of two corner circles, the tangents from the start and to the
-// goal, and the arcs between consecutive tangent points of one circle; corner
-// circles with one centre (a box of zero width or height, boxes that share a
-// corner point) are one circle, so where a quarter ends and the next begins,
-// both free, an edge of length 0 carries the path on. A* with the
+// common tangents of two corner circles (outer and inner, for any two radii),
+// the tangents from the start and to the goal, and the arcs between
+// consecutive tangent points of one circle. Corner circles with one centre and
+// radius (a box of zero width or height, boxes that share a corner point, the
+// quarters of a circle obstacle) are one circle: where a quarter ends and the
+// next begins, both free, an edge of length 0 carries the path on. A* with the
 // straight-line distance to the goal searches the graph.
 //
 // Tolerances, all on the short side, so that the result never exceeds the true
 // infimum (the guarantee a lower bound needs): every test accepts what is within
 // slack = 1e-9 * max(1, longer side of the bounds) of free (a segment or point
 // is rejected only if it comes closer than r - slack to an obstacle or to the
-// bounds); arcs are checked exactly against circles of radius r - slack with a
-// further 1e-12 rad of leeway at each end of a blocked range; and a corner is
-// dropped only when its quarter arc is certainly blocked, either exactly (its
-// corner lies in another rectangle whose normal cone there misses the quarter's
-// open directions, as where two grid cells meet) or by those permissive tests.
+// bounds; circles and polygons by Obstacle::distance and segment_distance);
+// arcs are checked exactly against circles of radius r - slack (R + r - slack
+// about a circle obstacle) with a further 1e-12 rad of leeway at each end of a
+// blocked range; and a corner is dropped only when its quarter arc is
+// certainly blocked, either exactly (its corner lies in another rectangle
+// whose normal cone there misses the quarter's open directions, as where two
+// grid cells meet) or by those permissive tests.
 // Hence: length <= the exact infimum, and >= the infimum for radius r - slack.
 //
-// Circles and polygons: the graph is exact among boxes only. A map with other
-// obstacles is searched among boxes_within(map) (box_stand_ins.hpp: each circle
-// or polygon becomes an axis-aligned square inside it), a free space that
-// contains the true one. So the
-// length still never exceeds the true infimum, but it may be well below it,
-// and the waypoints and arcs may cross a circle or a polygon: a caller that
-// needs a valid path on such a map builds the graph on boxes_around(map)
-// instead (the guide of lowlevel/guide.hpp does), whose paths are valid but
-// not shortest. On a map of boxes only, nothing of this applies.
+// Polygons: the graph is exact among boxes and circles only. A map with
+// polygons is searched among boxes_within(map) (box_stand_ins.hpp: each
+// polygon becomes an axis-aligned square inside it), a free space that
+// contains the true one. So the length still never exceeds the true infimum,
+// but it may be well below it, and the waypoints and arcs may cross a polygon:
+// a caller that needs a valid path on such a map builds the graph on
+// boxes_around(map) instead (the guide of lowlevel/guide.hpp does), whose
+// paths are valid but not shortest.
 //
 // Speed: the corner graph of one (map, radius) is built once (O(c^2) pairs of
 // kept corners, a uniform grid of rectangles for the segment tests) and then
@@ -61,15 +64,20 @@ namespace cecbs {
 struct ShortestPath {
   double length = std::numeric_limits<double>::infinity();  // +inf if there is no path
   std::vector<Vec2> waypoints;  // start, the tangent points where segments meet arcs, goal (arcs not sampled)
-  // Per leg waypoints[k] -> waypoints[k + 1]: the centre of the corner circle it
-  // wraps when the leg is an arc (of the graph's radius), NaN when it is straight.
+  // Per leg waypoints[k] -> waypoints[k + 1]: the centre of the circle it wraps
+  // when the leg is an arc, NaN when it is straight.
   std::vector<Vec2> arc_centres;
+  // Per leg: the radius R of the circle obstacle the arc wraps (the arc's
+  // radius is R + r), 0 when it wraps a box corner (radius r), NaN when the
+  // leg is straight.
+  std::vector<double> arc_obstacle_radii;
 };
 
-// The path as a polyline that keeps at least `radius` from every arc's centre:
-// each arc is replaced by pieces of its tangent lines, turning at most
+// The path as a polyline that keeps at least `radius` (plus the leg's
+// arc_obstacle_radii when positive) from every arc's centre: each arc is
+// replaced by pieces of its tangent lines, turning at most
 // `max_turn` (radians, in (0, pi/2]) at each vertex; straight legs are kept.
-// Every vertex of an arc lies on or outside its circle, within radius *
+// Every vertex of an arc lies on or outside its circle, within its radius *
 // (1 / cos(max_turn / 2) - 1) of it, and the polyline is longer than the path by
 // at most the arcs' length times tan(h) / h - 1, h = max_turn / 2. The vertices
 // where a leg meets an arc are the path's waypoints. Empty for a path of +inf.

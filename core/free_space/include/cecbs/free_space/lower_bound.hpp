@@ -2,7 +2,7 @@
 // A lower bound on the sum of costs of any plan for a scenario (`cecbs bound`).
 //
 // For each agent: the length of the shortest path of its centre from start to
-// goal around the obstacles inflated by its radius (rounded rectangles), inside
+// goal around the obstacles inflated by its radius (rounded rectangles, circles), inside
 // the bounds shrunk by the radius, other agents ignored. Computed exactly with
 // the tangent graph over the rounded corners (cecbs::DiskShortestPaths,
 // free_space/disk_shortest_path.hpp), not with inscribed polygons. Every tolerance of
@@ -13,9 +13,10 @@
 // So each agent's length never exceeds what any valid plan needs, and the sum
 // never exceeds any plan's sum of costs (the sum of its path lengths): a plan
 // whose bodies never touch the obstacles or leave the bounds has paths inside
-// this free space, each no shorter than its bound. On a map with circles or
-// polygons the search runs among boxes inside them (boxes_within,
-// free_space/box_stand_ins.hpp): still a lower bound, and a looser one.
+// this free space, each no shorter than its bound. Circles inflate to circles
+// and are searched exactly; on a map with polygons the search runs among boxes
+// inside them (boxes_within, free_space/box_stand_ins.hpp): still a lower
+// bound, and a looser one.
 //
 // Cost: one tangent graph per distinct radius, then one A* query per agent.
 // Measured (bench_highlevel_lower_bound, Release, one core): 0.03 ms for
@@ -68,7 +69,7 @@ double agent_objective_bound(const Scenario& scenario, const LowerBound& bound, 
 // with the square of the obstacles. So the answers are those of the bound alone, unless the map
 // has more than `max_exact_obstacles` obstacles: then the graph is not built and a pair the grid
 // cannot confirm is reported false (not confirmed, which is not unreachable). The same holds
-// on a map with a circle or a polygon, where the graph would search among boxes inside them
+// on a map with a polygon, where the graph would search among boxes inside the polygons
 // (a larger free space, so its "yes" would not be certain). Keeps the grids
 // and graphs of the last map it was called with (at most four grids, each up to about 150 MB at
 // a million obstacles), so that repeated calls on one map build each once. Not thread-safe (the
