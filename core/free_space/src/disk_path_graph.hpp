@@ -12,11 +12,14 @@
 
 namespace cecbs::disk_path {
 
-// A corner circle kept in the graph: centre, quarter (disk_free_space.hpp), free pieces.
+// A corner circle kept in the graph: centre, quarter (disk_free_space.hpp), free
+// pieces, radius (r about a box corner, R + r for a quarter of a circle obstacle
+// of radius R).
 struct Corner {
   Vec2 c;
   int quadrant;
   std::vector<Interval> free;
+  double rho;
 };
 
 // A tangent point on a corner circle, wrapped counter-clockwise (dir +1) or
@@ -55,8 +58,9 @@ std::vector<Touch> point_tangents(const Vec2& p, const Vec2& c, double r);
 
 class Graph {
  public:
-  // Throws std::invalid_argument for a radius or map that cannot be used
-  // (DiskShortestPaths' constructor states the conditions).
+  // The graph of boxes_within(map) (box_stand_ins.hpp: `map` itself when it
+  // holds no polygon). Throws std::invalid_argument for a radius or map that
+  // cannot be used (DiskShortestPaths' constructor states the conditions).
   Graph(const Map& map, double radius);
   Graph(const Graph&) = delete;  // fs points into map
   Graph& operator=(const Graph&) = delete;
@@ -65,7 +69,7 @@ class Graph {
   // or the last one before it (!forward); -1 if none.
   int rail_neighbour(int k, int dir, double a, bool forward) const;
 
-  Map map;
+  Map map;  // boxes and circles only
   double r;
   FreeSpace fs;
   std::vector<Corner> corners;
@@ -80,6 +84,7 @@ class Graph {
   void build_corners();
   void build_segments(EdgeList& edges);
   void add_bitangent(int ka, const Vec2& ua, int kb, const Vec2& ub, Scratch& scratch, EdgeList& edges);
+  void add_junction(int ka, int kb, EdgeList& edges);
   void build_rails(EdgeList& edges);
   void build_csr(const EdgeList& edges);
 };
