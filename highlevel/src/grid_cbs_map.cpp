@@ -145,7 +145,6 @@ bool reaches_into(const Obstacle& obstacle, const Vec2& lo, double side) {
 
 }  // namespace
 
-
 void GridCbsMap::block_obstacle_cells(const Map& map) {
   for (const Obstacle& obstacle : map.obstacles) {
     const Rect o = obstacle.bounding_box();

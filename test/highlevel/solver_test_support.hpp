@@ -15,6 +15,7 @@
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/solution.hpp"
+#include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/free_space/lower_bound.hpp"
 #include "cecbs/free_space/scenario_generator.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
@@ -131,6 +132,11 @@ inline Scenario generated_room(std::uint64_t seed, int agents) {
   g.agents = agents;
   Rng rng(seed);
   return generate_scenario(g, rng, make_reachability_check());
+}
+
+// A scenario of data/ by name ("star3" reads data/star3.yaml).
+inline Scenario bundled(const std::string& name) {
+  return load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
 }
 
 inline SolverSettings quick_settings(std::uint64_t seed) {

@@ -182,3 +182,24 @@ TEST_CASE("CE-CBS: the solution carries its statistics and settings", "[solver]"
     CHECK(p.raw_path.back() == p.trajectory.back().p);
   }
 }
+
+// Circles and convex polygons as obstacles (data/pillars.yaml) keep the
+// determinism: the same seed gives the same plans, on one thread or two, and
+// with prioritized planning too; every plan is valid.
+TEST_CASE("CE-CBS and pp among circles and polygons: the same seed gives the same plan",
+          "[solver][determinism]") {
+  const Scenario s = bundled("pillars");
+  SolverSettings one = quick_settings(3);
+  SolverSettings two = one;
+  two.high.threads = 2;
+  const TracedResult a = traced_cecbs(s, one);
+  const TracedResult c = traced_cecbs(s, two);
+  REQUIRE(a.solution.status == Status::Solved);
+  CHECK(validate_plan(s, a.solution).valid());
+  CHECK(same_plans(a.solution, traced_cecbs(s, one).solution));
+  CHECK(same_plans(a.solution, c.solution));
+  const SolveResult p = solve_pp(s, one);
+  REQUIRE(p.solution.status == Status::Solved);
+  CHECK(validate_plan(s, p.solution).valid());
+  CHECK(same_plans(p.solution, solve_pp(s, two).solution));
+}

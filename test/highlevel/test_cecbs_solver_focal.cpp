@@ -32,10 +32,6 @@ void require_valid(const Scenario& s, const TracedResult& r) {
   CHECK(r.final_node->conflicts() == 0);
 }
 
-Scenario bundled(const std::string& name) {
-  return load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
-}
-
 }  // namespace
 
 TEST_CASE("CE-CBS focal: W = 1 is best-first search, the default's plan", "[solver][focal]") {

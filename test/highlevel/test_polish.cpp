@@ -36,10 +36,6 @@ Scenario crossing_boxes(HeadingMode heading) {
   return s;
 }
 
-Scenario bundled(const std::string& name) {
-  return load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
-}
-
 // Polished against unpolished, the same seed, on disks and box robots.
 void check_never_dearer(int solver, Waiting waiting) {
   INFO("solver " << solver_name(solver) << ", waiting "

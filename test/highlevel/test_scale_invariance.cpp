@@ -47,7 +47,7 @@ Scenario scaled(Scenario s, double f) {
 // (highlevel/src/planning_frame.hpp), so the rounding of the scaled inputs
 // does not reach the planner's decisions.
 TEST_CASE("scale invariance: a scenario scaled by any factor gets the same plan scaled", "[scale]") {
-  for (const std::string name : {"room4x4_3", "corridor", "swap_gap", "boxes_crossing", "star3"}) {
+  for (const std::string name : {"room4x4_3", "corridor", "swap_gap", "boxes_crossing", "star3", "pillars"}) {
     const Scenario base = load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
     SolverSettings settings = settings_from_scenario(base);
     settings.high.time_limit_s = 60.0;
@@ -76,7 +76,7 @@ TEST_CASE("scale invariance: a scenario scaled by any factor gets the same plan 
 // The same frame serves prioritized planning and the no-wait model (costs in
 // lengths, which scale by f).
 TEST_CASE("scale invariance: prioritized planning and waiting: never", "[scale]") {
-  for (const std::string name : {"room4x4_3", "star3"}) {
+  for (const std::string name : {"room4x4_3", "star3", "pillars"}) {
     const Scenario base = load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/" + name + ".yaml");
     SolverSettings settings = settings_from_scenario(base);
     settings.high.time_limit_s = 60.0;

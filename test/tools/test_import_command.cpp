@@ -111,6 +111,7 @@ TEST_CASE("cecbs import: an SI-RRT* instance keeps its circles, boxes and robots
   CHECK(s.agents[2].goal == Vec2(20, 36));
   CHECK(s.agents[0].radius() == 0.5);
   CHECK(s.agents[0].speed == 0.5);
+  check_solves(dir + "/sirrt.yaml", dir);
   // Its conventions are fixed: grid options are refused, not ignored.
   const test::CommandRun cell = cecbs_run("import " + kData + "sirrt.yaml --radius 1");
   CHECK(cell.status == 2);

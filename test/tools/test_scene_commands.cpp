@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -53,6 +54,36 @@ TEST_CASE("cecbs generate: the same options write the same bytes", "[commands][g
   const Run bound = cecbs_run("bound --yaml " + dir + "/g1.yaml");
   CHECK(bound.status == 0);
   CHECK(bound.out.find("all_reachable: true\n") != std::string::npos);
+}
+
+TEST_CASE("cecbs generate --obstacle-shape: circles, polygons or a mix, solved validly by pp",
+          "[commands][generate]") {
+  const std::string dir = scratch_dir();
+  for (const std::string shape : {"circle", "polygon", "mixed"}) {
+    INFO(shape);
+    const std::string file = dir + "/shape_" + shape + ".yaml";
+    REQUIRE(cecbs_run("generate --seed 4 --size 300 300 --obstacles 20 --agents 8 --obstacle-shape " + shape +
+                      " -q -o " + file)
+                .status == 0);
+    const std::string text = read_file(file);
+    CHECK(text.find("--obstacle-shape " + shape + "\n") != std::string::npos);
+    const Scenario s = load_scenario(file);
+    REQUIRE(s.map.obstacles.size() == 20);
+    const auto count = [&](Obstacle::Kind kind) {
+      return std::count_if(s.map.obstacles.begin(), s.map.obstacles.end(),
+                           [&](const Obstacle& o) { return o.kind() == kind; });
+    };
+    if (shape == "circle") CHECK(count(Obstacle::Kind::Circle) == 20);
+    if (shape == "polygon") CHECK(count(Obstacle::Kind::Polygon) == 20);
+    if (shape == "mixed") CHECK(count(Obstacle::Kind::Box) + count(Obstacle::Kind::Circle) < 20);
+    const Run solved = cecbs_run("solve " + file + " --algorithm pp --seed 1 --time-limit 60 -q -o " + dir +
+                                 "/shape_plan.yaml");
+    REQUIRE(solved.status == 0);
+    CHECK(cecbs_run("validate -q " + file + " " + dir + "/shape_plan.yaml").status == 0);
+  }
+  const Run bad = cecbs_run("generate --obstacle-shape ellipse");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--obstacle-shape: ellipse not in {box,circle,polygon,mixed}") != std::string::npos);
 }
 
 TEST_CASE("cecbs generate: impossible requests are errors with exit status 2",

@@ -43,7 +43,7 @@ int run_cli(const std::string& args) {
 
 TEST_CASE("bundled scenarios are solved for 10 seeds, every plan valid", "[solve][slow]") {
   for (const char* name : {"swap_gap", "star3", "room4x4_2", "room4x4_3", "room4x4_4", "room4x4_obstacle_2",
-                           "room4x4_obstacle_3", "corridor", "boxes_crossing"}) {
+                           "room4x4_obstacle_3", "corridor", "boxes_crossing", "pillars"}) {
     const std::string path = kSrc + "/data/" + name + ".yaml";
     const Scenario sc = load_scenario(path);
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {

@@ -144,6 +144,30 @@ TEST_CASE("svg of a scenario alone: bounds, obstacles, every agent's start and g
   CHECK(render_svg(sc, nullptr, RenderOptions{}) == svg);  // deterministic
 }
 
+TEST_CASE("svg draws circles and polygons as they are, at the picture's scale", "[svg]") {
+  Scenario sc = two_lanes();
+  sc.map.obstacles = {Obstacle(Vec2(10, 10), Vec2(20, 20)), Obstacle::circle(Vec2(50, 50), 8),
+                      Obstacle::polygon({{70, 10}, {90, 10}, {80, 30}})};
+  RenderOptions opt;
+  const Parsed p(render_svg(sc, nullptr, opt));
+  REQUIRE(p.all("rect", "obstacle").size() == 1);
+  const auto circles = p.all("circle", "obstacle");
+  REQUIRE(circles.size() == 1);
+  const auto polygons = p.all("polygon", "obstacle");
+  REQUIRE(polygons.size() == 1);
+  // The circle's radius in pixels is its radius times the scale of the box's width.
+  const auto* box = p.all("rect", "obstacle").front();
+  const double scale = box->DoubleAttribute("width") / 10.0;
+  CHECK(circles.front()->DoubleAttribute("r") == Approx(8 * scale).margin(0.01));
+  // Three vertices, the apex above the base (y up: smaller pixel y).
+  std::istringstream points(polygons.front()->Attribute("points"));
+  std::vector<Vec2> v;
+  for (std::string xy; points >> xy;) v.emplace_back(std::stod(xy), std::stod(xy.substr(xy.find(',') + 1)));
+  REQUIRE(v.size() == 3);
+  CHECK(v[2].y() < v[0].y());
+  CHECK(v[1].x() - v[0].x() == Approx(20 * scale).margin(0.02));
+}
+
 TEST_CASE("svg geometry: one scale, y axis up, bodies drawn at their radius", "[svg]") {
   const Scenario sc = two_lanes();
   RenderOptions opt;

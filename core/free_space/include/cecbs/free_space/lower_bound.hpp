@@ -62,16 +62,15 @@ double agent_objective_bound(const Scenario& scenario, const LowerBound& bound, 
 
 // The lower bound's reachability for the generator (core's ReachabilityCheck): true iff the
 // agent's bound is finite. Each query first asks the reachable-cell grid of the agent's
-// inscribed radius rounded up (core/free_space/src/disk_reachable_grid.hpp, linear in the obstacles to build),
-// whose "yes" is certain; only a pair it cannot confirm goes to the tangent graph, which grows
-// with the square of the obstacles. So the answers are those of the bound alone, unless the map
-// has more than `max_exact_obstacles` obstacles: then the graph is not built and a pair the grid
-// cannot confirm is reported false (not confirmed, which is not unreachable). The same holds
-// on a map with a polygon, where the graph would search among boxes inside the polygons
-// (a larger free space, so its "yes" would not be certain). Keeps the grids
-// and graphs of the last map it was called with (at most four grids, each up to about 150 MB at
-// a million obstacles), so that repeated calls on one map build each once. Not thread-safe (the
-// cache is shared by the copies of the returned function).
+// inscribed radius rounded up (core/free_space/src/disk_reachable_grid.hpp, linear in the obstacles to
+// build), whose "yes" is certain; only a pair it cannot confirm goes to the tangent graph, which grows with
+// the square of the obstacles. So the answers are those of the bound alone, unless the map has more than
+// `max_exact_obstacles` obstacles: then the graph is not built and a pair the grid cannot confirm is reported
+// false (not confirmed, which is not unreachable). The same holds on a map with a polygon, where the graph
+// would search among boxes inside the polygons (a larger free space, so its "yes" would not be certain).
+// Keeps the grids and graphs of the last map it was called with (at most four grids, each up to about 150 MB
+// at a million obstacles), so that repeated calls on one map build each once. Not thread-safe (the cache is
+// shared by the copies of the returned function).
 ReachabilityCheck make_reachability_check(
     std::size_t max_exact_obstacles = std::numeric_limits<std::size_t>::max());
 
