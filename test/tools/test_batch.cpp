@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/cecbs_run.hpp"
 #include "../support/scratch_files.hpp"
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/tools/batch.hpp"
@@ -383,4 +384,27 @@ TEST_CASE("batch: outputs that are inputs or cannot be written are refused befor
   CHECK(fs::is_character_file("/dev/null"));
   CHECK(fs::exists(in_the_way));  // now the solution
   fs::remove_all(d);
+}
+
+TEST_CASE("batch: a scenario that cannot be read fails the batch, after the other runs complete",
+          "[batch][errors]") {
+  const fs::path dir = fresh_dir("bad_scenario");
+  const fs::path bad = dir / "bad.yaml";
+  std::ofstream(bad)
+      << "map: {bounds: [[0, 0], [10, 10]]}\nagents: [{name: a, start: [1, 1], goal: [9, 9], raduis: 1}]\n";
+  const std::string good = std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml";
+  const test::CommandRun r =
+      test::cecbs_run("batch " + good + " " + bad.string() + " --seeds 1..2 -q -o " + (dir / "out").string());
+  CHECK(r.status == 2);
+  CHECK(r.err.find("(2 solved, 2 invalid input)") != std::string::npos);
+  // The reason, once per scenario, with its file, line and field.
+  const std::string reason = "error: " + bad.string() + ":2:49: agents[0].raduis: unknown key 'raduis'";
+  const std::size_t at = r.err.find(reason);
+  CHECK(at != std::string::npos);
+  CHECK(r.err.find(reason, at + 1) == std::string::npos);
+  const auto rows = read_rows(dir / "out" / "results.csv");
+  REQUIRE(rows.size() == 5);  // the header and all four runs
+  std::size_t solved = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) solved += rows[k][column("status")] == "solved";
+  CHECK(solved == 2);
 }

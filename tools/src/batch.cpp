@@ -496,6 +496,8 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> recorded{0};
   std::atomic<std::size_t> invalid{0};
+  std::mutex invalid_mutex;
+  std::map<std::string, std::string> invalid_reasons;  // scenario -> message (sorted, one per scenario)
   std::mutex error_mutex;
   std::optional<std::string> worker_error;
 
@@ -513,11 +515,14 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     } catch (const InputError& e) {
       sol.status = Status::InvalidInput;
       sol.message = e.what();
-      ++invalid;
     } catch (const std::invalid_argument& e) {
       sol.status = Status::InvalidInput;
       sol.message = run.scenario + ": " + e.what();
+    }
+    if (sol.status == Status::InvalidInput) {
       ++invalid;
+      std::lock_guard<std::mutex> lock(invalid_mutex);
+      invalid_reasons.emplace(run.scenario, sol.message);
     }
     if (sol.status == Status::Cancelled) return;  // in flight when interrupted: not recorded
     const std::string name = solution_name(run.scenario, run.seed);
@@ -551,6 +556,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   summary.run = recorded.load();
   summary.solved = progress.solved();
   summary.invalid = invalid.load();
+  for (const auto& [scenario, reason] : invalid_reasons) summary.invalid_reasons.push_back(reason);
   summary.interrupted = stop.should_stop() && summary.run + summary.skipped < summary.total;
   return summary;
 }

@@ -44,7 +44,10 @@ int run_batch_command(BatchOptions& opt) {
   std::cerr << "batch: " << s.total << " runs in this shard, " << s.skipped << " already in the CSV, "
             << s.run << " run now (" << s.solved << " solved, " << s.invalid << " invalid input)"
             << (s.interrupted ? "; interrupted: run again to resume" : "") << '\n';
-  return s.interrupted ? 1 : 0;
+  // The other runs are done and recorded; a scenario that could not be read fails the batch.
+  for (const std::string& reason : s.invalid_reasons) std::cerr << "error: " << reason << '\n';
+  if (s.interrupted) return 1;
+  return s.invalid > 0 ? 2 : 0;
 }
 }  // namespace
 

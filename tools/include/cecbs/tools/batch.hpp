@@ -38,6 +38,9 @@ struct BatchSummary {
   std::size_t run = 0;      // run now and recorded
   std::size_t solved = 0;   // of those run now
   std::size_t invalid = 0;  // scenarios that failed to load (recorded as invalid_input)
+  // Why each of those failed (the reader's message, with file and line), one per
+  // scenario in the order of the sorted inputs.
+  std::vector<std::string> invalid_reasons;
   bool interrupted = false;
 };
 
