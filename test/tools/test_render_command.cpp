@@ -110,3 +110,25 @@ TEST_CASE("cecbs render -o - prints the SVG; the marks' options reach the pictur
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("--html: '-' (stdout) is taken only by -o, for the SVG"));
 }
+
+TEST_CASE("cecbs render: an output named for another format is refused, not written in the wrong one",
+          "[render][cli][errors]") {
+  const fs::path dir = scratch_dir("extensions");
+  const std::string scenario = std::string(CECBS_SOURCE_DIR) + "/data/pillars.yaml";
+  auto r = cecbs_run("render " + scenario + " -o " + (dir / "plan.png").string());
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: render: -o " + (dir / "plan.png").string() +
+                     ": -o writes an SVG picture (FILE.svg); an animated page is --html FILE.html, a video "
+                     "--video FILE.mp4 or .gif\n");
+  CHECK_FALSE(fs::exists(dir / "plan.png"));
+  const std::string solution = (dir / "sol.yaml").string();
+  REQUIRE(cecbs_run("solve " + scenario + " -q -o " + solution).status == 0);
+  r = cecbs_run("render " + scenario + " " + solution + " --html " + (dir / "page.svg").string());
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--html writes an HTML page (FILE.html)") != std::string::npos);
+  CHECK(cecbs_run("render " + scenario + " " + solution + " -q -o " + (dir / "plan.SVG").string() +
+                  " --html " + (dir / "page.html").string())
+            .status == 0);
+  CHECK(fs::exists(dir / "plan.SVG"));
+  CHECK(fs::exists(dir / "page.html"));
+}

@@ -4,12 +4,16 @@
 // anytime solve's improvement curve (curve_svg.hpp). Exit status: 0 written, 2 unreadable input, bad
 // options or an output that cannot be written.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -45,6 +49,20 @@ struct RenderCommandOptions {
   bool quiet = false;
 };
 
+// Whether the path ends with the extension, in any case (".SVG" too).
+bool has_extension(const std::string& path, const std::string& ext) {
+  if (path.size() < ext.size()) return false;
+  return std::equal(ext.begin(), ext.end(), path.end() - static_cast<std::ptrdiff_t>(ext.size()),
+                    [](char a, char b) { return a == std::tolower(static_cast<unsigned char>(b)); });
+}
+
+// Whether the path names an existing character device or pipe.
+bool is_device(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  return !ec && (std::filesystem::is_character_file(st) || std::filesystem::is_fifo(st));
+}
+
 int run_render(RenderCommandOptions& opt) {
   if (opt.svg.empty() && opt.html.empty() && opt.video.path.empty() && opt.curve.empty()) {
     std::cerr << "error: render: nothing to write: give -o FILE.svg, --html FILE.html, --video FILE and/or "
@@ -79,6 +97,19 @@ int run_render(RenderCommandOptions& opt) {
     std::vector<NamedPath> inputs{{"the scenario", opt.scenario}};
     if (!opt.solution.empty()) inputs.push_back({"the solution", opt.solution});
     check_outputs(outputs, inputs);
+    // Each output writes one format, named by its extension: another would be
+    // written in the wrong format under a misleading name (a device, such as
+    // /dev/null or a pipe, has no extension to go by).
+    for (const auto& [what, path, ext, format, other] :
+         {std::tuple<const char*, const std::string&, const char*, const char*, const char*>{
+              "-o", opt.svg, ".svg", "an SVG picture",
+              "an animated page is --html FILE.html, a video --video FILE.mp4 or .gif"},
+          {"--curve", opt.curve, ".svg", "an SVG figure", "the cost curve is drawn as SVG only"},
+          {"--html", opt.html, ".html", "an HTML page",
+           "a picture is -o FILE.svg, a video --video FILE.mp4 or .gif"}})
+      if (!path.empty() && path != "-" && !has_extension(path, ext) && !is_device(path))
+        throw std::invalid_argument(std::string(what) + " " + path + ": " + what + " writes " + format +
+                                    " (FILE" + ext + "); " + other);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: render: " << e.what() << '\n';
     return 2;
