@@ -478,6 +478,25 @@ TEST_CASE("rejected: inputs beyond the limits of core/input_limits.hpp", "[scena
                                        "polygon, vertices: [" +
                                        vertices + "]}")) ==
         "s.yaml:3:91: agents[0].shape.vertices: a list of 1001 vertices, more than the limit of 1000");
+  // The same limits hold for obstacles: a polygon's vertices, a circle's centre and radius.
+  const std::string agent = "agents: [{name: a, start: [5, 5], goal: [8, 8], radius: 1, speed: 1}]\n";
+  CHECK(
+      test::scenario_error("map:\n  dimensions: [100, 100]\n  obstacles:\n    - {type: polygon, vertices: [" +
+                           vertices + "]}\n" + agent) ==
+      "s.yaml:4:33: map.obstacles[0].vertices: a list of 1001 vertices, more than the limit of 1000");
+  CHECK(test::scenario_error(
+            "map:\n  dimensions: [100, 100]\n  obstacles:\n    - {type: circle, center: [50, 50], "
+            "radius: 1e-13}\n" +
+            agent) ==
+        "s.yaml:4:48: map.obstacles[0].radius: radius 1.0e-13 is below the limit of 1.0e-12 on radii, sizes "
+        "and "
+        "speeds");
+  CHECK(test::scenario_error(
+            "map:\n  dimensions: [100, 100]\n  obstacles:\n    - {type: circle, center: [2e12, 50], "
+            "radius: 1}\n" +
+            agent)
+            .find("map.obstacles[0].center[0]: number '2e12' exceeds the limit of 1.0e+12") !=
+        std::string::npos);
 }
 
 TEST_CASE("obstacles: circles and convex polygons are read, written and read back exactly", "[scenario_io]") {
