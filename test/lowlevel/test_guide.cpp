@@ -93,27 +93,57 @@ TEST_CASE("guide: the tangent polyline keeps clear of every inflated obstacle", 
 }
 
 TEST_CASE("guide: on circle and polygon maps every edge keeps clear of the true shapes", "[guide][shapes]") {
-  // The guide searches among the bounding boxes there, so its polyline keeps
-  // the radius from every circle and polygon (exact segment distances).
+  // The guide wraps the circles and polygons themselves, and its polyline
+  // keeps the radius from every one of them: exact segment distances, and the
+  // collision world's check of the disk along each edge.
   Rng rng(61);
-  int guided = 0;
+  int guided = 0, wrapped = 0;
   for (int trial = 0; trial < 30; ++trial) {
-    const Map map = test::random_shape_map(rng, 80.0, 60.0, 10, 6.0);
+    const Map map = test::random_shape_map(rng, 80.0, 60.0, 18, 6.0);
     const double r = uniform(rng, 0.5, 2.0);
     GuideCache cache(map);
     const Vec2 s = test::random_free_point(rng, map, r + 0.1), g = test::random_free_point(rng, map, r + 0.1);
     const auto guide = cache.guide(r, s, g);
     if (!guide) continue;
     ++guided;
+    wrapped += guide->points.size() > 2 ? 1 : 0;
     CHECK(guide->points.front() == s);
     CHECK(guide->points.back() == g);
-    for (std::size_t k = 0; k + 1 < guide->points.size(); ++k)
+    const CollisionWorld world(map);
+    for (std::size_t k = 0; k + 1 < guide->points.size(); ++k) {
+      INFO("trial " << trial << " edge " << k);
+      CHECK(world.segment_clear(Body::disk(r), guide->points[k], guide->points[k + 1]));
       for (const Obstacle& o : map.obstacles) {
-        INFO("trial " << trial << " edge " << k << " obstacle " << o.describe());
+        INFO("obstacle " << o.describe());
         CHECK(o.segment_distance(guide->points[k], guide->points[k + 1]) > r);
       }
+    }
   }
   CHECK(guided > 15);
+  CHECK(wrapped > 10);
+}
+
+TEST_CASE("guide: an obstacle over a polygon's vertex sends it round both", "[guide][shapes]") {
+  // The apex arc between the tangents from S and to G would pass within the
+  // radius of the small triangle above it; the guide must go over that one.
+  //
+  //                  ^  small triangle (0, 8.5) (0.3, 9) (-0.3, 9)
+  //                  ^  apex (0, 5)
+  //   S (-20, -5)   / .   G (20, -5)
+  //                /___.  base (-10, -30) (10, -30)
+  Map m;
+  m.bounds = {Vec2(-50, -50), Vec2(50, 50)};
+  m.obstacles = {Obstacle::polygon({Vec2(-10, -30), Vec2(10, -30), Vec2(0, 5)}),
+                 Obstacle::polygon({Vec2(0, 8.5), Vec2(0.3, 9), Vec2(-0.3, 9)})};
+  const double r = 2.0;
+  GuideCache cache(m);
+  const auto guide = cache.guide(r, Vec2(-20, -5), Vec2(20, -5));
+  REQUIRE(guide);
+  for (std::size_t k = 0; k + 1 < guide->points.size(); ++k)
+    for (const Obstacle& o : m.obstacles) {
+      INFO("edge " << k << " obstacle " << o.describe());
+      CHECK(o.segment_distance(guide->points[k], guide->points[k + 1]) > r);
+    }
 }
 
 TEST_CASE("guide: computed once per radius, start and goal, and null when there is no path", "[guide]") {

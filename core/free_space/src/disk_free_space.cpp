@@ -1,6 +1,6 @@
-// The free space of a disk centre among obstacles: the permissive point and
-// segment tests of disk_shortest_path.hpp for every shape and the quarter-arc
-// test among boxes, over a uniform grid.
+// The free space of a disk centre among obstacles: the permissive point,
+// segment and corner-arc tests of disk_shortest_path.hpp for every shape, over
+// a uniform grid.
 
 #include "disk_free_space.hpp"
 
@@ -9,6 +9,8 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+
+#include "cecbs/core/convex_polygon.hpp"
 
 namespace cecbs::disk_path {
 
@@ -109,25 +111,109 @@ Interval disk_range(int q, const Vec2& c, double r, double r_in, const Vec2& p) 
 // Angles where the arc point c + rho u(phi0 + a) is closer than `reach` to p, for
 // any reach (a circle obstacle of radius R blocks within R + r_in of its centre):
 // the range about the direction of p, with its copies a turn either way, since
-// it may be wider than pi and meet the quarter from both sides.
-void wide_disk_range(int q, const Vec2& c, double rho, double reach, const Vec2& p,
-                     std::vector<Interval>& out) {
-  const Vec2 d = p - c;
+// it may be wider than pi and meet the arc from both sides.
+void wide_disk_range(const CornerArc& arc, double reach, const Vec2& p, std::vector<Interval>& out) {
+  const Vec2 d = p - arc.c;
   const double dist = d.norm();
   if (dist <= 0.0) {
-    if (rho < reach) out.push_back({-kInf, kInf});
+    if (arc.rho < reach) out.push_back({-kInf, kInf});
     return;
   }
-  const double k = (rho * rho + dist * dist - reach * reach) / (2.0 * rho * dist);
+  const double k = (arc.rho * arc.rho + dist * dist - reach * reach) / (2.0 * arc.rho * dist);
   if (k >= 1.0) return;
   if (k <= -1.0) {
     out.push_back({-kInf, kInf});
     return;
   }
   const double beta = std::acos(k);
-  const double m = std::atan2(d.y(), d.x()) - q * kHalfPi;
+  const double m = std::atan2(d.y(), d.x()) - arc.phi0;
   for (double turn : {-2.0, 0.0, 2.0})
     out.push_back({m + turn * std::numbers::pi - beta, m + turn * std::numbers::pi + beta});
+}
+
+// Local angle on the arc of the absolute direction x, in (-pi, pi].
+double local_of(const CornerArc& arc, double x) {
+  double a = x - arc.phi0;
+  while (a > std::numbers::pi) a -= 2.0 * std::numbers::pi;
+  while (a <= -std::numbers::pi) a += 2.0 * std::numbers::pi;
+  return a;
+}
+
+void add_cut(const CornerArc& arc, double x, std::vector<double>& cuts) {
+  const double a = local_of(arc, x);
+  if (a > 0.0 && a < arc.span) cuts.push_back(a);
+}
+
+// The angles where the arc's circle meets the line n . p = d (n a unit vector).
+void line_cuts(const CornerArc& arc, const Vec2& n, double d, std::vector<double>& cuts) {
+  const double t = (d - n.dot(arc.c)) / arc.rho;
+  if (!(std::abs(t) <= 1.0)) return;
+  const double theta = std::atan2(n.y(), n.x()), beta = std::acos(t);
+  add_cut(arc, theta - beta, cuts);
+  add_cut(arc, theta + beta, cuts);
+}
+
+// The angles where the arc's circle meets the circle of radius `reach` about v.
+void circle_cuts(const CornerArc& arc, const Vec2& v, double reach, std::vector<double>& cuts) {
+  const Vec2 d = v - arc.c;
+  const double dist = d.norm();
+  if (dist <= 0.0) return;
+  const double k = (arc.rho * arc.rho + dist * dist - reach * reach) / (2.0 * arc.rho * dist);
+  if (!(std::abs(k) <= 1.0)) return;
+  const double theta = std::atan2(d.y(), d.x()), beta = std::acos(k);
+  add_cut(arc, theta - beta, cuts);
+  add_cut(arc, theta + beta, cuts);
+}
+
+Vec2 arc_point(const CornerArc& arc, double a) {
+  return arc.c + arc.rho * Vec2(std::cos(arc.phi0 + a), std::sin(arc.phi0 + a));
+}
+
+// The open ranges of local angles where blocked(point) holds, given every angle
+// in (0, span) where it may change: between two consecutive cuts it is constant,
+// so its value at the middle decides. A range from 0 (to span) starts at -inf
+// (ends at +inf), as for the closed forms.
+template <class Blocked>
+void cut_ranges(const CornerArc& arc, std::vector<double> cuts, Blocked&& blocked,
+                std::vector<Interval>& out) {
+  cuts.push_back(0.0);
+  cuts.push_back(arc.span);
+  std::sort(cuts.begin(), cuts.end());
+  bool open = false;
+  double lo = 0.0;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double x0 = cuts[i], x1 = cuts[i + 1];
+    if (!(x1 > x0)) continue;
+    const bool b = blocked(arc_point(arc, 0.5 * (x0 + x1)));
+    if (b && !open) lo = x0;
+    if (!b && open) out.push_back({lo <= 0.0 ? -kInf : lo, x0});
+    open = b;
+  }
+  if (open) out.push_back({lo <= 0.0 ? -kInf : lo, kInf});
+}
+
+// The outline of a box or polygon, counter-clockwise.
+std::vector<Vec2> outline(const Obstacle& o) {
+  return o.is_box() ? rect_polygon(o.box()) : o.vertices();
+}
+
+// Angles where the arc point is closer than r_in to the box or polygon o: the
+// boundary of that open set lies on the edge lines pushed out by r_in and the
+// circles of radius r_in about the vertices.
+void outline_ranges(const CornerArc& arc, const Obstacle& o, double r_in, std::vector<Interval>& out) {
+  const std::vector<Vec2> v = outline(o);
+  std::vector<double> cuts;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Vec2 e = v[(k + 1) % v.size()] - v[k];
+    const double len = e.norm();
+    if (len > 0.0) {
+      const Vec2 n(e.y() / len, -e.x() / len);  // outward: the outline is counter-clockwise
+      line_cuts(arc, n, n.dot(v[k]) + r_in, cuts);
+    }
+    circle_cuts(arc, v[k], r_in, cuts);
+  }
+  cut_ranges(
+      arc, std::move(cuts), [&](const Vec2& p) { return o.distance(p) < r_in; }, out);
 }
 
 // Is every direction of the open quarter q outside the normal cone of b at c
@@ -144,17 +230,17 @@ bool quarter_misses_normal_cone(const Rect& b, const Vec2& c, int q) {
          !axis_admits(c.y(), b.min.y(), b.max.y(), q == 0 || q == 1);
 }
 
-// [0, pi/2] minus the union of the open ranges: the closed pieces of positive length.
-std::vector<Interval> complement(std::vector<Interval> blocked) {
+// [0, span] minus the union of the open ranges: the closed pieces of positive length.
+std::vector<Interval> complement(std::vector<Interval> blocked, double span) {
   std::sort(blocked.begin(), blocked.end(), [](const Interval& u, const Interval& v) { return u.lo < v.lo; });
   std::vector<Interval> free;
   double cur = 0.0;
   for (const Interval& b : blocked) {
     if (b.lo >= b.hi) continue;
-    if (b.lo > cur && cur < kHalfPi) free.push_back({cur, std::min(b.lo, kHalfPi)});
+    if (b.lo > cur && cur < span) free.push_back({cur, std::min(b.lo, span)});
     cur = std::max(cur, b.hi);
   }
-  if (cur < kHalfPi) free.push_back({cur, kHalfPi});
+  if (cur < span) free.push_back({cur, span});
   return free;
 }
 
@@ -247,19 +333,54 @@ bool FreeSpace::segment_free(const Vec2& a, const Vec2& b, Scratch& scratch) con
   return true;
 }
 
-std::vector<Interval> FreeSpace::corner_arc(int rect, int q, Scratch& scratch) const {
-  const Obstacle& own = map_->obstacles[static_cast<std::size_t>(rect)];
-  // A box corner's circle of radius r, or a circle obstacle's quarter of radius R + r.
-  const Vec2 c = own.is_box() ? rect_corner(own.box(), q) : own.center();
-  const double r = own.is_box() ? r_ : own.radius() + r_;
+int corner_count(const Obstacle& o) {
+  return o.is_polygon() ? static_cast<int>(o.vertices().size()) : 4;
+}
+
+CornerArc corner_arc_of(const Obstacle& o, int k, double r) {
+  CornerArc arc;
+  if (!o.is_polygon()) {
+    static const Vec2 axes[4] = {{1.0, 0.0}, {0.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}};
+    arc.c = o.is_box() ? rect_corner(o.box(), k) : o.center();
+    arc.rho = o.is_box() ? r : o.radius() + r;
+    arc.quadrant = k;
+    arc.phi0 = k * kHalfPi;
+    arc.span = kHalfPi;
+    arc.first = axes[k];
+    arc.last = axes[(k + 1) % 4];
+    return arc;
+  }
+  const std::vector<Vec2>& v = o.vertices();
+  const std::size_t n = v.size(), i = static_cast<std::size_t>(k);
+  const Vec2 e_in = v[i] - v[(i + n - 1) % n], e_out = v[(i + 1) % n] - v[i];
+  arc.c = v[i];
+  arc.rho = r;
+  arc.first = Vec2(e_in.y(), -e_in.x()).normalized();
+  arc.last = Vec2(e_out.y(), -e_out.x()).normalized();
+  arc.phi0 = std::atan2(arc.first.y(), arc.first.x());
+  arc.span = std::atan2(cross(e_in, e_out), e_in.dot(e_out));  // the turn at a convex vertex, in (0, pi)
+  return arc;
+}
+
+std::vector<Interval> FreeSpace::corner_arc(int own_index, const CornerArc& arc, Scratch& scratch) const {
+  const Obstacle& own = map_->obstacles[static_cast<std::size_t>(own_index)];
+  const Vec2& c = arc.c;
+  const double r = arc.rho;
+  const int q = arc.quadrant;
+  const bool quarter = q >= 0;  // the closed forms below need a quarter arc
   std::vector<Interval> blocked;
   scratch.next_test();
   const bool dropped = grid_.any_in_box(c - Vec2(r, r), c + Vec2(r, r), [&](int i) {
-    if (i == rect || !scratch.first_visit(i)) return false;
+    if (i == own_index || !scratch.first_visit(i)) return false;
     const Obstacle& o = map_->obstacles[static_cast<std::size_t>(i)];
     if (o.is_circle()) {
       if (o.distance(c) >= r + r_in_) return false;  // the arc stays within r of c
-      wide_disk_range(q, c, r, o.radius() + r_in_, o.center(), blocked);
+      wide_disk_range(arc, o.radius() + r_in_, o.center(), blocked);
+      return false;
+    }
+    if (o.is_polygon() || !quarter) {
+      if (o.distance(c) >= r + r_in_) return false;
+      outline_ranges(arc, o, r_in_, blocked);
       return false;
     }
     const Rect& b = o.box();
@@ -274,12 +395,22 @@ std::vector<Interval> FreeSpace::corner_arc(int rect, int q, Scratch& scratch) c
   if (dropped) return {};
   // Out of the bounds shrunk by r_in: four open half-planes.
   const Rect& bd = map_->bounds;
-  blocked.push_back(box_range(q, c, r, -kInf, bd.min.x() + r_in_, -kInf, kInf));
-  blocked.push_back(box_range(q, c, r, bd.max.x() - r_in_, kInf, -kInf, kInf));
-  blocked.push_back(box_range(q, c, r, -kInf, kInf, -kInf, bd.min.y() + r_in_));
-  blocked.push_back(box_range(q, c, r, -kInf, kInf, bd.max.y() - r_in_, kInf));
+  if (quarter) {
+    blocked.push_back(box_range(q, c, r, -kInf, bd.min.x() + r_in_, -kInf, kInf));
+    blocked.push_back(box_range(q, c, r, bd.max.x() - r_in_, kInf, -kInf, kInf));
+    blocked.push_back(box_range(q, c, r, -kInf, kInf, -kInf, bd.min.y() + r_in_));
+    blocked.push_back(box_range(q, c, r, -kInf, kInf, bd.max.y() - r_in_, kInf));
+  } else {
+    std::vector<double> cuts;
+    line_cuts(arc, Vec2(1.0, 0.0), bd.min.x() + r_in_, cuts);
+    line_cuts(arc, Vec2(1.0, 0.0), bd.max.x() - r_in_, cuts);
+    line_cuts(arc, Vec2(0.0, 1.0), bd.min.y() + r_in_, cuts);
+    line_cuts(arc, Vec2(0.0, 1.0), bd.max.y() - r_in_, cuts);
+    cut_ranges(
+        arc, std::move(cuts), [&](const Vec2& p) { return !in_bounds(p); }, blocked);
+  }
   for (Interval& b : blocked) b = {b.lo + kAngleLeeway, b.hi - kAngleLeeway};
-  return complement(std::move(blocked));
+  return complement(std::move(blocked), arc.span);
 }
 
 }  // namespace cecbs::disk_path

@@ -75,6 +75,29 @@ class RectGrid {
   std::vector<int> items_;
 };
 
+// The free directions of one corner circle: the points c + rho (cos, sin)(phi0 + a)
+// for local angles a in [0, span], span in (0, pi). A box corner or a circle's
+// quarter has quadrant q in 0..3 (phi0 = q pi / 2, span = pi / 2; numbering of
+// rect_corner); a polygon vertex has quadrant -1 and runs from the outward
+// normal of the edge into the vertex to that of the edge out of it (span: pi
+// minus the interior angle). first and last are the unit directions at 0 and span.
+struct CornerArc {
+  Vec2 c;
+  double rho = 0.0;
+  int quadrant = -1;
+  double phi0 = 0.0;
+  double span = 0.0;
+  Vec2 first;
+  Vec2 last;
+};
+
+// The number of corner circles of an obstacle: 4 for a box (its corners) or a
+// circle (its quarters), one per vertex for a polygon.
+int corner_count(const Obstacle& o);
+// Corner k of obstacle o for a disk of radius r: a box corner's quarter of
+// radius r, a circle's quarter of radius R + r, a polygon vertex's arc of radius r.
+CornerArc corner_arc_of(const Obstacle& o, int k, double r);
+
 class FreeSpace {
  public:
   FreeSpace(const Map& map, double radius);
@@ -90,15 +113,14 @@ class FreeSpace {
   bool point_free(const Vec2& p) const;
   bool segment_free(const Vec2& a, const Vec2& b, Scratch& scratch) const;
 
-  // The free parts (of positive length) of the outward quarter arc of corner
-  // `quadrant` of obstacle `rect` (0: max corner, arc angles [0, pi/2]; 1: (min.x,
-  // max.y), [pi/2, pi]; 2: min corner; 3: (max.x, min.y)), as local angles in
-  // [0, pi/2] measured from the quarter's first direction, in increasing order.
-  // Empty if the corner can be dropped. When obstacle `rect` is a circle of
-  // radius R, the arc is its quarter q of radius R + r about its centre
-  // instead. Every obstacle of the map must be a box or a circle
-  // (Obstacle::box() throws std::logic_error for a polygon).
-  std::vector<Interval> corner_arc(int rect, int quadrant, Scratch& scratch) const;
+  // The free parts (of positive length) of `arc` of obstacle `own` (one of
+  // corner_arc_of(own, k)), as local angles in [0, arc.span], in increasing
+  // order. Empty if the corner can be dropped. A quarter arc among boxes and
+  // circles is tested by its own closed forms; an arc about a polygon vertex,
+  // or any arc against a polygon, is cut at every angle where it may cross the
+  // boundary of an obstacle grown by r - slack (offset edge lines, vertex
+  // circles) and each piece is judged by Obstacle::distance at its middle.
+  std::vector<Interval> corner_arc(int own, const CornerArc& arc, Scratch& scratch) const;
 
  private:
   bool in_bounds(const Vec2& p) const;
@@ -110,7 +132,8 @@ class FreeSpace {
   RectGrid grid_;
 };
 
-// Corner `quadrant` of a rectangle (numbering of FreeSpace::corner_arc).
+// Corner `quadrant` of a rectangle: 0 the max corner (arc angles [0, pi/2]),
+// 1 (min.x, max.y) ([pi/2, pi]), 2 the min corner, 3 (max.x, min.y).
 Vec2 rect_corner(const Rect& rc, int quadrant);
 
 }  // namespace cecbs::disk_path

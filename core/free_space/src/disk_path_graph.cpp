@@ -10,7 +10,6 @@
 #include <string>
 
 #include "cecbs/core/number_text.hpp"
-#include "cecbs/free_space/box_stand_ins.hpp"
 
 namespace cecbs::disk_path {
 
@@ -25,15 +24,25 @@ int wrap_dir(const Vec2& d, const Vec2& c, const Vec2& p) {
   return cross(d, c - p) > 0.0 ? 1 : -1;
 }
 
+namespace {
+
 bool in_quarter(int q, const Vec2& u) {
   const double sx = q == 0 || q == 3 ? u.x() : -u.x();
   const double sy = q == 0 || q == 1 ? u.y() : -u.y();
   return sx >= -kAngleTol && sy >= -kAngleTol;
 }
 
+}  // namespace
+
+bool in_arc(const Corner& k, const Vec2& u) {
+  if (k.quadrant >= 0) return in_quarter(k.quadrant, u);
+  // The arc is narrower than pi: between its end directions.
+  return cross(k.first, u) >= -kAngleTol && cross(u, k.last) >= -kAngleTol;
+}
+
 double local_angle(const Corner& k, const Vec2& p) {
   const Vec2 d = p - k.c;
-  double a = std::atan2(d.y(), d.x()) - k.quadrant * kHalfPi;
+  double a = std::atan2(d.y(), d.x()) - k.phi0;
   while (a > std::numbers::pi) a -= 2.0 * std::numbers::pi;
   while (a <= -std::numbers::pi) a += 2.0 * std::numbers::pi;
   return a;
@@ -93,7 +102,7 @@ double checked_radius(const Map& m, double radius) {
 
 }  // namespace
 
-Graph::Graph(const Map& m, double radius) : map(boxes_within(m)), r(checked_radius(map, radius)), fs(map, r) {
+Graph::Graph(const Map& m, double radius) : map(m), r(checked_radius(map, radius)), fs(map, r) {
   EdgeList edges;
   build_corners();
   build_segments(edges);
@@ -103,16 +112,17 @@ Graph::Graph(const Map& m, double radius) : map(boxes_within(m)), r(checked_radi
 
 void Graph::build_corners() {
   Scratch scratch(map.obstacles.size());
-  for (std::size_t i = 0; i < map.obstacles.size(); ++i)
-    for (int q = 0; q < 4; ++q) {
-      std::vector<Interval> free = fs.corner_arc(static_cast<int>(i), q, scratch);
+  for (std::size_t i = 0; i < map.obstacles.size(); ++i) {
+    const Obstacle& o = map.obstacles[i];
+    // A circle's quarters are joined to the next ones by junctions.
+    for (int k = 0; k < corner_count(o); ++k) {
+      const CornerArc arc = corner_arc_of(o, k, r);
+      std::vector<Interval> free = fs.corner_arc(static_cast<int>(i), arc, scratch);
       if (free.empty()) continue;
-      const Obstacle& o = map.obstacles[i];
-      if (o.is_box())
-        corners.push_back({disk_path::rect_corner(o.box(), q), q, std::move(free), r});
-      else  // the circle's quarter q, joined to the next ones by junctions
-        corners.push_back({o.center(), q, std::move(free), o.radius() + r});
+      corners.push_back(
+          {arc.c, arc.quadrant, std::move(free), arc.rho, arc.phi0, arc.span, arc.first, arc.last});
     }
+  }
 }
 
 // The common tangents of every pair of kept corner circles (radii a and b at
@@ -158,7 +168,7 @@ void Graph::build_segments(EdgeList& edges) {
 void Graph::add_bitangent(int ka, const Vec2& ua, int kb, const Vec2& ub, Scratch& scratch, EdgeList& edges) {
   const Corner& A = corners[static_cast<std::size_t>(ka)];
   const Corner& B = corners[static_cast<std::size_t>(kb)];
-  if (!in_quarter(A.quadrant, ua) || !in_quarter(B.quadrant, ub)) return;
+  if (!in_arc(A, ua) || !in_arc(B, ub)) return;
   const Vec2 pa = A.c + A.rho * ua, pb = B.c + B.rho * ub;
   double aa = local_angle(A, pa), ab = local_angle(B, pb);
   const int ia = find_piece(A, aa), ib = find_piece(B, ab);
@@ -176,17 +186,22 @@ void Graph::add_bitangent(int ka, const Vec2& ua, int kb, const Vec2& ub, Scratc
 }
 
 // Corners ka and kb share their centre (a box of zero width or height, boxes
-// that share a corner point, the quarters of a circle obstacle): when kb's quarter follows ka's
-// counter-clockwise and both are free where they meet, a path may go on round the one circle from ka's arc to
-// kb's, joined by edges of length 0 at the common point.
+// or polygons that share a corner point, the quarters of a circle obstacle):
+// when kb's arc begins where ka's ends (counter-clockwise) and both are free
+// there, a path may go on round the one circle from ka's arc to kb's, joined by
+// edges of length 0 at the common point.
 void Graph::add_junction(int ka, int kb, EdgeList& edges) {
   const Corner& A = corners[static_cast<std::size_t>(ka)];
   const Corner& B = corners[static_cast<std::size_t>(kb)];
-  if (B.quadrant != (A.quadrant + 1) % 4 || A.rho != B.rho) return;
-  double aa = kHalfPi, ab = 0.0;
+  if (A.rho != B.rho) return;
+  const bool quarters = A.quadrant >= 0 && B.quadrant >= 0;
+  if (quarters ? B.quadrant != (A.quadrant + 1) % 4 : (A.last - B.first).norm() > kAngleTol) return;
+  double aa = A.span, ab = 0.0;
   const int ia = find_piece(A, aa), ib = find_piece(B, ab);
   if (ia < 0 || ib < 0) return;
-  const Vec2 p = B.c + B.rho * Vec2(std::cos(B.quadrant * kHalfPi), std::sin(B.quadrant * kHalfPi));
+  const Vec2 p =
+      quarters ? Vec2(B.c + B.rho * Vec2(std::cos(B.quadrant * kHalfPi), std::sin(B.quadrant * kHalfPi)))
+               : Vec2(B.c + B.rho * B.first);
   const int base = static_cast<int>(nodes.size());
   nodes.push_back({p, ka, 1, aa, ia});   // reaches the end of A's arc counter-clockwise
   nodes.push_back({p, kb, 1, ab, ib});   // goes on along B's

@@ -12,14 +12,19 @@
 
 namespace cecbs::disk_path {
 
-// A corner circle kept in the graph: centre, quarter (disk_free_space.hpp), free
-// pieces, radius (r about a box corner, R + r for a quarter of a circle obstacle
-// of radius R).
+// A corner circle kept in the graph: centre, quarter (disk_free_space.hpp; -1
+// for a polygon vertex), free pieces, radius (r about a box corner or a polygon
+// vertex, R + r for a quarter of a circle obstacle of radius R), and its arc of
+// free directions (CornerArc: local angles from phi0, span, end directions).
 struct Corner {
   Vec2 c;
   int quadrant;
   std::vector<Interval> free;
   double rho;
+  double phi0;
+  double span;
+  Vec2 first;
+  Vec2 last;
 };
 
 // A tangent point on a corner circle, wrapped counter-clockwise (dir +1) or
@@ -28,7 +33,7 @@ struct Node {
   Vec2 p;
   int corner;
   int dir;
-  double angle;  // local angle on the quarter
+  double angle;  // local angle on the corner's arc
   int piece;     // index into Corner::free
 };
 
@@ -45,9 +50,9 @@ struct Touch {
 
 // Moving along d at p with the centre c on the left is counter-clockwise.
 int wrap_dir(const Vec2& d, const Vec2& c, const Vec2& p);
-// Is unit direction u in the closed quarter q (up to rounding)?
-bool in_quarter(int q, const Vec2& u);
-// Angle of p about k.c from the quarter's first direction, in (-pi, pi].
+// Is unit direction u in the corner's closed arc of directions (up to rounding)?
+bool in_arc(const Corner& k, const Vec2& u);
+// Angle of p about k.c from the arc's first direction, in (-pi, pi].
 double local_angle(const Corner& k, const Vec2& p);
 // The free piece holding angle a (then clamped into it), or -1.
 int find_piece(const Corner& k, double& a);
@@ -58,8 +63,7 @@ std::vector<Touch> point_tangents(const Vec2& p, const Vec2& c, double r);
 
 class Graph {
  public:
-  // The graph of boxes_within(map) (box_stand_ins.hpp: `map` itself when it
-  // holds no polygon). Throws std::invalid_argument for a radius or map that
+  // The graph of `map`. Throws std::invalid_argument for a radius or map that
   // cannot be used (DiskShortestPaths' constructor states the conditions).
   Graph(const Map& map, double radius);
   Graph(const Graph&) = delete;  // fs points into map
@@ -69,7 +73,7 @@ class Graph {
   // or the last one before it (!forward); -1 if none.
   int rail_neighbour(int k, int dir, double a, bool forward) const;
 
-  Map map;  // boxes and circles only
+  Map map;
   double r;
   FreeSpace fs;
   std::vector<Corner> corners;

@@ -83,7 +83,7 @@ void QueryGraph::join_end(int k, bool from_start, Scratch& scratch, std::vector<
   const Corner& cn = g_.corners[static_cast<std::size_t>(k)];
   const Vec2 p = node(from_start ? start() : goal()).p;
   for (const Touch& t : disk_path::point_tangents(p, cn.c, cn.rho)) {
-    if (!disk_path::in_quarter(cn.quadrant, (t.p - cn.c) / cn.rho)) continue;
+    if (!disk_path::in_arc(cn, (t.p - cn.c) / cn.rho)) continue;
     double a = disk_path::local_angle(cn, t.p);
     const int piece = disk_path::find_piece(cn, a);
     if (piece < 0 || !g_.fs.segment_free(p, t.p, scratch)) continue;

@@ -9,7 +9,6 @@
 #include <map>
 #include <memory>
 
-#include "cecbs/free_space/box_stand_ins.hpp"
 #include "cecbs/free_space/disk_shortest_path.hpp"
 
 #include "disk_reachable_grid.hpp"
@@ -88,8 +87,7 @@ ReachabilityCheck make_reachability_check(std::size_t max_exact_obstacles) {
     cache->select(map);
     // The grid's "yes" is certain, so the answer is the exact one whenever the graph may be built.
     if (cache->grid(r).connected(agent.start, agent.goal)) return true;
-    // The graph's free space contains the true one when the map has a polygon (box_stand_ins.hpp).
-    if (map.obstacles.size() > max_exact_obstacles || has_polygon(map)) return false;
+    if (map.obstacles.size() > max_exact_obstacles) return false;
     return std::isfinite(cache->graph(r).shortest_path(agent.start, agent.goal).length);
   };
 }

@@ -16,12 +16,12 @@
 using namespace cecbs;
 
 // The exact answer is checked against two independent polygon versions of the
-// problem: each rounded rectangle (a rectangle inflated by r) is replaced by an
-// inscribed polygon (vertices on its corner arcs: more free space, so a shorter
-// or equal shortest path) and by a circumscribed one (edges tangent to the arcs:
-// less free space, and its shortest path is a valid path of the disk). The exact
-// length must lie between the two. Polygon shortest paths come from a plain
-// visibility graph over the polygon vertices.
+// problem: each inflated obstacle (a box, circle or convex polygon grown by r)
+// is replaced by an inscribed polygon (vertices on its corner arcs: more free
+// space, so a shorter or equal shortest path) and by a circumscribed one (edges
+// tangent to the arcs: less free space, and its shortest path is a valid path
+// of the disk). The exact length must lie between the two. Polygon shortest
+// paths come from a plain visibility graph over the polygon vertices.
 //
 //        inscribed   rounded    circumscribed
 //          ____       ____        ______
@@ -39,21 +39,50 @@ Vec2 unit(double phi) {
   return {std::cos(phi), std::sin(phi)};
 }
 
-Polygon rounded_polygon(const Rect& rc, double r, int k, bool outer) {
-  const Vec2 corners[4] = {rc.max, {rc.min.x(), rc.max.y()}, rc.min, {rc.max.x(), rc.min.y()}};
-  const double h = std::numbers::pi / 2.0, step = h / k;
+// One corner arc of an inflated obstacle: centre, radius, first direction and sweep.
+struct Arc {
+  Vec2 c;
+  double rho, phi0, span;
+};
+
+// The arcs of the obstacle grown by r, counter-clockwise: a box's four quarters,
+// a circle's four quarters of radius R + r, a polygon's arc at each vertex
+// from the outward normal of the edge in to that of the edge out.
+std::vector<Arc> inflated_arcs(const Obstacle& o, double r) {
+  const double h = std::numbers::pi / 2.0;
+  std::vector<Arc> arcs;
+  if (o.is_box()) {
+    const Rect& rc = o.box();
+    const Vec2 corners[4] = {rc.max, {rc.min.x(), rc.max.y()}, rc.min, {rc.max.x(), rc.min.y()}};
+    for (int q = 0; q < 4; ++q) arcs.push_back({corners[q], r, q * h, h});
+  } else if (o.is_circle()) {
+    for (int q = 0; q < 4; ++q) arcs.push_back({o.center(), o.radius() + r, q * h, h});
+  } else {
+    const std::vector<Vec2>& v = o.vertices();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Vec2 e_in = v[i] - v[(i + v.size() - 1) % v.size()], e_out = v[(i + 1) % v.size()] - v[i];
+      const double a_in = std::atan2(-e_in.x(), e_in.y()), a_out = std::atan2(-e_out.x(), e_out.y());
+      double span = a_out - a_in;
+      while (span < 0.0) span += 2.0 * std::numbers::pi;
+      arcs.push_back({v[i], r, a_in, span});
+    }
+  }
+  return arcs;
+}
+
+Polygon rounded_polygon(const Obstacle& o, double r, int k, bool outer) {
   Polygon out;
-  for (int q = 0; q < 4; ++q) {
-    const double phi0 = q * h;
+  for (const Arc& a : inflated_arcs(o, r)) {
+    const double step = a.span / k;
     if (!outer) {
-      for (int i = 0; i <= k; ++i) out.push_back(corners[q] + r * unit(phi0 + i * step));
+      for (int i = 0; i <= k; ++i) out.push_back(a.c + a.rho * unit(a.phi0 + i * step));
       continue;
     }
-    // Consecutive tangent lines meet at radius r / cos(step / 2).
-    out.push_back(corners[q] + r * unit(phi0));
+    // Consecutive tangent lines meet at radius rho / cos(step / 2).
+    out.push_back(a.c + a.rho * unit(a.phi0));
     for (int i = 0; i < k; ++i)
-      out.push_back(corners[q] + r / std::cos(step / 2) * unit(phi0 + (i + 0.5) * step));
-    out.push_back(corners[q] + r * unit(phi0 + h));
+      out.push_back(a.c + a.rho / std::cos(step / 2) * unit(a.phi0 + (i + 0.5) * step));
+    out.push_back(a.c + a.rho * unit(a.phi0 + a.span));
   }
   return out;
 }
@@ -93,7 +122,7 @@ bool inside(const Vec2& x, const Polygon& p, double eps) {
 double polygon_shortest(const Map& map, double r, const Vec2& s, const Vec2& g, int k, bool outer) {
   const double eps = 1e-9;
   std::vector<Polygon> polys;
-  for (const Rect& rc : bounding_boxes(map.obstacles)) polys.push_back(rounded_polygon(rc, r, k, outer));
+  for (const Obstacle& o : map.obstacles) polys.push_back(rounded_polygon(o, r, k, outer));
   const Rect& b = map.bounds;
   auto in_bounds = [&](const Vec2& x) {
     return x.x() >= b.min.x() + r - eps && x.x() <= b.max.x() - r + eps && x.y() >= b.min.y() + r - eps &&
@@ -165,6 +194,29 @@ void check_between_polygons(const Map& map, double r, const Vec2& s, const Vec2&
   if (!std::isfinite(lower)) CHECK_FALSE(std::isfinite(exact.length));
 }
 
+// check_between_polygons from a start in the left part `edge` (a fraction) of
+// the map to a goal in the right one; whether the path bends.
+bool check_across(Rng& rng, const Map& map, double r, double edge) {
+  const Vec2 s = random_free_point(rng, map, r, 0.0, edge),
+             g = random_free_point(rng, map, r, 1.0 - edge, 1.0);
+  check_between_polygons(map, r, s, g);
+  return shortest_disk_path(map, r, s, g).length > (g - s).norm() * 1.01;
+}
+
+// Four polygons and two boxes about the middle of a 40 x 30 map, overlapping.
+Map cluster_map(Rng& rng) {
+  Map map;
+  map.bounds = {Vec2(0, 0), Vec2(40, 30)};
+  for (int k = 0; k < 6; ++k) {
+    const Vec2 c(uniform(rng, 14.0, 26.0), uniform(rng, 9.0, 21.0));
+    if (k % 3 == 2)
+      map.obstacles.push_back(Rect{c, c + Vec2(uniform(rng, 1.0, 5.0), uniform(rng, 1.0, 5.0))});
+    else
+      map.obstacles.push_back(test::random_polygon(rng, c, uniform(rng, 2.0, 5.0)));
+  }
+  return map;
+}
+
 }  // namespace
 
 TEST_CASE("the exact length lies between the inscribed and the circumscribed polygon answers", "[shortest]") {
@@ -175,6 +227,108 @@ TEST_CASE("the exact length lies between the inscribed and the circumscribed pol
     const double r = uniform(rng, 0.5, 4.0);
     check_between_polygons(map, r, random_free_point(rng, map, r, 0.0, 0.3),
                            random_free_point(rng, map, r, 0.7, 1.0));
+  }
+}
+
+TEST_CASE("among boxes, circles and convex polygons: between the polygon answers too",
+          "[shortest][shapes][property]") {
+  // The inscribed and circumscribed outlines sample every corner arc (a
+  // polygon vertex's arc between its two edge normals, a circle's quarters)
+  // at 8 points; the exact length must lie between their shortest paths.
+  Rng rng(29);
+  int bent = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    Map map = test::random_shape_map(rng, 60.0, 40.0, 8, 6.0);
+    for (int k = 0; k < 2; ++k) {
+      const Vec2 lo(uniform(rng, 0.0, 55.0), uniform(rng, 0.0, 35.0));
+      map.obstacles.push_back(Rect{lo, lo + Vec2(uniform(rng, 1.0, 8.0), uniform(rng, 1.0, 8.0))});
+    }
+    const double r = uniform(rng, 0.5, 2.0);
+    INFO("trial " << trial);
+    bent += check_across(rng, map, r, 0.3) ? 1 : 0;
+  }
+  CHECK(bent > 10);
+}
+
+TEST_CASE("overlapping polygons cut each other's corner arcs: between the polygon answers",
+          "[shortest][shapes][property]") {
+  // A cluster of polygons and boxes about the middle of the map: most corner
+  // arcs run partly inside a neighbour grown by r, and the path must wrap the
+  // cluster's outline, never an arc through a neighbour.
+  Rng rng(43);
+  int bent = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Map map = cluster_map(rng);
+    INFO("trial " << trial);
+    bent += check_across(rng, map, uniform(rng, 0.3, 1.5), 0.2) ? 1 : 0;
+  }
+  CHECK(bent > 20);
+}
+
+TEST_CASE("an obstacle over a polygon's vertex cuts its arc: the path goes round both",
+          "[shortest][shapes]") {
+  // The apex arc (radius 2 about (0, 5)) between the tangents from S and to G
+  // runs through the small obstacle grown by 2 just above it (the gap, 3.5, is
+  // narrower than the disk), while both tangent segments stay clear of it: only
+  // the arc test can send the path over the small one.
+  //
+  //                  _  small triangle or box, lowest at y = 8.5 or 8.6
+  //                  ^  apex (0, 5)
+  //                 / .
+  //   S (-20, -5)  /   .  G (20, -5)
+  //               /_____.  base (-10, -30) (10, -30)
+  const double r = 2.0;
+  const Obstacle caps[] = {Obstacle::polygon({Vec2(0, 8.5), Vec2(0.3, 9), Vec2(-0.3, 9)}),
+                           Obstacle(Rect{Vec2(-0.2, 8.6), Vec2(0.2, 9)})};
+  const double d = std::sqrt(20.0 * 20.0 + 10.0 * 10.0);
+  const double apex_only =
+      2.0 * std::sqrt(d * d - r * r) + 2.0 * r * (std::acos(-10.0 / d) - std::acos(r / d));
+  for (const Obstacle& cap : caps) {
+    Map m;
+    m.bounds = {Vec2(-50, -50), Vec2(50, 50)};
+    m.obstacles = {Obstacle::polygon({Vec2(-10, -30), Vec2(10, -30), Vec2(0, 5)}), cap};
+    INFO(cap.describe());
+    check_between_polygons(m, r, Vec2(-20, -5), Vec2(20, -5));
+    CHECK(shortest_disk_path(m, r, Vec2(-20, -5), Vec2(20, -5)).length > apex_only + 0.1);
+  }
+}
+
+TEST_CASE("disk shortest path: round one triangle it is two tangents and arcs, as computed by hand",
+          "[disk_path][shapes]") {
+  // Triangle (-10, -30), (10, -30), (0, 5), radius 2, bounds [-50, 50]^2.
+  //
+  //                 ^ apex (0, 5)
+  //   S (-20, 0)  /   \  G (20, 0)        over the apex: S and G at distance D of it,
+  //              /     \                  tangents sqrt(D^2 - r^2), arc 2 (b - acos(r / D)),
+  //             /_______\                 b = acos(-5 / D), the angle of S from straight up
+  //   S' (-20, -31)      G' (20, -31)     under the base: arcs round both base corners and
+  //                                        the flat side y = -32 between them
+  const double r = 2.0;
+  Map m;
+  m.bounds = {Vec2(-50, -50), Vec2(50, 50)};
+  m.obstacles.push_back(Obstacle::polygon({Vec2(-10, -30), Vec2(10, -30), Vec2(0, 5)}));
+  const DiskShortestPaths paths(m, r);
+  {
+    const double d = std::sqrt(20.0 * 20.0 + 5.0 * 5.0);
+    const double expected =
+        2.0 * std::sqrt(d * d - r * r) + 2.0 * r * (std::acos(-5.0 / d) - std::acos(r / d));
+    const ShortestPath p = paths.shortest_path(Vec2(-20, 0), Vec2(20, 0));
+    CHECK(p.length == Approx(expected).epsilon(1e-12));
+    REQUIRE(p.waypoints.size() == 4);
+    CHECK(p.arc_centres[1] == Vec2(0, 5));
+    CHECK(p.arc_obstacle_radii[1] == 0.0);
+  }
+  {
+    // From S' the base corner (-10, -30) is at distance d, its edge normal points
+    // straight down; the arc runs from the tangent point to that normal.
+    const double d = std::sqrt(10.0 * 10.0 + 1.0);
+    const double expected =
+        2.0 * std::sqrt(d * d - r * r) + 2.0 * r * (std::acos(1.0 / d) - std::acos(r / d)) + 20.0;
+    const ShortestPath p = paths.shortest_path(Vec2(-20, -31), Vec2(20, -31));
+    CHECK(p.length == Approx(expected).epsilon(1e-12));
+    REQUIRE(p.waypoints.size() == 6);
+    CHECK(p.waypoints[2].y() == Approx(-32.0).epsilon(1e-12));
+    CHECK(p.waypoints[3].y() == Approx(-32.0).epsilon(1e-12));
   }
 }
 
@@ -369,8 +523,10 @@ TEST_CASE("disk shortest path: round one circle obstacle it is two tangents and 
   CHECK(wrapped > 50);
 }
 
-TEST_CASE("disk shortest path: among circles and boxes it is bracketed by an exactly checked lattice path",
-          "[disk_path][shapes][property]") {
+TEST_CASE(
+    "disk shortest path: among circles, boxes and polygons it is bracketed by an exactly checked lattice "
+    "path",
+    "[disk_path][shapes][property]") {
   // The lattice path (step h, every node and edge checked exactly) is a valid
   // path, so the shortest path is never longer. Its tangent polyline is a valid
   // path too (checked exactly here) at most 0.34% longer than it, so it is
@@ -379,8 +535,10 @@ TEST_CASE("disk shortest path: among circles and boxes it is bracketed by an exa
   int compared = 0, detoured = 0;
   for (int trial = 0; trial < 15; ++trial) {
     Map m = test::random_shape_map(rng, 60.0, 40.0, 14, 6.0);
+    // Every other polygon becomes its bounding box, so that all three shapes meet.
+    int polygons = 0;
     for (Obstacle& o : m.obstacles)
-      if (o.is_polygon()) o = Obstacle(o.bounding_box());
+      if (o.is_polygon() && polygons++ % 2 == 0) o = Obstacle(o.bounding_box());
     const double r = uniform(rng, 0.5, 2.0);
     const test::Lattice lattice(m, r, 0.2);
     const DiskShortestPaths paths(m, r);

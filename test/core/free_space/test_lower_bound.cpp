@@ -320,16 +320,18 @@ TEST_CASE("lower bound: on circle and polygon maps never above an exactly checke
   CHECK(detoured > 10);  // obstacles are in the way, so the bound is not just the straight line
 }
 
-TEST_CASE("lower bound: the reachability check never confirms a pair on the stand-in boxes alone",
+TEST_CASE("lower bound: polygons are exact in the bound and in the reachability check",
           "[lower_bound][shapes]") {
-  // Two diamonds (half diagonal 10) whose tips leave a gap of 2 for a disk of
-  // radius 2; their stand-in squares (half side 5) leave a gap of 12, which
-  // the graph on the stand-ins passes: the check must not take that for a path.
+  // Two diamonds (half diagonal 10) whose tips leave a gap for a disk of
+  // radius 2 between boxes that close the rest of the middle column: a gap of 2
+  // closes the way, a gap of exactly 4 (touching counts) leaves the straight
+  // line, which the grid of the reachability check cannot confirm but the
+  // graph does.
   //
   //   +----------------------------+ 60
   //   |            ###             |   boxes [25, 35] x [45, 60] and [25, 35] x [0, 15]
-  //   |            /\  D1          |   D1 about (30, 41), D2 about (30, 19)
-  //   |   S        ..  gap 2    G  |   tips at y = 31 and y = 29
+  //   |            /\  D1          |   D1, D2 about (30, 30 +- (10 + gap / 2))
+  //   |   S        ..  gap      G  |
   //   |            \/  D2          |
   //   |            ###             |
   //   +----------------------------+ 0
@@ -341,12 +343,14 @@ TEST_CASE("lower bound: the reachability check never confirms a pair on the stan
   s.map.obstacles = {diamond(41), diamond(19), Rect{Vec2(25, 45), Vec2(35, 60)},
                      Rect{Vec2(25, 0), Vec2(35, 15)}};
   s.agents.push_back(disk_agent("a", Vec2(10, 30), Vec2(50, 30), 2.0));
-  const LowerBound bound = lower_bound(s);
-  CHECK(bound.agents[0].reachable);  // among the stand-ins: a lower bound, not a proof of a path
-  CHECK(bound.agents[0].length >= 40.0);
   const ReachabilityCheck check = make_reachability_check();
+  LowerBound bound = lower_bound(s);
+  CHECK_FALSE(bound.agents[0].reachable);
   CHECK_FALSE(check(s.map, s.agents[0]));
-  s.map.obstacles[0] = diamond(45);  // gap 10: the grid confirms it
-  s.map.obstacles[1] = diamond(15);
+  s.map.obstacles[0] = diamond(42);  // tips at y = 32 and 28
+  s.map.obstacles[1] = diamond(18);
+  bound = lower_bound(s);
+  CHECK(bound.agents[0].reachable);
+  CHECK(bound.agents[0].length == 40.0);
   CHECK(check(s.map, s.agents[0]));
 }

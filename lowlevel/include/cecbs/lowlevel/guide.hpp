@@ -13,11 +13,8 @@
 // exact checks. Its arcs become tangent polylines (tangent_polyline) turning at
 // most kGuideTurn per vertex: they lie outside the inflated obstacles, so every
 // edge of the guide is valid against obstacles and the tree keeps it whole
-// when there are no constraints. Circles are searched exactly; on a map with
-// polygons the search runs among their bounding boxes (boxes_around,
-// free_space/box_stand_ins.hpp), so the guide still keeps clear of every
-// obstacle; it is then not always the shortest path, and missing where only a
-// bounding box closes the way.
+// when there are no constraints. Boxes, circles and convex polygons are all
+// searched exactly.
 
 #include <cstddef>
 #include <map>
@@ -28,7 +25,6 @@
 
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/scenario.hpp"
-#include "cecbs/free_space/box_stand_ins.hpp"
 #include "cecbs/free_space/disk_shortest_path.hpp"
 
 namespace cecbs {
@@ -49,7 +45,7 @@ struct Guide {
 // calls on two threads share it.
 class GuideCache {
  public:
-  explicit GuideCache(const Map& map) : map_(boxes_around(map)) {}
+  explicit GuideCache(const Map& map) : map_(map) {}
 
   // The guide of a disk of `radius` (the body's covering radius plus margin;
   // the sliver is added here) from start to goal, or null when no such path
@@ -58,7 +54,7 @@ class GuideCache {
 
  private:
   using Key = std::tuple<double, double, double, double, double>;
-  Map map_;  // boxes_around(the map): its polygons as bounding boxes
+  Map map_;
   std::mutex mutex_;
   std::map<double, std::shared_ptr<const DiskShortestPaths>> graphs_;
   std::map<Key, std::shared_ptr<const Guide>> guides_;

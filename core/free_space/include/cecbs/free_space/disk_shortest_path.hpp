@@ -1,6 +1,6 @@
 #pragma once
-// The shortest path of a disk's centre among axis-aligned boxes and circles
-// (for polygons, a lower bound: see "Polygons"), other agents ignored: the
+// The shortest path of a disk's centre among axis-aligned boxes, circles and
+// convex polygons, other agents ignored: the
 // yardstick of the lower bound (free_space/lower_bound.hpp), the exact
 // reachability test of the generator (for the goals that
 // disk_reachable_grid.hpp cannot confirm), and the reference of the planner's
@@ -11,18 +11,23 @@
 // (touching counts as free, so F is closed and the length below is an infimum).
 // The boxes inflated by r are rounded rectangles whose corners are quarter
 // circles of radius r about the rectangle corners; a circle of radius R
-// inflates to the circle of radius R + r, taken as four quarters.
+// inflates to the circle of radius R + r, taken as four quarters; a convex
+// polygon inflates to its edges pushed out by r joined by arcs of radius r about
+// its vertices, the arc at a vertex running between the outward normals of its
+// two edges (pi minus the interior angle; a box corner's quarter is the case of
+// a right angle).
 //
 // Method (exact, no polygonal approximation): a shortest path in F is made of
 // straight segments tangent to those corner circles and arcs of them (a flat side
-// of a rounded rectangle is the outer tangent of two of its corner circles). The
+// of a rounded rectangle or polygon is the outer tangent of two of its corner
+// circles). The
 // graph has a node per tangent point and wrapping direction; its edges are the
 // common tangents of two corner circles (outer and inner, for any two radii),
 // the tangents from the start and to the goal, and the arcs between
 // consecutive tangent points of one circle. Corner circles with one centre and
-// radius (a box of zero width or height, boxes that share a corner point, the
-// quarters of a circle obstacle) are one circle: where a quarter ends and the
-// next begins, both free, an edge of length 0 carries the path on. A* with the
+// radius (a box of zero width or height, boxes or polygons that share a corner
+// point, the quarters of a circle obstacle) are one circle: where one arc ends
+// and the next begins, both free, an edge of length 0 carries the path on. A* with the
 // straight-line distance to the goal searches the graph.
 //
 // Tolerances, all on the short side, so that the result never exceeds the true
@@ -30,22 +35,15 @@
 // slack = 1e-9 * max(1, longer side of the bounds) of free (a segment or point
 // is rejected only if it comes closer than r - slack to an obstacle or to the
 // bounds; circles and polygons by Obstacle::distance and segment_distance);
-// arcs are checked exactly against circles of radius r - slack (R + r - slack
-// about a circle obstacle) with a further 1e-12 rad of leeway at each end of a
-// blocked range; and a corner is dropped only when its quarter arc is
-// certainly blocked, either exactly (its corner lies in another rectangle
+// arcs are checked exactly against the obstacles grown by r - slack (R + r -
+// slack about a circle obstacle; against a polygon, or on a polygon's arc, the
+// arc is cut where it may cross that grown outline and each piece is judged by
+// the exact distance at its middle) with a further 1e-12 rad of leeway at each
+// end of a blocked range; and a corner is dropped only when its arc is
+// certainly blocked, either exactly (a box corner lies in another rectangle
 // whose normal cone there misses the quarter's open directions, as where two
 // grid cells meet) or by those permissive tests.
 // Hence: length <= the exact infimum, and >= the infimum for radius r - slack.
-//
-// Polygons: the graph is exact among boxes and circles only. A map with
-// polygons is searched among boxes_within(map) (box_stand_ins.hpp: each
-// polygon becomes an axis-aligned square inside it), a free space that
-// contains the true one. So the length still never exceeds the true infimum,
-// but it may be well below it, and the waypoints and arcs may cross a polygon:
-// a caller that needs a valid path on such a map builds the graph on
-// boxes_around(map) instead (the guide of lowlevel/guide.hpp does), whose
-// paths are valid but not shortest.
 //
 // Speed: the corner graph of one (map, radius) is built once (O(c^2) pairs of
 // kept corners, a uniform grid of rectangles for the segment tests) and then
@@ -68,7 +66,7 @@ struct ShortestPath {
   // when the leg is an arc, NaN when it is straight.
   std::vector<Vec2> arc_centres;
   // Per leg: the radius R of the circle obstacle the arc wraps (the arc's
-  // radius is R + r), 0 when it wraps a box corner (radius r), NaN when the
+  // radius is R + r), 0 when it wraps a box corner or a polygon vertex (radius r), NaN when the
   // leg is straight.
   std::vector<double> arc_obstacle_radii;
 };
@@ -87,8 +85,7 @@ std::vector<Vec2> tangent_polyline(const ShortestPath& path, double radius, doub
 class DiskShortestPaths {
  public:
   // Builds the corner graph of `map` for a disk of radius `radius` [length
-  // units]. Keeps a copy of boxes_within(map), which is map() (the map itself
-  // when it holds boxes only; see the header comment for the others). Throws std::invalid_argument unless
+  // units]. Keeps a copy of the map, which is map(). Throws std::invalid_argument unless
   // radius is finite and > 0 and the bounds and obstacles are finite with min < max (bounds) and min <= max
   // (obstacles).
   DiskShortestPaths(const Map& map, double radius);

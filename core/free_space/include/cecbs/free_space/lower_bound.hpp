@@ -2,7 +2,7 @@
 // A lower bound on the sum of costs of any plan for a scenario (`cecbs bound`).
 //
 // For each agent: the length of the shortest path of its centre from start to
-// goal around the obstacles inflated by its radius (rounded rectangles, circles), inside
+// goal around the obstacles inflated by its radius (rounded rectangles, circles, rounded polygons), inside
 // the bounds shrunk by the radius, other agents ignored. Computed exactly with
 // the tangent graph over the rounded corners (cecbs::DiskShortestPaths,
 // free_space/disk_shortest_path.hpp), not with inscribed polygons. Every tolerance of
@@ -13,10 +13,8 @@
 // So each agent's length never exceeds what any valid plan needs, and the sum
 // never exceeds any plan's sum of costs (the sum of its path lengths): a plan
 // whose bodies never touch the obstacles or leave the bounds has paths inside
-// this free space, each no shorter than its bound. Circles inflate to circles
-// and are searched exactly; on a map with polygons the search runs among boxes
-// inside them (boxes_within, free_space/box_stand_ins.hpp): still a lower
-// bound, and a looser one.
+// this free space, each no shorter than its bound. Boxes, circles and convex
+// polygons are all searched exactly.
 //
 // Cost: one tangent graph per distinct radius, which grows with the square of
 // the obstacles' corners, then one A* query per agent.
@@ -66,8 +64,7 @@ double agent_objective_bound(const Scenario& scenario, const LowerBound& bound, 
 // build), whose "yes" is certain; only a pair it cannot confirm goes to the tangent graph, which grows with
 // the square of the obstacles. So the answers are those of the bound alone, unless the map has more than
 // `max_exact_obstacles` obstacles: then the graph is not built and a pair the grid cannot confirm is reported
-// false (not confirmed, which is not unreachable). The same holds on a map with a polygon, where the graph
-// would search among boxes inside the polygons (a larger free space, so its "yes" would not be certain).
+// false (not confirmed, which is not unreachable).
 // Keeps the grids and graphs of the last map it was called with (at most four grids, each up to about 150 MB
 // at a million obstacles), so that repeated calls on one map build each once. Not thread-safe (the cache is
 // shared by the copies of the returned function).
