@@ -9,14 +9,9 @@
 
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/scenario.hpp"
+#include "corner_arc.hpp"
 
 namespace cecbs::disk_path {
-
-// A closed range of angles [lo, hi] [rad].
-struct Interval {
-  double lo = 0.0;
-  double hi = 0.0;
-};
 
 // Per-query memory: which rectangles one test has looked at already.
 class Scratch {
@@ -75,29 +70,6 @@ class RectGrid {
   std::vector<int> items_;
 };
 
-// The free directions of one corner circle: the points c + rho (cos, sin)(phi0 + a)
-// for local angles a in [0, span], span in (0, pi). A box corner or a circle's
-// quarter has quadrant q in 0..3 (phi0 = q pi / 2, span = pi / 2; numbering of
-// rect_corner); a polygon vertex has quadrant -1 and runs from the outward
-// normal of the edge into the vertex to that of the edge out of it (span: pi
-// minus the interior angle). first and last are the unit directions at 0 and span.
-struct CornerArc {
-  Vec2 c;
-  double rho = 0.0;
-  int quadrant = -1;
-  double phi0 = 0.0;
-  double span = 0.0;
-  Vec2 first;
-  Vec2 last;
-};
-
-// The number of corner circles of an obstacle: 4 for a box (its corners) or a
-// circle (its quarters), one per vertex for a polygon.
-int corner_count(const Obstacle& o);
-// Corner k of obstacle o for a disk of radius r: a box corner's quarter of
-// radius r, a circle's quarter of radius R + r, a polygon vertex's arc of radius r.
-CornerArc corner_arc_of(const Obstacle& o, int k, double r);
-
 class FreeSpace {
  public:
   FreeSpace(const Map& map, double radius);
@@ -131,9 +103,5 @@ class FreeSpace {
   double r_in_;  // r - slack: what blocks
   RectGrid grid_;
 };
-
-// Corner `quadrant` of a rectangle: 0 the max corner (arc angles [0, pi/2]),
-// 1 (min.x, max.y) ([pi/2, pi]), 2 the min corner, 3 (max.x, min.y).
-Vec2 rect_corner(const Rect& rc, int quadrant);
 
 }  // namespace cecbs::disk_path
