@@ -1,6 +1,6 @@
-// The free space of a disk centre among obstacles: the permissive point and
-// segment tests of disk_shortest_path.hpp for every shape and the quarter-arc
-// test among boxes, over a uniform grid.
+// The free space of a disk centre among obstacles: the permissive point,
+// segment and corner-arc tests of disk_shortest_path.hpp for every shape, over
+// a uniform grid.
 
 #include "disk_free_space.hpp"
 
@@ -106,30 +106,6 @@ Interval disk_range(int q, const Vec2& c, double r, double r_in, const Vec2& p) 
   return {m - beta, m + beta};
 }
 
-// Angles where the arc point c + rho u(phi0 + a) is closer than `reach` to p, for
-// any reach (a circle obstacle of radius R blocks within R + r_in of its centre):
-// the range about the direction of p, with its copies a turn either way, since
-// it may be wider than pi and meet the quarter from both sides.
-void wide_disk_range(int q, const Vec2& c, double rho, double reach, const Vec2& p,
-                     std::vector<Interval>& out) {
-  const Vec2 d = p - c;
-  const double dist = d.norm();
-  if (dist <= 0.0) {
-    if (rho < reach) out.push_back({-kInf, kInf});
-    return;
-  }
-  const double k = (rho * rho + dist * dist - reach * reach) / (2.0 * rho * dist);
-  if (k >= 1.0) return;
-  if (k <= -1.0) {
-    out.push_back({-kInf, kInf});
-    return;
-  }
-  const double beta = std::acos(k);
-  const double m = std::atan2(d.y(), d.x()) - q * kHalfPi;
-  for (double turn : {-2.0, 0.0, 2.0})
-    out.push_back({m + turn * std::numbers::pi - beta, m + turn * std::numbers::pi + beta});
-}
-
 // Is every direction of the open quarter q outside the normal cone of b at c
 // (c in b)? Then every point of the arc is closer than r to b (|P - c| = r and
 // c is not P's nearest point of b), so the arc is blocked but for single points.
@@ -144,34 +120,21 @@ bool quarter_misses_normal_cone(const Rect& b, const Vec2& c, int q) {
          !axis_admits(c.y(), b.min.y(), b.max.y(), q == 0 || q == 1);
 }
 
-// [0, pi/2] minus the union of the open ranges: the closed pieces of positive length.
-std::vector<Interval> complement(std::vector<Interval> blocked) {
+// [0, span] minus the union of the open ranges: the closed pieces of positive length.
+std::vector<Interval> complement(std::vector<Interval> blocked, double span) {
   std::sort(blocked.begin(), blocked.end(), [](const Interval& u, const Interval& v) { return u.lo < v.lo; });
   std::vector<Interval> free;
   double cur = 0.0;
   for (const Interval& b : blocked) {
     if (b.lo >= b.hi) continue;
-    if (b.lo > cur && cur < kHalfPi) free.push_back({cur, std::min(b.lo, kHalfPi)});
+    if (b.lo > cur && cur < span) free.push_back({cur, std::min(b.lo, span)});
     cur = std::max(cur, b.hi);
   }
-  if (cur < kHalfPi) free.push_back({cur, kHalfPi});
+  if (cur < span) free.push_back({cur, span});
   return free;
 }
 
 }  // namespace
-
-Vec2 rect_corner(const Rect& rc, int quadrant) {
-  switch (quadrant) {
-    case 0:
-      return rc.max;
-    case 1:
-      return {rc.min.x(), rc.max.y()};
-    case 2:
-      return rc.min;
-    default:
-      return {rc.max.x(), rc.min.y()};
-  }
-}
 
 RectGrid::RectGrid(const std::vector<Rect>& rects, const Rect& bounds, double margin) : origin_(bounds.min) {
   // About four cells per rectangle, so that a cell lists a handful of them.
@@ -214,9 +177,7 @@ FreeSpace::FreeSpace(const Map& map, double radius)
       grid_(bounding_boxes(map.obstacles), map.bounds, radius) {}
 
 bool FreeSpace::in_bounds(const Vec2& p) const {
-  const Rect& b = map_->bounds;
-  return p.x() - b.min.x() >= r_in_ && b.max.x() - p.x() >= r_in_ && p.y() - b.min.y() >= r_in_ &&
-         b.max.y() - p.y() >= r_in_;
+  return in_shrunk_bounds(map_->bounds, r_in_, p);
 }
 
 bool FreeSpace::point_free(const Vec2& p) const {
@@ -247,19 +208,25 @@ bool FreeSpace::segment_free(const Vec2& a, const Vec2& b, Scratch& scratch) con
   return true;
 }
 
-std::vector<Interval> FreeSpace::corner_arc(int rect, int q, Scratch& scratch) const {
-  const Obstacle& own = map_->obstacles[static_cast<std::size_t>(rect)];
-  // A box corner's circle of radius r, or a circle obstacle's quarter of radius R + r.
-  const Vec2 c = own.is_box() ? rect_corner(own.box(), q) : own.center();
-  const double r = own.is_box() ? r_ : own.radius() + r_;
+std::vector<Interval> FreeSpace::corner_arc(int own_index, const CornerArc& arc, Scratch& scratch) const {
+  const Obstacle& own = map_->obstacles[static_cast<std::size_t>(own_index)];
+  const Vec2& c = arc.c;
+  const double r = arc.rho;
+  const int q = arc.quadrant;
+  const bool quarter = q >= 0;  // the closed forms below need a quarter arc
   std::vector<Interval> blocked;
   scratch.next_test();
   const bool dropped = grid_.any_in_box(c - Vec2(r, r), c + Vec2(r, r), [&](int i) {
-    if (i == rect || !scratch.first_visit(i)) return false;
+    if (i == own_index || !scratch.first_visit(i)) return false;
     const Obstacle& o = map_->obstacles[static_cast<std::size_t>(i)];
     if (o.is_circle()) {
       if (o.distance(c) >= r + r_in_) return false;  // the arc stays within r of c
-      wide_disk_range(q, c, r, o.radius() + r_in_, o.center(), blocked);
+      wide_disk_range(arc, o.radius() + r_in_, o.center(), blocked);
+      return false;
+    }
+    if (o.is_polygon() || !quarter) {
+      if (o.distance(c) >= r + r_in_) return false;
+      outline_ranges(arc, o, r_in_, blocked);
       return false;
     }
     const Rect& b = o.box();
@@ -274,12 +241,16 @@ std::vector<Interval> FreeSpace::corner_arc(int rect, int q, Scratch& scratch) c
   if (dropped) return {};
   // Out of the bounds shrunk by r_in: four open half-planes.
   const Rect& bd = map_->bounds;
-  blocked.push_back(box_range(q, c, r, -kInf, bd.min.x() + r_in_, -kInf, kInf));
-  blocked.push_back(box_range(q, c, r, bd.max.x() - r_in_, kInf, -kInf, kInf));
-  blocked.push_back(box_range(q, c, r, -kInf, kInf, -kInf, bd.min.y() + r_in_));
-  blocked.push_back(box_range(q, c, r, -kInf, kInf, bd.max.y() - r_in_, kInf));
+  if (quarter) {
+    blocked.push_back(box_range(q, c, r, -kInf, bd.min.x() + r_in_, -kInf, kInf));
+    blocked.push_back(box_range(q, c, r, bd.max.x() - r_in_, kInf, -kInf, kInf));
+    blocked.push_back(box_range(q, c, r, -kInf, kInf, -kInf, bd.min.y() + r_in_));
+    blocked.push_back(box_range(q, c, r, -kInf, kInf, bd.max.y() - r_in_, kInf));
+  } else {
+    bounds_ranges(arc, bd, r_in_, blocked);
+  }
   for (Interval& b : blocked) b = {b.lo + kAngleLeeway, b.hi - kAngleLeeway};
-  return complement(std::move(blocked));
+  return complement(std::move(blocked), arc.span);
 }
 
 }  // namespace cecbs::disk_path

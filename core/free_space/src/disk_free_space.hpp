@@ -9,14 +9,9 @@
 
 #include "cecbs/core/geometry.hpp"
 #include "cecbs/core/scenario.hpp"
+#include "corner_arc.hpp"
 
 namespace cecbs::disk_path {
-
-// A closed range of angles [lo, hi] [rad].
-struct Interval {
-  double lo = 0.0;
-  double hi = 0.0;
-};
 
 // Per-query memory: which rectangles one test has looked at already.
 class Scratch {
@@ -90,15 +85,14 @@ class FreeSpace {
   bool point_free(const Vec2& p) const;
   bool segment_free(const Vec2& a, const Vec2& b, Scratch& scratch) const;
 
-  // The free parts (of positive length) of the outward quarter arc of corner
-  // `quadrant` of obstacle `rect` (0: max corner, arc angles [0, pi/2]; 1: (min.x,
-  // max.y), [pi/2, pi]; 2: min corner; 3: (max.x, min.y)), as local angles in
-  // [0, pi/2] measured from the quarter's first direction, in increasing order.
-  // Empty if the corner can be dropped. When obstacle `rect` is a circle of
-  // radius R, the arc is its quarter q of radius R + r about its centre
-  // instead. Every obstacle of the map must be a box or a circle
-  // (Obstacle::box() throws std::logic_error for a polygon).
-  std::vector<Interval> corner_arc(int rect, int quadrant, Scratch& scratch) const;
+  // The free parts (of positive length) of `arc` of obstacle `own` (one of
+  // corner_arc_of(own, k)), as local angles in [0, arc.span], in increasing
+  // order. Empty if the corner can be dropped. A quarter arc among boxes and
+  // circles is tested by its own closed forms; an arc about a polygon vertex,
+  // or any arc against a polygon, is cut at every angle where it may cross the
+  // boundary of an obstacle grown by r - slack (offset edge lines, vertex
+  // circles) and each piece is judged by Obstacle::distance at its middle.
+  std::vector<Interval> corner_arc(int own, const CornerArc& arc, Scratch& scratch) const;
 
  private:
   bool in_bounds(const Vec2& p) const;
@@ -109,8 +103,5 @@ class FreeSpace {
   double r_in_;  // r - slack: what blocks
   RectGrid grid_;
 };
-
-// Corner `quadrant` of a rectangle (numbering of FreeSpace::corner_arc).
-Vec2 rect_corner(const Rect& rc, int quadrant);
 
 }  // namespace cecbs::disk_path
