@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -55,7 +56,7 @@ std::multiset<std::string> stable_rows(const fs::path& csv) {
   const auto rows = read_rows(csv);
   for (std::size_t k = 1; k < rows.size(); ++k) {
     std::vector<std::string> r = rows[k];
-    r[5] = "";  // runtime_s
+    r[column("runtime_s")] = "";
     out.insert(csv_line(r));
   }
   return out;
@@ -194,8 +195,8 @@ TEST_CASE("batch: grid CBS rows name their algorithm - a default (auto) batch wi
   const std::size_t algorithm = column("algorithm");
   REQUIRE(rows[0][algorithm] == "algorithm");
   CHECK(rows[1][algorithm] == "grid-cbs");
-  CHECK((rows[1][2] == "solved" || rows[1][2] == "solved_on_grid"));
-  CHECK_FALSE(rows[1][3].empty());  // sum_of_costs is reported either way
+  CHECK((rows[1][column("status")] == "solved" || rows[1][column("status")] == "solved_on_grid"));
+  CHECK_FALSE(rows[1][column("sum_of_costs")].empty());  // sum_of_costs is reported either way
   spec.overrides.erase("algorithm");
   CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
                     Catch::Contains("holds grid-cbs runs; this batch runs auto: use another --csv"));
@@ -214,7 +215,7 @@ TEST_CASE("batch: pp rows name their algorithm and hold checked plans", "[batch]
   const auto rows = read_rows(d / "results.csv");
   REQUIRE(rows.size() == 3);
   for (std::size_t r = 1; r < rows.size(); ++r) {
-    CHECK(rows[r][2] == "solved");
+    CHECK(rows[r][column("status")] == "solved");
     CHECK(rows[r][column("algorithm")] == "pp");
     CHECK(rows[r][column("first_sum_of_costs")].empty());  // not an anytime run
   }
@@ -246,7 +247,7 @@ TEST_CASE("batch: anytime rows carry the first and the final cost and when each 
   fs::remove_all(d);
 }
 
-TEST_CASE("batch: rows record their overrides - a batch with other settings will not resume into them",
+TEST_CASE("batch: rows record their configuration and overrides - other settings will not resume into them",
           "[batch]") {
   const fs::path d = fresh_dir("settings");
   BatchSpec spec = small_batch(d, 1);
@@ -260,6 +261,11 @@ TEST_CASE("batch: rows record their overrides - a batch with other settings will
   CHECK(rows[0] == batch_csv_columns());
   REQUIRE(rows[0][column("settings")] == "settings");
   CHECK(rows[1][column("settings")] == "time_limit=60 eta_max=3000 fit=smoothing");
+  // Without --config the one configuration is `default`, whose files carry no configuration name.
+  CHECK(rows[1][column("config")] == "default");
+  const std::string name = encoded(fs::path(spec.inputs[0]).replace_extension()) + "_seed1.yaml";
+  CHECK(rows[1][column("solution")] == name);
+  CHECK(fs::exists(d / name));
   // the same settings resume (nothing left to do); others are refused, naming both
   CHECK(run_batch(spec, TerminationCondition()).skipped == 1);
   spec.overrides.set("time_limit", "30");
@@ -407,4 +413,91 @@ TEST_CASE("batch: a scenario that cannot be read fails the batch, after the othe
   std::size_t solved = 0;
   for (std::size_t k = 1; k < rows.size(); ++k) solved += rows[k][column("status")] == "solved";
   CHECK(solved == 2);
+}
+
+TEST_CASE("batch: --config runs every scenario and seed once per configuration, its flags over the batch's",
+          "[batch]") {
+  const fs::path dir = fresh_dir("configs");
+  const std::string star = std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml";
+  const std::string out = (dir / "out").string();
+  const std::string cmd = "batch " + star + " -q -o " + out +
+                          " --time-limit 5 --config 'pp:--algorithm pp' --config 'slow-1:--algorithm pp "
+                          "--time-limit 4 --pp-order longest_first'";
+  const test::CommandRun r = test::cecbs_run(cmd + " --seeds 1");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto rows = read_rows(dir / "out" / "results.csv");
+  REQUIRE(rows.size() == 3);
+  REQUIRE(rows[0][2] == "config");  // right after seed
+  std::map<std::string, std::vector<std::string>> by_config;
+  for (std::size_t k = 1; k < rows.size(); ++k) by_config[rows[k][column("config")]] = rows[k];
+  REQUIRE(by_config.size() == 2);
+  CHECK(by_config["pp"][column("algorithm")] == "pp");
+  CHECK(by_config["pp"][column("settings")] == "time_limit=5");
+  CHECK(by_config["slow-1"][column("settings")] == "time_limit=4 pp_order=longest_first");
+  const std::string stem = encoded(fs::path(star).replace_extension());
+  CHECK(by_config["pp"][column("solution")] == stem + "_pp_seed1.yaml");
+  CHECK(by_config["slow-1"][column("solution")] == stem + "_slow-1_seed1.yaml");
+  CHECK(fs::exists(dir / "out" / (stem + "_pp_seed1.yaml")));
+  CHECK(fs::exists(dir / "out" / (stem + "_slow-1_seed1.yaml")));
+  CHECK(test::entries(dir / "out") == 3);
+  // Resume is per (scenario, config, seed): a new seed runs in both, the old ones in neither.
+  const test::CommandRun again = test::cecbs_run(cmd + " --seeds 1..2");
+  INFO(again.err);
+  CHECK(again.status == 0);
+  CHECK(again.err.find("4 runs in this shard, 2 already in the CSV, 2 run now") != std::string::npos);
+  // A configuration whose settings changed is refused by name.
+  const test::CommandRun changed = test::cecbs_run(
+      "batch " + star + " --seeds 1 -q -o " + out + " --time-limit 5 --config 'pp:--algorithm pp'" +
+      " --config 'slow-1:--algorithm pp --time-limit 3 --pp-order longest_first'");
+  CHECK(changed.status == 2);
+  CHECK(changed.err.find(
+            "holds runs of configuration slow-1 made with the settings 'time_limit=4 "
+            "pp_order=longest_first'; this batch runs with 'time_limit=3 pp_order=longest_first'") !=
+        std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("batch: bad configurations are refused, naming them, before any run", "[batch][errors]") {
+  const fs::path dir = fresh_dir("bad_configs");
+  const std::string head = "batch " + std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml -q -o " +
+                           (dir / "out").string() + " --config ";
+  const auto refused = [&](const std::string& config, const std::string& message) {
+    const test::CommandRun r = test::cecbs_run(head + config);
+    INFO(config << " -> " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(message) != std::string::npos);
+  };
+  refused("'pp:--algoritm pp'",
+          "error: configuration 'pp': unknown option '--algoritm' for batch (did you mean '--algorithm'?)");
+  refused("'pp:--algorithm nope'", "error: configuration 'pp': --algorithm: ");
+  refused("'x:--seed 3'",
+          "error: configuration 'x': --seed is chosen per run by the batch (--seeds; one thread a "
+          "run; no trees), not by a configuration");
+  refused("'x:--threads 2'", "error: configuration 'x': --threads is chosen per run by the batch");
+  refused("'a b:--algorithm pp'",
+          "error: --config 'a b:--algorithm pp': configuration name 'a b' may hold only letters, digits, '_' "
+          "and '-'");
+  refused("':--algorithm pp'", "error: --config ':--algorithm pp': the configuration's name is empty");
+  refused("pp", "error: --config 'pp': expected NAME:FLAGS");
+  refused("'pp:--algorithm pp' --config 'pp:--algorithm cecbs'",
+          "error: batch: configuration 'pp' is given twice: name each once");
+  CHECK(!fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("batch: a CSV of an older cecbs, without the config column, is refused saying so",
+          "[batch][errors]") {
+  const fs::path d = fresh_dir("old_csv");
+  std::vector<std::string> old = batch_csv_columns();
+  old.erase(old.begin() + static_cast<std::ptrdiff_t>(column("config")));
+  { std::ofstream(d / "results.csv") << csv_line(old); }
+  BatchSpec spec = small_batch(d, 1);
+  spec.seeds = parse_seeds("1");
+  CHECK_THROWS_WITH(
+      run_batch(spec, TerminationCondition()),
+      Catch::StartsWith("CSV '" + (d / "results.csv").string() +
+                        "' has other columns than this cecbs writes (it has no column config: an "
+                        "older cecbs wrote it) (header: scenario,seed,status,"));
+  fs::remove_all(d);
 }

@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <system_error>
 #include <thread>
+#include <tuple>
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/formats/scenario_io.hpp"
@@ -47,13 +48,28 @@ std::uint64_t parse_u64(const std::string& s, const std::string& whole) {
   return value;
 }
 
+// A configuration as its runs use it: every override in force (the batch's,
+// then the configuration's over them).
+struct Config {
+  std::string name;
+  SettingOverrides overrides;
+};
+
 struct Run {
   std::string scenario;  // path as given by expand_inputs
+  const Config* config = nullptr;
   std::uint64_t seed = 0;
 };
 
-// A run's solution file is "<stem>_seed<N>.yaml"; different scenarios may share
-// a stem (x/a.yaml, x_a.yaml, "x a.yaml"), which check_distinct_stems refuses.
+// "'a.yaml' seed 1", or "'a.yaml' config pp seed 1" in a batch of configurations.
+std::string run_label(const Run& run) {
+  const std::string config = run.config->name == default_config_name ? "" : " config " + run.config->name;
+  return "'" + run.scenario + "'" + config + " seed " + std::to_string(run.seed);
+}
+
+// A run's solution file is "<stem>_<config>_seed<N>.yaml", "<stem>_seed<N>.yaml"
+// for the configuration `default`; different scenarios may share a stem
+// (x/a.yaml, x_a.yaml, "x a.yaml"), which check_distinct_names refuses.
 std::string solution_stem(const std::string& scenario) {
   std::string stem = fs::path(scenario).lexically_normal().replace_extension().string();
   for (char& c : stem)
@@ -62,22 +78,52 @@ std::string solution_stem(const std::string& scenario) {
   return stem;
 }
 
-std::string solution_name(const std::string& scenario, std::uint64_t seed) {
-  return solution_stem(scenario) + "_seed" + std::to_string(seed) + ".yaml";
+// The name of a (scenario, configuration)'s solutions up to "_seed<N>.yaml".
+std::string solution_prefix(const std::string& scenario, const std::string& config) {
+  return solution_stem(scenario) + (config == default_config_name ? "" : "_" + config);
+}
+
+std::string solution_name(const Run& run) {
+  return solution_prefix(run.scenario, run.config->name) + "_seed" + std::to_string(run.seed) + ".yaml";
 }
 
 // The seed is the digits after the last "_seed", so two names are equal
-// exactly when their stems and seeds are: scenarios with one stem would
-// overwrite each other's solutions for every seed.
-void check_distinct_stems(const std::vector<std::string>& files) {
-  std::map<std::string, const std::string*> owner;
-  for (const std::string& f : files) {
-    const auto [it, fresh] = owner.emplace(solution_stem(f), &f);
-    if (!fresh)
-      throw std::invalid_argument("batch: scenarios '" + *it->second + "' and '" + f +
-                                  "' would write their solutions to the same files (" + it->first +
-                                  "_seed<N>.yaml): rename one, or run them in separate batches");
+// exactly when their prefixes and seeds are: two (scenario, configuration)s with
+// one prefix would overwrite each other's solutions for every seed.
+void check_distinct_names(const std::vector<std::string>& files, const std::vector<Config>& configs) {
+  std::map<std::string, std::pair<const std::string*, const std::string*>> owner;
+  for (const std::string& f : files)
+    for (const Config& c : configs) {
+      const auto [it, fresh] = owner.emplace(solution_prefix(f, c.name), std::pair{&f, &c.name});
+      if (fresh) continue;
+      const auto& [f0, c0] = it->second;
+      const std::string files_of =
+          " would write their solutions to the same files (" + it->first + "_seed<N>.yaml): rename ";
+      if (*c0 == c.name)
+        throw std::invalid_argument("batch: scenarios '" + *f0 + "' and '" + f + "'" + files_of +
+                                    "one, or run them in separate batches");
+      throw std::invalid_argument("batch: scenario '" + *f0 + "' in configuration " + *c0 + " and '" + f +
+                                  "' in configuration " + c.name + files_of +
+                                  "a configuration or a scenario");
+    }
+}
+
+// The configurations of a batch, each with every override in force.
+std::vector<Config> configs_of(const BatchSpec& spec) {
+  if (spec.configs.empty()) return {{default_config_name, spec.overrides}};
+  std::vector<Config> out;
+  std::set<std::string> names;
+  for (const BatchConfig& c : spec.configs) {
+    if (const std::string problem = batch_config_name_problem(c.name); !problem.empty())
+      throw std::invalid_argument("batch: " + problem);
+    if (!names.insert(c.name).second)
+      throw std::invalid_argument("batch: configuration '" + c.name + "' is given twice: name each once");
+    Config merged{c.name, spec.overrides};
+    for (const SettingOverride& e : c.overrides.entries())
+      merged.overrides.set(e.key, e.text, "--config " + c.name + ": " + e.origin);
+    out.push_back(std::move(merged));
   }
+  return out;
 }
 
 // A character device or a FIFO (/dev/null, a pipe): appended to, never read back.
@@ -198,6 +244,7 @@ std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std:
   const bool curve = solved && !sol.cost_curve.empty();
   return {run.scenario,
           std::to_string(run.seed),
+          run.config->name,
           std::string(to_string(sol.status)),
           solved && sol.sum_of_costs ? fmt(*sol.sum_of_costs) : "",
           solved && sol.makespan ? fmt(*sol.makespan) : "",
@@ -251,13 +298,20 @@ class CsvAppender {
   std::mutex mutex_;
 };
 
-// (scenario, seed) pairs already recorded in an existing CSV. A last line cut
-// short by a kill (no newline) is ignored, and the file is truncated before it.
-// A CSV with other columns, or with rows of another algorithm or other
-// settings, is refused: resuming into it would mix runs that are not comparable.
-using RecordedRuns = std::map<std::pair<std::string, std::uint64_t>, RunSetup>;
+// (scenario, config, seed)s already recorded in an existing CSV, with the
+// solution file each row names. A last line cut short by a kill (no newline) is
+// ignored, and the file is truncated before it. A CSV with other columns, or
+// with rows of a configuration of `kinds` that ran with another algorithm or
+// other settings, is refused: resuming into it would mix runs that are not
+// comparable. Rows of other configurations are kept as they are.
+struct RecordedRun {
+  RunSetup setup;
+  std::string solution;
+};
+using RunKey = std::tuple<std::string, std::string, std::uint64_t>;  // scenario, config, seed
+using RecordedRuns = std::map<RunKey, RecordedRun>;
 
-RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
+RecordedRuns recorded_runs(const std::string& path, const std::map<std::string, RowKind>& kinds) {
   RecordedRuns done;
   if (!fs::exists(path) || is_stream(path)) return done;
   std::ifstream in(path, std::ios::binary);
@@ -271,6 +325,8 @@ RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
   std::istringstream lines(text);
   std::string line;
   bool header = true;
+  const std::size_t config_col = column_of("config");
+  const std::size_t solution_col = column_of("solution");
   const std::size_t algorithm_col = column_of("algorithm");
   const std::size_t settings_col = column_of("settings");
   const std::size_t agents_col = column_of("agents");
@@ -279,21 +335,32 @@ RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
     const std::vector<std::string> fields = parse_csv_line(line);
     if (header) {
       header = false;
-      if (fields != batch_csv_columns())
-        throw std::invalid_argument("CSV '" + path + "' has other columns than this cecbs writes (header: " +
-                                    line + "); use a new --csv");
+      if (fields != batch_csv_columns()) {
+        const bool has_config = std::find(fields.begin(), fields.end(), "config") != fields.end();
+        throw std::invalid_argument(
+            "CSV '" + path + "' has other columns than this cecbs writes" +
+            (has_config ? "" : " (it has no column config: an older cecbs wrote it)") + " (header: " + line +
+            "); use a new --csv");
+      }
       continue;
     }
-    if (fields.size() > algorithm_col && fields[algorithm_col] != kind.algorithm)
-      throw std::invalid_argument("CSV '" + path + "' holds " + fields[algorithm_col] +
-                                  " runs; this batch runs " + kind.algorithm + ": use another --csv");
-    if (fields.size() > settings_col && !same_overrides(fields[settings_col], kind.settings))
-      throw std::invalid_argument("CSV '" + path + "' holds runs made with the settings '" +
-                                  fields[settings_col] + "'; this batch runs with '" + kind.settings +
-                                  "': give the same settings to resume it, or use another --csv");
     if (fields.size() <= planner_col) continue;  // not a row of ours
+    const auto kind = kinds.find(fields[config_col]);
+    // One configuration's message as before for the batch without configurations.
+    const std::string of_config =
+        kinds.size() == 1 && kind != kinds.end() && kind->first == default_config_name
+            ? ""
+            : " of configuration " + fields[config_col];
+    if (kind != kinds.end() && fields[algorithm_col] != kind->second.algorithm)
+      throw std::invalid_argument("CSV '" + path + "' holds " + fields[algorithm_col] + " runs" + of_config +
+                                  "; this batch runs " + kind->second.algorithm + ": use another --csv");
+    if (kind != kinds.end() && !same_overrides(fields[settings_col], kind->second.settings))
+      throw std::invalid_argument("CSV '" + path + "' holds runs" + of_config + " made with the settings '" +
+                                  fields[settings_col] + "'; this batch runs with '" + kind->second.settings +
+                                  "': give the same settings to resume it, or use another --csv");
     try {
-      done[{fields[0], std::stoull(fields[1])}] = {fields[agents_col], fields[planner_col]};
+      done[{fields[0], fields[config_col], std::stoull(fields[1])}] = {
+          {fields[agents_col], fields[planner_col]}, fields[solution_col]};
     } catch (const std::exception&) {
       continue;  // not a row of ours
     }
@@ -305,8 +372,7 @@ RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
 // problem with the same settings now; else resuming would mix runs that are not
 // comparable (the scenario's planner block, its agents or cecbs's defaults changed).
 void check_same_setup(const std::string& csv, const Run& run, const RunSetup& recorded, const RunSetup& now) {
-  const std::string row = "CSV '" + csv + "' holds the run of '" + run.scenario + "' seed " +
-                          std::to_string(run.seed) + ", which";
+  const std::string row = "CSV '" + csv + "' holds the run of " + run_label(run) + ", which";
   const std::string fix = ": give the batch a new --csv, or restore the scenario";
   if (recorded.agents != now.agents) {
     const std::string why = recorded.agents.empty() ? " could not be read when it ran, and now can"
@@ -326,8 +392,7 @@ void check_outputs_of(const std::vector<Run>& runs, const std::string& out_dir, 
                       const std::vector<std::string>& files) {
   std::vector<NamedPath> outputs{{"--csv", csv}};
   for (const Run& r : runs)
-    outputs.push_back({"the solution of '" + r.scenario + "' seed " + std::to_string(r.seed),
-                       (fs::path(out_dir) / solution_name(r.scenario, r.seed)).string()});
+    outputs.push_back({"the solution of " + run_label(r), (fs::path(out_dir) / solution_name(r)).string()});
   std::vector<NamedPath> inputs;
   for (const std::string& f : files) inputs.push_back({"the scenario", f});
   try {
@@ -436,6 +501,7 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
 const std::vector<std::string>& batch_csv_columns() {
   static const std::vector<std::string> cols{"scenario",
                                              "seed",
+                                             "config",
                                              "status",
                                              "sum_of_costs",
                                              "makespan",
@@ -461,14 +527,16 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   if (spec.seeds.empty()) throw std::invalid_argument("batch: no seeds");
   if (spec.jobs < 1) throw std::invalid_argument("batch: --jobs must be >= 1");
   const std::vector<std::string> files = expand_inputs(spec.inputs);
-  check_distinct_stems(files);
+  const std::vector<Config> configs = configs_of(spec);
+  check_distinct_names(files, configs);
   make_out_dir(spec.out_dir);
   const std::string csv_path =
       spec.csv.empty() ? (fs::path(spec.out_dir) / "results.csv").string() : spec.csv;
 
   std::vector<Run> all;
   for (const std::string& f : files)
-    for (std::uint64_t seed : spec.seeds) all.push_back({f, seed});
+    for (const Config& c : configs)
+      for (std::uint64_t seed : spec.seeds) all.push_back({f, &c, seed});
   std::vector<Run> mine;
   for (std::size_t k = 0; k < all.size(); ++k)
     if (static_cast<int>(k % static_cast<std::size_t>(spec.shard_count)) + 1 == spec.shard_index)
@@ -477,17 +545,20 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
 
   BatchSummary summary;
   summary.total = mine.size();
-  const std::string* algorithm = spec.overrides.find("algorithm");
-  const RowKind kind{algorithm ? *algorithm : SolverSettings().algorithm, overrides_text(spec.overrides)};
-  const RecordedRuns done = recorded_runs(csv_path, kind);
+  std::map<std::string, RowKind> kinds;
+  for (const Config& c : configs) {
+    const std::string* algorithm = c.overrides.find("algorithm");
+    kinds[c.name] = {algorithm ? *algorithm : SolverSettings().algorithm, overrides_text(c.overrides)};
+  }
+  const RecordedRuns done = recorded_runs(csv_path, kinds);
   std::vector<Run> todo;
   for (const Run& r : mine) {
-    const auto it = done.find({r.scenario, r.seed});
+    const auto it = done.find({r.scenario, r.config->name, r.seed});
     if (it == done.end()) {
       todo.push_back(r);
       continue;
     }
-    check_same_setup(csv_path, r, it->second, current_setup(r.scenario, spec.overrides));
+    check_same_setup(csv_path, r, it->second.setup, current_setup(r.scenario, r.config->overrides));
     ++summary.skipped;
   }
 
@@ -497,7 +568,8 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   std::atomic<std::size_t> recorded{0};
   std::atomic<std::size_t> invalid{0};
   std::mutex invalid_mutex;
-  std::map<std::string, std::string> invalid_reasons;  // scenario -> message (sorted, one per scenario)
+  // (scenario, message), sorted: a reason once, though every configuration and seed meets it.
+  std::set<std::pair<std::string, std::string>> invalid_reasons;
   std::mutex error_mutex;
   std::optional<std::string> worker_error;
 
@@ -507,7 +579,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     try {
       const auto t0 = TerminationCondition::Clock::now();  // the run's time limit covers reading
       const Scenario sc = load_scenario(run.scenario);
-      SolverSettings settings = resolve_settings(sc, spec.overrides);
+      SolverSettings settings = resolve_settings(sc, run.config->overrides);
       settings.high.seed = run.seed;
       settings.high.threads = 1;  // parallelism is across runs
       setup = setup_of(sc, settings);
@@ -525,9 +597,9 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
       invalid_reasons.emplace(run.scenario, sol.message);
     }
     if (sol.status == Status::Cancelled) return;  // in flight when interrupted: not recorded
-    const std::string name = solution_name(run.scenario, run.seed);
+    const std::string name = solution_name(run);
     write_solution((fs::path(spec.out_dir) / name).string(), sol);
-    csv.append(csv_row(run, sol, name, kind, setup));
+    csv.append(csv_row(run, sol, name, kinds.at(run.config->name), setup));
     ++recorded;
     progress.done(sol.status == Status::Solved);
   };
@@ -540,8 +612,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
         run_one(todo[k]);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex);
-        if (!worker_error)
-          worker_error = todo[k].scenario + " seed " + std::to_string(todo[k].seed) + ": " + e.what();
+        if (!worker_error) worker_error = run_label(todo[k]) + ": " + e.what();
         return;
       }
     }

@@ -20,6 +20,7 @@ struct BatchOptions {
   std::string csv;
   int jobs = 0;
   bool quiet = false;
+  std::vector<std::string> configs;  // NAME:FLAGS
   SettingOverrides overrides;
 };
 
@@ -29,6 +30,7 @@ int run_batch_command(BatchOptions& opt) {
     spec.inputs = opt.inputs;
     spec.seeds = parse_seeds(opt.seeds);
     std::tie(spec.shard_index, spec.shard_count) = parse_shard(opt.shard);
+    for (const std::string& c : opt.configs) spec.configs.push_back(parse_batch_config(c));
     expand_inputs(spec.inputs);  // report bad inputs before any work
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << '\n';
@@ -72,6 +74,12 @@ Command add_batch_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--shard", opt->shard, "Run the K-th of N deterministic slices: K/N")
       ->capture_default_str();
+  sub->add_option("--config", opt->configs,
+                  "A named configuration, NAME:FLAGS with FLAGS this command's planner flags, e.g. "
+                  "pp:\"--algorithm pp\" (repeatable; each run of every scenario and seed once per "
+                  "configuration, its flags over the batch's own; without any, one named default)")
+      ->type_name("NAME:FLAGS")
+      ->allow_extra_args(false);  // one NAME:FLAGS a --config; the words after it are inputs
   sub->add_flag("-q,--quiet", opt->quiet, "No progress lines");
   add_setting_overrides(*sub, opt->overrides, /*for_batch=*/true);
   return [sub, opt]() -> int { return sub->parsed() ? run_batch_command(*opt) : -1; };

@@ -1,9 +1,13 @@
 #pragma once
-// `cecbs batch`: many scenarios x seeds, on worker threads, one solution file per
-// run and one CSV row per run.
-//  - Resumable: a (scenario, seed) already in the CSV is not run again. Each row
-//    records its algorithm and the overrides it ran with (column `settings`);
-//    a CSV whose rows ran with another algorithm or other overrides is refused.
+// `cecbs batch`: many scenarios x named configurations x seeds, on worker
+// threads, one solution file per run and one CSV row per run.
+//  - A configuration is a name and overrides given over the batch's own; without
+//    any, the batch has one, `default`, with none of its own.
+//  - Resumable: a (scenario, config, seed) already in the CSV is not run again.
+//    Each row records its configuration, algorithm and the overrides it ran with
+//    (column `settings`); a CSV whose rows of a configuration of this batch ran
+//    with another algorithm or other overrides is refused. Rows of
+//    configurations this batch does not name are kept and left alone.
 //  - Rows are appended atomically (one write(2) of a whole line on an O_APPEND
 //    descriptor, then fsync), so killing the batch loses at most the runs in flight.
 //  - Sharding: run k (in the sorted order of scenarios x seeds) belongs to shard
@@ -20,6 +24,23 @@
 
 namespace cecbs::tools {
 
+struct BatchConfig {
+  std::string name;            // letters, digits, '_' and '-'; unique in a batch
+  SettingOverrides overrides;  // over the batch's own, for this configuration's runs
+};
+
+// "NAME:FLAGS", e.g. `pp:--algorithm pp --time-limit 20`: FLAGS are the batch's
+// own override flags (add_setting_overrides for a batch), split as a shell
+// splits words. Throws std::invalid_argument naming the configuration for a bad
+// name, an unknown flag (with the nearest one) or a bad value.
+BatchConfig parse_batch_config(const std::string& text);
+// Why `name` cannot name a configuration, or "" when it can.
+std::string batch_config_name_problem(const std::string& name);
+
+// The name of the one configuration of a batch given none. Its solution files
+// carry no configuration in their names (<stem>_seed<N>.yaml).
+inline const char* const default_config_name = "default";
+
 struct BatchSpec {
   std::vector<std::string> inputs;   // files, folders (their *.yaml) or glob patterns
   std::vector<std::uint64_t> seeds;  // e.g. parse_seeds("1..10")
@@ -30,6 +51,7 @@ struct BatchSpec {
   int shard_count = 1;               // N
   bool progress = true;              // progress lines on stderr
   SettingOverrides overrides;        // applied to every run (seed is set per run)
+  std::vector<BatchConfig> configs;  // empty: one, default_config_name, with no overrides of its own
 };
 
 struct BatchSummary {
@@ -38,8 +60,9 @@ struct BatchSummary {
   std::size_t run = 0;      // run now and recorded
   std::size_t solved = 0;   // of those run now
   std::size_t invalid = 0;  // scenarios that failed to load (recorded as invalid_input)
-  // Why each of those failed (the reader's message, with file and line), one per
-  // scenario in the order of the sorted inputs.
+  // Why each of those failed (the reader's message, with file and line), each
+  // reason once per scenario however many configurations and seeds met it, in
+  // the order of the sorted inputs.
   std::vector<std::string> invalid_reasons;
   bool interrupted = false;
 };
