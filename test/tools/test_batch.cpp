@@ -70,6 +70,17 @@ std::string encoded(const fs::path& path) {
   return out.substr(out.find_first_not_of('_'));
 }
 
+// Every file of a folder, by name, with its bytes.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    out[entry.path().filename().string()] =
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return out;
+}
+
 BatchSpec small_batch(const fs::path& out, int jobs) {
   BatchSpec spec;
   spec.inputs = {std::string(CECBS_SOURCE_DIR) + "/data/room4x4_2.yaml",
@@ -266,8 +277,12 @@ TEST_CASE("batch: rows record their configuration and overrides - other settings
   const std::string name = encoded(fs::path(spec.inputs[0]).replace_extension()) + "_seed1.yaml";
   CHECK(rows[1][column("solution")] == name);
   CHECK(fs::exists(d / name));
-  // the same settings resume (nothing left to do); others are refused, naming both
+  // the same settings resume (nothing left to do), and put a recorded run's file in place when a kill
+  // between its row's append and its rename left it pending; other settings are refused, naming both
+  const auto before = contents(d);
+  fs::rename(d / name, d / ("." + name + ".pending"));
   CHECK(run_batch(spec, TerminationCondition()).skipped == 1);
+  CHECK(contents(d) == before);
   spec.overrides.set("time_limit", "30");
   spec.seeds = parse_seeds("1..2");
   CHECK_THROWS_WITH(
@@ -455,6 +470,14 @@ TEST_CASE("batch: --config runs every scenario and seed once per configuration, 
             "holds runs of configuration slow-1 made with the settings 'time_limit=4 "
             "pp_order=longest_first'; this batch runs with 'time_limit=3 pp_order=longest_first'") !=
         std::string::npos);
+  // The same configurations into another CSV would overwrite files results.csv's rows own: refused.
+  const test::CommandRun other_csv =
+      test::cecbs_run(cmd + " --seeds 1 --csv " + (dir / "other.csv").string());
+  CHECK(other_csv.status == 2);
+  CHECK(other_csv.err.find("', the solution of '" + star + "' config pp seed 1, exists and the CSV '" +
+                           (dir / "other.csv").string() + "' has no row for it") != std::string::npos);
+  CHECK(other_csv.err.find("; it records this run's seed and settings. Give this batch another -o") !=
+        std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -500,4 +523,48 @@ TEST_CASE("batch: a CSV of an older cecbs, without the config column, is refused
                         "' has other columns than this cecbs writes (it has no column config: an "
                         "older cecbs wrote it) (header: scenario,seed,status,"));
   fs::remove_all(d);
+}
+
+TEST_CASE("batch: a second batch with another --csv into the same -o is refused, the first's files intact",
+          "[batch][errors]") {
+  const fs::path dir = fresh_dir("no_overwrite");
+  const std::string scenarios = std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml " + CECBS_SOURCE_DIR +
+                                "/data/swap_gap.yaml --seeds 1..2 -q -o ";
+  const std::string inputs = scenarios + (dir / "out").string();
+  const test::CommandRun first =
+      test::cecbs_run("batch " + inputs + " --csv " + (dir / "a.csv").string() + " --time-limit 5");
+  REQUIRE(first.status == 0);
+  const auto before = contents(dir / "out");
+  REQUIRE(before.size() == 4);
+  const test::CommandRun second =
+      test::cecbs_run("batch " + inputs + " --csv " + (dir / "b.csv").string() + " --time-limit 4");
+  CHECK(second.status == 2);
+  const std::string file =
+      (dir / "out" / (encoded(fs::path(CECBS_SOURCE_DIR) / "data" / "star3") + "_seed1.yaml")).string();
+  CHECK(second.err.find("error: batch: '" + file + "', the solution of '" + CECBS_SOURCE_DIR +
+                        "/data/star3.yaml' seed 1, exists and the CSV '" + (dir / "b.csv").string() +
+                        "' has no row for it: another batch (another --csv, or a configuration of that name "
+                        "with other flags) or another program wrote it; it records other settings than this "
+                        "run's: time_limit=") != std::string::npos);
+  CHECK(second.err.find("Give this batch another -o, or move the file away to run it here") !=
+        std::string::npos);
+  CHECK(contents(dir / "out") == before);
+  CHECK(!fs::exists(dir / "b.csv"));  // refused before any run
+  // With the same settings the files still belong to a.csv's rows, not to b.csv.
+  const test::CommandRun same =
+      test::cecbs_run("batch " + inputs + " --csv " + (dir / "b.csv").string() + " --time-limit 5");
+  CHECK(same.status == 2);
+  CHECK(same.err.find("' has no row for it") != std::string::npos);
+  // Another -o keeps both.
+  const test::CommandRun apart = test::cecbs_run("batch " + scenarios + (dir / "out4").string() + " --csv " +
+                                                 (dir / "b.csv").string() + " --time-limit 4");
+  CHECK(apart.status == 0);
+  CHECK(contents(dir / "out") == before);
+  CHECK(contents(dir / "out4").size() == 4);
+  // The first batch itself still resumes: its files are its own rows'.
+  const test::CommandRun resumed =
+      test::cecbs_run("batch " + inputs + " --csv " + (dir / "a.csv").string() + " --time-limit 5");
+  CHECK(resumed.status == 0);
+  CHECK(resumed.err.find("4 already in the CSV, 0 run now") != std::string::npos);
+  fs::remove_all(dir);
 }

@@ -402,6 +402,60 @@ void check_outputs_of(const std::vector<Run>& runs, const std::string& out_dir, 
   }
 }
 
+// Where a run's solution waits until its row is in the CSV: beside it, hidden.
+// Renamed to its name after the row is appended, so a kill never leaves a
+// solution file without its row (it may leave a row whose file is still
+// pending, which resuming renames into place).
+fs::path pending_path(const std::string& out_dir, const std::string& name) {
+  return fs::path(out_dir) / ("." + name + ".pending");
+}
+
+// "time_limit=10 (this run: 20)": each setting this run would use that the
+// solution file records with another value, and its seed when that differs.
+std::string recorded_differences(const Solution& sol, const Run& run, const RunSetup& now) {
+  std::string out;
+  auto add = [&out](const std::string& text) { out += (out.empty() ? "" : ", ") + text; };
+  if (sol.seed != run.seed)
+    add("seed=" + (sol.seed ? std::to_string(*sol.seed) : std::string("none")) +
+        " (this run: " + std::to_string(run.seed) + ")");
+  std::istringstream words(now.planner);
+  std::string word;
+  while (words >> word) {
+    const std::size_t eq = word.find('=');
+    const std::string key = word.substr(0, eq);
+    for (const auto& [k, v] : sol.settings)
+      if (k == key && v != word.substr(eq + 1)) add(k + "=" + v + " (this run: " + word.substr(eq + 1) + ")");
+  }
+  return out;
+}
+
+// Before any run: no run may overwrite a solution file this batch's CSV does
+// not record for that run; another configuration of the same name, another
+// CSV or another tool wrote it, and its row elsewhere would then describe
+// another plan than the file. A file pending (not yet renamed) is this batch's own.
+void check_no_overwrite(const std::vector<Run>& todo, const std::string& out_dir, const std::string& csv) {
+  for (const Run& r : todo) {
+    const fs::path path = fs::path(out_dir) / solution_name(r);
+    std::error_code ec;
+    if (!fs::exists(path, ec)) continue;
+    std::string owner;
+    try {
+      const Solution sol = read_solution(path.string());
+      const std::string differences =
+          recorded_differences(sol, r, current_setup(r.scenario, r.config->overrides));
+      owner = differences.empty() ? "it records this run's seed and settings"
+                                  : "it records other settings than this run's: " + differences;
+    } catch (const std::exception&) {
+      owner = "it is no solution cecbs can read";
+    }
+    throw std::invalid_argument(
+        "batch: '" + path.string() + "', the solution of " + run_label(r) + ", exists and the CSV '" + csv +
+        "' has no row for it: another batch (another --csv, or a configuration of that "
+        "name with other flags) or another program wrote it; " +
+        owner + ". Give this batch another -o, or move the file away to run it here");
+  }
+}
+
 class Progress {
  public:
   Progress(std::size_t total, bool enabled) : total_(total), enabled_(enabled) {}
@@ -560,7 +614,13 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     }
     check_same_setup(csv_path, r, it->second.setup, current_setup(r.scenario, r.config->overrides));
     ++summary.skipped;
+    // Recorded, but killed before its file was renamed into place.
+    const fs::path path = fs::path(spec.out_dir) / solution_name(r);
+    const fs::path pending = pending_path(spec.out_dir, solution_name(r));
+    std::error_code ec;
+    if (!fs::exists(path, ec) && fs::exists(pending, ec)) fs::rename(pending, path);
   }
+  check_no_overwrite(todo, spec.out_dir, csv_path);
 
   CsvAppender csv(csv_path);
   Progress progress(todo.size(), spec.progress);
@@ -598,8 +658,10 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     }
     if (sol.status == Status::Cancelled) return;  // in flight when interrupted: not recorded
     const std::string name = solution_name(run);
-    write_solution((fs::path(spec.out_dir) / name).string(), sol);
+    const fs::path pending = pending_path(spec.out_dir, name);
+    write_solution(pending.string(), sol);
     csv.append(csv_row(run, sol, name, kinds.at(run.config->name), setup));
+    fs::rename(pending, fs::path(spec.out_dir) / name);
     ++recorded;
     progress.done(sol.status == Status::Solved);
   };

@@ -8,6 +8,10 @@
 //    (column `settings`); a CSV whose rows of a configuration of this batch ran
 //    with another algorithm or other overrides is refused. Rows of
 //    configurations this batch does not name are kept and left alone.
+//  - Nothing is overwritten: before any run, a run whose solution file exists
+//    but is not recorded for it in the CSV is refused (std::invalid_argument
+//    naming the file and what it records). A solution is written under a
+//    hidden pending name and renamed once its row is appended.
 //  - Rows are appended atomically (one write(2) of a whole line on an O_APPEND
 //    descriptor, then fsync), so killing the batch loses at most the runs in flight.
 //  - Sharding: run k (in the sorted order of scenarios x seeds) belongs to shard
