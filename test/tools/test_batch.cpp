@@ -568,3 +568,107 @@ TEST_CASE("batch: a second batch with another --csv into the same -o is refused,
   CHECK(resumed.err.find("4 already in the CSV, 0 run now") != std::string::npos);
   fs::remove_all(dir);
 }
+
+namespace {
+// The cells of a plain summary table's line: its columns are apart by two spaces or more.
+std::vector<std::string> table_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t at = 0;
+  while (at < line.size()) {
+    std::size_t end = line.find("  ", at);
+    if (end == std::string::npos) end = line.size();
+    cells.push_back(line.substr(at, end - at));
+    at = line.find_first_not_of(' ', end);
+  }
+  return cells;
+}
+
+std::string decimals(double v, int n) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", n, v);
+  return text;
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
+}
+}  // namespace
+
+TEST_CASE(
+    "batch: the summary per configuration has the figures of its CSV rows, at the end and from --summary",
+    "[batch]") {
+  const fs::path dir = fresh_dir("summary");
+  const std::string csv = (dir / "out" / "results.csv").string();
+  const test::CommandRun r = test::cecbs_run(
+      "batch " + std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml " + CECBS_SOURCE_DIR +
+      "/data/swap_gap.yaml --seeds 1..3 -q -o " + (dir / "out").string() +
+      " --time-limit 5 --config 'pp:--algorithm pp' --config 'bad:--algorithm cecbs --eta-max 50'");
+  CHECK(r.status == 2);  // the bad configuration's runs are invalid input
+  // The figures computed here from the CSV, in the table's form.
+  const auto rows = read_rows(csv);
+  REQUIRE(rows.size() == 13);
+  std::vector<std::vector<std::string>> expected{
+      {"config", "solved", "median runtime [s]", "max runtime [s]", "median SoC/LB", "failures"}};
+  for (const std::string config : {"pp", "bad"}) {
+    std::vector<double> runtimes, ratios;
+    std::size_t solved = 0, invalid = 0;
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      if (rows[k][column("config")] != config) continue;
+      runtimes.push_back(std::stod(rows[k][column("runtime_s")]));
+      if (rows[k][column("status")] == "solved") {
+        ++solved;
+        ratios.push_back(std::stod(rows[k][column("ratio")]));
+      }
+      invalid += rows[k][column("status")] == "invalid_input";
+    }
+    REQUIRE(runtimes.size() == 6);
+    expected.push_back({config, std::to_string(solved) + "/6", decimals(median_of(runtimes), 3),
+                        decimals(*std::max_element(runtimes.begin(), runtimes.end()), 3),
+                        ratios.empty() ? "-" : decimals(median_of(ratios), 4),
+                        invalid == 0 ? "-" : "invalid_input " + std::to_string(invalid)});
+  }
+  CHECK(expected[1][1] == "6/6");
+  CHECK(expected[2][1] == "0/6");
+  // At the end of the batch, on stderr after the counts.
+  std::istringstream err(r.err);
+  std::string line;
+  std::getline(err, line);
+  CHECK(line.rfind("batch: 12 runs in this shard", 0) == 0);
+  std::string table;
+  for (std::size_t k = 0; k < expected.size() && std::getline(err, line); ++k) {
+    CHECK(table_cells(line) == expected[k]);
+    table += line + '\n';
+  }
+  // Again from the CSV alone: the same table, and as Markdown.
+  const test::CommandRun again = test::cecbs_run("batch --summary " + csv);
+  CHECK(again.status == 0);
+  CHECK(again.out == table);
+  const test::CommandRun markdown = test::cecbs_run("batch --summary " + csv + " --markdown");
+  CHECK(markdown.status == 0);
+  std::string md;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    for (const std::string& cell : expected[k]) md += "| " + cell + " ";
+    md += k == 0 ? "|\n|---|---|---|---|---|---|\n" : "|\n";
+  }
+  CHECK(markdown.out == md);
+  CHECK(read_rows(csv).size() == 13);  // --summary runs nothing
+  fs::remove_all(dir);
+}
+
+TEST_CASE("batch --summary: a CSV it cannot summarize is refused, naming it", "[batch][errors]") {
+  const fs::path dir = fresh_dir("summary_errors");
+  const std::string missing = (dir / "none.csv").string();
+  test::CommandRun r = test::cecbs_run("batch --summary " + missing);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: batch --summary: cannot read the CSV '" + missing + "'\n");
+  const std::string no_ratio = (dir / "no_ratio.csv").string();
+  std::ofstream(no_ratio) << "scenario,seed,config,status,runtime_s\na.yaml,1,pp,solved,0.5\n";
+  r = test::cecbs_run("batch --summary " + no_ratio);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: batch --summary: the CSV '" + no_ratio + "': no column ratio\n");
+  r = test::cecbs_run("batch");
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: batch: give the scenarios to run (INPUTS), or --summary CSV to summarize a batch\n");
+  fs::remove_all(dir);
+}

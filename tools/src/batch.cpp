@@ -306,7 +306,7 @@ class CsvAppender {
 // comparable. Rows of other configurations are kept as they are.
 struct RecordedRun {
   RunSetup setup;
-  std::string solution;
+  std::vector<std::string> fields;  // the whole row
 };
 using RunKey = std::tuple<std::string, std::string, std::uint64_t>;  // scenario, config, seed
 using RecordedRuns = std::map<RunKey, RecordedRun>;
@@ -326,7 +326,6 @@ RecordedRuns recorded_runs(const std::string& path, const std::map<std::string, 
   std::string line;
   bool header = true;
   const std::size_t config_col = column_of("config");
-  const std::size_t solution_col = column_of("solution");
   const std::size_t algorithm_col = column_of("algorithm");
   const std::size_t settings_col = column_of("settings");
   const std::size_t agents_col = column_of("agents");
@@ -360,7 +359,7 @@ RecordedRuns recorded_runs(const std::string& path, const std::map<std::string, 
                                   "': give the same settings to resume it, or use another --csv");
     try {
       done[{fields[0], fields[config_col], std::stoull(fields[1])}] = {
-          {fields[agents_col], fields[planner_col]}, fields[solution_col]};
+          {fields[agents_col], fields[planner_col]}, fields};
     } catch (const std::exception&) {
       continue;  // not a row of ours
     }
@@ -632,6 +631,8 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   std::set<std::pair<std::string, std::string>> invalid_reasons;
   std::mutex error_mutex;
   std::optional<std::string> worker_error;
+  std::mutex rows_mutex;
+  std::map<RunKey, std::vector<std::string>> new_rows;
 
   auto run_one = [&](const Run& run) {
     Solution sol;
@@ -660,7 +661,12 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     const std::string name = solution_name(run);
     const fs::path pending = pending_path(spec.out_dir, name);
     write_solution(pending.string(), sol);
-    csv.append(csv_row(run, sol, name, kinds.at(run.config->name), setup));
+    std::vector<std::string> row = csv_row(run, sol, name, kinds.at(run.config->name), setup);
+    csv.append(row);
+    {
+      std::lock_guard<std::mutex> lock(rows_mutex);
+      new_rows[{run.scenario, run.config->name, run.seed}] = std::move(row);
+    }
     fs::rename(pending, fs::path(spec.out_dir) / name);
     ++recorded;
     progress.done(sol.status == Status::Solved);
@@ -690,6 +696,13 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   summary.solved = progress.solved();
   summary.invalid = invalid.load();
   for (const auto& [scenario, reason] : invalid_reasons) summary.invalid_reasons.push_back(reason);
+  for (const Run& r : mine) {
+    const RunKey key{r.scenario, r.config->name, r.seed};
+    if (const auto it = done.find(key); it != done.end())
+      summary.rows.push_back(it->second.fields);
+    else if (const auto made = new_rows.find(key); made != new_rows.end())
+      summary.rows.push_back(made->second);
+  }
   summary.interrupted = stop.should_stop() && summary.run + summary.skipped < summary.total;
   return summary;
 }

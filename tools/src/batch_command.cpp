@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "cecbs/tools/batch.hpp"
+#include "cecbs/tools/batch_summary.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "interrupt.hpp"
 #include "option_checks.hpp"
@@ -21,10 +22,25 @@ struct BatchOptions {
   int jobs = 0;
   bool quiet = false;
   std::vector<std::string> configs;  // NAME:FLAGS
+  std::string summary_csv;           // --summary: print its summary, run nothing
+  bool markdown = false;
   SettingOverrides overrides;
 };
 
 int run_batch_command(BatchOptions& opt) {
+  if (!opt.summary_csv.empty()) {
+    try {
+      std::cout << summary_table(summarize_csv(opt.summary_csv), opt.markdown);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "error: batch --summary: " << e.what() << '\n';
+      return 2;
+    }
+    return 0;
+  }
+  if (opt.inputs.empty()) {
+    std::cerr << "error: batch: give the scenarios to run (INPUTS), or --summary CSV to summarize a batch\n";
+    return 2;
+  }
   BatchSpec spec;
   try {
     spec.inputs = opt.inputs;
@@ -46,6 +62,7 @@ int run_batch_command(BatchOptions& opt) {
   std::cerr << "batch: " << s.total << " runs in this shard, " << s.skipped << " already in the CSV, "
             << s.run << " run now (" << s.solved << " solved, " << s.invalid << " invalid input)"
             << (s.interrupted ? "; interrupted: run again to resume" : "") << '\n';
+  std::cerr << summary_table(summarize_rows(batch_csv_columns(), s.rows), opt.markdown);
   // The other runs are done and recorded; a scenario that could not be read fails the batch.
   for (const std::string& reason : s.invalid_reasons) std::cerr << "error: " << reason << '\n';
   if (s.interrupted) return 1;
@@ -56,10 +73,11 @@ int run_batch_command(BatchOptions& opt) {
 Command add_batch_command(CLI::App& app) {
   auto opt = std::make_shared<BatchOptions>();
   CLI::App* sub = app.add_subcommand("batch",
-                                     "Solve many scenarios x seeds; one solution "
-                                     "per run, one CSV row per run");
-  sub->add_option("inputs", opt->inputs, "Scenario files, folders (their *.yaml) or glob patterns")
-      ->required();
+                                     "Solve many scenarios x configurations x seeds; one "
+                                     "solution per run, one CSV row per run, a summary per "
+                                     "configuration");
+  CLI::Option* inputs =
+      sub->add_option("inputs", opt->inputs, "Scenario files, folders (their *.yaml) or glob patterns");
   sub->add_option("--seeds", opt->seeds, "Seeds of the runs: 1..10, 3, 1,2,7 (each run's seed)")
       ->capture_default_str();
   sub->add_option("-o,--out", opt->out_dir, "Output folder for solutions")
@@ -75,11 +93,18 @@ Command add_batch_command(CLI::App& app) {
   sub->add_option("--shard", opt->shard, "Run the K-th of N deterministic slices: K/N")
       ->capture_default_str();
   sub->add_option("--config", opt->configs,
-                  "A named configuration, NAME:FLAGS with FLAGS this command's planner flags, e.g. "
-                  "pp:\"--algorithm pp\" (repeatable; each run of every scenario and seed once per "
-                  "configuration, its flags over the batch's own; without any, one named default)")
+                  "A named configuration, NAME:FLAGS in one argument, FLAGS this command's planner flags, "
+                  "e.g. pp:\"--algorithm pp --time-limit 20\"; repeatable: every scenario and seed runs "
+                  "once per configuration, with its flags over the batch's own (without any: one "
+                  "configuration, default)")
       ->type_name("NAME:FLAGS")
       ->allow_extra_args(false);  // one NAME:FLAGS a --config; the words after it are inputs
+  sub->add_option("--summary", opt->summary_csv,
+                  "Print the per-configuration summary of a batch's CSV (solved/runs, median and max "
+                  "runtime, median SoC/LB, failures by status) and run nothing")
+      ->type_name("CSV")
+      ->excludes(inputs);
+  sub->add_flag("--markdown", opt->markdown, "Print the summary as a Markdown table");
   sub->add_flag("-q,--quiet", opt->quiet, "No progress lines");
   add_setting_overrides(*sub, opt->overrides, /*for_batch=*/true);
   return [sub, opt]() -> int { return sub->parsed() ? run_batch_command(*opt) : -1; };

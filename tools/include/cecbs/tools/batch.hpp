@@ -14,9 +14,9 @@
 //    hidden pending name and renamed once its row is appended.
 //  - Rows are appended atomically (one write(2) of a whole line on an O_APPEND
 //    descriptor, then fsync), so killing the batch loses at most the runs in flight.
-//  - Sharding: run k (in the sorted order of scenarios x seeds) belongs to shard
-//    (k mod N) + 1 of N, so shards are disjoint, cover everything, and their CSVs
-//    concatenate.
+//  - Sharding: run k (in the order: sorted scenarios, then configurations and
+//    seeds as given) belongs to shard (k mod N) + 1 of N, so shards are
+//    disjoint, cover everything, and their CSVs concatenate.
 //  - Each run gets its own time limit; a run cancelled by Ctrl-C is not recorded.
 
 #include <cstdint>
@@ -69,6 +69,9 @@ struct BatchSummary {
   // the order of the sorted inputs.
   std::vector<std::string> invalid_reasons;
   bool interrupted = false;
+  // The CSV rows of this shard's runs, recorded before or run now, in the order
+  // of the runs (batch_summary.hpp summarizes them).
+  std::vector<std::vector<std::string>> rows;
 };
 
 // "1..10", "3", "1,2,7", "1..3,9" -> seeds. Throws std::invalid_argument on bad text.
