@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -55,7 +56,7 @@ std::multiset<std::string> stable_rows(const fs::path& csv) {
   const auto rows = read_rows(csv);
   for (std::size_t k = 1; k < rows.size(); ++k) {
     std::vector<std::string> r = rows[k];
-    r[5] = "";  // runtime_s
+    r[column("runtime_s")] = "";
     out.insert(csv_line(r));
   }
   return out;
@@ -67,6 +68,17 @@ std::string encoded(const fs::path& path) {
   for (char& c : out)
     if (c == '/' || c == ' ') c = '_';
   return out.substr(out.find_first_not_of('_'));
+}
+
+// Every file of a folder, by name, with its bytes.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    out[entry.path().filename().string()] =
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return out;
 }
 
 BatchSpec small_batch(const fs::path& out, int jobs) {
@@ -194,8 +206,8 @@ TEST_CASE("batch: grid CBS rows name their algorithm - a default (auto) batch wi
   const std::size_t algorithm = column("algorithm");
   REQUIRE(rows[0][algorithm] == "algorithm");
   CHECK(rows[1][algorithm] == "grid-cbs");
-  CHECK((rows[1][2] == "solved" || rows[1][2] == "solved_on_grid"));
-  CHECK_FALSE(rows[1][3].empty());  // sum_of_costs is reported either way
+  CHECK((rows[1][column("status")] == "solved" || rows[1][column("status")] == "solved_on_grid"));
+  CHECK_FALSE(rows[1][column("sum_of_costs")].empty());  // sum_of_costs is reported either way
   spec.overrides.erase("algorithm");
   CHECK_THROWS_WITH(run_batch(spec, TerminationCondition()),
                     Catch::Contains("holds grid-cbs runs; this batch runs auto: use another --csv"));
@@ -214,7 +226,7 @@ TEST_CASE("batch: pp rows name their algorithm and hold checked plans", "[batch]
   const auto rows = read_rows(d / "results.csv");
   REQUIRE(rows.size() == 3);
   for (std::size_t r = 1; r < rows.size(); ++r) {
-    CHECK(rows[r][2] == "solved");
+    CHECK(rows[r][column("status")] == "solved");
     CHECK(rows[r][column("algorithm")] == "pp");
     CHECK(rows[r][column("first_sum_of_costs")].empty());  // not an anytime run
   }
@@ -246,7 +258,7 @@ TEST_CASE("batch: anytime rows carry the first and the final cost and when each 
   fs::remove_all(d);
 }
 
-TEST_CASE("batch: rows record their overrides - a batch with other settings will not resume into them",
+TEST_CASE("batch: rows record their configuration and overrides - other settings will not resume into them",
           "[batch]") {
   const fs::path d = fresh_dir("settings");
   BatchSpec spec = small_batch(d, 1);
@@ -260,8 +272,17 @@ TEST_CASE("batch: rows record their overrides - a batch with other settings will
   CHECK(rows[0] == batch_csv_columns());
   REQUIRE(rows[0][column("settings")] == "settings");
   CHECK(rows[1][column("settings")] == "time_limit=60 eta_max=3000 fit=smoothing");
-  // the same settings resume (nothing left to do); others are refused, naming both
+  // Without --config the one configuration is `default`, whose files carry no configuration name.
+  CHECK(rows[1][column("config")] == "default");
+  const std::string name = encoded(fs::path(spec.inputs[0]).replace_extension()) + "_seed1.yaml";
+  CHECK(rows[1][column("solution")] == name);
+  CHECK(fs::exists(d / name));
+  // the same settings resume (nothing left to do), and put a recorded run's file in place when a kill
+  // between its row's append and its rename left it pending; other settings are refused, naming both
+  const auto before = contents(d);
+  fs::rename(d / name, d / ("." + name + ".pending"));
   CHECK(run_batch(spec, TerminationCondition()).skipped == 1);
+  CHECK(contents(d) == before);
   spec.overrides.set("time_limit", "30");
   spec.seeds = parse_seeds("1..2");
   CHECK_THROWS_WITH(
@@ -407,4 +428,247 @@ TEST_CASE("batch: a scenario that cannot be read fails the batch, after the othe
   std::size_t solved = 0;
   for (std::size_t k = 1; k < rows.size(); ++k) solved += rows[k][column("status")] == "solved";
   CHECK(solved == 2);
+}
+
+TEST_CASE("batch: --config runs every scenario and seed once per configuration, its flags over the batch's",
+          "[batch]") {
+  const fs::path dir = fresh_dir("configs");
+  const std::string star = std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml";
+  const std::string out = (dir / "out").string();
+  const std::string cmd = "batch " + star + " -q -o " + out +
+                          " --time-limit 5 --config 'pp:--algorithm pp' --config 'slow-1:--algorithm pp "
+                          "--time-limit 4 --pp-order longest_first'";
+  const test::CommandRun r = test::cecbs_run(cmd + " --seeds 1");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto rows = read_rows(dir / "out" / "results.csv");
+  REQUIRE(rows.size() == 3);
+  REQUIRE(rows[0][2] == "config");  // right after seed
+  std::map<std::string, std::vector<std::string>> by_config;
+  for (std::size_t k = 1; k < rows.size(); ++k) by_config[rows[k][column("config")]] = rows[k];
+  REQUIRE(by_config.size() == 2);
+  CHECK(by_config["pp"][column("algorithm")] == "pp");
+  CHECK(by_config["pp"][column("settings")] == "time_limit=5");
+  CHECK(by_config["slow-1"][column("settings")] == "time_limit=4 pp_order=longest_first");
+  const std::string stem = encoded(fs::path(star).replace_extension());
+  CHECK(by_config["pp"][column("solution")] == stem + "_pp_seed1.yaml");
+  CHECK(by_config["slow-1"][column("solution")] == stem + "_slow-1_seed1.yaml");
+  CHECK(fs::exists(dir / "out" / (stem + "_pp_seed1.yaml")));
+  CHECK(fs::exists(dir / "out" / (stem + "_slow-1_seed1.yaml")));
+  CHECK(test::entries(dir / "out") == 3);
+  // Resume is per (scenario, config, seed): a new seed runs in both, the old ones in neither.
+  const test::CommandRun again = test::cecbs_run(cmd + " --seeds 1..2");
+  INFO(again.err);
+  CHECK(again.status == 0);
+  CHECK(again.err.find("4 runs in this shard, 2 already in the CSV, 2 run now") != std::string::npos);
+  // A configuration whose settings changed is refused by name.
+  const test::CommandRun changed = test::cecbs_run(
+      "batch " + star + " --seeds 1 -q -o " + out + " --time-limit 5 --config 'pp:--algorithm pp'" +
+      " --config 'slow-1:--algorithm pp --time-limit 3 --pp-order longest_first'");
+  CHECK(changed.status == 2);
+  CHECK(changed.err.find(
+            "holds runs of configuration slow-1 made with the settings 'time_limit=4 "
+            "pp_order=longest_first'; this batch runs with 'time_limit=3 pp_order=longest_first'") !=
+        std::string::npos);
+  // The same configurations into another CSV would overwrite files results.csv's rows own: refused.
+  const test::CommandRun other_csv =
+      test::cecbs_run(cmd + " --seeds 1 --csv " + (dir / "other.csv").string());
+  CHECK(other_csv.status == 2);
+  CHECK(other_csv.err.find("', the solution of '" + star + "' config pp seed 1, exists and the CSV '" +
+                           (dir / "other.csv").string() + "' has no row for it") != std::string::npos);
+  CHECK(other_csv.err.find("; it records this run's seed and settings. Give this batch another -o") !=
+        std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("batch: bad configurations are refused, naming them, before any run", "[batch][errors]") {
+  const fs::path dir = fresh_dir("bad_configs");
+  const std::string head = "batch " + std::string(CECBS_SOURCE_DIR) + "/data/swap_gap.yaml -q -o " +
+                           (dir / "out").string() + " --config ";
+  const auto refused = [&](const std::string& config, const std::string& message) {
+    const test::CommandRun r = test::cecbs_run(head + config);
+    INFO(config << " -> " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(message) != std::string::npos);
+  };
+  refused("'pp:--algoritm pp'",
+          "error: configuration 'pp': unknown option '--algoritm' for batch (did you mean '--algorithm'?)");
+  refused("'pp:--algorithm nope'", "error: configuration 'pp': --algorithm: ");
+  refused("'x:--seed 3'",
+          "error: configuration 'x': --seed is chosen per run by the batch (--seeds; one thread a "
+          "run; no trees), not by a configuration");
+  refused("'x:--threads 2'", "error: configuration 'x': --threads is chosen per run by the batch");
+  refused("'a b:--algorithm pp'",
+          "error: --config 'a b:--algorithm pp': configuration name 'a b' may hold only letters, digits, '_' "
+          "and '-'");
+  refused("':--algorithm pp'", "error: --config ':--algorithm pp': the configuration's name is empty");
+  refused("pp", "error: --config 'pp': expected NAME:FLAGS");
+  refused("'pp:--algorithm pp' --config 'pp:--algorithm cecbs'",
+          "error: batch: configuration 'pp' is given twice: name each once");
+  CHECK(!fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("batch: a CSV of an older cecbs, without the config column, is refused saying so",
+          "[batch][errors]") {
+  const fs::path d = fresh_dir("old_csv");
+  std::vector<std::string> old = batch_csv_columns();
+  old.erase(old.begin() + static_cast<std::ptrdiff_t>(column("config")));
+  { std::ofstream(d / "results.csv") << csv_line(old); }
+  BatchSpec spec = small_batch(d, 1);
+  spec.seeds = parse_seeds("1");
+  CHECK_THROWS_WITH(
+      run_batch(spec, TerminationCondition()),
+      Catch::StartsWith("CSV '" + (d / "results.csv").string() +
+                        "' has other columns than this cecbs writes (it has no column config: an "
+                        "older cecbs wrote it) (header: scenario,seed,status,"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("batch: a second batch with another --csv into the same -o is refused, the first's files intact",
+          "[batch][errors]") {
+  const fs::path dir = fresh_dir("no_overwrite");
+  const std::string scenarios = std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml " + CECBS_SOURCE_DIR +
+                                "/data/swap_gap.yaml --seeds 1..2 -q -o ";
+  const std::string inputs = scenarios + (dir / "out").string();
+  const test::CommandRun first =
+      test::cecbs_run("batch " + inputs + " --csv " + (dir / "a.csv").string() + " --time-limit 5");
+  REQUIRE(first.status == 0);
+  const auto before = contents(dir / "out");
+  REQUIRE(before.size() == 4);
+  const test::CommandRun second =
+      test::cecbs_run("batch " + inputs + " --csv " + (dir / "b.csv").string() + " --time-limit 4");
+  CHECK(second.status == 2);
+  const std::string file =
+      (dir / "out" / (encoded(fs::path(CECBS_SOURCE_DIR) / "data" / "star3") + "_seed1.yaml")).string();
+  CHECK(second.err.find("error: batch: '" + file + "', the solution of '" + CECBS_SOURCE_DIR +
+                        "/data/star3.yaml' seed 1, exists and the CSV '" + (dir / "b.csv").string() +
+                        "' has no row for it: another batch (another --csv, or a configuration of that name "
+                        "with other flags) or another program wrote it; it records other settings than this "
+                        "run's: time_limit=") != std::string::npos);
+  CHECK(second.err.find("Give this batch another -o, or move the file away to run it here") !=
+        std::string::npos);
+  CHECK(contents(dir / "out") == before);
+  CHECK(!fs::exists(dir / "b.csv"));  // refused before any run
+  // With the same settings the files still belong to a.csv's rows, not to b.csv.
+  const test::CommandRun same =
+      test::cecbs_run("batch " + inputs + " --csv " + (dir / "b.csv").string() + " --time-limit 5");
+  CHECK(same.status == 2);
+  CHECK(same.err.find("' has no row for it") != std::string::npos);
+  // Another -o keeps both.
+  const test::CommandRun apart = test::cecbs_run("batch " + scenarios + (dir / "out4").string() + " --csv " +
+                                                 (dir / "b.csv").string() + " --time-limit 4");
+  CHECK(apart.status == 0);
+  CHECK(contents(dir / "out") == before);
+  CHECK(contents(dir / "out4").size() == 4);
+  // The first batch itself still resumes: its files are its own rows'.
+  const test::CommandRun resumed =
+      test::cecbs_run("batch " + inputs + " --csv " + (dir / "a.csv").string() + " --time-limit 5");
+  CHECK(resumed.status == 0);
+  CHECK(resumed.err.find("4 already in the CSV, 0 run now") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+namespace {
+// The cells of a plain summary table's line: its columns are apart by two spaces or more.
+std::vector<std::string> table_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t at = 0;
+  while (at < line.size()) {
+    std::size_t end = line.find("  ", at);
+    if (end == std::string::npos) end = line.size();
+    cells.push_back(line.substr(at, end - at));
+    at = line.find_first_not_of(' ', end);
+  }
+  return cells;
+}
+
+std::string decimals(double v, int n) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", n, v);
+  return text;
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
+}
+}  // namespace
+
+TEST_CASE(
+    "batch: the summary per configuration has the figures of its CSV rows, at the end and from --summary",
+    "[batch]") {
+  const fs::path dir = fresh_dir("summary");
+  const std::string csv = (dir / "out" / "results.csv").string();
+  const test::CommandRun r = test::cecbs_run(
+      "batch " + std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml " + CECBS_SOURCE_DIR +
+      "/data/swap_gap.yaml --seeds 1..3 -q -o " + (dir / "out").string() +
+      " --time-limit 5 --config 'pp:--algorithm pp' --config 'bad:--algorithm cecbs --eta-max 50'");
+  CHECK(r.status == 2);  // the bad configuration's runs are invalid input
+  // The figures computed here from the CSV, in the table's form.
+  const auto rows = read_rows(csv);
+  REQUIRE(rows.size() == 13);
+  std::vector<std::vector<std::string>> expected{
+      {"config", "solved", "median runtime [s]", "max runtime [s]", "median SoC/LB", "failures"}};
+  for (const std::string config : {"pp", "bad"}) {
+    std::vector<double> runtimes, ratios;
+    std::size_t solved = 0, invalid = 0;
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      if (rows[k][column("config")] != config) continue;
+      runtimes.push_back(std::stod(rows[k][column("runtime_s")]));
+      if (rows[k][column("status")] == "solved") {
+        ++solved;
+        ratios.push_back(std::stod(rows[k][column("ratio")]));
+      }
+      invalid += rows[k][column("status")] == "invalid_input";
+    }
+    REQUIRE(runtimes.size() == 6);
+    expected.push_back({config, std::to_string(solved) + "/6", decimals(median_of(runtimes), 3),
+                        decimals(*std::max_element(runtimes.begin(), runtimes.end()), 3),
+                        ratios.empty() ? "-" : decimals(median_of(ratios), 4),
+                        invalid == 0 ? "-" : "invalid_input " + std::to_string(invalid)});
+  }
+  CHECK(expected[1][1] == "6/6");
+  CHECK(expected[2][1] == "0/6");
+  // At the end of the batch, on stderr after the counts.
+  std::istringstream err(r.err);
+  std::string line;
+  std::getline(err, line);
+  CHECK(line.rfind("batch: 12 runs in this shard", 0) == 0);
+  std::string table;
+  for (std::size_t k = 0; k < expected.size() && std::getline(err, line); ++k) {
+    CHECK(table_cells(line) == expected[k]);
+    table += line + '\n';
+  }
+  // Again from the CSV alone: the same table, and as Markdown.
+  const test::CommandRun again = test::cecbs_run("batch --summary " + csv);
+  CHECK(again.status == 0);
+  CHECK(again.out == table);
+  const test::CommandRun markdown = test::cecbs_run("batch --summary " + csv + " --markdown");
+  CHECK(markdown.status == 0);
+  std::string md;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    for (const std::string& cell : expected[k]) md += "| " + cell + " ";
+    md += k == 0 ? "|\n|---|---|---|---|---|---|\n" : "|\n";
+  }
+  CHECK(markdown.out == md);
+  CHECK(read_rows(csv).size() == 13);  // --summary runs nothing
+  fs::remove_all(dir);
+}
+
+TEST_CASE("batch --summary: a CSV it cannot summarize is refused, naming it", "[batch][errors]") {
+  const fs::path dir = fresh_dir("summary_errors");
+  const std::string missing = (dir / "none.csv").string();
+  test::CommandRun r = test::cecbs_run("batch --summary " + missing);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: batch --summary: cannot read the CSV '" + missing + "'\n");
+  const std::string no_ratio = (dir / "no_ratio.csv").string();
+  std::ofstream(no_ratio) << "scenario,seed,config,status,runtime_s\na.yaml,1,pp,solved,0.5\n";
+  r = test::cecbs_run("batch --summary " + no_ratio);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: batch --summary: the CSV '" + no_ratio + "': no column ratio\n");
+  r = test::cecbs_run("batch");
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: batch: give the scenarios to run (INPUTS), or --summary CSV to summarize a batch\n");
+  fs::remove_all(dir);
 }

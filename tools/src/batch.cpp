@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <system_error>
 #include <thread>
+#include <tuple>
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/formats/scenario_io.hpp"
@@ -47,13 +48,28 @@ std::uint64_t parse_u64(const std::string& s, const std::string& whole) {
   return value;
 }
 
+// A configuration as its runs use it: every override in force (the batch's,
+// then the configuration's over them).
+struct Config {
+  std::string name;
+  SettingOverrides overrides;
+};
+
 struct Run {
   std::string scenario;  // path as given by expand_inputs
+  const Config* config = nullptr;
   std::uint64_t seed = 0;
 };
 
-// A run's solution file is "<stem>_seed<N>.yaml"; different scenarios may share
-// a stem (x/a.yaml, x_a.yaml, "x a.yaml"), which check_distinct_stems refuses.
+// "'a.yaml' seed 1", or "'a.yaml' config pp seed 1" in a batch of configurations.
+std::string run_label(const Run& run) {
+  const std::string config = run.config->name == default_config_name ? "" : " config " + run.config->name;
+  return "'" + run.scenario + "'" + config + " seed " + std::to_string(run.seed);
+}
+
+// A run's solution file is "<stem>_<config>_seed<N>.yaml", "<stem>_seed<N>.yaml"
+// for the configuration `default`; different scenarios may share a stem
+// (x/a.yaml, x_a.yaml, "x a.yaml"), which check_distinct_names refuses.
 std::string solution_stem(const std::string& scenario) {
   std::string stem = fs::path(scenario).lexically_normal().replace_extension().string();
   for (char& c : stem)
@@ -62,22 +78,52 @@ std::string solution_stem(const std::string& scenario) {
   return stem;
 }
 
-std::string solution_name(const std::string& scenario, std::uint64_t seed) {
-  return solution_stem(scenario) + "_seed" + std::to_string(seed) + ".yaml";
+// The name of a (scenario, configuration)'s solutions up to "_seed<N>.yaml".
+std::string solution_prefix(const std::string& scenario, const std::string& config) {
+  return solution_stem(scenario) + (config == default_config_name ? "" : "_" + config);
+}
+
+std::string solution_name(const Run& run) {
+  return solution_prefix(run.scenario, run.config->name) + "_seed" + std::to_string(run.seed) + ".yaml";
 }
 
 // The seed is the digits after the last "_seed", so two names are equal
-// exactly when their stems and seeds are: scenarios with one stem would
-// overwrite each other's solutions for every seed.
-void check_distinct_stems(const std::vector<std::string>& files) {
-  std::map<std::string, const std::string*> owner;
-  for (const std::string& f : files) {
-    const auto [it, fresh] = owner.emplace(solution_stem(f), &f);
-    if (!fresh)
-      throw std::invalid_argument("batch: scenarios '" + *it->second + "' and '" + f +
-                                  "' would write their solutions to the same files (" + it->first +
-                                  "_seed<N>.yaml): rename one, or run them in separate batches");
+// exactly when their prefixes and seeds are: two (scenario, configuration)s with
+// one prefix would overwrite each other's solutions for every seed.
+void check_distinct_names(const std::vector<std::string>& files, const std::vector<Config>& configs) {
+  std::map<std::string, std::pair<const std::string*, const std::string*>> owner;
+  for (const std::string& f : files)
+    for (const Config& c : configs) {
+      const auto [it, fresh] = owner.emplace(solution_prefix(f, c.name), std::pair{&f, &c.name});
+      if (fresh) continue;
+      const auto& [f0, c0] = it->second;
+      const std::string files_of =
+          " would write their solutions to the same files (" + it->first + "_seed<N>.yaml): rename ";
+      if (*c0 == c.name)
+        throw std::invalid_argument("batch: scenarios '" + *f0 + "' and '" + f + "'" + files_of +
+                                    "one, or run them in separate batches");
+      throw std::invalid_argument("batch: scenario '" + *f0 + "' in configuration " + *c0 + " and '" + f +
+                                  "' in configuration " + c.name + files_of +
+                                  "a configuration or a scenario");
+    }
+}
+
+// The configurations of a batch, each with every override in force.
+std::vector<Config> configs_of(const BatchSpec& spec) {
+  if (spec.configs.empty()) return {{default_config_name, spec.overrides}};
+  std::vector<Config> out;
+  std::set<std::string> names;
+  for (const BatchConfig& c : spec.configs) {
+    if (const std::string problem = batch_config_name_problem(c.name); !problem.empty())
+      throw std::invalid_argument("batch: " + problem);
+    if (!names.insert(c.name).second)
+      throw std::invalid_argument("batch: configuration '" + c.name + "' is given twice: name each once");
+    Config merged{c.name, spec.overrides};
+    for (const SettingOverride& e : c.overrides.entries())
+      merged.overrides.set(e.key, e.text, "--config " + c.name + ": " + e.origin);
+    out.push_back(std::move(merged));
   }
+  return out;
 }
 
 // A character device or a FIFO (/dev/null, a pipe): appended to, never read back.
@@ -198,6 +244,7 @@ std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std:
   const bool curve = solved && !sol.cost_curve.empty();
   return {run.scenario,
           std::to_string(run.seed),
+          run.config->name,
           std::string(to_string(sol.status)),
           solved && sol.sum_of_costs ? fmt(*sol.sum_of_costs) : "",
           solved && sol.makespan ? fmt(*sol.makespan) : "",
@@ -251,13 +298,20 @@ class CsvAppender {
   std::mutex mutex_;
 };
 
-// (scenario, seed) pairs already recorded in an existing CSV. A last line cut
-// short by a kill (no newline) is ignored, and the file is truncated before it.
-// A CSV with other columns, or with rows of another algorithm or other
-// settings, is refused: resuming into it would mix runs that are not comparable.
-using RecordedRuns = std::map<std::pair<std::string, std::uint64_t>, RunSetup>;
+// (scenario, config, seed)s already recorded in an existing CSV, with the
+// solution file each row names. A last line cut short by a kill (no newline) is
+// ignored, and the file is truncated before it. A CSV with other columns, or
+// with rows of a configuration of `kinds` that ran with another algorithm or
+// other settings, is refused: resuming into it would mix runs that are not
+// comparable. Rows of other configurations are kept as they are.
+struct RecordedRun {
+  RunSetup setup;
+  std::vector<std::string> fields;  // the whole row
+};
+using RunKey = std::tuple<std::string, std::string, std::uint64_t>;  // scenario, config, seed
+using RecordedRuns = std::map<RunKey, RecordedRun>;
 
-RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
+RecordedRuns recorded_runs(const std::string& path, const std::map<std::string, RowKind>& kinds) {
   RecordedRuns done;
   if (!fs::exists(path) || is_stream(path)) return done;
   std::ifstream in(path, std::ios::binary);
@@ -271,6 +325,7 @@ RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
   std::istringstream lines(text);
   std::string line;
   bool header = true;
+  const std::size_t config_col = column_of("config");
   const std::size_t algorithm_col = column_of("algorithm");
   const std::size_t settings_col = column_of("settings");
   const std::size_t agents_col = column_of("agents");
@@ -279,21 +334,32 @@ RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
     const std::vector<std::string> fields = parse_csv_line(line);
     if (header) {
       header = false;
-      if (fields != batch_csv_columns())
-        throw std::invalid_argument("CSV '" + path + "' has other columns than this cecbs writes (header: " +
-                                    line + "); use a new --csv");
+      if (fields != batch_csv_columns()) {
+        const bool has_config = std::find(fields.begin(), fields.end(), "config") != fields.end();
+        throw std::invalid_argument(
+            "CSV '" + path + "' has other columns than this cecbs writes" +
+            (has_config ? "" : " (it has no column config: an older cecbs wrote it)") + " (header: " + line +
+            "); use a new --csv");
+      }
       continue;
     }
-    if (fields.size() > algorithm_col && fields[algorithm_col] != kind.algorithm)
-      throw std::invalid_argument("CSV '" + path + "' holds " + fields[algorithm_col] +
-                                  " runs; this batch runs " + kind.algorithm + ": use another --csv");
-    if (fields.size() > settings_col && !same_overrides(fields[settings_col], kind.settings))
-      throw std::invalid_argument("CSV '" + path + "' holds runs made with the settings '" +
-                                  fields[settings_col] + "'; this batch runs with '" + kind.settings +
-                                  "': give the same settings to resume it, or use another --csv");
     if (fields.size() <= planner_col) continue;  // not a row of ours
+    const auto kind = kinds.find(fields[config_col]);
+    // One configuration's message as before for the batch without configurations.
+    const std::string of_config =
+        kinds.size() == 1 && kind != kinds.end() && kind->first == default_config_name
+            ? ""
+            : " of configuration " + fields[config_col];
+    if (kind != kinds.end() && fields[algorithm_col] != kind->second.algorithm)
+      throw std::invalid_argument("CSV '" + path + "' holds " + fields[algorithm_col] + " runs" + of_config +
+                                  "; this batch runs " + kind->second.algorithm + ": use another --csv");
+    if (kind != kinds.end() && !same_overrides(fields[settings_col], kind->second.settings))
+      throw std::invalid_argument("CSV '" + path + "' holds runs" + of_config + " made with the settings '" +
+                                  fields[settings_col] + "'; this batch runs with '" + kind->second.settings +
+                                  "': give the same settings to resume it, or use another --csv");
     try {
-      done[{fields[0], std::stoull(fields[1])}] = {fields[agents_col], fields[planner_col]};
+      done[{fields[0], fields[config_col], std::stoull(fields[1])}] = {
+          {fields[agents_col], fields[planner_col]}, fields};
     } catch (const std::exception&) {
       continue;  // not a row of ours
     }
@@ -305,8 +371,7 @@ RecordedRuns recorded_runs(const std::string& path, const RowKind& kind) {
 // problem with the same settings now; else resuming would mix runs that are not
 // comparable (the scenario's planner block, its agents or cecbs's defaults changed).
 void check_same_setup(const std::string& csv, const Run& run, const RunSetup& recorded, const RunSetup& now) {
-  const std::string row = "CSV '" + csv + "' holds the run of '" + run.scenario + "' seed " +
-                          std::to_string(run.seed) + ", which";
+  const std::string row = "CSV '" + csv + "' holds the run of " + run_label(run) + ", which";
   const std::string fix = ": give the batch a new --csv, or restore the scenario";
   if (recorded.agents != now.agents) {
     const std::string why = recorded.agents.empty() ? " could not be read when it ran, and now can"
@@ -326,14 +391,67 @@ void check_outputs_of(const std::vector<Run>& runs, const std::string& out_dir, 
                       const std::vector<std::string>& files) {
   std::vector<NamedPath> outputs{{"--csv", csv}};
   for (const Run& r : runs)
-    outputs.push_back({"the solution of '" + r.scenario + "' seed " + std::to_string(r.seed),
-                       (fs::path(out_dir) / solution_name(r.scenario, r.seed)).string()});
+    outputs.push_back({"the solution of " + run_label(r), (fs::path(out_dir) / solution_name(r)).string()});
   std::vector<NamedPath> inputs;
   for (const std::string& f : files) inputs.push_back({"the scenario", f});
   try {
     check_outputs(outputs, inputs);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("batch: ") + e.what());
+  }
+}
+
+// Where a run's solution waits until its row is in the CSV: beside it, hidden.
+// Renamed to its name after the row is appended, so a kill never leaves a
+// solution file without its row (it may leave a row whose file is still
+// pending, which resuming renames into place).
+fs::path pending_path(const std::string& out_dir, const std::string& name) {
+  return fs::path(out_dir) / ("." + name + ".pending");
+}
+
+// "time_limit=10 (this run: 20)": each setting this run would use that the
+// solution file records with another value, and its seed when that differs.
+std::string recorded_differences(const Solution& sol, const Run& run, const RunSetup& now) {
+  std::string out;
+  auto add = [&out](const std::string& text) { out += (out.empty() ? "" : ", ") + text; };
+  if (sol.seed != run.seed)
+    add("seed=" + (sol.seed ? std::to_string(*sol.seed) : std::string("none")) +
+        " (this run: " + std::to_string(run.seed) + ")");
+  std::istringstream words(now.planner);
+  std::string word;
+  while (words >> word) {
+    const std::size_t eq = word.find('=');
+    const std::string key = word.substr(0, eq);
+    for (const auto& [k, v] : sol.settings)
+      if (k == key && v != word.substr(eq + 1)) add(k + "=" + v + " (this run: " + word.substr(eq + 1) + ")");
+  }
+  return out;
+}
+
+// Before any run: no run may overwrite a solution file this batch's CSV does
+// not record for that run; another configuration of the same name, another
+// CSV or another tool wrote it, and its row elsewhere would then describe
+// another plan than the file. A file pending (not yet renamed) is this batch's own.
+void check_no_overwrite(const std::vector<Run>& todo, const std::string& out_dir, const std::string& csv) {
+  for (const Run& r : todo) {
+    const fs::path path = fs::path(out_dir) / solution_name(r);
+    std::error_code ec;
+    if (!fs::exists(path, ec)) continue;
+    std::string owner;
+    try {
+      const Solution sol = read_solution(path.string());
+      const std::string differences =
+          recorded_differences(sol, r, current_setup(r.scenario, r.config->overrides));
+      owner = differences.empty() ? "it records this run's seed and settings"
+                                  : "it records other settings than this run's: " + differences;
+    } catch (const std::exception&) {
+      owner = "it is no solution cecbs can read";
+    }
+    throw std::invalid_argument(
+        "batch: '" + path.string() + "', the solution of " + run_label(r) + ", exists and the CSV '" + csv +
+        "' has no row for it: another batch (another --csv, or a configuration of that "
+        "name with other flags) or another program wrote it; " +
+        owner + ". Give this batch another -o, or move the file away to run it here");
   }
 }
 
@@ -436,6 +554,7 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
 const std::vector<std::string>& batch_csv_columns() {
   static const std::vector<std::string> cols{"scenario",
                                              "seed",
+                                             "config",
                                              "status",
                                              "sum_of_costs",
                                              "makespan",
@@ -461,14 +580,16 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   if (spec.seeds.empty()) throw std::invalid_argument("batch: no seeds");
   if (spec.jobs < 1) throw std::invalid_argument("batch: --jobs must be >= 1");
   const std::vector<std::string> files = expand_inputs(spec.inputs);
-  check_distinct_stems(files);
+  const std::vector<Config> configs = configs_of(spec);
+  check_distinct_names(files, configs);
   make_out_dir(spec.out_dir);
   const std::string csv_path =
       spec.csv.empty() ? (fs::path(spec.out_dir) / "results.csv").string() : spec.csv;
 
   std::vector<Run> all;
   for (const std::string& f : files)
-    for (std::uint64_t seed : spec.seeds) all.push_back({f, seed});
+    for (const Config& c : configs)
+      for (std::uint64_t seed : spec.seeds) all.push_back({f, &c, seed});
   std::vector<Run> mine;
   for (std::size_t k = 0; k < all.size(); ++k)
     if (static_cast<int>(k % static_cast<std::size_t>(spec.shard_count)) + 1 == spec.shard_index)
@@ -477,19 +598,28 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
 
   BatchSummary summary;
   summary.total = mine.size();
-  const std::string* algorithm = spec.overrides.find("algorithm");
-  const RowKind kind{algorithm ? *algorithm : SolverSettings().algorithm, overrides_text(spec.overrides)};
-  const RecordedRuns done = recorded_runs(csv_path, kind);
+  std::map<std::string, RowKind> kinds;
+  for (const Config& c : configs) {
+    const std::string* algorithm = c.overrides.find("algorithm");
+    kinds[c.name] = {algorithm ? *algorithm : SolverSettings().algorithm, overrides_text(c.overrides)};
+  }
+  const RecordedRuns done = recorded_runs(csv_path, kinds);
   std::vector<Run> todo;
   for (const Run& r : mine) {
-    const auto it = done.find({r.scenario, r.seed});
+    const auto it = done.find({r.scenario, r.config->name, r.seed});
     if (it == done.end()) {
       todo.push_back(r);
       continue;
     }
-    check_same_setup(csv_path, r, it->second, current_setup(r.scenario, spec.overrides));
+    check_same_setup(csv_path, r, it->second.setup, current_setup(r.scenario, r.config->overrides));
     ++summary.skipped;
+    // Recorded, but killed before its file was renamed into place.
+    const fs::path path = fs::path(spec.out_dir) / solution_name(r);
+    const fs::path pending = pending_path(spec.out_dir, solution_name(r));
+    std::error_code ec;
+    if (!fs::exists(path, ec) && fs::exists(pending, ec)) fs::rename(pending, path);
   }
+  check_no_overwrite(todo, spec.out_dir, csv_path);
 
   CsvAppender csv(csv_path);
   Progress progress(todo.size(), spec.progress);
@@ -497,9 +627,12 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   std::atomic<std::size_t> recorded{0};
   std::atomic<std::size_t> invalid{0};
   std::mutex invalid_mutex;
-  std::map<std::string, std::string> invalid_reasons;  // scenario -> message (sorted, one per scenario)
+  // (scenario, message), sorted: a reason once, though every configuration and seed meets it.
+  std::set<std::pair<std::string, std::string>> invalid_reasons;
   std::mutex error_mutex;
   std::optional<std::string> worker_error;
+  std::mutex rows_mutex;
+  std::map<RunKey, std::vector<std::string>> new_rows;
 
   auto run_one = [&](const Run& run) {
     Solution sol;
@@ -507,7 +640,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
     try {
       const auto t0 = TerminationCondition::Clock::now();  // the run's time limit covers reading
       const Scenario sc = load_scenario(run.scenario);
-      SolverSettings settings = resolve_settings(sc, spec.overrides);
+      SolverSettings settings = resolve_settings(sc, run.config->overrides);
       settings.high.seed = run.seed;
       settings.high.threads = 1;  // parallelism is across runs
       setup = setup_of(sc, settings);
@@ -525,9 +658,16 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
       invalid_reasons.emplace(run.scenario, sol.message);
     }
     if (sol.status == Status::Cancelled) return;  // in flight when interrupted: not recorded
-    const std::string name = solution_name(run.scenario, run.seed);
-    write_solution((fs::path(spec.out_dir) / name).string(), sol);
-    csv.append(csv_row(run, sol, name, kind, setup));
+    const std::string name = solution_name(run);
+    const fs::path pending = pending_path(spec.out_dir, name);
+    write_solution(pending.string(), sol);
+    std::vector<std::string> row = csv_row(run, sol, name, kinds.at(run.config->name), setup);
+    csv.append(row);
+    {
+      std::lock_guard<std::mutex> lock(rows_mutex);
+      new_rows[{run.scenario, run.config->name, run.seed}] = std::move(row);
+    }
+    fs::rename(pending, fs::path(spec.out_dir) / name);
     ++recorded;
     progress.done(sol.status == Status::Solved);
   };
@@ -540,8 +680,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
         run_one(todo[k]);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex);
-        if (!worker_error)
-          worker_error = todo[k].scenario + " seed " + std::to_string(todo[k].seed) + ": " + e.what();
+        if (!worker_error) worker_error = run_label(todo[k]) + ": " + e.what();
         return;
       }
     }
@@ -557,6 +696,13 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   summary.solved = progress.solved();
   summary.invalid = invalid.load();
   for (const auto& [scenario, reason] : invalid_reasons) summary.invalid_reasons.push_back(reason);
+  for (const Run& r : mine) {
+    const RunKey key{r.scenario, r.config->name, r.seed};
+    if (const auto it = done.find(key); it != done.end())
+      summary.rows.push_back(it->second.fields);
+    else if (const auto made = new_rows.find(key); made != new_rows.end())
+      summary.rows.push_back(made->second);
+  }
   summary.interrupted = stop.should_stop() && summary.run + summary.skipped < summary.total;
   return summary;
 }

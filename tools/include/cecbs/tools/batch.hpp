@@ -1,14 +1,22 @@
 #pragma once
-// `cecbs batch`: many scenarios x seeds, on worker threads, one solution file per
-// run and one CSV row per run.
-//  - Resumable: a (scenario, seed) already in the CSV is not run again. Each row
-//    records its algorithm and the overrides it ran with (column `settings`);
-//    a CSV whose rows ran with another algorithm or other overrides is refused.
+// `cecbs batch`: many scenarios x named configurations x seeds, on worker
+// threads, one solution file per run and one CSV row per run.
+//  - A configuration is a name and overrides given over the batch's own; without
+//    any, the batch has one, `default`, with none of its own.
+//  - Resumable: a (scenario, config, seed) already in the CSV is not run again.
+//    Each row records its configuration, algorithm and the overrides it ran with
+//    (column `settings`); a CSV whose rows of a configuration of this batch ran
+//    with another algorithm or other overrides is refused. Rows of
+//    configurations this batch does not name are kept and left alone.
+//  - Nothing is overwritten: before any run, a run whose solution file exists
+//    but is not recorded for it in the CSV is refused (std::invalid_argument
+//    naming the file and what it records). A solution is written under a
+//    hidden pending name and renamed once its row is appended.
 //  - Rows are appended atomically (one write(2) of a whole line on an O_APPEND
 //    descriptor, then fsync), so killing the batch loses at most the runs in flight.
-//  - Sharding: run k (in the sorted order of scenarios x seeds) belongs to shard
-//    (k mod N) + 1 of N, so shards are disjoint, cover everything, and their CSVs
-//    concatenate.
+//  - Sharding: run k (in the order: sorted scenarios, then configurations and
+//    seeds as given) belongs to shard (k mod N) + 1 of N, so shards are
+//    disjoint, cover everything, and their CSVs concatenate.
 //  - Each run gets its own time limit; a run cancelled by Ctrl-C is not recorded.
 
 #include <cstdint>
@@ -20,6 +28,23 @@
 
 namespace cecbs::tools {
 
+struct BatchConfig {
+  std::string name;            // letters, digits, '_' and '-'; unique in a batch
+  SettingOverrides overrides;  // over the batch's own, for this configuration's runs
+};
+
+// "NAME:FLAGS", e.g. `pp:--algorithm pp --time-limit 20`: FLAGS are the batch's
+// own override flags (add_setting_overrides for a batch), split as a shell
+// splits words. Throws std::invalid_argument naming the configuration for a bad
+// name, an unknown flag (with the nearest one) or a bad value.
+BatchConfig parse_batch_config(const std::string& text);
+// Why `name` cannot name a configuration, or "" when it can.
+std::string batch_config_name_problem(const std::string& name);
+
+// The name of the one configuration of a batch given none. Its solution files
+// carry no configuration in their names (<stem>_seed<N>.yaml).
+inline const char* const default_config_name = "default";
+
 struct BatchSpec {
   std::vector<std::string> inputs;   // files, folders (their *.yaml) or glob patterns
   std::vector<std::uint64_t> seeds;  // e.g. parse_seeds("1..10")
@@ -30,6 +55,7 @@ struct BatchSpec {
   int shard_count = 1;               // N
   bool progress = true;              // progress lines on stderr
   SettingOverrides overrides;        // applied to every run (seed is set per run)
+  std::vector<BatchConfig> configs;  // empty: one, default_config_name, with no overrides of its own
 };
 
 struct BatchSummary {
@@ -38,10 +64,14 @@ struct BatchSummary {
   std::size_t run = 0;      // run now and recorded
   std::size_t solved = 0;   // of those run now
   std::size_t invalid = 0;  // scenarios that failed to load (recorded as invalid_input)
-  // Why each of those failed (the reader's message, with file and line), one per
-  // scenario in the order of the sorted inputs.
+  // Why each of those failed (the reader's message, with file and line), each
+  // reason once per scenario however many configurations and seeds met it, in
+  // the order of the sorted inputs.
   std::vector<std::string> invalid_reasons;
   bool interrupted = false;
+  // The CSV rows of this shard's runs, recorded before or run now, in the order
+  // of the runs (batch_summary.hpp summarizes them).
+  std::vector<std::vector<std::string>> rows;
 };
 
 // "1..10", "3", "1,2,7", "1..3,9" -> seeds. Throws std::invalid_argument on bad text.
