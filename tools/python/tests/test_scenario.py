@@ -180,3 +180,13 @@ def test_obstacles_of_every_shape_from_dicts_and_rows(tmp_path):
     with pytest.raises(ValueError, match=r"map.obstacles\[0\].centre: unknown key"):
         cecbs.Scenario(width=10, height=10, agents=[disk((5, 5), (6, 6))],
                        obstacles=[{"type": "circle", "centre": [1, 1], "radius": 1}])
+
+
+def test_generate_draws_obstacles_of_the_shape_asked_for():
+    for shape in ("box", "circle", "polygon"):
+        scenario = cecbs.generate(seed=2, size=(200, 200), obstacles=6, agents=2, obstacle_shape=shape)
+        assert {o["type"] for o in scenario.obstacles} == {shape}
+    mixed = cecbs.generate(seed=2, size=(300, 300), obstacles=30, agents=2, obstacle_shape="mixed")
+    assert {o["type"] for o in mixed.obstacles} == {"box", "circle", "polygon"}
+    with pytest.raises(ValueError, match=r"generate: obstacle_shape: unknown key 'ellipse'"):
+        cecbs.generate(obstacle_shape="ellipse")
