@@ -34,7 +34,8 @@ double number(const std::string& text, const std::string& column, std::size_t ro
     if (used == text.size()) return v;
   } catch (const std::exception&) {
   }
-  throw std::invalid_argument("row " + std::to_string(row) + ": " + column + " '" + text + "' is not a number");
+  throw std::invalid_argument("row " + std::to_string(row) + ": " + column + " '" + text +
+                              "' is not a number");
 }
 
 std::vector<std::string> cells_of(const ConfigSummary& s) {
@@ -75,7 +76,8 @@ std::vector<ConfigSummary> summarize_rows(const std::vector<std::string>& column
       throw std::invalid_argument("row " + std::to_string(r + 1) + " has " + std::to_string(row.size()) +
                                   " fields, the header " + std::to_string(columns.size()));
     const std::string config = config_col ? row[*config_col] : "default";
-    auto it = std::find_if(out.begin(), out.end(), [&](const ConfigSummary& s) { return s.config == config; });
+    auto it =
+        std::find_if(out.begin(), out.end(), [&](const ConfigSummary& s) { return s.config == config; });
     if (it == out.end()) it = out.insert(out.end(), ConfigSummary{config});
     auto& [runtimes, ratios] = values[config];
     ++it->runs;
