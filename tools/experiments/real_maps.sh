@@ -13,8 +13,11 @@ movingai=${MOVINGAI:-$root/../shared/movingai}
 limit=${TIME_LIMIT:-60}
 max_agents=${MAX_AGENTS:-100}
 
-# solved_share CSV: solved runs / runs
-solved_share() { awk -F, 'NR > 1 {n++; if ($3 == "solved") s++} END {printf "%.2f", (n ? s / n : 0)}' "$1"; }
+# solved_share CSV: solved runs / runs (the status column found by its header)
+solved_share() {
+  awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "status") c = i; next}
+           {n++; if ($c == "solved") s++} END {printf "%.2f", (n ? s / n : 0)}' "$1"
+}
 
 run_map() {
   local map=$1 mode=$2
