@@ -6,6 +6,7 @@
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "csv.hpp"
 
@@ -78,7 +79,11 @@ std::vector<ConfigSummary> summarize_rows(const std::vector<std::string>& column
     const std::string config = config_col ? row[*config_col] : "default";
     auto it =
         std::find_if(out.begin(), out.end(), [&](const ConfigSummary& s) { return s.config == config; });
-    if (it == out.end()) it = out.insert(out.end(), ConfigSummary{config});
+    if (it == out.end()) {
+      ConfigSummary fresh;
+      fresh.config = config;
+      it = out.insert(out.end(), std::move(fresh));
+    }
     auto& [runtimes, ratios] = values[config];
     ++it->runs;
     runtimes.push_back(number(row[runtime_col], "runtime_s", r + 1));
