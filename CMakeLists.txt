@@ -44,6 +44,12 @@ find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
+# OMPL (Debian's libompl-dev): its Dubins and Reeds-Shepp state spaces give the shortest curves of a
+# car (cecbs_free_space's car_curve), private to that module. Its package sets variables, not a
+# target; cecbs_ompl_target (cmake/CecbsOmpl.cmake) wraps them, here and in the package config.
+find_package(ompl 1.5 REQUIRED)
+include(CecbsOmpl)
+cecbs_ompl_target()
 # libyaml (Debian's libyaml-dev) is private to cecbs_formats: its event parser checks every YAML
 # text before yaml-cpp reads it and reads solution files, both in time and memory linear in the text.
 find_package(PkgConfig REQUIRED)

@@ -24,4 +24,5 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/cecbsConfig.cmake.in
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cecbsConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cecbsConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/cecbsConfigVersion.cmake DESTINATION ${cecbs_config_dir})
+  ${CMAKE_CURRENT_BINARY_DIR}/cecbsConfigVersion.cmake ${CMAKE_CURRENT_LIST_DIR}/CecbsOmpl.cmake
+  DESTINATION ${cecbs_config_dir})

@@ -15,10 +15,11 @@ build_dir=${BUILD_DIR:-build}
 build_type=${BUILD_TYPE:-Release}
 jobs=${JOBS:-$(nproc)}
 
+# libompl-dev: OMPL's Dubins and Reeds-Shepp curves, private to cecbs_free_space (cars' steering).
 # libyaml-dev: libyaml's event parser, private to cecbs_formats (reads solutions, checks YAML before yaml-cpp).
 # libcairo2-dev draws the frames of `--video`, ffmpeg encodes them (and its ffprobe checks them in the tests).
 # The third line is the Python module (tools/python) and its tests.
-packages=(build-essential cmake git pkg-config libfcl-dev libccd-dev libeigen3-dev libyaml-cpp-dev libyaml-dev catch2
+packages=(build-essential cmake git pkg-config libfcl-dev libccd-dev libeigen3-dev libyaml-cpp-dev libyaml-dev libompl-dev catch2
           libnanoflann-dev libcli11-dev libtinyxml2-dev libcairo2-dev ffmpeg
           pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest)
 read -r -a extra_packages <<<"${EXTRA_PACKAGES:-}"

@@ -3,6 +3,8 @@
 
 #include "cecbs/core/scenario_check.hpp"
 
+#include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -26,16 +28,31 @@ std::string body_text(const Agent& a) {
 }
 
 // The region an agent's body may occupy at its start or goal: the outline at
-// the fixed heading, or, when the planner picks the heading (disks, tangent
-// headings), the bounding disk, so that every heading is free there.
+// the fixed heading or at a car's given heading there, or, when the planner
+// picks the heading (disks, tangent headings, a car's goal without a heading),
+// the bounding disk, so that every heading is free there.
 struct Footprint {
   Vec2 centre;
   double r = 0.0;             // the disk's radius, when `outline` is empty
   std::vector<Vec2> outline;  // the body at its fixed heading
 };
 
-Footprint footprint(const Agent& a, const Vec2& p) {
-  if (a.has_heading() && a.heading == HeadingMode::Fixed) return {p, 0.0, a.body.outline(p, a.theta)};
+// A car's heading at its start or goal (`end`), when it is given.
+std::optional<double> car_heading(const Agent& a, Vec2 Agent::*end) {
+  if (!a.is_car()) return std::nullopt;
+  if (end == &Agent::start) return a.start_theta;
+  return a.goal_theta;
+}
+
+Footprint footprint(const Agent& a, Vec2 Agent::*end) {
+  const Vec2& p = a.*end;
+  if (a.body.is_disk()) return {p, a.radius(), {}};
+  if (a.is_car()) {
+    const std::optional<double> theta = car_heading(a, end);
+    if (theta && std::isfinite(*theta)) return {p, 0.0, a.body.outline(p, *theta)};
+    return {p, a.radius(), {}};
+  }
+  if (a.heading == HeadingMode::Fixed) return {p, 0.0, a.body.outline(p, a.theta)};
   return {p, a.radius(), {}};
 }
 
@@ -130,7 +147,7 @@ Rect footprint_box(const Footprint& f) {
 std::vector<Rect> end_boxes(const Scenario& s, Vec2 Agent::*end) {
   std::vector<Rect> out;
   out.reserve(s.agents.size());
-  for (const Agent& a : s.agents) out.push_back(footprint_box(footprint(a, a.*end)));
+  for (const Agent& a : s.agents) out.push_back(footprint_box(footprint(a, end)));
   return out;
 }
 
@@ -145,9 +162,10 @@ std::vector<std::vector<std::size_t>> obstacles_near(const Scenario& s, Vec2 Age
 
 // One end (start or goal) of agent i against the bounds and the obstacles
 // `near` it (the only ones it can touch).
-void check_endpoint(const Scenario& s, std::size_t i, const Vec2& p, const char* leaf,
+void check_endpoint(const Scenario& s, std::size_t i, Vec2 Agent::*end, const char* leaf,
                     const std::vector<std::size_t>& near, std::vector<ScenarioProblem>& out) {
   const Agent& a = s.agents[i];
+  const Vec2& p = a.*end;
   const int agent = static_cast<int>(i);
   const std::string field = agent_field(i, leaf);
   if (!p.allFinite()) {
@@ -155,7 +173,11 @@ void check_endpoint(const Scenario& s, std::size_t i, const Vec2& p, const char*
     return;
   }
   const Rect& b = s.map.bounds;
-  const Footprint f = footprint(a, p);
+  if (const std::optional<double> theta = car_heading(a, end); theta && !std::isfinite(*theta)) {
+    out.push_back({field, std::string(leaf) + " heading must be finite", agent});
+    return;
+  }
+  const Footprint f = footprint(a, end);
   // The body must stay inside: a disk centre closer than r to a side is out
   // (exactly r, touching the boundary from inside, is allowed).
   if (bounds_usable(b) && leaves(f, b))
@@ -181,8 +203,13 @@ void check_agent(const Scenario& s, std::size_t i, const std::vector<std::size_t
   if (!(a.speed > 0.0) || !std::isfinite(a.speed))
     out.push_back({agent_field(i, "speed"),
                    "speed must be finite and > 0 (got " + format_number(a.speed) + ")", agent});
-  check_endpoint(s, i, a.start, "start", near_start, out);
-  check_endpoint(s, i, a.goal, "goal", near_goal, out);
+  if (a.is_car() && (!(a.kinematics.turning_radius > 0.0) || !std::isfinite(a.kinematics.turning_radius)))
+    out.push_back(
+        {agent_field(i, "kinematics.turning_radius"),
+         "turning_radius must be finite and > 0 (got " + format_number(a.kinematics.turning_radius) + ")",
+         agent});
+  check_endpoint(s, i, &Agent::start, "start", near_start, out);
+  check_endpoint(s, i, &Agent::goal, "goal", near_goal, out);
 }
 
 // Two disk starts (or goals) overlap when their centres are closer than
@@ -192,8 +219,8 @@ void check_pairs(const Scenario& s, Vec2 Agent::*end, const char* leaf, std::vec
   for (const auto& [i, j] : detail::meeting_boxes(end_boxes(s, end), {}, true)) {
     const Agent& ai = s.agents[i];
     const Agent& aj = s.agents[j];
-    const Footprint fi = footprint(ai, ai.*end);
-    const Footprint fj = footprint(aj, aj.*end);
+    const Footprint fi = footprint(ai, end);
+    const Footprint fj = footprint(aj, end);
     const bool disks = fi.outline.empty() && fj.outline.empty();
     const double g = gap(fi, fj);
     if (disks ? g >= 0.0 : g > 0.0) continue;

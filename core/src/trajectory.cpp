@@ -7,9 +7,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "cecbs/core/kinematics.hpp"
+
 namespace cecbs {
 
-Trajectory::Trajectory(std::vector<TimedPoint> points) : points_(std::move(points)) {}
+Trajectory::Trajectory(std::vector<TimedPoint> points, Segments segments)
+    : points_(std::move(points)), segments_(segments) {}
 
 Trajectory Trajectory::from_polyline(const std::vector<Vec2>& polyline, double speed, double t0) {
   if (polyline.empty()) throw std::invalid_argument("Trajectory::from_polyline: empty polyline");
@@ -61,7 +64,15 @@ T value_at(const std::vector<TimedPoint>& pts, std::size_t k, double t, T TimedP
 
 Vec2 Trajectory::position_at(double t) const {
   if (points_.empty()) throw std::logic_error("Trajectory::position_at: empty trajectory");
-  return value_at(points_, segment_at(t), t, &TimedPoint::p);
+  const std::size_t k = segment_at(t);
+  if (!follows_arcs() || t <= points_.front().t || t >= points_.back().t)
+    return value_at(points_, k, t, &TimedPoint::p);
+  const TimedPoint& a = points_[k];
+  const TimedPoint& b = points_[k + 1];
+  const double dt = b.t - a.t;
+  if (dt <= 0.0) return b.p;
+  const double u = std::clamp((t - a.t) / dt, 0.0, 1.0);
+  return arc_pose({a.p, a.theta}, {b.p, b.theta}, u).p;
 }
 
 double Trajectory::heading_at(double t) const {
@@ -69,9 +80,16 @@ double Trajectory::heading_at(double t) const {
   return value_at(points_, segment_at(t), t, &TimedPoint::theta);
 }
 
+double Trajectory::segment_length(std::size_t k) const {
+  const TimedPoint& a = points_[k];
+  const TimedPoint& b = points_[k + 1];
+  if (follows_arcs()) return arc_length(a.p, b.p, b.theta - a.theta);
+  return (b.p - a.p).norm();
+}
+
 double Trajectory::length() const {
   double s = 0.0;
-  for (std::size_t k = 1; k < points_.size(); ++k) s += (points_[k].p - points_[k - 1].p).norm();
+  for (std::size_t k = 0; k + 1 < points_.size(); ++k) s += segment_length(k);
   return s;
 }
 
@@ -80,8 +98,13 @@ double Trajectory::length_until(double t) const {
   if (t >= points_.back().t) return length();
   const std::size_t k = segment_at(t);
   double s = 0.0;
-  for (std::size_t i = 1; i <= k; ++i) s += (points_[i].p - points_[i - 1].p).norm();
-  return s + (position_at(t) - points_[k].p).norm();
+  for (std::size_t i = 0; i < k; ++i) s += segment_length(i);
+  const TimedPoint& a = points_[k];
+  const TimedPoint& b = points_[k + 1];
+  if (!follows_arcs()) return s + (position_at(t) - a.p).norm();
+  // Constant speed along the arc: the fraction of its time is the fraction of its length.
+  const double dt = b.t - a.t;
+  return s + (dt > 0.0 ? std::clamp((t - a.t) / dt, 0.0, 1.0) : 1.0) * segment_length(k);
 }
 
 std::optional<std::string> Trajectory::check() const {
@@ -166,7 +189,7 @@ void mark_needed(const std::vector<TimedPoint>& pts, std::size_t first, std::siz
 Trajectory thinned(const Trajectory& tr, double tolerance, double max_turn,
                    const std::function<bool(const TimedPoint&, const TimedPoint&)>& keep_chord) {
   const std::vector<TimedPoint>& pts = tr.points();
-  if (pts.size() < 3) return tr;
+  if (pts.size() < 3 || tr.follows_arcs()) return tr;
   // Runs of motion end at waits; their ends are kept.
   std::vector<char> keep(pts.size(), 0);
   keep.front() = keep.back() = 1;
@@ -182,6 +205,25 @@ Trajectory thinned(const Trajectory& tr, double tolerance, double max_turn,
   out.reserve(pts.size());
   for (std::size_t k = 0; k < pts.size(); ++k)
     if (keep[k]) out.push_back(pts[k]);
+  return Trajectory(std::move(out));
+}
+
+Trajectory drawn_path(const Trajectory& tr, double max_turn) {
+  if (!tr.follows_arcs() || tr.empty()) return Trajectory(tr.points());
+  const std::vector<TimedPoint>& pts = tr.points();
+  std::vector<TimedPoint> out{pts.front()};
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+    const TimedPoint& a = pts[k];
+    const TimedPoint& b = pts[k + 1];
+    const double turn = std::abs(b.theta - a.theta);
+    const int parts = a.p == b.p ? 1 : std::max(1, static_cast<int>(std::ceil(turn / max_turn)));
+    for (int m = 1; m < parts; ++m) {
+      const double u = static_cast<double>(m) / parts;
+      const Pose q = arc_pose({a.p, a.theta}, {b.p, b.theta}, u);
+      out.push_back({q.p, a.t + u * (b.t - a.t), q.theta});
+    }
+    out.push_back(b);
+  }
   return Trajectory(std::move(out));
 }
 

@@ -154,3 +154,36 @@ TEST_CASE("thinned plans stay within the tolerance, keep waits and never speed u
     CHECK(lost == 0);
   }
 }
+
+// A quarter circle of radius 2 about (0, 2), from (0, 0) heading +x to (2, 2)
+// heading +y, in 4 time units; and its straight twin over the same points.
+TEST_CASE("a car's trajectory follows the arc between its points", "[trajectory]") {
+  const double pi = std::numbers::pi;
+  const std::vector<TimedPoint> pts{{{0, 0}, 0.0, 0.0}, {{2, 2}, 4.0, pi / 2}};
+  const Trajectory arc(pts, Trajectory::Segments::Arcs);
+  const Trajectory chord(pts);
+  CHECK(arc.follows_arcs());
+  CHECK_FALSE(chord.follows_arcs());
+  CHECK(arc.length() == Approx(pi));
+  CHECK(chord.length() == Approx(std::sqrt(8.0)));
+  for (int k = 0; k <= 8; ++k) {
+    const double t = 0.5 * k;
+    const double phi = pi / 2 * t / 4.0;
+    CHECK((arc.position_at(t) - Vec2(2 * std::sin(phi), 2 - 2 * std::cos(phi))).norm() < 1e-12);
+    CHECK(arc.heading_at(t) == Approx(phi).margin(1e-15));
+    CHECK(arc.length_until(t) == Approx(2 * phi).margin(1e-12));
+  }
+  CHECK(arc.position_at(-1.0) == Vec2(0, 0));
+  CHECK(arc.position_at(9.0) == Vec2(2, 2));
+  // Drawn as chords that turn by at most 0.05 rad, on the arc.
+  const Trajectory drawn = drawn_path(arc);
+  CHECK_FALSE(drawn.follows_arcs());
+  CHECK(drawn.size() == 33);  // ceil((pi / 2) / 0.05) = 32 chords
+  for (const TimedPoint& q : drawn.points()) CHECK((q.p - Vec2(0, 2)).norm() == Approx(2.0));
+  CHECK(drawn_path(chord).points().size() == 2);
+  // Thinning keeps a car's points: they are its pieces' ends.
+  CHECK(thinned(Trajectory({pts[0], {{std::sqrt(2.0), 2 - std::sqrt(2.0)}, 2.0, pi / 4}, pts[1]},
+                           Trajectory::Segments::Arcs),
+                1.0)
+            .size() == 3);
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "cecbs/formats/scenario_io.hpp"
 #include "yaml_util_internal.hpp"
@@ -39,8 +40,19 @@ std::string body_yaml(const Agent& a) {
     for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + format_point(v[k]);
     out += "]}";
   }
+  if (a.is_car()) {
+    out += ", kinematics: {type: car, turning_radius: " + format_number(a.kinematics.turning_radius) +
+           ", reverse: " + (a.kinematics.reverse ? "true" : "false") + "}";
+    return out;
+  }
   if (a.heading == HeadingMode::Fixed) out += ", heading: fixed, theta: " + theta_degrees(a.theta);
   return out;
+}
+
+// [x, y], or [x, y, degrees] at a car's given heading.
+std::string end_yaml(const Vec2& p, const std::optional<double>& theta) {
+  if (!theta) return format_point(p);
+  return "[" + format_number(p.x()) + ", " + format_number(p.y()) + ", " + theta_degrees(*theta) + "]";
 }
 
 }  // namespace
@@ -57,9 +69,10 @@ std::string scenario_to_yaml(const Scenario& scenario) {
   }
   out += scenario.agents.empty() ? "agents: []\n" : "agents:\n";
   for (const Agent& a : scenario.agents)
-    out += "  - {name: " + yaml_io::format_string(a.name) + ", start: " + format_point(a.start) +
-           ", goal: " + format_point(a.goal) + ", " + body_yaml(a) + ", speed: " + format_number(a.speed) +
-           "}\n";
+    out += "  - {name: " + yaml_io::format_string(a.name) +
+           ", start: " + end_yaml(a.start, a.is_car() ? std::optional<double>(a.start_theta) : std::nullopt) +
+           ", goal: " + end_yaml(a.goal, a.is_car() ? a.goal_theta : std::nullopt) + ", " + body_yaml(a) +
+           ", speed: " + format_number(a.speed) + "}\n";
   if (!scenario.planner.empty()) out += "planner:\n";
   for (const auto& [key, setting] : scenario.planner)
     out += "  " + yaml_io::format_string(key) + ": " + yaml_io::format_raw_value(setting.yaml) + "\n";

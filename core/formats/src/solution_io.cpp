@@ -7,6 +7,8 @@
 #include "cecbs/core/agent.hpp"
 #include "cecbs/formats/atomic_write.hpp"
 #include "cecbs/formats/solution_io.hpp"
+
+#include "cecbs/core/kinematics.hpp"
 #include "solution_format_internal.hpp"
 #include "yaml_util_internal.hpp"
 
@@ -121,10 +123,19 @@ std::string plans_yaml(const Solution& s) {
     any_spline = any_spline || plan.spline.has_value();
     any_raw = any_raw || !plan.raw_path.empty();
     out += "  " + format_string(plan.name) + (plan.trajectory.empty() ? ": []\n" : ":\n");
-    for (const TimedPoint& q : plan.trajectory.points())
+    const std::vector<TimedPoint>& pts = plan.trajectory.points();
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const TimedPoint& q = pts[k];
       out += "    - {x: " + format_number(q.p.x()) + ", y: " + format_number(q.p.y()) +
              ", t: " + format_number(q.t) +
-             (plan.has_heading ? ", theta: " + format_number(q.theta) : std::string()) + "}\n";
+             (plan.has_heading ? ", theta: " + format_number(q.theta) : std::string());
+      // A car's piece from this point to the next, for programs that replay the curve.
+      if (plan.trajectory.follows_arcs() && k + 1 < pts.size()) {
+        const ArcPiece piece = arc_piece({q.p, q.theta}, {pts[k + 1].p, pts[k + 1].theta});
+        out += ", curvature: " + format_number(piece.curvature) + ", gear: " + to_string(piece.gear);
+      }
+      out += "}\n";
+    }
   }
   if (any_spline) out += "splines:\n";
   for (const AgentPlan& plan : s.agents) {

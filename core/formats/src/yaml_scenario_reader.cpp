@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numbers>
 #include <optional>
 
 #include "cecbs/core/errors.hpp"
@@ -22,9 +23,10 @@ using yaml_io::YamlContext;
 const std::vector<std::string> kTopKeys{"map", "defaults", "agents", "planner"};
 const std::vector<std::string> kMapKeys{"bounds", "dimensions", "obstacles"};
 const std::vector<std::string> kObstacleKeys{"type", "min", "max", "center", "radius", "vertices"};
-const std::vector<std::string> kDefaultsKeys{"radius", "speed", "shape", "heading", "theta"};
-const std::vector<std::string> kAgentKeys{"name",  "start", "goal",    "radius",
-                                          "speed", "shape", "heading", "theta"};
+const std::vector<std::string> kDefaultsKeys{"radius", "speed", "shape", "heading", "theta", "kinematics"};
+const std::vector<std::string> kAgentKeys{"name",  "start",   "goal",  "radius",    "speed",
+                                          "shape", "heading", "theta", "kinematics"};
+const std::vector<std::string> kKinematicsKeys{"type", "turning_radius", "reverse"};
 
 // Where each field was written, so that a problem found on the built Scenario
 // ("agents[2].start") points at its text. A field without an entry falls back
@@ -51,7 +53,53 @@ class MarkTable {
 struct Defaults {
   yaml_io::BodySpec body;
   std::optional<double> speed;
+  std::optional<Kinematics> kinematics;
 };
+
+// `true` or `false`, written plainly.
+bool read_flag(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+  if (node.IsScalar() && node.Tag() != "!" && (node.Scalar() == "true" || node.Scalar() == "false"))
+    return node.Scalar() == "true";
+  ctx.fail(node, field, "expected true or false, got " + yaml_io::describe(node));
+}
+
+// {type: holonomic} or {type: car, turning_radius: R, reverse: true|false}
+// (reverse false when absent); only the keys of the type may appear.
+Kinematics read_kinematics(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+  const MapView view(ctx, node, field, &kKinematicsKeys);
+  const YAML::Node& type_node = view.require("type");
+  const std::string type = yaml_io::read_text(ctx, type_node, view.field("type"));
+  if (type == "holonomic") {
+    for (const char* key : {"turning_radius", "reverse"})
+      if (const YAML::Node* extra = view.find(key))
+        ctx.fail(*extra, view.field(key),
+                 std::string("'") + key + "' applies only to kinematics of type car");
+    return {};
+  }
+  if (type != "car")
+    ctx.fail(type_node, view.field("type"),
+             "unknown kinematics type '" + type + "' (expected holonomic or car)");
+  Kinematics out = Kinematics::car(yaml_io::read_positive(ctx, view.require("turning_radius"),
+                                                          view.field("turning_radius"), "turning_radius"),
+                                   false);
+  if (const YAML::Node* reverse = view.find("reverse"))
+    out.reverse = read_flag(ctx, *reverse, view.field("reverse"));
+  return out;
+}
+
+// A start or goal: [x, y], or [x, y, heading in degrees] (only a car's).
+struct EndSpec {
+  Vec2 p;
+  std::optional<double> theta;  // [rad]
+};
+
+EndSpec read_end(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+  if (!node.IsSequence() || node.size() != 3) return {yaml_io::read_point(ctx, node, field), std::nullopt};
+  const double x = yaml_io::read_number(ctx, node[0], yaml_io::field_index(field, 0));
+  const double y = yaml_io::read_number(ctx, node[1], yaml_io::field_index(field, 1));
+  const double deg = yaml_io::read_number(ctx, node[2], yaml_io::field_index(field, 2));
+  return {Vec2(x, y), deg * std::numbers::pi / 180.0};
+}
 
 Rect read_bounds(const YamlContext& ctx, const MapView& map, MarkTable& marks) {
   const YAML::Node* bounds = map.find("bounds");
@@ -163,6 +211,8 @@ Defaults read_defaults(const YamlContext& ctx, const MapView& top) {
   out.body = yaml_io::read_body_spec(ctx, defaults, nullptr);
   if (const YAML::Node* v = defaults.find("speed"))
     out.speed = yaml_io::read_positive(ctx, *v, defaults.field("speed"), "speed");
+  if (const YAML::Node* v = defaults.find("kinematics"))
+    out.kinematics = read_kinematics(ctx, *v, defaults.field("kinematics"));
   return out;
 }
 
@@ -191,6 +241,39 @@ void refuse_disk_heading(const YamlContext& ctx, const MapView& view, const yaml
                  "; give the heading to the shaped agents instead");
 }
 
+// A car's heading is its direction of travel: a heading rule given to one
+// would be ignored.
+void refuse_car_heading(const YamlContext& ctx, const MapView& view, const yaml_io::BodySpec& inherited) {
+  static const std::string kWhy =
+      " (a car's heading is the tangent of its path; give its start heading as start: [x, y, degrees])";
+  for (const char* key : {"heading", "theta"})
+    if (const YAML::Node* node = view.find(key))
+      ctx.fail(*node, view.field(key), "a car takes no " + std::string(key) + kWhy);
+  if (inherited.heading || inherited.theta)
+    ctx.fail(view.node(), view.field(),
+             std::string("a car takes no heading, but defaults.") +
+                 (inherited.heading ? "heading" : "theta") + " applies to it" + kWhy);
+}
+
+// A car starts at a given heading and may end at one; other agents take
+// plain points.
+void agent_ends(const YamlContext& ctx, const MapView& view, const EndSpec& start, const EndSpec& goal,
+                Agent& agent) {
+  if (!agent.is_car()) {
+    for (const auto& [key, end] : {std::pair{"start", &start}, std::pair{"goal", &goal}})
+      if (end->theta)
+        ctx.fail(*view.find(key), view.field(key),
+                 std::string("a heading in ") + key +
+                     " ([x, y, degrees]) applies only to a car (kinematics: {type: car, turning_radius: R})");
+    return;
+  }
+  if (!start.theta)
+    ctx.fail(view.require("start"), view.field("start"),
+             "a car starts at a heading: give start as [x, y, heading in degrees]");
+  agent.start_theta = *start.theta;
+  agent.goal_theta = goal.theta;
+}
+
 // Body, heading and theta of one agent: its own keys, else the defaults'. A
 // fixed heading without theta anywhere is theta = 0 (body x along world x).
 void agent_body(const YamlContext& ctx, const MapView& view, const Defaults& defaults, Agent& agent,
@@ -202,7 +285,8 @@ void agent_body(const YamlContext& ctx, const MapView& view, const Defaults& def
     ctx.fail(view.node(), view.field(),
              "missing key 'radius' or 'shape' (and no defaults.radius or defaults.shape is given)");
   agent.body = own.body ? *own.body : *defaults.body.body;
-  if (agent.body.is_disk()) refuse_disk_heading(ctx, view, defaults.body);
+  if (agent.is_car()) refuse_car_heading(ctx, view, defaults.body);
+  if (agent.body.is_disk() && !agent.is_car()) refuse_disk_heading(ctx, view, defaults.body);
   agent.heading = own.heading.value_or(defaults.body.heading.value_or(HeadingMode::Tangent));
   if (agent.heading == HeadingMode::Fixed)
     agent.theta = own.theta.value_or(defaults.body.theta.value_or(0.0));
@@ -216,8 +300,17 @@ Agent read_agent(const YamlContext& ctx, const YAML::Node& node, const std::stri
   agent.name = yaml_io::read_text(ctx, name, view.field("name"));
   const YAML::Node& start = view.require("start");
   const YAML::Node& goal = view.require("goal");
-  agent.start = yaml_io::read_point(ctx, start, view.field("start"));
-  agent.goal = yaml_io::read_point(ctx, goal, view.field("goal"));
+  const EndSpec start_spec = read_end(ctx, start, view.field("start"));
+  const EndSpec goal_spec = read_end(ctx, goal, view.field("goal"));
+  agent.start = start_spec.p;
+  agent.goal = goal_spec.p;
+  if (const YAML::Node* kinematics = view.find("kinematics")) {
+    agent.kinematics = read_kinematics(ctx, *kinematics, view.field("kinematics"));
+    marks.add(view.field("kinematics"), ctx.mark(*kinematics));
+  } else if (defaults.kinematics) {
+    agent.kinematics = *defaults.kinematics;
+  }
+  agent_ends(ctx, view, start_spec, goal_spec, agent);
   agent_body(ctx, view, defaults, agent, marks);
   agent.speed = agent_speed(ctx, view, defaults.speed, marks);
   marks.add(field, ctx.mark(node));

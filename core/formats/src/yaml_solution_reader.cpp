@@ -4,10 +4,13 @@
 // plan of a few hundred thousand points. The writer is solution_io.cpp.
 
 #include <limits>
+#include <optional>
 #include <unordered_map>
 
 #include "cecbs/core/agent.hpp"
 #include "cecbs/core/errors.hpp"
+#include "cecbs/core/kinematics.hpp"
+#include "cecbs/core/number_text.hpp"
 #include "cecbs/core/suggest.hpp"
 #include "cecbs/formats/solution_io.hpp"
 #include "solution_format_internal.hpp"
@@ -24,7 +27,7 @@ using yaml_io::YamlContext;
 
 const std::vector<std::string> kTopKeys{"status",   "message", "statistics", "settings",
                                         "schedule", "splines", "raw_paths"};
-const std::vector<std::string> kPointKeys{"x", "y", "t", "theta"};
+const std::vector<std::string> kPointKeys{"x", "y", "t", "theta", "curvature", "gear"};
 const std::vector<std::string> kSplineKeys{"degree", "knots", "control_points"};
 
 Status read_status(const YamlContext& ctx, const MapView& top) {
@@ -94,12 +97,58 @@ void read_settings(const YamlContext& ctx, const MapView& top, Solution& out) {
   }
 }
 
+// A car's piece as its point states it (curvature and gear).
+struct StatedPiece {
+  ArcPiece piece;
+  Node curvature;
+  Node gear;
+};
+
+StatedPiece read_piece(const YamlContext& ctx, const MapView& point) {
+  const Node& curvature = point.require("curvature");
+  const Node& gear = point.require("gear");
+  StatedPiece out{{}, curvature, gear};
+  out.piece.curvature = yaml_io::read_number(ctx, curvature, point.field("curvature"));
+  const std::string name = yaml_io::read_text(ctx, gear, point.field("gear"));
+  for (const Gear g : {Gear::Forward, Gear::Reverse, Gear::Stop})
+    if (name == to_string(g)) {
+      out.piece.gear = g;
+      return out;
+    }
+  ctx.fail(gear, point.field("gear"), "unknown gear '" + name + "' (expected forward, reverse or stop)");
+}
+
+// The piece a car's point states must be the one its points make: a replayed
+// curve and the checked schedule are the same path.
+void check_piece(const YamlContext& ctx, const StatedPiece& stated, const TimedPoint& a, const TimedPoint& b,
+                 const std::string& field) {
+  const ArcPiece made = arc_piece({a.p, a.theta}, {b.p, b.theta});
+  if (stated.piece.gear != made.gear)
+    ctx.fail(stated.gear, field + ".gear",
+             std::string("gear ") + to_string(stated.piece.gear) +
+                 " does not match the points: from here to the next "
+                 "point the car is " +
+                 (made.gear == Gear::Stop ? "standing" : "driving ") +
+                 (made.gear == Gear::Stop ? "" : to_string(made.gear)));
+  const double length = arc_length(a.p, b.p, b.theta - a.theta);
+  const double slack = 1e-6 * std::abs(made.curvature) + (length > 0.0 ? 1e-12 / length : 0.0);
+  if (!(std::abs(stated.piece.curvature - made.curvature) <= slack))
+    ctx.fail(stated.curvature, field + ".curvature",
+             "curvature " + format_number(stated.piece.curvature) +
+                 " does not match the points: the arc from here to the next point has curvature " +
+                 format_number(made.curvature));
+}
+
 // One agent's points; theta on all of them or on none (the first point decides).
+// A car's schedule (curvature and gear on point 0) states both on every point
+// but the last, for the piece that starts there.
 void read_schedule_entry(const YamlContext& ctx, const Node& list, const std::string& field,
                          AgentPlan& plan) {
   yaml_io::expect_list_of_at_most(ctx, list, field, limits::kMaxPathPoints, "points");
   std::vector<TimedPoint> points;
   points.reserve(list.size());
+  bool arcs = false;
+  std::optional<StatedPiece> pending;
   for (std::size_t k = 0; k < list.size(); ++k) {
     const MapView point(ctx, list[k], yaml_io::field_index(field, k), &kPointKeys);
     TimedPoint q;
@@ -115,9 +164,24 @@ void read_schedule_entry(const YamlContext& ctx, const Node& list, const std::st
     } else if (plan.has_heading) {
       ctx.fail(list[k], point.field(), "missing key 'theta' (point 0 has one: all points or none)");
     }
+    const Node* stated = point.find("curvature") ? point.find("curvature") : point.find("gear");
+    if (k == 0) arcs = stated != nullptr;
+    if (arcs && !plan.has_heading)
+      ctx.fail(*stated, point.field(), "a car's schedule (curvature and gear) needs theta on every point");
+    if (stated && !arcs)
+      ctx.fail(*stated, point.field(),
+               "curvature or gear given here but not on point 0 (a car's schedule states "
+               "them on every point but the last)");
+    if (pending) check_piece(ctx, *pending, points.back(), q, yaml_io::field_index(field, k - 1));
+    pending.reset();
+    const bool last = k + 1 == list.size();
+    if (arcs && last && stated)
+      ctx.fail(*stated, point.field(), "the last point starts no piece: it takes no curvature or gear");
+    if (arcs && !last) pending = read_piece(ctx, point);
     points.push_back(q);
   }
-  plan.trajectory = Trajectory(std::move(points));
+  plan.trajectory =
+      Trajectory(std::move(points), arcs ? Trajectory::Segments::Arcs : Trajectory::Segments::Straight);
 }
 
 void read_schedule(const YamlContext& ctx, const MapView& top, Solution& out) {

@@ -167,7 +167,8 @@ TEST_CASE("rejected: quoted and tagged numbers, which are strings or of another 
 TEST_CASE("rejected: a point that is not two numbers", "[scenario_io][reject]") {
   CHECK(
       test::scenario_error(one_agent("name: a, start: [10, 10, 10], goal: [20, 20], radius: 1, speed: 1")) ==
-      "s.yaml:3:22: agents[0].start: expected a point [x, y] of two numbers, got a list of 3 items");
+      "s.yaml:3:22: agents[0].start: a heading in start ([x, y, degrees]) applies only to a car (kinematics: "
+      "{type: car, turning_radius: R})");
   CHECK(test::scenario_error(one_agent("name: a, start: 10, goal: [20, 20], radius: 1, speed: 1")) ==
         "s.yaml:3:22: agents[0].start: expected a point [x, y] of two numbers, got '10'");
   CHECK(

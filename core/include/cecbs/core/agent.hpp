@@ -7,6 +7,7 @@
 
 #include "cecbs/core/body.hpp"
 #include "cecbs/core/geometry.hpp"
+#include "cecbs/core/kinematics.hpp"
 
 namespace cecbs {
 
@@ -18,7 +19,10 @@ enum class HeadingMode { Tangent, Fixed };
 
 // One robot: it moves at its `speed` (length units per time unit, > 0) from
 // `start` to `goal` along a curve, standing still on the way where the planner's
-// `waiting` setting allows it, and parks at the goal afterwards.
+// `waiting` setting allows it, and parks at the goal afterwards. A car
+// (kinematics.hpp) also starts at the heading start_theta and, when goal_theta
+// is given, ends at it; its heading is its path's tangent, so `heading` and
+// `theta` do not apply to it.
 struct Agent {
   std::string name;
   Vec2 start{0.0, 0.0};
@@ -27,11 +31,16 @@ struct Agent {
   double speed = 1.0;
   HeadingMode heading = HeadingMode::Tangent;  // ignored for disks
   double theta = 0.0;                          // [rad] body heading when heading == Fixed
+  Kinematics kinematics{};                     // holonomic unless a car
+  double start_theta = 0.0;                    // [rad] a car's heading at its start
+  std::optional<double> goal_theta{};          // [rad] a car's heading at its goal (none: any)
 
   // Radius of the body's bounding circle (the disk's radius for disks).
   double radius() const { return body.bounding_radius(); }
-  // Whether the orientation matters: only for non-disk bodies.
-  bool has_heading() const { return !body.is_disk(); }
+  bool is_car() const { return kinematics.is_car(); }
+  // Whether the plan carries a heading: for non-disk bodies, and for every car
+  // (its heading is its direction of travel, whatever its shape).
+  bool has_heading() const { return !body.is_disk() || is_car(); }
 };
 
 // The longest agent name, in bytes. Names are keys of a solution file; with at

@@ -25,6 +25,13 @@ struct Rect {
   double distance(const Vec2& p) const { return (p - clamp(p)).norm(); }
 };
 
+// A body's placement: its reference point and heading [rad, counter-clockwise
+// from +x].
+struct Pose {
+  Vec2 p{0.0, 0.0};
+  double theta = 0.0;
+};
+
 // z component of the 3D cross product (u, 0) x (v, 0): > 0 when v lies
 // counter-clockwise of u.
 inline double cross(const Vec2& u, const Vec2& v) {

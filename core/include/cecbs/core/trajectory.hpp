@@ -13,6 +13,12 @@
 // than pi, and between two points the heading is the linear interpolation of
 // theirs, as the position is (so a segment turns the body by theta_b - theta_a,
 // the short way round).
+//
+// A car's trajectory (Segments::Arcs, kinematics.hpp) keeps the same points and
+// times and the same heading rule, but between two points the position follows
+// the circular arc from one to the other along which the direction of travel
+// turns as the heading does (arc_pose): position_at, length and length_until
+// measure along those arcs.
 
 #include <functional>
 #include <limits>
@@ -32,8 +38,12 @@ struct TimedPoint {
 
 class Trajectory {
  public:
+  // How the position moves between two points: along the chord, or along the
+  // arc a car drives (see above).
+  enum class Segments { Straight, Arcs };
+
   Trajectory() = default;
-  explicit Trajectory(std::vector<TimedPoint> points);
+  explicit Trajectory(std::vector<TimedPoint> points, Segments segments = Segments::Straight);
 
   // A polyline traversed at constant `speed` from time `t0`: point k gets time
   // t0 + (arc length to k) / speed. Throws std::invalid_argument on speed <= 0
@@ -46,6 +56,8 @@ class Trajectory {
   const TimedPoint& operator[](std::size_t i) const { return points_[i]; }
   const TimedPoint& front() const { return points_.front(); }
   const TimedPoint& back() const { return points_.back(); }
+  Segments segments() const { return segments_; }
+  bool follows_arcs() const { return segments_ == Segments::Arcs; }
 
   double start_time() const { return points_.front().t; }
   double end_time() const { return points_.back().t; }
@@ -56,8 +68,10 @@ class Trajectory {
   // Index k of the segment [k, k+1] that contains t (clamped to [0, size-2]);
   // 0 for trajectories of one point.
   std::size_t segment_at(double t) const;
-  // Total Euclidean length of the polyline.
+  // Total length: of the polyline, or of the arcs.
   double length() const;
+  // Length of segment k (from point k to k + 1): the chord, or the arc.
+  double segment_length(std::size_t k) const;
   // Arc length from the first point up to time t.
   double length_until(double t) const;
 
@@ -70,6 +84,7 @@ class Trajectory {
 
  private:
   std::vector<TimedPoint> points_;
+  Segments segments_ = Segments::Straight;
 };
 
 // The same plan with fewer points: straight stretches become one segment and
@@ -83,9 +98,16 @@ class Trajectory {
 // farthest from the chord. The kept points keep their times, so a chord takes
 // the time of the points it replaces: on a plan at speed v it moves at most at
 // v (exactly on a straight stretch, slower by the chord's shortfall on an arc).
-// Waits, the first and the last point are kept.
+// Waits, the first and the last point are kept. A car's trajectory (arcs)
+// comes back unchanged: its points are the ends of its curve's pieces.
 Trajectory thinned(const Trajectory& tr, double tolerance,
                    double max_turn = std::numeric_limits<double>::infinity(),
                    const std::function<bool(const TimedPoint&, const TimedPoint&)>& keep_chord = {});
+
+// For drawing, and for players that interpolate linearly: a car's arcs
+// (Segments::Arcs) cut into chords that turn by at most `max_turn` [rad] each,
+// the extra points on the arcs at their times, as straight segments; a
+// trajectory of straight segments comes back unchanged.
+Trajectory drawn_path(const Trajectory& tr, double max_turn = 0.05);
 
 }  // namespace cecbs
