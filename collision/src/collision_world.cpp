@@ -415,6 +415,15 @@ bool CollisionWorld::motion_clear(const Body& body, const Pose& a, const Pose& b
   return detail::polygon_motion_clear(impl_->map, impl_->candidates(lo, hi), body, a, b);
 }
 
+bool CollisionWorld::arc_motion_clear(const Body& body, const Pose& a, const Pose& b) const {
+  if (a.theta == b.theta) return motion_clear(body, a, b);
+  Vec2 lo;
+  Vec2 hi;
+  detail::arc_swept_box(body, a, b, lo, hi);
+  if (!lo.allFinite() || !hi.allFinite()) return false;
+  return detail::arc_motion_clear(impl_->map, impl_->candidates(lo, hi), body, a, b);
+}
+
 std::optional<int> CollisionWorld::first_obstacle_hit(const Body& body, const Vec2& a, const Vec2& b) const {
   require_finite("first_obstacle_hit", a, b);
   // Not stopping at the first hit: the tree visits leaves in no index order.

@@ -35,7 +35,8 @@ std::string degrees(double rad) {
 
 std::optional<HeadingProblem> find_heading_problem(const Agent& agent, const AgentPlan& plan,
                                                    const ValidationTolerances& tol) {
-  if (!agent.has_heading()) return std::nullopt;
+  // A car's heading is its direction of travel: plan_validator.cpp checks its own rules.
+  if (!agent.has_heading() || agent.is_car()) return std::nullopt;
   const std::vector<TimedPoint>& pts = plan.trajectory.points();
   if (!plan.has_heading)
     return problem(agent, pts.front(),

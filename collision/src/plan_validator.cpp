@@ -4,11 +4,13 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <sstream>
 #include <utility>
 
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/collision/conflict_detector.hpp"
+#include "cecbs/collision/shaped_motion.hpp"
 #include "cecbs/core/errors.hpp"
 #include "heading_rules.hpp"
 #include "shaped_world.hpp"
@@ -75,7 +77,7 @@ class Checker {
       }
       const AgentPlan& plan = sol_.agents[static_cast<std::size_t>(idx)];
       const Trajectory& tr = plan.trajectory;
-      if (!check_agent(sc_.agents[k], plan)) {
+      if (!check_segment_kind(sc_.agents[k], tr) || !check_agent(sc_.agents[k], plan)) {
         all_well_formed = false;
         continue;
       }
@@ -137,11 +139,119 @@ class Checker {
     if (auto heading = detail::find_heading_problem(ag, plan, tol_))
       add(Violation::Kind::WrongHeading, ag.name, heading->t, heading->p, heading->message);
     check_points(ag, tr);
-    if (ag.body.is_disk())
+    if (ag.is_car())
+      check_car_segments(ag, tr);
+    else if (ag.body.is_disk())
       check_segments(ag, tr);
     else
       check_shaped_segments(ag, tr);
     return true;
+  }
+
+  // A car's schedule must be arcs, and only a car's: the same points mean
+  // another path under the other kind.
+  bool check_segment_kind(const Agent& ag, const Trajectory& tr) {
+    if (ag.is_car() == tr.follows_arcs()) return true;
+    add(Violation::Kind::MalformedSchedule, ag.name, 0.0, ag.start,
+        "agent '" + ag.name + "': " +
+            (ag.is_car() ? "is a car, but its schedule is straight segments (a car's schedule gives each "
+                           "piece's curvature and gear)"
+                         : "is not a car, but its schedule is a car's arcs (curvature and gear)"));
+    return false;
+  }
+
+  static double angle_gap(double a, double b) {
+    return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi));
+  }
+
+  void car_problem(const Agent& ag, const TimedPoint& q, const std::string& what) {
+    std::ostringstream m;
+    m.precision(10);
+    m << "agent '" << ag.name << "' (car): " << what << " at " << fmt_point(q.p) << " t=" << q.t;
+    add(Violation::Kind::CarMotion, ag.name, q.t, q.p, m.str());
+  }
+
+  // The car's rules, segment by segment (plan_validator.hpp), one report of
+  // each rule per agent; then its body along each arc against the obstacles.
+  void check_car_segments(const Agent& ag, const Trajectory& tr) {
+    const double deg = 180.0 / std::numbers::pi;
+    if (angle_gap(tr.front().theta, ag.start_theta) > tol_.car_heading) {
+      std::ostringstream w;
+      w.precision(10);
+      w << "starts at heading " << tr.front().theta * deg << " deg, not at its start heading "
+        << ag.start_theta * deg << " deg";
+      car_problem(ag, tr.front(), w.str());
+    }
+    if (ag.goal_theta && angle_gap(tr.back().theta, *ag.goal_theta) > tol_.car_heading) {
+      std::ostringstream w;
+      w.precision(10);
+      w << "ends at heading " << tr.back().theta * deg << " deg, not at its goal heading "
+        << *ag.goal_theta * deg << " deg";
+      car_problem(ag, tr.back(), w.str());
+    }
+    const double min_chord = kUndirectedChordRadii * ag.radius();
+    bool reported_turn = false, reported_side = false, reported_reverse = false, reported_sharp = false,
+         reported_speed = false;
+    for (std::size_t k = 0; k + 1 < tr.size(); ++k) {
+      const TimedPoint& a = tr[k];
+      const TimedPoint& b = tr[k + 1];
+      const double turn = b.theta - a.theta;
+      const double chord = (b.p - a.p).norm();
+      std::ostringstream w;
+      w.precision(10);
+      if (chord == 0.0) {
+        if (turn != 0.0 && !reported_turn) {
+          w << "turns in place by " << turn * deg << " deg (a car turns only while it drives)";
+          car_problem(ag, a, w.str());
+          reported_turn = true;
+        }
+        continue;
+      }
+      const double len = tr.segment_length(k);
+      const double dt = b.t - a.t;
+      if (!reported_speed && len > ag.speed * dt * (1.0 + tol_.speed_rel)) {
+        std::ostringstream m;
+        m.precision(10);
+        m << "agent '" << ag.name << "': drives " << len << " in " << dt << " from t=" << a.t << " at "
+          << fmt_point(a.p) << ": speed " << (dt > 0 ? len / dt : INFINITY) << " exceeds " << ag.speed;
+        add(Violation::Kind::TooFast, ag.name, a.t, a.p, m.str());
+        reported_speed = true;
+      }
+      if (chord > min_chord) {
+        const double travel = arc_start_direction(a.p, b.p, turn);
+        const bool forward = angle_gap(travel, a.theta) <= tol_.car_heading;
+        const bool backward = angle_gap(travel, a.theta + std::numbers::pi) <= tol_.car_heading;
+        if (!forward && !backward && !reported_side) {
+          w << "moves "
+            << std::min(angle_gap(travel, a.theta), angle_gap(travel, a.theta + std::numbers::pi)) * deg
+            << " deg off its heading " << a.theta * deg
+            << " deg (a kink or a sideways step: a car moves only along its heading)";
+          car_problem(ag, a, w.str());
+          reported_side = true;
+        } else if (backward && !forward && !ag.kinematics.reverse && !reported_reverse) {
+          w << "drives backwards, but may not reverse (kinematics: reverse: false)";
+          car_problem(ag, a, w.str());
+          reported_reverse = true;
+        }
+      }
+      const double limit = 1.0 / ag.kinematics.turning_radius;
+      if (!reported_sharp && std::abs(turn) > limit * len * (1.0 + tol_.speed_rel)) {
+        w << "turns on a radius of " << len / std::abs(turn) << ", tighter than its turning radius "
+          << ag.kinematics.turning_radius;
+        car_problem(ag, a, w.str());
+        reported_sharp = true;
+      }
+    }
+    report_first_contact(
+        ag, tr, "driving",
+        [&](const Pose& a, const Pose& b) { return world_.arc_motion_clear(ag.body, a, b); },
+        [&](int i, const Pose& a, const Pose& b) {
+          if (a.theta != b.theta) return !detail::arc_motion_clear(sc_.map, {i}, ag.body, a, b, false);
+          if (ag.body.is_disk())
+            return sc_.map.obstacles[static_cast<std::size_t>(i)].segment_distance(a.p, b.p) <=
+                   ag.body.radius();
+          return !detail::polygon_motion_clear(sc_.map, {i}, ag.body, a, b, false);
+        });
   }
 
   bool inside_bounds(const Agent& ag, const TimedPoint& q) const {
@@ -195,22 +305,35 @@ class Checker {
   // A polygon's segment that is not motion_clear: the lowest obstacle it
   // touches alone, else (turning too near the boundary) the bounds.
   void check_shaped_segments(const Agent& ag, const Trajectory& tr) {
+    report_first_contact(
+        ag, tr, "moving", [&](const Pose& a, const Pose& b) { return world_.motion_clear(ag.body, a, b); },
+        [&](int i, const Pose& a, const Pose& b) {
+          return !detail::polygon_motion_clear(sc_.map, {i}, ag.body, a, b, false);
+        });
+  }
+
+  // The first segment that `clear` refuses, reported at the lowest obstacle
+  // that `touches` alone, else at the bounds; one report per agent is enough
+  // to act on.
+  template <class Clear, class Touches>
+  void report_first_contact(const Agent& ag, const Trajectory& tr, const char* verb, const Clear& clear,
+                            const Touches& touches) {
     for (std::size_t k = 0; k + 1 < tr.size(); ++k) {
       const TimedPoint& a = tr[k];
       const TimedPoint& b = tr[k + 1];
       const Pose pa{a.p, a.theta};
       const Pose pb{b.p, b.theta};
-      if (world_.motion_clear(ag.body, pa, pb)) continue;
+      if (clear(pa, pb)) continue;
       std::ostringstream m;
       m.precision(10);
-      m << "agent '" << ag.name << "': body (" << ag.body.describe() << ") moving from " << fmt_point(a.p)
-        << " theta=" << a.theta << " t=" << a.t << " to " << fmt_point(b.p) << " theta=" << b.theta
-        << " t=" << b.t << " (segment " << k << ")";
+      m << "agent '" << ag.name << "': body (" << ag.body.describe() << ") " << verb << " from "
+        << fmt_point(a.p) << " theta=" << a.theta << " t=" << a.t << " to " << fmt_point(b.p)
+        << " theta=" << b.theta << " t=" << b.t << " (segment " << k << ")";
       for (int i = 0; i < static_cast<int>(sc_.map.obstacles.size()); ++i) {
-        if (detail::polygon_motion_clear(sc_.map, {i}, ag.body, pa, pb, false)) continue;
+        if (!touches(i, pa, pb)) continue;
         m << " touches obstacle " << i << " " << fmt_obstacle(sc_.map.obstacles[static_cast<std::size_t>(i)]);
         report_.violations.push_back({Violation::Kind::ObstacleContact, ag.name, "", a.t, a.p, i, m.str()});
-        return;  // one report per agent is enough to act on
+        return;
       }
       m << " comes within the contact tolerance of the bounds " << fmt_rect(sc_.map.bounds);
       add(Violation::Kind::OutOfBounds, ag.name, a.t, a.p, m.str());
@@ -221,8 +344,13 @@ class Checker {
   void check_overlaps(const std::vector<std::shared_ptr<const Trajectory>>& trajs) {
     std::vector<Body> bodies;
     std::vector<int> index;  // detector slot -> scenario agent
+    std::vector<int> cars;
     for (std::size_t k = 0; k < sc_.agents.size(); ++k) {
       if (!trajs[k]) continue;
+      if (sc_.agents[k].is_car()) {
+        cars.push_back(static_cast<int>(k));
+        continue;
+      }
       bodies.push_back(sc_.agents[k].body);
       index.push_back(static_cast<int>(k));
     }
@@ -230,24 +358,81 @@ class Checker {
     std::vector<std::shared_ptr<const Trajectory>> present;
     for (int k : index) present.push_back(trajs[static_cast<std::size_t>(k)]);
     detector.set_trajectories(std::move(present));
-    for (Conflict c : detector.all_conflicts()) {
+    std::vector<Conflict> conflicts = detector.all_conflicts();
+    for (Conflict& c : conflicts) {
       c.agent_i = index[static_cast<std::size_t>(c.agent_i)];
       c.agent_j = index[static_cast<std::size_t>(c.agent_j)];
+    }
+    add_car_contacts(trajs, cars, conflicts);
+    if (!cars.empty())
+      std::stable_sort(conflicts.begin(), conflicts.end(),
+                       [](const Conflict& x, const Conflict& y) { return x.t_enter < y.t_enter; });
+    for (const Conflict& c : conflicts) {
       if (!report_.first_conflict) report_.first_conflict = c;
       const Agent& ai = sc_.agents[static_cast<std::size_t>(c.agent_i)];
       const Agent& aj = sc_.agents[static_cast<std::size_t>(c.agent_j)];
       std::ostringstream m;
       m.precision(10);
-      m << "agents '" << ai.name << "' and '" << aj.name << "' overlap from t=" << c.t_enter
-        << " to t=" << c.t_exit << ": at t=" << c.t_enter << " '" << ai.name << "' is at "
-        << fmt_point(c.pos_i) << ", '" << aj.name << "' at " << fmt_point(c.pos_j);
-      if (ai.body.is_disk() && aj.body.is_disk())
-        m << " (radii " << ai.radius() << " + " << aj.radius() << ")";
-      else
-        m << " (bodies " << ai.body.describe() << " and " << aj.body.describe() << "; the end is where their "
-          << "bounding circles part)";
+      if (ai.is_car() || aj.is_car()) {
+        m << "agents '" << ai.name << "' and '" << aj.name << "' touch at t=" << c.t_enter << ": '" << ai.name
+          << "' is at " << fmt_point(c.pos_i) << ", '" << aj.name << "' at " << fmt_point(c.pos_j)
+          << " (bodies " << ai.body.describe() << " and " << aj.body.describe() << ")";
+      } else {
+        m << "agents '" << ai.name << "' and '" << aj.name << "' overlap from t=" << c.t_enter
+          << " to t=" << c.t_exit << ": at t=" << c.t_enter << " '" << ai.name << "' is at "
+          << fmt_point(c.pos_i) << ", '" << aj.name << "' at " << fmt_point(c.pos_j);
+        if (ai.body.is_disk() && aj.body.is_disk())
+          m << " (radii " << ai.radius() << " + " << aj.radius() << ")";
+        else
+          m << " (bodies " << ai.body.describe() << " and " << aj.body.describe()
+            << "; the end is where their bounding circles part)";
+      }
       Violation v{Violation::Kind::AgentOverlap, ai.name, aj.name, c.t_enter, c.pos_i, -1, m.str()};
       report_.violations.push_back(std::move(v));
+    }
+  }
+
+  // Every pair with a car: the first contact of their schedules (arcs or
+  // straight), pairs whose whole paths' boxes are apart skipped.
+  void add_car_contacts(const std::vector<std::shared_ptr<const Trajectory>>& trajs,
+                        const std::vector<int>& cars, std::vector<Conflict>& out) const {
+    if (cars.empty()) return;
+    std::vector<Rect> boxes(sc_.agents.size());
+    for (std::size_t k = 0; k < sc_.agents.size(); ++k) {
+      if (!trajs[k]) continue;
+      const Trajectory& tr = *trajs[k];
+      Vec2 lo = tr.front().p;
+      Vec2 hi = tr.front().p;
+      for (std::size_t s = 0; s + 1 < tr.size(); ++s) {
+        const Pose a{tr[s].p, tr[s].theta};
+        const Pose b{tr[s + 1].p, tr[s + 1].theta};
+        Vec2 l;
+        Vec2 h;
+        detail::arc_swept_box(sc_.agents[k].body, a, tr.follows_arcs() ? b : Pose{b.p, a.theta}, l, h);
+        lo = lo.cwiseMin(l);
+        hi = hi.cwiseMax(h);
+      }
+      boxes[k] = {lo, hi};
+    }
+    std::vector<char> is_car(sc_.agents.size(), 0);
+    for (int c : cars) is_car[static_cast<std::size_t>(c)] = 1;
+    for (int c : cars) {
+      const std::size_t i = static_cast<std::size_t>(c);
+      for (std::size_t j = 0; j < sc_.agents.size(); ++j) {
+        if (j == i || !trajs[j] || (is_car[j] && j < i)) continue;
+        const Rect& bi = boxes[i];
+        const Rect& bj = boxes[j];
+        if (bi.min.x() > bj.max.x() || bj.min.x() > bi.max.x() || bi.min.y() > bj.max.y() ||
+            bj.min.y() > bi.max.y())
+          continue;
+        const std::size_t lo = std::min(i, j);
+        const std::size_t hi = std::max(i, j);
+        const auto t = first_schedule_contact(sc_.agents[lo].body, *trajs[lo], sc_.agents[hi].body,
+                                              *trajs[hi], at_goal_);
+        if (!t) continue;
+        out.push_back({static_cast<int>(lo), static_cast<int>(hi), *t, *t, trajs[lo]->position_at(*t),
+                       trajs[hi]->position_at(*t)});
+      }
     }
   }
 
@@ -345,9 +530,11 @@ const char* to_string(Violation::Kind kind) {
     case Violation::Kind::CostMismatch:
       return "cost_mismatch";
     case Violation::Kind::WrongHeading:
+      return "wrong_heading";
+    case Violation::Kind::CarMotion:
       break;
   }
-  return "wrong_heading";
+  return "car_motion";
 }
 
 bool has_place(Violation::Kind kind) {

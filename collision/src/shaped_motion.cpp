@@ -1,5 +1,6 @@
 #include "cecbs/collision/shaped_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -65,6 +66,78 @@ std::optional<double> first_contact(const Body& body_i, const Pose& i0, const Po
   const auto s = detail::advance(distance, t1 > t0 ? lipschitz : 0.0, eps, 2.0 * eps);
   if (!s) return std::nullopt;
   return t0 + *s * (t1 - t0);
+}
+
+namespace {
+
+// Where a schedule's body is over the piece of time that starts at t (one
+// segment, or parked): its pose at any time of that piece, how fast any of its
+// points can move there, and the box that holds the body throughout.
+struct SchedulePiece {
+  double speed_bound = 0.0;  // [length per time unit]
+  Vec2 lo;
+  Vec2 hi;
+};
+
+SchedulePiece schedule_piece(const Body& body, const Trajectory& tr, double t_mid) {
+  const double r = body.bounding_radius();
+  SchedulePiece out;
+  if (tr.size() < 2 || t_mid <= tr.front().t || t_mid >= tr.back().t) {
+    const Vec2 p = tr.position_at(t_mid);
+    out.lo = p.array() - r;
+    out.hi = p.array() + r;
+    return out;
+  }
+  const std::size_t k = tr.segment_at(t_mid);
+  const TimedPoint& a = tr[k];
+  const TimedPoint& b = tr[k + 1];
+  const double dt = b.t - a.t;
+  const double turn = std::abs(b.theta - a.theta);
+  const double turning = body.is_disk() ? 0.0 : turn * r;
+  out.speed_bound = dt > 0.0 ? (tr.segment_length(k) + turning) / dt : 0.0;
+  // An arc bulges from its chord by at most chord / 2 * tan(|turn| / 4).
+  const double bulge =
+      tr.follows_arcs() ? 0.5 * (b.p - a.p).norm() * std::tan(0.25 * std::min(turn, 3.2)) : 0.0;
+  out.lo = a.p.cwiseMin(b.p).array() - (r + bulge);
+  out.hi = a.p.cwiseMax(b.p).array() + (r + bulge);
+  return out;
+}
+
+Pose schedule_pose(const Trajectory& tr, double t) {
+  return Pose{tr.position_at(t), tr.heading_at(t)};
+}
+
+}  // namespace
+
+std::optional<double> first_schedule_contact(const Body& body_i, const Trajectory& ti, const Body& body_j,
+                                             const Trajectory& tj, AtGoal at_goal) {
+  if (ti.empty() || tj.empty()) throw std::invalid_argument("first_schedule_contact: empty schedule");
+  double end = std::max(ti.end_time(), tj.end_time());
+  if (at_goal == AtGoal::Vanish) end = std::min(ti.end_time(), tj.end_time());
+  if (end < 0.0) return std::nullopt;
+  std::vector<double> times{0.0, end};
+  for (const Trajectory* tr : {&ti, &tj})
+    for (const TimedPoint& q : tr->points())
+      if (q.t > 0.0 && q.t < end) times.push_back(q.t);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  const double eps = kShapedClearance * (body_i.bounding_radius() + body_j.bounding_radius());
+  const auto distance_at = [&](double t) {
+    return body_distance(body_i, schedule_pose(ti, t), body_j, schedule_pose(tj, t));
+  };
+  if (!(distance_at(0.0) > 2.0 * eps)) return 0.0;
+  for (std::size_t k = 0; k + 1 < times.size(); ++k) {
+    const double t0 = times[k];
+    const double t1 = times[k + 1];
+    const double mid = 0.5 * (t0 + t1);
+    const SchedulePiece pi = schedule_piece(body_i, ti, mid);
+    const SchedulePiece pj = schedule_piece(body_j, tj, mid);
+    if ((pi.lo.array() > pj.hi.array()).any() || (pj.lo.array() > pi.hi.array()).any()) continue;
+    const double lipschitz = (pi.speed_bound + pj.speed_bound) * (t1 - t0);
+    const auto distance = [&](double s) { return distance_at(t0 + s * (t1 - t0)); };
+    if (const auto s = detail::advance(distance, lipschitz, eps, 2.0 * eps)) return t0 + *s * (t1 - t0);
+  }
+  return std::nullopt;
 }
 
 }  // namespace cecbs

@@ -6,6 +6,7 @@
 
 #include "cecbs/core/convex_polygon.hpp"
 #include "cecbs/core/geometry.hpp"
+#include "cecbs/core/kinematics.hpp"
 #include "shaped_advance.hpp"
 
 namespace cecbs::detail {
@@ -62,6 +63,18 @@ Rounded rounded(const Obstacle& obstacle) {
 bool touches(const std::vector<Vec2>& outline, const Obstacle& obstacle) {
   const Rounded o = rounded(obstacle);
   return !(convex_distance(outline, o.polygon) > o.radius);
+}
+
+// What a moving body must stay clear of: the candidates, and (with_bounds)
+// the slabs around the bounds that its swept box [lo, hi] reaches.
+std::vector<Rounded> fixed_sets(const Map& map, const std::vector<int>& candidates, const Body& body,
+                                const Vec2& lo, const Vec2& hi, bool with_bounds) {
+  std::vector<Rounded> fixed;
+  for (int i : candidates) fixed.push_back(rounded(map.obstacles[static_cast<std::size_t>(i)]));
+  const double thick = std::max({map.bounds.width(), map.bounds.height(), body.bounding_radius()});
+  for (const Rect& slab : bound_slabs(map.bounds, thick))
+    if (with_bounds && overlaps(slab, lo, hi)) fixed.push_back({rect_polygon(slab), 0.0});
+  return fixed;
 }
 
 // phi lies on the arc that starts at phi0 and turns by dphi (either way).
@@ -166,11 +179,7 @@ bool polygon_motion_clear(const Map& map, const std::vector<int>& candidates, co
   Vec2 lo;
   Vec2 hi;
   swept_box(body, a, b, lo, hi);
-  std::vector<Rounded> fixed;
-  for (int i : candidates) fixed.push_back(rounded(map.obstacles[static_cast<std::size_t>(i)]));
-  const double thick = std::max({map.bounds.width(), map.bounds.height(), body.bounding_radius()});
-  for (const Rect& slab : bound_slabs(map.bounds, thick))
-    if (with_bounds && overlaps(slab, lo, hi)) fixed.push_back({rect_polygon(slab), 0.0});
+  const std::vector<Rounded> fixed = fixed_sets(map, candidates, body, lo, hi, with_bounds);
   if (fixed.empty()) return true;
   const double eps = kShapedClearance * body.bounding_radius();
   if (a.p == b.p) {
@@ -189,6 +198,57 @@ bool polygon_motion_clear(const Map& map, const std::vector<int>& candidates, co
     return d;
   };
   return !advance(distance, motion_bound(body, a, b), eps, 2.0 * eps).has_value();
+}
+
+void arc_swept_box(const Body& body, const Pose& a, const Pose& b, Vec2& lo, Vec2& hi) {
+  // The arc bulges from its chord by at most chord / 2 * tan(|turn| / 4).
+  const double turn = std::abs(b.theta - a.theta);
+  const double grow =
+      0.5 * (b.p - a.p).norm() * std::tan(0.25 * std::min(turn, 3.2)) + body.bounding_radius();
+  lo = a.p.cwiseMin(b.p).array() - grow;
+  hi = a.p.cwiseMax(b.p).array() + grow;
+}
+
+bool arc_motion_clear(const Map& map, const std::vector<int>& candidates, const Body& body, const Pose& a,
+                      const Pose& b, bool with_bounds) {
+  if (!finite(a) || !finite(b)) return false;
+  const auto clear_at = [&](const Pose& q) {
+    if (body.is_disk()) {
+      const double r = body.radius();
+      const Rect& bd = map.bounds;
+      if (with_bounds && (q.p.x() - bd.min.x() < r || bd.max.x() - q.p.x() < r || q.p.y() - bd.min.y() < r ||
+                          bd.max.y() - q.p.y() < r))
+        return false;
+      return std::all_of(candidates.begin(), candidates.end(),
+                         [&](int i) { return map.obstacles[static_cast<std::size_t>(i)].distance(q.p) > r; });
+    }
+    const std::vector<Vec2> outline = body.outline(q.p, q.theta);
+    if (with_bounds && !inside(outline, map.bounds)) return false;
+    return std::none_of(candidates.begin(), candidates.end(),
+                        [&](int i) { return touches(outline, map.obstacles[static_cast<std::size_t>(i)]); });
+  };
+  if (!clear_at(a) || !clear_at(b)) return false;
+  Vec2 lo;
+  Vec2 hi;
+  arc_swept_box(body, a, b, lo, hi);
+  const std::vector<Rounded> fixed = fixed_sets(map, candidates, body, lo, hi, with_bounds);
+  if (fixed.empty()) return true;
+  const double eps = kShapedClearance * body.bounding_radius();
+  // The exact distance to each obstacle at the pose on the arc. No point of
+  // the body moves more than (arc length + |turn| R) per unit of s, so neither
+  // does the distance to a fixed set shrink faster.
+  const auto distance = [&](double s) {
+    const Pose q = arc_pose(a, b, s);
+    const std::vector<Vec2> outline = body.is_disk() ? std::vector<Vec2>{q.p} : body.outline(q.p, q.theta);
+    const double inflate = body.is_disk() ? body.radius() : 0.0;
+    double d = std::numeric_limits<double>::infinity();
+    for (const Rounded& r : fixed) d = std::min(d, convex_distance(outline, r.polygon) - r.radius - inflate);
+    return d;
+  };
+  const double turn = std::abs(b.theta - a.theta);
+  const double bound =
+      arc_length(a.p, b.p, b.theta - a.theta) + (body.is_disk() ? 0.0 : turn * body.bounding_radius());
+  return !advance(distance, bound, eps, 2.0 * eps).has_value();
 }
 
 }  // namespace cecbs::detail

@@ -38,4 +38,14 @@ double turn_distance(const std::vector<Vec2>& outline, const Vec2& pivot, double
 bool polygon_motion_clear(const Map& map, const std::vector<int>& candidates, const Body& body, const Pose& a,
                           const Pose& b, bool with_bounds = true);
 
+// The box that holds the body wherever it is on the car's arc a -> b
+// (kinematics.hpp): the chord's box grown by the arc's sagitta and the
+// bounding radius.
+void arc_swept_box(const Body& body, const Pose& a, const Pose& b, Vec2& lo, Vec2& hi);
+
+// Any `body` (disk or polygon) driven along the car's arc a -> b (heading
+// turning, a.theta != b.theta): see CollisionWorld::arc_motion_clear.
+bool arc_motion_clear(const Map& map, const std::vector<int>& candidates, const Body& body, const Pose& a,
+                      const Pose& b, bool with_bounds = true);
+
 }  // namespace cecbs::detail

@@ -177,6 +177,12 @@ SolveResult solve_traced(const Scenario& scenario, const SolverSettings& setting
   const Clock::time_point t0 = started.value_or(Clock::now());
   settings.validate();
   check_scenario(scenario);
+  // Cars (kinematics.hpp) are read, written and validated; no planner drives one yet.
+  for (const Agent& a : scenario.agents)
+    if (a.is_car())
+      throw std::invalid_argument("agent '" + a.name +
+                                  "' is a car (kinematics: {type: car}): cecbs reads, writes, validates and draws car "
+                                  "plans, but none of its planners plans cars yet");
   const std::unique_ptr<Solver> solver = entry_of(settings.algorithm).make(settings);
   solver->check(scenario, settings);
   return solver->run(scenario, settings, stop, t0, trace);

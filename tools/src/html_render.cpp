@@ -285,7 +285,9 @@ std::string plan_json(const Solution& sol, const std::vector<Animated>& agents, 
       out += ']';
     }
     out += ",\"pts\":[";
-    const auto& pts = plan.trajectory.points();
+    // A car's arcs as fine chords: the player interpolates linearly.
+    const Trajectory drawn = drawn_path(plan.trajectory);
+    const auto& pts = drawn.points();
     for (std::size_t k = 0; k < pts.size(); ++k) {
       if (k > 0) out += ',';
       out += '[';

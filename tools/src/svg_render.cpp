@@ -150,7 +150,8 @@ bool draw_paths(std::string& out, const Scenario& sc, const Solution& sol, const
     }
     if (plan.trajectory.empty()) continue;
     std::vector<Vec2> pts;
-    for (const TimedPoint& q : plan.trajectory.points()) pts.push_back(f.to_px(q.p));
+    const Trajectory drawn = drawn_path(plan.trajectory);
+    for (const TimedPoint& q : drawn.points()) pts.push_back(f.to_px(q.p));
     if (pts.size() == 1) pts.push_back(pts.front());
     avoid_polyline(placer, pts);
     out += polyline("path", pts,

@@ -245,7 +245,8 @@ struct VideoFrames::Impl {
   void draw_agent_marks(std::size_t k, const Agent& agent, const Trajectory& tr) {
     const Rgb c = rgb(agent_colour(k));
     cairo_new_path(cr);
-    for (const TimedPoint& q : tr.points()) {
+    const Trajectory drawn = drawn_path(tr);
+    for (const TimedPoint& q : drawn.points()) {
       const Vec2 p = f.to_px(q.p);
       cairo_line_to(cr, p.x(), p.y());
     }

@@ -118,6 +118,14 @@ class CollisionWorld {
   // any value, a.p == b.p turns in place): a disk as segment_clear(body, a.p,
   // b.p), exact; a polygon as above.
   bool motion_clear(const Body& body, const Pose& a, const Pose& b) const;
+  // A car's motion from pose a to pose b (any body): along the arc of
+  // arc_pose (kinematics.hpp), the heading turning with it. Equal headings are
+  // a straight translation, motion_clear exactly. A turning arc runs the
+  // conservative advancement of the polygon bodies above, for a disk too, with
+  // the bound arc length + |b.theta - a.theta| * bounding radius, and "clear"
+  // in the same sense (distance >= eps throughout, from the obstacles and from
+  // outside the bounds).
+  bool arc_motion_clear(const Body& body, const Pose& a, const Pose& b) const;
 
  private:
   struct Impl;

@@ -25,6 +25,18 @@
 // longer than 1e-9 of the body's covering radius (kUndirectedChordRadii,
 // body.hpp) the direction of motion is within tol.heading_deg of the heading
 // at both ends.
+// Cars (kinematics.hpp) have schedules of arcs (Trajectory::Segments::Arcs) and
+// their own rules (CarMotion): the schedule starts at the start heading and
+// ends at the goal heading when one is given (within tol.car_heading, modulo
+// 2 pi); no segment turns in place; every moving segment's arc leaves along the
+// heading (forward) or against it (reverse, only with kinematics.reverse), so
+// the path has no kink and no sideways step (within tol.car_heading, on chords
+// longer than 1e-9 of the covering radius); its curvature is at most
+// 1 / turning_radius (relative tol.speed_rel); its speed is measured along the
+// arc. A car's body is checked against obstacles along the arc
+// (CollisionWorld::arc_motion_clear) and against every other agent by
+// first_schedule_contact (shaped_motion.hpp), both to the contact tolerance of
+// shaped_motion.hpp; pairs without a car go through ConflictDetector as above.
 // Tolerances (ValidationTolerances) apply only to equalities of reported numbers
 // (start/goal positions, speed, cost, headings); obstacle and agent checks are
 // exact for disks and translating polygons, and hold to the contact tolerance
@@ -51,6 +63,10 @@ struct ValidationTolerances {
   // sampling while still catching a body that slides sideways or backwards.
   double heading_deg = 10.0;
   double fixed_heading = 1e-9;  // Fixed headings: |theta - Agent::theta| [rad]
+  // Cars: the direction of travel against the heading, and the start and goal
+  // headings [rad]. A car's schedule follows its curve exactly, so only
+  // rounding separates them.
+  double car_heading = 1e-6;
 };
 
 struct Violation {
@@ -65,7 +81,8 @@ struct Violation {
     ObstacleContact,
     AgentOverlap,
     CostMismatch,
-    WrongHeading
+    WrongHeading,
+    CarMotion
   };
   Kind kind;
   std::string agent;    // the agent concerned ("" for plan-wide problems)

@@ -33,15 +33,12 @@
 
 #include <optional>
 
+#include "cecbs/collision/conflict.hpp"
 #include "cecbs/core/body.hpp"
 #include "cecbs/core/geometry.hpp"
+#include "cecbs/core/trajectory.hpp"
 
 namespace cecbs {
-
-struct Pose {
-  Vec2 p{0.0, 0.0};
-  double theta = 0.0;  // [rad]
-};
 
 // eps of the contract above, relative to the bounding radius.
 inline constexpr double kShapedClearance = 1e-7;
@@ -61,5 +58,17 @@ Pose interpolate(const Pose& a, const Pose& b, double s);
 // non-finite times or poses.
 std::optional<double> first_contact(const Body& body_i, const Pose& i0, const Pose& i1, const Body& body_j,
                                     const Pose& j0, const Pose& j1, double t0, double t1);
+
+// Two bodies on their schedules, either kind (straight segments or a car's
+// arcs, trajectory.hpp), from t = 0: the first time of contact, or nullopt.
+// Between the merged breakpoints of both schedules each body is on one
+// segment (or parked at its last point; with AtGoal::Vanish gone after it),
+// where conservative advancement in time runs with the bound (segment length
+// + |turn| bounding radius) / duration per body; contact and clearance as in
+// first_contact (eps = kShapedClearance (R_i + R_j)), for disks too. The
+// schedules must be well formed (Trajectory::check()) and start at the same
+// time or later than 0.
+std::optional<double> first_schedule_contact(const Body& body_i, const Trajectory& ti, const Body& body_j,
+                                             const Trajectory& tj, AtGoal at_goal = AtGoal::Park);
 
 }  // namespace cecbs
