@@ -13,15 +13,14 @@
 // Usage: bench_collision_conflicts [agents=160] [points=700] [seed=1]
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <memory>
 #include <numbers>
 #include <vector>
 
+#include "../support/bench_clock.hpp"
 #include "cecbs/collision/conflict_detector.hpp"
 #include "cecbs/core/random.hpp"
 
@@ -30,7 +29,7 @@ using namespace cecbs;
 namespace {
 
 using TrajectoryPtr = std::shared_ptr<const Trajectory>;
-using Clock = std::chrono::steady_clock;
+using test::Stopwatch;
 
 constexpr double kMap = 540.0;
 constexpr double kRadius = 5.0;
@@ -68,24 +67,6 @@ TrajectoryPtr smooth_agent(Rng& rng, int points, const Vec2& start, const Vec2& 
   return std::make_shared<const Trajectory>(Trajectory::from_polyline(poly, 1.0, uniform(rng, 0.0, 100.0)));
 }
 
-double cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
-
-// Wall and CPU time of one run, in ms.
-class Stopwatch {
- public:
-  Stopwatch() : wall0_(Clock::now()), cpu0_(cpu_ms()) {}
-  double wall() const { return std::chrono::duration<double, std::milli>(Clock::now() - wall0_).count(); }
-  double cpu() const { return cpu_ms() - cpu0_; }
-
- private:
-  Clock::time_point wall0_;
-  double cpu0_;
-};
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -114,8 +95,8 @@ double bench_build(const std::vector<TrajectoryPtr>& trajs, const ConflictDetect
     const Stopwatch watch;
     const ConflictDetector det = build(trajs, settings, batch);
     const auto first = det.earliest_conflict();
-    cpu.push_back(watch.cpu());
-    wall.push_back(watch.wall());
+    cpu.push_back(watch.cpu_ms());
+    wall.push_back(watch.wall_ms());
     width = det.slab_width();
     count = det.conflict_count();
     t_first = first ? first->t_enter : -1.0;
@@ -138,11 +119,11 @@ void bench_replace(const std::vector<TrajectoryPtr>& trajs, Rng& rng, int points
     const TrajectoryPtr fresh = smooth_agent(rng, points, old.front().p, old.back().p);
     const Stopwatch watch;
     ConflictDetector child(parent);
-    copy_cpu.push_back(watch.cpu());
+    copy_cpu.push_back(watch.cpu_ms());
     child.set_trajectory(k, fresh);
     const auto first = child.earliest_conflict();
-    cpu.push_back(watch.cpu());
-    wall.push_back(watch.wall());
+    cpu.push_back(watch.cpu_ms());
+    wall.push_back(watch.wall_ms());
     if (first && first->t_enter < 0.0) std::abort();  // keeps the query from being optimised away
   }
   std::printf(
@@ -156,7 +137,7 @@ void bench_brute(const std::vector<TrajectoryPtr>& trajs) {
   for (std::size_t i = 0; i < trajs.size(); ++i)
     for (std::size_t j = i + 1; j < trajs.size(); ++j)
       count += first_conflict(*trajs[i], kRadius, *trajs[j], kRadius).has_value();
-  std::printf("brute force first_conflict on all pairs: %8.3f ms cpu  (%zu pairs)\n", watch.cpu(), count);
+  std::printf("brute force first_conflict on all pairs: %8.3f ms cpu  (%zu pairs)\n", watch.cpu_ms(), count);
 }
 
 }  // namespace

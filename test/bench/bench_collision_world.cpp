@@ -14,12 +14,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <functional>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "../support/bench_clock.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
 
@@ -61,9 +61,7 @@ std::vector<Segment> random_segments(Rng& rng, double extent, double length, int
 // CPU time of this thread, in ns: the machine is shared, and wall-clock time
 // would count the time other processes hold the core.
 double thread_cpu_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
+  return 1e6 * test::thread_cpu_ms();
 }
 
 // Median over `repeats` passes of the (thread CPU) time per query, in ns.

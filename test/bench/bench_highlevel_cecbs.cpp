@@ -11,8 +11,6 @@
 // the solving thread (threads 1 only), so a busy shared machine does not cut runs
 // short. Prints one line per run and a summary per case to stdout.
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "../support/bench_clock.hpp"
+#include "../support/median.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/free_space/reachability.hpp"
@@ -117,16 +117,10 @@ Scenario random_instance(int agents, std::uint64_t seed) {
 
 // CPU seconds of the calling thread: on a shared machine the wall clock also
 // counts other processes, this does not (the search runs on this thread with threads = 1).
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using test::median;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+double thread_cpu_s() {
+  return 1e-3 * test::thread_cpu_ms();
 }
 
 void run_case(const std::string& name, const Options& o, auto make_scenario) {

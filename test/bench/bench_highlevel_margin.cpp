@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/median.hpp"
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 
@@ -22,12 +23,7 @@ using namespace cecbs;
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using test::median;
 
 std::vector<double> parse_list(const std::string& text) {
   std::vector<double> out;

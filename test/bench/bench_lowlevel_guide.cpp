@@ -34,10 +34,7 @@
 #include "cecbs/lowlevel/low_level_planner.hpp"
 
 using namespace cecbs;
-using test::BenchClock;
 using test::median;
-using test::ms_since;
-using test::thread_cpu_ms;
 
 namespace {
 
@@ -99,11 +96,10 @@ Row run_radius(const Map& map, const CollisionWorld& world, const std::vector<st
     agent.body = Body::disk(radius);
     const double shortest = exact.shortest_path(agent.start, agent.goal).length;
     Rng rng(derive_seed(map_seed, k + 1));
-    const BenchClock::time_point t0 = BenchClock::now();
-    const double cpu0 = thread_cpu_ms();
+    const test::Stopwatch watch;
     const LowLevelResult res = planner.plan(agent, {}, rng, TerminationCondition());
-    row.cpu_ms.push_back(thread_cpu_ms() - cpu0);
-    row.wall_ms.push_back(ms_since(t0));
+    row.cpu_ms.push_back(watch.cpu_ms());
+    row.wall_ms.push_back(watch.wall_ms());
     ++row.tried;
     if (res.stats.budget_growths > 0) ++row.grown;
     if (res.status != Status::Solved) {

@@ -10,16 +10,15 @@
 //
 // Usage: bench_lowlevel_obstacle_shapes [maps=10] [seeds=3] [eta_max=5000]
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <ctime>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "../support/bench_clock.hpp"
+#include "../support/low_level_bench_args.hpp"
+#include "../support/median.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/core/scenario_check.hpp"
@@ -27,22 +26,9 @@
 #include "cecbs/lowlevel/low_level_planner.hpp"
 
 using namespace cecbs;
-using Clock = std::chrono::steady_clock;
+using test::median;
 
 namespace {
-
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 enum class Shape { Square, Circle, Hexagon };
 
@@ -71,11 +57,7 @@ struct Cell {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int maps = argc > 1 ? std::atoi(argv[1]) : 10;
-  const int seeds = argc > 2 ? std::atoi(argv[2]) : 3;
-  LowLevelSettings settings;
-  settings.eta_max = argc > 3 ? static_cast<std::size_t>(std::atol(argv[3])) : 5000;
-  settings.eta_min = std::min(settings.eta_min, settings.eta_max);
+  const auto [maps, seeds, settings] = test::low_level_bench_args(argc, argv, 10, 3, 5000);
   const char* shape_names[] = {"squares", "circles", "hexagons"};
   const char* body_names[] = {"disk r=5", "box 10x5"};
   const Body bodies[] = {Body::disk(5.0), Body::box(10.0, 5.0)};
@@ -114,12 +96,11 @@ int main(int argc, char** argv) {
           Agent agent = variants[s].agents.front();
           agent.body = bodies[b];
           Rng rng(static_cast<std::uint64_t>(seed));
-          const auto t0 = Clock::now();
-          const double c0 = thread_cpu_ms();
+          const test::Stopwatch watch;
           const LowLevelResult res = planner.plan(agent, {}, rng, TerminationCondition());
           Cell& cell = cells[s][b];
-          cell.cpu_ms.push_back(thread_cpu_ms() - c0);
-          cell.wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+          cell.cpu_ms.push_back(watch.cpu_ms());
+          cell.wall_ms.push_back(watch.wall_ms());
           ++cell.runs;
           if (res.status == Status::Solved) ++cell.solved;
         }

@@ -9,13 +9,14 @@
 // Usage: bench_lowlevel_planner [maps=5] [seeds=21] [eta_max=5000] [smoothing_clearance=setting default]
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <string>
 #include <vector>
 
+#include "../support/bench_clock.hpp"
+#include "../support/low_level_bench_args.hpp"
+#include "../support/median.hpp"
 #include "../support/shortest_path_reference.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
@@ -28,27 +29,10 @@
 #include "rrt_star.hpp"
 
 using namespace cecbs;
-using Clock = std::chrono::steady_clock;
+using test::median;
+using test::thread_cpu_ms;
 
 namespace {
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-// CPU time of this thread [ms]: wall time on a shared machine counts the other
-// processes too, so both are reported.
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double mean(const std::vector<double>& v) {
   double s = 0.0;
@@ -106,12 +90,8 @@ void run_stages(const CollisionWorld& world, const Agent& agent, const LowLevelS
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int maps = argc > 1 ? std::atoi(argv[1]) : 5;
-  const int seeds = argc > 2 ? std::atoi(argv[2]) : 21;
-  LowLevelSettings settings;
-  if (argc > 3) settings.eta_max = static_cast<std::size_t>(std::atol(argv[3]));
+  auto [maps, seeds, settings] = test::low_level_bench_args(argc, argv, 5, 21, LowLevelSettings{}.eta_max);
   if (argc > 4) settings.smoothing_clearance = std::atof(argv[4]);
-  settings.eta_min = std::min(settings.eta_min, settings.eta_max);
   const Vec2 start(15, 15), goal(525, 525);
   Agent agent;
   agent.name = "a0";
@@ -137,11 +117,10 @@ int main(int argc, char** argv) {
     for (int k = 1; k <= seeds; ++k) {
       const std::uint64_t seed = derive_seed(static_cast<std::uint64_t>(m), static_cast<std::uint64_t>(k));
       Rng rng(seed);
-      const Clock::time_point t0 = Clock::now();
-      const double cpu0 = thread_cpu_ms();
+      const test::Stopwatch watch;
       const LowLevelResult res = planner.plan(agent, {}, rng, TerminationCondition());
-      const double cpu = thread_cpu_ms() - cpu0;
-      const double ms = ms_since(t0);
+      const double cpu = watch.cpu_ms();
+      const double ms = watch.wall_ms();
       if (res.status != Status::Solved) {
         ++failures;
         continue;

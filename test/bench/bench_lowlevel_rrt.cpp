@@ -9,15 +9,14 @@
 // Usage: bench_lowlevel_rrt [seeds = 21] [eta_max = 5000] [config name filter]
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "../support/bench_clock.hpp"
 #include "../support/shortest_path_reference.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
@@ -64,12 +63,6 @@ Case make_case(std::uint64_t seed) {
 
 // CPU time of this thread: on a shared machine wall time also counts the
 // other processes' turns, CPU time does not.
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -120,12 +113,10 @@ void run(const Config& cfg, const std::vector<Case>& cases, std::size_t eta_max)
     settings.radius_cap = cfg.radius_cap;
     const RrtStar rrt(validator, settings, cfg.options);
     Rng rng(1000 + i);
-    const double c0 = thread_cpu_s();
-    const auto t0 = std::chrono::steady_clock::now();
+    const test::Stopwatch watch;
     const RrtResult r = rrt.plan(eta_max, rng, TerminationCondition());
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    cpu.push_back((thread_cpu_s() - c0) * 1e3);
-    times.push_back(wall * 1e3);
+    cpu.push_back(watch.cpu_ms());
+    times.push_back(watch.wall_ms());
     nodes.push_back(static_cast<double>(r.nodes));
     nn.push_back(r.timings.nearest_s * 1e3);
     coll.push_back(r.timings.collision_s * 1e3);

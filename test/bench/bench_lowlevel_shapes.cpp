@@ -9,38 +9,25 @@
 // Usage: bench_lowlevel_shapes [maps=10] [seeds=3] [eta_max=5000]
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <ctime>
 #include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "../support/bench_clock.hpp"
+#include "../support/low_level_bench_args.hpp"
+#include "../support/median.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/free_space/scenario_generator.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 
 using namespace cecbs;
-using Clock = std::chrono::steady_clock;
+using test::median;
 
 namespace {
-
-double thread_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 struct Variant {
   Variant(std::string n, Body b, HeadingMode h = HeadingMode::Tangent)
@@ -63,11 +50,7 @@ Body regular_polygon(int n, double r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int maps = argc > 1 ? std::atoi(argv[1]) : 10;
-  const int seeds = argc > 2 ? std::atoi(argv[2]) : 3;
-  LowLevelSettings settings;
-  settings.eta_max = argc > 3 ? static_cast<std::size_t>(std::atol(argv[3])) : 5000;
-  settings.eta_min = std::min(settings.eta_min, settings.eta_max);
+  const auto [maps, seeds, settings] = test::low_level_bench_args(argc, argv, 10, 3, 5000);
   std::vector<Variant> variants{{"disk r=8", Body::disk(8.0)},
                                 {"64-gon r=8", regular_polygon(64, 8.0)},
                                 {"box 16x8 tangent", Body::box(16.0, 8.0)},
@@ -88,11 +71,10 @@ int main(int argc, char** argv) {
         agent.body = v.body;
         agent.heading = v.heading;
         Rng rng(static_cast<std::uint64_t>(s));
-        const auto t0 = Clock::now();
-        const double c0 = thread_cpu_ms();
+        const test::Stopwatch watch;
         const LowLevelResult res = planner.plan(agent, {}, rng, TerminationCondition());
-        v.cpu_ms.push_back(thread_cpu_ms() - c0);
-        v.wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        v.cpu_ms.push_back(watch.cpu_ms());
+        v.wall_ms.push_back(watch.wall_ms());
         if (res.status != Status::Solved) continue;
         ++v.solved;
         if (&v == &variants.front()) disk_length = res.length;

@@ -10,29 +10,22 @@
 //
 // Usage: bench_lowlevel_waiting [maps=5] [seeds=2] [eta_max=5000]
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "../support/bench_clock.hpp"
+#include "../support/low_level_bench_args.hpp"
+#include "../support/median.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/free_space/scenario_generator.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 
 using namespace cecbs;
-using Clock = std::chrono::steady_clock;
+using test::median;
 
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // N moving disks that keep clear of the agent's start at t = 0.
 std::vector<Constraint> moving_disks(int n, const Agent& agent, const CollisionWorld& world, Rng& rng,
@@ -70,11 +63,7 @@ struct Row {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int maps = argc > 1 ? std::atoi(argv[1]) : 5;
-  const int seeds = argc > 2 ? std::atoi(argv[2]) : 2;
-  LowLevelSettings base;
-  base.eta_max = argc > 3 ? static_cast<std::size_t>(std::atol(argv[3])) : 5000;
-  base.eta_min = std::min(base.eta_min, base.eta_max);
+  const auto [maps, seeds, base] = test::low_level_bench_args(argc, argv, 5, 2, 5000);
   GeneratorSettings gen;
   gen.obstacles = 20;
   gen.agents = 1;
@@ -100,9 +89,9 @@ int main(int argc, char** argv) {
           const LowLevelPlanner planner(world, settings, SmoothingSettings{});
           for (int s = 1; s <= seeds; ++s) {
             Rng rng(static_cast<std::uint64_t>(s));
-            const auto t0 = Clock::now();
+            const test::Stopwatch watch;
             const LowLevelResult res = planner.plan(agent, cs, rng, TerminationCondition::time_limit(60.0));
-            rows[w].ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+            rows[w].ms.push_back(watch.wall_ms());
             ++rows[w].runs;
             if (res.status != Status::Solved) continue;
             ++rows[w].solved;
