@@ -187,4 +187,33 @@ inline Vec2 random_free_point(Rng& rng, const Map& m, double r) {
   }
 }
 
+// The trials of the grid-versus-lattice tests: `trials` 60 x 40 maps of
+// `obstacles` circles and polygons of size up to 6 (random_shape_map), each
+// with a radius drawn in [0.5, 2], handed to visit(trial, map, r) in turn (the
+// map may be changed).
+template <class Visit>
+void for_small_shape_maps(Rng& rng, int trials, int obstacles, Visit&& visit) {
+  for (int trial = 0; trial < trials; ++trial) {
+    Map m = random_shape_map(rng, 60.0, 40.0, obstacles, 6.0);
+    const double r = uniform(rng, 0.5, 2.0);
+    visit(trial, m, r);
+  }
+}
+
+// Sample k of the square cell of side `cell` with lower corner `corner`: the
+// lower corner (k = 0), the upper one (k = 1), else a uniform point of the cell.
+inline Vec2 cell_sample(Rng& rng, const Vec2& corner, double cell, int k) {
+  return corner + cell * Vec2(k < 2 ? k : uniform01(rng), k < 2 ? k : uniform01(rng));
+}
+
+// The queries of the grid-versus-lattice tests: `pairs` pairs of points free
+// for radius r on m (random_free_point), each handed to visit(a, b) in turn.
+template <class Visit>
+void for_random_free_pairs(Rng& rng, const Map& m, double r, int pairs, Visit&& visit) {
+  for (int q = 0; q < pairs; ++q) {
+    const Vec2 a = random_free_point(rng, m, r), b = random_free_point(rng, m, r);
+    visit(a, b);
+  }
+}
+
 }  // namespace cecbs::test

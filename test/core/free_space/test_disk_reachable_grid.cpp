@@ -186,9 +186,7 @@ TEST_CASE("reachable grid: on circle and polygon maps, clear cells are free and 
   // exactly), which a chain of clear cells always holds.
   Rng rng(41);
   int confirmed = 0, refused = 0;
-  for (int trial = 0; trial < 20; ++trial) {
-    const Map m = test::random_shape_map(rng, 60.0, 40.0, 22, 6.0);
-    const double r = uniform(rng, 0.5, 2.0);
+  test::for_small_shape_maps(rng, 20, 22, [&](int trial, const Map& m, double r) {
     const DiskReachableGrid grid(m, r);
     const double s = grid.cell();
     int clear = 0;
@@ -197,24 +195,23 @@ TEST_CASE("reachable grid: on circle and polygon maps, clear cells are free and 
         if (!grid.clear(ix, iy)) continue;
         ++clear;
         for (int k = 0; k < 4; ++k) {
-          const Vec2 p = s * Vec2(ix + (k < 2 ? k : uniform01(rng)), iy + (k < 2 ? k : uniform01(rng)));
+          const Vec2 p = test::cell_sample(rng, m.bounds.min + s * Vec2(ix, iy), s, k);
           if (!test::exact_point_free(m, p, r))
             FAIL("trial " << trial << " cell " << ix << "," << iy << ": blocked point " << p.transpose());
         }
       }
     CHECK(clear > 0);
     const test::Lattice lattice(m, r, s / 2.0);
-    for (int q = 0; q < 10; ++q) {
-      const Vec2 a = test::random_free_point(rng, m, r), b = test::random_free_point(rng, m, r);
+    test::for_random_free_pairs(rng, m, r, 10, [&](const Vec2& a, const Vec2& b) {
       if (!grid.connected(a, b)) {
         ++refused;
-        continue;
+        return;
       }
       ++confirmed;
       INFO("trial " << trial << " r " << r << " a (" << a.transpose() << ") b (" << b.transpose() << ")");
       CHECK(std::isfinite(lattice.path_length(a, b)));
-    }
-  }
+    });
+  });
   CHECK(confirmed > 60);
   CHECK(refused > 10);
 }

@@ -533,19 +533,16 @@ TEST_CASE(
   // never shorter than the true infimum by more than that either.
   Rng rng(73);
   int compared = 0, detoured = 0;
-  for (int trial = 0; trial < 15; ++trial) {
-    Map m = test::random_shape_map(rng, 60.0, 40.0, 14, 6.0);
+  test::for_small_shape_maps(rng, 15, 14, [&](int trial, Map& m, double r) {
     // Every other polygon becomes its bounding box, so that all three shapes meet.
     int polygons = 0;
     for (Obstacle& o : m.obstacles)
       if (o.is_polygon() && polygons++ % 2 == 0) o = Obstacle(o.bounding_box());
-    const double r = uniform(rng, 0.5, 2.0);
     const test::Lattice lattice(m, r, 0.2);
     const DiskShortestPaths paths(m, r);
-    for (int q = 0; q < 6; ++q) {
-      const Vec2 a = test::random_free_point(rng, m, r), b = test::random_free_point(rng, m, r);
+    test::for_random_free_pairs(rng, m, r, 6, [&](const Vec2& a, const Vec2& b) {
       const double lat = lattice.path_length(a, b);
-      if (!std::isfinite(lat)) continue;
+      if (!std::isfinite(lat)) return;
       ++compared;
       const ShortestPath p = paths.shortest_path(a, b);
       if (p.length > (b - a).norm() * 1.02) ++detoured;
@@ -560,8 +557,8 @@ TEST_CASE(
       }
       CHECK(poly_length <= p.length * 1.0034);
       CHECK(poly_length >= p.length * (1.0 - 1e-12));
-    }
-  }
+    });
+  });
   CHECK(compared > 50);
   CHECK(detoured > 10);
 }

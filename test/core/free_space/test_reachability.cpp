@@ -133,7 +133,7 @@ TEST_CASE("reachability: a blocked cell contains no free point (over-approximati
         ++blocked;
         const Vec2 c0 = map.bounds.min + grid.cell() * Vec2(ix, iy);
         for (int k = 0; k < 6; ++k) {
-          const Vec2 p = c0 + grid.cell() * Vec2(k < 2 ? k : uniform01(rng), k < 2 ? k : uniform01(rng));
+          const Vec2 p = test::cell_sample(rng, c0, grid.cell(), k);
           if (point_free(map, p, r))
             FAIL("trial " << trial << " cell " << ix << "," << iy << ": free point " << p.transpose());
         }
@@ -222,7 +222,7 @@ TEST_CASE("reachability: circles and polygons block no free point", "[reachabili
         if (c0.x() > r && c0.y() > r && c0.x() + grid.cell() < 120.0 - r && c0.y() + grid.cell() < 80.0 - r)
           ++blocked_inside;  // blocked by an obstacle, not by the bounds
         for (int k = 0; k < 6; ++k) {
-          const Vec2 p = c0 + grid.cell() * Vec2(k < 2 ? k : uniform01(rng), k < 2 ? k : uniform01(rng));
+          const Vec2 p = test::cell_sample(rng, c0, grid.cell(), k);
           if (test::exact_point_free(map, p, r))
             FAIL("trial " << trial << " cell " << ix << "," << iy << ": free point " << p.transpose());
         }
@@ -238,21 +238,18 @@ TEST_CASE("reachability: never unreachable where an exactly checked lattice path
   // must also prove some pairs unreachable (else the test says little).
   Rng rng(32);
   int joined = 0, proved = 0;
-  for (int trial = 0; trial < 40; ++trial) {
-    const Map map = test::random_shape_map(rng, 60.0, 40.0, 26, 6.0);
-    const double r = uniform(rng, 0.5, 2.0);
+  test::for_small_shape_maps(rng, 40, 26, [&](int trial, const Map& map, double r) {
     const FreeSpaceGrid grid(map, r, default_reachability_cell(map, r));
     const test::Lattice lattice(map, r, 0.25);
-    for (int q = 0; q < 8; ++q) {
-      const Vec2 a = test::random_free_point(rng, map, r), b = test::random_free_point(rng, map, r);
+    test::for_random_free_pairs(rng, map, r, 8, [&](const Vec2& a, const Vec2& b) {
       const bool maybe = grid.maybe_connected(a, b);
       if (!maybe) ++proved;
-      if (!std::isfinite(lattice.path_length(a, b))) continue;
+      if (!std::isfinite(lattice.path_length(a, b))) return;
       ++joined;
       INFO("trial " << trial << " r " << r << " a (" << a.transpose() << ") b (" << b.transpose() << ")");
       CHECK(maybe);
-    }
-  }
+    });
+  });
   CHECK(joined > 100);
   CHECK(proved > 20);
 }
