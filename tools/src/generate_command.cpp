@@ -60,9 +60,8 @@ int run_generate(GenerateOptions& opt) {
   s.obstacle_max = opt.obstacle_size.empty() ? fitted.second : opt.obstacle_size[1];
   s.radius_min = opt.radius_range.empty() ? opt.radius : opt.radius_range[0];
   s.radius_max = opt.radius_range.empty() ? opt.radius : opt.radius_range[1];
-  for (ObstacleShape shape :
-       {ObstacleShape::Box, ObstacleShape::Circle, ObstacleShape::Polygon, ObstacleShape::Mixed})
-    if (opt.obstacle_shape == obstacle_shape_name(shape)) s.obstacle_shape = shape;
+  // CLI11 has checked the name against obstacle_shape_names().
+  s.obstacle_shape = parse_obstacle_shape(opt.obstacle_shape).value_or(ObstacleShape::Box);
   try {
     check_outputs({{"-o", opt.output}}, {});
     const Scenario scenario = generate_reachable_scenario(s, opt.seed);
@@ -96,7 +95,7 @@ Command add_generate_command(CLI::App& app) {
   sub->add_option("--obstacle-shape", opt->obstacle_shape,
                   "box, circle, convex polygon, or mixed (each obstacle's shape drawn at random)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"box", "circle", "polygon", "mixed"}));
+      ->check(CLI::IsMember(obstacle_shape_names()));
   sub->add_option("--obstacle-size", opt->obstacle_size,
                   "Range of each box side, circle diameter or polygon's box side, MIN MAX [default: 10 60, "
                   "each at most the map's shorter side]")

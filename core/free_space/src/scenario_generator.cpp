@@ -152,6 +152,20 @@ const char* obstacle_shape_name(ObstacleShape shape) {
   return "?";
 }
 
+const std::vector<std::string>& obstacle_shape_names() {
+  static const std::vector<std::string> names{
+      obstacle_shape_name(ObstacleShape::Box), obstacle_shape_name(ObstacleShape::Circle),
+      obstacle_shape_name(ObstacleShape::Polygon), obstacle_shape_name(ObstacleShape::Mixed)};
+  return names;
+}
+
+std::optional<ObstacleShape> parse_obstacle_shape(std::string_view name) {
+  const std::vector<std::string>& names = obstacle_shape_names();
+  const auto at = std::find(names.begin(), names.end(), name);
+  if (at == names.end()) return std::nullopt;
+  return static_cast<ObstacleShape>(at - names.begin());
+}
+
 void GeneratorSettings::validate() const {
   const std::string in_range =
       "in [" + format_number(limits::kMinPositive) + ", " + format_number(limits::kMaxMagnitude) + "]";

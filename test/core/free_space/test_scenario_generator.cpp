@@ -237,6 +237,18 @@ TEST_CASE("generator settings reject nonsense with the value named", "[generator
                     "generate: no reachability check given");
 }
 
+TEST_CASE("obstacle shapes: each name reads back as its shape, other text as none", "[generator]") {
+  for (const ObstacleShape shape :
+       {ObstacleShape::Box, ObstacleShape::Circle, ObstacleShape::Polygon, ObstacleShape::Mixed}) {
+    INFO(obstacle_shape_name(shape));
+    CHECK(parse_obstacle_shape(obstacle_shape_name(shape)) == shape);
+  }
+  CHECK(obstacle_shape_names() == std::vector<std::string>{"box", "circle", "polygon", "mixed"});
+  CHECK_FALSE(parse_obstacle_shape("ellipse"));
+  CHECK_FALSE(parse_obstacle_shape("Box"));
+  CHECK_FALSE(parse_obstacle_shape(""));
+}
+
 TEST_CASE("generated obstacles of every shape fit their size range and the map", "[generator]") {
   for (const ObstacleShape shape :
        {ObstacleShape::Box, ObstacleShape::Circle, ObstacleShape::Polygon, ObstacleShape::Mixed}) {

@@ -278,16 +278,11 @@ Scenario generate(std::uint64_t seed, std::pair<double, double> size, int obstac
                   std::optional<std::pair<double, double>> radius_range, double speed, int max_attempts,
                   const std::string& obstacle_shape) {
   GeneratorSettings s;
-  bool known = false;
-  for (ObstacleShape shape :
-       {ObstacleShape::Box, ObstacleShape::Circle, ObstacleShape::Polygon, ObstacleShape::Mixed})
-    if (obstacle_shape == obstacle_shape_name(shape)) {
-      s.obstacle_shape = shape;
-      known = true;
-    }
-  if (!known)
+  const std::optional<ObstacleShape> shape = parse_obstacle_shape(obstacle_shape);
+  if (!shape)
     throw std::invalid_argument("generate: obstacle_shape: " +
-                                unknown_key_message(obstacle_shape, {"box", "circle", "polygon", "mixed"}));
+                                unknown_key_message(obstacle_shape, obstacle_shape_names()));
+  s.obstacle_shape = *shape;
   s.width = size.first;
   s.height = size.second;
   s.obstacles = obstacles;

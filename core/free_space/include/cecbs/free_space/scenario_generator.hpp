@@ -9,8 +9,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "cecbs/core/agent.hpp"
 #include "cecbs/core/random.hpp"
@@ -32,6 +35,11 @@ enum class ReachabilityRefusal { Unreachable, NotConfirmed };
 enum class ObstacleShape { Box, Circle, Polygon, Mixed };
 // "box", "circle", "polygon", "mixed".
 const char* obstacle_shape_name(ObstacleShape shape);
+// Those names, in the order of ObstacleShape (for a message or a list of choices).
+const std::vector<std::string>& obstacle_shape_names();
+// The shape whose obstacle_shape_name is `name` (case-sensitive); empty for
+// any other text, which the caller reports with obstacle_shape_names().
+std::optional<ObstacleShape> parse_obstacle_shape(std::string_view name);
 
 // The generator's parameters. Lengths in map units, speed in length units per time unit.
 struct GeneratorSettings {
