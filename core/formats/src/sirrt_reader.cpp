@@ -12,6 +12,7 @@
 #include "cecbs/core/input_limits.hpp"
 #include "cecbs/core/number_text.hpp"
 #include "cecbs/core/scenario_check.hpp"
+#include "yaml_events_internal.hpp"
 #include "yaml_util_internal.hpp"
 
 namespace cecbs {
@@ -60,10 +61,14 @@ Obstacle read_obstacle(const YamlContext& ctx, const YAML::Node& item, const std
 }  // namespace
 
 bool looks_like_sirrt_instance(const std::string& yaml_text) {
-  for (const char* key : {"startPoints:", "agentNum:"}) {
-    const std::string k(key);
-    for (std::size_t at = yaml_text.find(k); at != std::string::npos; at = yaml_text.find(k, at + 1))
-      if (at == 0 || yaml_text[at - 1] == '\n') return true;
+  try {
+    const yaml_io::EventDocument document(yaml_text, YamlContext(""));
+    const yaml_io::EventNode root = document.root();
+    if (!root.IsMap()) return false;
+    for (const auto& [key, value] : root)
+      if (key.IsScalar() && (key.Scalar() == "startPoints" || key.Scalar() == "agentNum")) return true;
+  } catch (const InputError&) {
+    // Not YAML that the readers take: no instance of this format.
   }
   return false;
 }

@@ -42,6 +42,28 @@ std::string error_of(const std::string& text) {
 
 }  // namespace
 
+TEST_CASE("SI-RRT* instances are told by the top-level keys of the parsed YAML", "[sirrt_reader]") {
+  // Flow style and quoted keys are the same mapping as the block layout.
+  CHECK(looks_like_sirrt_instance("{agentNum: 1, startPoints: [[1, 1]], goalPoints: [[3, 3]]}\n"));
+  CHECK(looks_like_sirrt_instance("\"startPoints\": [[1, 1]]\n"));
+  // A key at the start of a line that is not one of the top-level mapping's
+  // (inside a string, after the first line of a flow mapping), or a key of a
+  // mapping in a list. The texts are YAML: the reader refuses their keys, not
+  // their syntax.
+  for (const std::string text :
+       {"map:\n  dimensions: [4, 4]\nagents: []\nnote: \"two\nstartPoints: lines\"\n",
+        "map: {dimensions: [4, 4],\nagentNum: 2}\nagents: []\n"}) {
+    INFO(text);
+    CHECK_FALSE(looks_like_sirrt_instance(text));
+    CHECK(error_of(text).find("unknown key 'map'") != std::string::npos);
+  }
+  CHECK_FALSE(looks_like_sirrt_instance("- startPoints: [[1, 1]]\n"));
+  // Not YAML, or no mapping.
+  CHECK_FALSE(looks_like_sirrt_instance("startPoints: [[1, 1]\n"));
+  CHECK_FALSE(looks_like_sirrt_instance(""));
+  CHECK_FALSE(looks_like_sirrt_instance("startPoints\n"));
+}
+
 TEST_CASE("SI-RRT* instances: circles and centred boxes exactly, its robots' radius and speed",
           "[sirrt_reader]") {
   CHECK(looks_like_sirrt_instance(kInstance));

@@ -26,8 +26,11 @@ namespace cecbs {
 inline constexpr double kSiRrtRadius = 0.5;
 inline constexpr double kSiRrtSpeed = 0.5;
 
-// Whether the YAML text is an SI-RRT* instance: a top-level key `startPoints`
-// or `agentNum` (which no other format cecbs reads has).
+// Whether the YAML text is an SI-RRT* instance: its top-level mapping has the
+// key `startPoints` or `agentNum` (which no other format cecbs reads has), in
+// any YAML style. The text is parsed as the readers parse it, so such a key in
+// a comment, a string or a nested mapping does not count; false for a text
+// that is not YAML (the reader it goes to instead names the error).
 bool looks_like_sirrt_instance(const std::string& yaml_text);
 
 // Reads and checks the instance. Throws InputError naming file, line, column
