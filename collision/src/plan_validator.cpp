@@ -82,6 +82,7 @@ class Checker {
       measured.lengths += tr.length();
       measured.arrivals += tr.end_time();
       measured.wait += standing_time(tr);
+      measured.slowdown += slowdown_time(tr, sc_.agents[k].speed);
       trajs[k] = std::make_shared<const Trajectory>(tr);
     }
     check_overlaps(trajs);
@@ -255,6 +256,7 @@ class Checker {
     double lengths = 0.0;
     double arrivals = 0.0;
     double wait = 0.0;
+    double slowdown = 0.0;
   };
 
   bool same(double reported, double measured) const {
@@ -293,6 +295,8 @@ class Checker {
       mismatch("sum_of_lengths", *sol_.sum_of_lengths, "path lengths", measured.lengths);
     if (sol_.total_wait && !same(*sol_.total_wait, measured.wait))
       mismatch("total_wait", *sol_.total_wait, "time standing still", measured.wait);
+    if (sol_.total_slowdown && !same(*sol_.total_slowdown, measured.slowdown))
+      mismatch("total_slowdown", *sol_.total_slowdown, "time lost below full speed", measured.slowdown);
   }
 
   const Scenario& sc_;

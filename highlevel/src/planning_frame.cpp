@@ -8,6 +8,7 @@
 
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
+#include "solver_parts.hpp"
 
 namespace cecbs {
 
@@ -156,7 +157,7 @@ void PlanningFrame::restore(SolveResult& result) const {
       a *= length_;
       b *= length_;
     }
-  if (!sol.agents.empty()) sol.update_costs(objective_of(settings_.low.waiting));
+  if (!sol.agents.empty()) sol.update_costs(objective_of(settings_.low.waiting), agent_speeds(*user_));
   for (auto& [name, value] : sol.counters)
     if (name == "focal_lower_bound" || name == "first_sum_of_costs") value *= cost;
   for (CostPoint& c : sol.cost_curve) c.sum_of_costs *= cost;

@@ -203,7 +203,7 @@ SolveResult PlanningSolver::run(const Scenario& scenario, const SolverSettings& 
     first = first_plan(ctx);
     if (first.status == Status::Solved) {
       fill_plans(result, scenario, first.plans, settings);
-      sol.update_costs(info.objective(settings));
+      sol.update_costs(info.objective(settings), agent_speeds(scenario));
     }
   }
   sol.status = first.status;

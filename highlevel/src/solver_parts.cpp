@@ -87,7 +87,14 @@ void fill_plans(SolveResult& result, const Scenario& scenario,
     result.solution.agents.push_back(std::move(out));
     if (settings.low.keep_tree) result.trees.push_back(plan.tree_edges);
   }
-  result.solution.update_costs(objective_of(settings.low.waiting));
+  result.solution.update_costs(objective_of(settings.low.waiting), agent_speeds(scenario));
+}
+
+std::vector<double> agent_speeds(const Scenario& scenario) {
+  std::vector<double> out;
+  out.reserve(scenario.agents.size());
+  for (const Agent& a : scenario.agents) out.push_back(a.speed);
+  return out;
 }
 
 }  // namespace cecbs

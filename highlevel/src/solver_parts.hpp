@@ -48,6 +48,10 @@ void follow_plans(MovingBodies& bodies, const std::vector<std::shared_ptr<const 
 // nothing in it, so the results are those of one thread.
 void run_indexed(std::size_t n, bool two_threads, const std::function<void(std::size_t)>& job);
 
+// The agents' speeds in scenario order, the order of the plans
+// (Solution::update_costs measures the time lost below them).
+std::vector<double> agent_speeds(const Scenario& scenario);
+
 // Writes plans[k] (scenario order, none null) into result.solution.agents and,
 // with settings.low.keep_tree, their trees into result.trees; then the costs.
 void fill_plans(SolveResult& result, const Scenario& scenario,

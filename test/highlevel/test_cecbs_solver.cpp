@@ -1,11 +1,13 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "../support/same_plans.hpp"
 #include "cecbs/highlevel/cecbs_solver.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
+#include "cecbs/highlevel/solve.hpp"
 #include "solver_checks.hpp"
 #include "solver_test_support.hpp"
 
@@ -202,4 +204,29 @@ TEST_CASE("CE-CBS and pp among circles and polygons: the same seed gives the sam
   REQUIRE(p.solution.status == Status::Solved);
   CHECK(validate_plan(s, p.solution).valid());
   CHECK(same_plans(p.solution, solve_pp(s, two).solution));
+}
+
+TEST_CASE("bundled scenes: the flowtime is the lengths at full speed, the waits and the slowdown",
+          "[solver][property]") {
+  // Each arrival is length / speed + time standing still + time lost moving
+  // below full speed (a thinned chord keeps its arc's time), so the sums agree.
+  for (const std::string name :
+       {"boxes_crossing", "corridor", "pillars", "room4x4_2", "room4x4_3", "room4x4_4", "room4x4_obstacle_2",
+        "room4x4_obstacle_3", "star3", "swap_gap"}) {
+    INFO(name);
+    const Scenario s = bundled(name);
+    const Solution sol = solve(s, settings_from_scenario(s)).solution;
+    REQUIRE(has_plan(sol.status));
+    REQUIRE(sol.flowtime);
+    REQUIRE(sol.total_wait);
+    REQUIRE(sol.total_slowdown);
+    double at_speed = 0.0;
+    for (const AgentPlan& plan : sol.agents) {
+      const Agent& agent = s.agents[static_cast<std::size_t>(s.find_agent(plan.name))];
+      at_speed += plan.trajectory.length() / agent.speed;
+    }
+    const double parts = at_speed + *sol.total_wait + *sol.total_slowdown;
+    CHECK(std::abs(*sol.flowtime - parts) <= 1e-9 * *sol.flowtime);
+    CHECK(*sol.total_slowdown >= -1e-9 * *sol.flowtime);
+  }
 }

@@ -12,8 +12,8 @@ namespace cecbs::solution_format {
 
 // The statistics that are fields of Solution; any other key is a counter.
 inline const std::vector<std::string> kFixedStatistics{"sum_of_costs",   "makespan",   "flowtime",
-                                                       "sum_of_lengths", "total_wait", "runtime_s",
-                                                       "seed",           "cost_curve"};
+                                                       "sum_of_lengths", "total_wait", "total_slowdown",
+                                                       "runtime_s",      "seed",       "cost_curve"};
 
 // Empty when `spline` is a valid B-spline of its degree: degree >= 1, at least
 // degree + 1 control points, exactly control points + degree + 1 knots (the

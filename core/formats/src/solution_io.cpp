@@ -83,6 +83,7 @@ std::string statistics_yaml(const Solution& s) {
   if (plan && s.flowtime) out += "  flowtime: " + format_number(*s.flowtime) + "\n";
   if (plan && s.sum_of_lengths) out += "  sum_of_lengths: " + format_number(*s.sum_of_lengths) + "\n";
   if (plan && s.total_wait) out += "  total_wait: " + format_number(*s.total_wait) + "\n";
+  if (plan && s.total_slowdown) out += "  total_slowdown: " + format_number(*s.total_slowdown) + "\n";
   out += "  runtime_s: " + format_number(s.runtime_s) + "\n";
   if (s.seed) out += "  seed: " + std::to_string(*s.seed) + "\n";
   for (const auto& [name, value] : s.counters)

@@ -73,6 +73,8 @@ void read_statistics(const YamlContext& ctx, const MapView& top, Solution& out) 
       out.sum_of_lengths = yaml_io::read_any_number(ctx, e.value, field);
     else if (e.key == "total_wait")
       out.total_wait = yaml_io::read_any_number(ctx, e.value, field);
+    else if (e.key == "total_slowdown")
+      out.total_slowdown = yaml_io::read_any_number(ctx, e.value, field);
     else if (e.key == "runtime_s")
       out.runtime_s = yaml_io::read_any_number(ctx, e.value, field);
     else if (e.key == "cost_curve")

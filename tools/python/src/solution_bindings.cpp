@@ -47,6 +47,7 @@ py::dict statistics(const Solution& s) {
   if (s.flowtime) d["flowtime"] = *s.flowtime;
   if (s.sum_of_lengths) d["sum_of_lengths"] = *s.sum_of_lengths;
   if (s.total_wait) d["total_wait"] = *s.total_wait;
+  if (s.total_slowdown) d["total_slowdown"] = *s.total_slowdown;
   d["runtime_s"] = s.runtime_s;
   if (s.seed) d["seed"] = *s.seed;
   for (const auto& [key, value] : s.counters) d[py::str(key)] = value;

@@ -13,8 +13,8 @@
 //    arrival times (each schedule's last time) when the plan's settings say
 //    `waiting: allowed`, of the path lengths for `waiting: never`, either one
 //    when the setting is absent (a plan from another planner); flowtime,
-//    sum_of_lengths and total_wait (time standing still), where reported,
-//    equal the measured ones.
+//    sum_of_lengths, total_wait (time standing still) and total_slowdown
+//    (time lost below full speed), where reported, equal the measured ones.
 // Bodies with a heading (polygons) are checked as they are, at the schedule's
 // thetas: at every point the outline lies in the bounds; every segment is
 // CollisionWorld::motion_clear (position and heading linear along it); pairs

@@ -44,6 +44,13 @@ enum class Objective {
 // two points are at one position (turns in place included).
 double standing_time(const Trajectory& trajectory);
 
+// Time a trajectory loses moving slower than `speed`: over its segments that
+// move, the duration less length / speed (a chord of a thinned curve keeps
+// the time of the arc it replaces, trajectory.hpp). Not clamped at 0, so that
+// the last time less the first is length / speed + standing_time + this, to
+// rounding.
+double slowdown_time(const Trajectory& trajectory, double speed);
+
 // One point of an anytime solver's improvement curve: the plan's sum of costs
 // from `time_s` seconds after the solve began.
 struct CostPoint {
@@ -63,6 +70,9 @@ struct Solution {
   std::optional<double> flowtime;        // sum of arrival times
   std::optional<double> sum_of_lengths;  // sum of path lengths
   std::optional<double> total_wait;      // time spent standing still, summed over the agents
+  // Time lost moving slower than full speed, summed over the agents
+  // (slowdown_time): an agent's arrival is its length / speed + its wait + this.
+  std::optional<double> total_slowdown;
   double runtime_s = 0.0;
   std::optional<std::uint64_t> seed;
   // Further statistics in the order they are written (counters, timings, bounds).
@@ -80,8 +90,10 @@ struct Solution {
   // The value of the named entry of `counters`, if there is one.
   std::optional<double> counter(const std::string& name) const;
   // Recomputes sum_of_costs (for `objective`), makespan, flowtime,
-  // sum_of_lengths and total_wait from the trajectories.
-  void update_costs(Objective objective = Objective::SumOfLengths);
+  // sum_of_lengths and total_wait from the trajectories, and total_slowdown
+  // when `speeds` gives each plan's agent's speed (in the order of `agents`;
+  // otherwise it is left unknown).
+  void update_costs(Objective objective = Objective::SumOfLengths, const std::vector<double>& speeds = {});
 };
 
 }  // namespace cecbs

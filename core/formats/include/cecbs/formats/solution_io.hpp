@@ -36,9 +36,9 @@ namespace cecbs {
 // are written as their YAML text (text that is not one line of YAML becomes a
 // quoted string). Throws std::invalid_argument for what the reader would reject
 // or misread: an empty or repeated agent name, counter or setting key; a counter
-// named sum_of_costs, makespan, flowtime, sum_of_lengths, total_wait, runtime_s or seed; a spline that is not
-// a valid B-spline (degree >= 1, at least degree + 1 control points, control points + degree + 1 knots, knots
-// non-decreasing, all finite).
+// named sum_of_costs, makespan, flowtime, sum_of_lengths, total_wait, total_slowdown, runtime_s or seed; a
+// spline that is not a valid B-spline (degree >= 1, at least degree + 1 control points, control points +
+// degree + 1 knots, knots non-decreasing, all finite).
 std::string solution_to_yaml(const Solution& solution);
 
 // Writes solution_to_yaml(solution) to `path` with write_file_atomically
