@@ -26,6 +26,7 @@
 #include <tuple>
 
 #include "cecbs/core/errors.hpp"
+#include "cecbs/formats/atomic_write.hpp"
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/formats/solution_io.hpp"
 #include "cecbs/highlevel/settings_registry.hpp"
@@ -55,15 +56,9 @@ struct Config {
   SettingOverrides overrides;
 };
 
-struct Run {
-  std::string scenario;  // path as given by expand_inputs
-  const Config* config = nullptr;
-  std::uint64_t seed = 0;
-};
-
 // "'a.yaml' seed 1", or "'a.yaml' config pp seed 1" in a batch of configurations.
-std::string run_label(const Run& run) {
-  const std::string config = run.config->name == default_config_name ? "" : " config " + run.config->name;
+std::string run_label(const BatchRun& run) {
+  const std::string config = run.config == default_config_name ? "" : " config " + run.config;
   return "'" + run.scenario + "'" + config + " seed " + std::to_string(run.seed);
 }
 
@@ -83,8 +78,8 @@ std::string solution_prefix(const std::string& scenario, const std::string& conf
   return solution_stem(scenario) + (config == default_config_name ? "" : "_" + config);
 }
 
-std::string solution_name(const Run& run) {
-  return solution_prefix(run.scenario, run.config->name) + "_seed" + std::to_string(run.seed) + ".yaml";
+std::string solution_name(const std::string& scenario, const std::string& config, std::uint64_t seed) {
+  return solution_prefix(scenario, config) + "_seed" + std::to_string(seed) + ".yaml";
 }
 
 // The seed is the digits after the last "_seed", so two names are equal
@@ -173,6 +168,15 @@ std::string overrides_text(const SettingOverrides& o) {
   return out.empty() ? "none" : out;
 }
 
+// The algorithm the overrides choose, in its canonical text (a quoted "pp" is
+// pp), for the CSV column `algorithm`; the default's without one.
+std::string algorithm_text(const SettingOverrides& o) {
+  SolverSettings one;
+  for (const SettingOverride& e : o.entries())
+    if (e.key == "algorithm") apply_setting(one, e.key, RawSetting{e.text, SourceMark{e.origin}});
+  return setting_text(one, "algorithm");
+}
+
 // Two settings fields of the CSV name the same overrides, in any order.
 bool same_overrides(const std::string& a, const std::string& b) {
   auto words = [](const std::string& text) {
@@ -236,15 +240,14 @@ std::size_t column_of(const std::string& name) {
   return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
 }
 
-std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std::string& file,
-                                 const RowKind& kind, const RunSetup& setup) {
+std::vector<std::string> csv_row(const BatchRun& run, const Solution& sol, const RunSetup& setup) {
   // A grid CBS plan with bodies in contact still has its costs (for comparison).
   const bool solved = has_plan(sol.status);
   // An anytime run's first plan and its last improvement (empty for the other runs).
   const bool curve = solved && !sol.cost_curve.empty();
   return {run.scenario,
           std::to_string(run.seed),
-          run.config->name,
+          run.config,
           std::string(to_string(sol.status)),
           solved && sol.sum_of_costs ? fmt(*sol.sum_of_costs) : "",
           solved && sol.makespan ? fmt(*sol.makespan) : "",
@@ -258,45 +261,12 @@ std::vector<std::string> csv_row(const Run& run, const Solution& sol, const std:
           curve ? fmt(sol.cost_curve.front().time_s) : "",
           curve ? fmt(sol.cost_curve.back().sum_of_costs) : "",
           curve ? fmt(sol.cost_curve.back().time_s) : "",
-          file,
-          kind.algorithm,
-          kind.settings,
+          run.solution,
+          run.algorithm,
+          run.settings,
           setup.agents,
           setup.planner};
 }
-
-// Appends whole lines to the CSV: one write(2) per line on an O_APPEND
-// descriptor is atomic with respect to other appenders, then fsync.
-class CsvAppender {
- public:
-  explicit CsvAppender(const std::string& path) : path_(path) {
-    const bool fresh = is_stream(path) || !fs::exists(path) || fs::file_size(path) == 0;
-    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOCTTY | O_CLOEXEC, 0644);
-    if (fd_ < 0)
-      throw std::runtime_error("cannot open CSV '" + path +
-                               "' for appending: " + std::generic_category().message(errno));
-    if (fresh) append(batch_csv_columns());
-  }
-  ~CsvAppender() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  CsvAppender(const CsvAppender&) = delete;
-  CsvAppender& operator=(const CsvAppender&) = delete;
-
-  void append(const std::vector<std::string>& fields) {
-    const std::string line = csv_line(fields);
-    std::lock_guard<std::mutex> lock(mutex_);
-    const ssize_t n = ::write(fd_, line.data(), line.size());
-    if (n != static_cast<ssize_t>(line.size()))
-      throw std::runtime_error("cannot append to CSV '" + path_ + "'");
-    ::fsync(fd_);
-  }
-
- private:
-  std::string path_;
-  int fd_ = -1;
-  std::mutex mutex_;
-};
 
 // (scenario, config, seed)s already recorded in an existing CSV, with the
 // solution file each row names. A last line cut short by a kill (no newline) is
@@ -370,7 +340,8 @@ RecordedRuns recorded_runs(const std::string& path, const std::map<std::string, 
 // A recorded row is a result of this batch only if its run would solve the same
 // problem with the same settings now; else resuming would mix runs that are not
 // comparable (the scenario's planner block, its agents or cecbs's defaults changed).
-void check_same_setup(const std::string& csv, const Run& run, const RunSetup& recorded, const RunSetup& now) {
+void check_same_setup(const std::string& csv, const BatchRun& run, const RunSetup& recorded,
+                      const RunSetup& now) {
   const std::string row = "CSV '" + csv + "' holds the run of " + run_label(run) + ", which";
   const std::string fix = ": give the batch a new --csv, or restore the scenario";
   if (recorded.agents != now.agents) {
@@ -387,11 +358,11 @@ void check_same_setup(const std::string& csv, const Run& run, const RunSetup& re
 
 // Before any run: the CSV and every solution file can be written, and none of
 // them is one of the scenarios.
-void check_outputs_of(const std::vector<Run>& runs, const std::string& out_dir, const std::string& csv,
+void check_outputs_of(const std::vector<BatchRun>& runs, const std::string& out_dir, const std::string& csv,
                       const std::vector<std::string>& files) {
   std::vector<NamedPath> outputs{{"--csv", csv}};
-  for (const Run& r : runs)
-    outputs.push_back({"the solution of " + run_label(r), (fs::path(out_dir) / solution_name(r)).string()});
+  for (const BatchRun& r : runs)
+    outputs.push_back({"the solution of " + run_label(r), (fs::path(out_dir) / r.solution).string()});
   std::vector<NamedPath> inputs;
   for (const std::string& f : files) inputs.push_back({"the scenario", f});
   try {
@@ -411,7 +382,7 @@ fs::path pending_path(const std::string& out_dir, const std::string& name) {
 
 // "time_limit=10 (this run: 20)": each setting this run would use that the
 // solution file records with another value, and its seed when that differs.
-std::string recorded_differences(const Solution& sol, const Run& run, const RunSetup& now) {
+std::string recorded_differences(const Solution& sol, const BatchRun& run, const RunSetup& now) {
   std::string out;
   auto add = [&out](const std::string& text) { out += (out.empty() ? "" : ", ") + text; };
   if (sol.seed != run.seed)
@@ -432,16 +403,16 @@ std::string recorded_differences(const Solution& sol, const Run& run, const RunS
 // not record for that run; another configuration of the same name, another
 // CSV or another tool wrote it, and its row elsewhere would then describe
 // another plan than the file. A file pending (not yet renamed) is this batch's own.
-void check_no_overwrite(const std::vector<Run>& todo, const std::string& out_dir, const std::string& csv) {
-  for (const Run& r : todo) {
-    const fs::path path = fs::path(out_dir) / solution_name(r);
+void check_no_overwrite(const std::vector<BatchRun>& todo, const std::string& out_dir,
+                        const std::string& csv) {
+  for (const BatchRun& r : todo) {
+    const fs::path path = fs::path(out_dir) / r.solution;
     std::error_code ec;
     if (!fs::exists(path, ec)) continue;
     std::string owner;
     try {
       const Solution sol = read_solution(path.string());
-      const std::string differences =
-          recorded_differences(sol, r, current_setup(r.scenario, r.config->overrides));
+      const std::string differences = recorded_differences(sol, r, current_setup(r.scenario, r.overrides));
       owner = differences.empty() ? "it records this run's seed and settings"
                                   : "it records other settings than this run's: " + differences;
     } catch (const std::exception&) {
@@ -576,52 +547,146 @@ const std::vector<std::string>& batch_csv_columns() {
   return cols;
 }
 
-BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) {
+// Appends whole lines to the CSV: one write(2) per line on an O_APPEND
+// descriptor is atomic with respect to other appenders, then fsync.
+class BatchRecorder::Appender {
+ public:
+  explicit Appender(const std::string& path) : path_(path) {
+    const bool fresh = is_stream(path) || !fs::exists(path) || fs::file_size(path) == 0;
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOCTTY | O_CLOEXEC, 0644);
+    if (fd_ < 0)
+      throw std::runtime_error("cannot open CSV '" + path +
+                               "' for appending: " + std::generic_category().message(errno));
+    if (fresh) append(batch_csv_columns());
+  }
+  ~Appender() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Appender(const Appender&) = delete;
+  Appender& operator=(const Appender&) = delete;
+
+  void append(const std::vector<std::string>& fields) {
+    const std::string line = csv_line(fields);
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ssize_t n = ::write(fd_, line.data(), line.size());
+    if (n != static_cast<ssize_t>(line.size()))
+      throw std::runtime_error("cannot append to CSV '" + path_ + "'");
+    ::fsync(fd_);
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::mutex mutex_;
+};
+
+BatchRecorder::BatchRecorder(std::string out_dir, const std::string& csv)
+    : out_dir_(std::move(out_dir)), csv_(std::make_unique<Appender>(csv)) {}
+
+BatchRecorder::~BatchRecorder() = default;
+
+void BatchRecorder::record(const std::string& solution_name, const std::string& solution_yaml,
+                           const std::vector<std::string>& row) {
+  const fs::path pending = pending_path(out_dir_, solution_name);
+  write_file_atomically(pending.string(), solution_yaml);
+  csv_->append(row);
+  fs::rename(pending, fs::path(out_dir_) / solution_name);
+}
+
+BatchPlan plan_batch(const BatchSpec& spec) {
   if (spec.seeds.empty()) throw std::invalid_argument("batch: no seeds");
-  if (spec.jobs < 1) throw std::invalid_argument("batch: --jobs must be >= 1");
   const std::vector<std::string> files = expand_inputs(spec.inputs);
   const std::vector<Config> configs = configs_of(spec);
   check_distinct_names(files, configs);
+  // Before anything is made: a value that is not one of its setting's is refused here.
+  std::map<std::string, RowKind> kinds;
+  for (const Config& c : configs) kinds[c.name] = {algorithm_text(c.overrides), overrides_text(c.overrides)};
   make_out_dir(spec.out_dir);
-  const std::string csv_path =
-      spec.csv.empty() ? (fs::path(spec.out_dir) / "results.csv").string() : spec.csv;
+  BatchPlan plan;
+  plan.out_dir = spec.out_dir;
+  plan.csv = spec.csv.empty() ? (fs::path(spec.out_dir) / "results.csv").string() : spec.csv;
 
-  std::vector<Run> all;
+  std::vector<BatchRun> mine;
+  std::size_t k = 0;
   for (const std::string& f : files)
     for (const Config& c : configs)
-      for (std::uint64_t seed : spec.seeds) all.push_back({f, &c, seed});
-  std::vector<Run> mine;
-  for (std::size_t k = 0; k < all.size(); ++k)
-    if (static_cast<int>(k % static_cast<std::size_t>(spec.shard_count)) + 1 == spec.shard_index)
-      mine.push_back(all[k]);
-  check_outputs_of(mine, spec.out_dir, csv_path, files);
+      for (std::uint64_t seed : spec.seeds)
+        if (static_cast<int>(k++ % static_cast<std::size_t>(spec.shard_count)) + 1 == spec.shard_index)
+          mine.push_back({f, c.name, seed, c.overrides, solution_name(f, c.name, seed),
+                          kinds[c.name].algorithm, kinds[c.name].settings});
+  check_outputs_of(mine, plan.out_dir, plan.csv, files);
+  plan.total = mine.size();
 
-  BatchSummary summary;
-  summary.total = mine.size();
-  std::map<std::string, RowKind> kinds;
-  for (const Config& c : configs) {
-    const std::string* algorithm = c.overrides.find("algorithm");
-    kinds[c.name] = {algorithm ? *algorithm : SolverSettings().algorithm, overrides_text(c.overrides)};
-  }
-  const RecordedRuns done = recorded_runs(csv_path, kinds);
-  std::vector<Run> todo;
-  for (const Run& r : mine) {
-    const auto it = done.find({r.scenario, r.config->name, r.seed});
+  const RecordedRuns done = recorded_runs(plan.csv, kinds);
+  for (BatchRun& r : mine) {
+    const auto it = done.find({r.scenario, r.config, r.seed});
     if (it == done.end()) {
-      todo.push_back(r);
+      plan.todo.push_back(r);
+      plan.shard.emplace_back(std::move(r), std::vector<std::string>());
       continue;
     }
-    check_same_setup(csv_path, r, it->second.setup, current_setup(r.scenario, r.config->overrides));
-    ++summary.skipped;
+    check_same_setup(plan.csv, r, it->second.setup, current_setup(r.scenario, r.overrides));
     // Recorded, but killed before its file was renamed into place.
-    const fs::path path = fs::path(spec.out_dir) / solution_name(r);
-    const fs::path pending = pending_path(spec.out_dir, solution_name(r));
+    const fs::path path = fs::path(plan.out_dir) / r.solution;
+    const fs::path pending = pending_path(plan.out_dir, r.solution);
     std::error_code ec;
     if (!fs::exists(path, ec) && fs::exists(pending, ec)) fs::rename(pending, path);
+    plan.shard.emplace_back(std::move(r), it->second.fields);
   }
-  check_no_overwrite(todo, spec.out_dir, csv_path);
+  check_no_overwrite(plan.todo, plan.out_dir, plan.csv);
+  return plan;
+}
 
-  CsvAppender csv(csv_path);
+BatchRowResult run_batch_row(const BatchRun& run, const TerminationCondition& stop) {
+  BatchRowResult out;
+  Solution& sol = out.solution;
+  RunSetup setup;
+  try {
+    const auto t0 = TerminationCondition::Clock::now();  // the run's time limit covers reading
+    const Scenario sc = load_scenario(run.scenario);
+    SolverSettings settings = resolve_settings(sc, run.overrides);
+    settings.high.seed = run.seed;
+    settings.high.threads = 1;  // parallelism is across runs
+    setup = setup_of(sc, settings);
+    sol = solve_checked(sc, settings, stop, t0).result.solution;
+  } catch (const InputError& e) {
+    sol.status = Status::InvalidInput;
+    sol.message = e.what();
+  } catch (const std::invalid_argument& e) {
+    sol.status = Status::InvalidInput;
+    sol.message = run.scenario + ": " + e.what();
+  }
+  if (sol.status != Status::Cancelled) out.row = csv_row(run, sol, setup);
+  return out;
+}
+
+std::vector<std::vector<std::string>> shard_rows(const BatchPlan& plan,
+                                                 const std::vector<std::vector<std::string>>& made) {
+  const std::size_t config_col = column_of("config");
+  std::map<RunKey, const std::vector<std::string>*> by_run;
+  for (const std::vector<std::string>& row : made)
+    if (row.size() == batch_csv_columns().size())
+      by_run[{row[0], row[config_col], std::stoull(row[1])}] = &row;
+  std::vector<std::vector<std::string>> out;
+  for (const auto& [run, recorded] : plan.shard) {
+    if (!recorded.empty()) {
+      out.push_back(recorded);
+    } else if (const auto it = by_run.find({run.scenario, run.config, run.seed}); it != by_run.end()) {
+      out.push_back(*it->second);
+    }
+  }
+  return out;
+}
+
+BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) {
+  if (spec.jobs < 1) throw std::invalid_argument("batch: --jobs must be >= 1");
+  const BatchPlan plan = plan_batch(spec);
+  const std::vector<BatchRun>& todo = plan.todo;
+  BatchSummary summary;
+  summary.total = plan.total;
+  summary.skipped = plan.total - todo.size();
+
+  BatchRecorder recorder(plan.out_dir, plan.csv);
   Progress progress(todo.size(), spec.progress);
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> recorded{0};
@@ -632,42 +697,22 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   std::mutex error_mutex;
   std::optional<std::string> worker_error;
   std::mutex rows_mutex;
-  std::map<RunKey, std::vector<std::string>> new_rows;
+  std::vector<std::vector<std::string>> made;
 
-  auto run_one = [&](const Run& run) {
-    Solution sol;
-    RunSetup setup;
-    try {
-      const auto t0 = TerminationCondition::Clock::now();  // the run's time limit covers reading
-      const Scenario sc = load_scenario(run.scenario);
-      SolverSettings settings = resolve_settings(sc, run.config->overrides);
-      settings.high.seed = run.seed;
-      settings.high.threads = 1;  // parallelism is across runs
-      setup = setup_of(sc, settings);
-      sol = solve_checked(sc, settings, stop, t0).result.solution;
-    } catch (const InputError& e) {
-      sol.status = Status::InvalidInput;
-      sol.message = e.what();
-    } catch (const std::invalid_argument& e) {
-      sol.status = Status::InvalidInput;
-      sol.message = run.scenario + ": " + e.what();
-    }
+  auto run_one = [&](const BatchRun& run) {
+    BatchRowResult r = run_batch_row(run, stop);
+    const Solution& sol = r.solution;
     if (sol.status == Status::InvalidInput) {
       ++invalid;
       std::lock_guard<std::mutex> lock(invalid_mutex);
       invalid_reasons.emplace(run.scenario, sol.message);
     }
     if (sol.status == Status::Cancelled) return;  // in flight when interrupted: not recorded
-    const std::string name = solution_name(run);
-    const fs::path pending = pending_path(spec.out_dir, name);
-    write_solution(pending.string(), sol);
-    std::vector<std::string> row = csv_row(run, sol, name, kinds.at(run.config->name), setup);
-    csv.append(row);
+    recorder.record(run.solution, solution_to_yaml(sol), r.row);
     {
       std::lock_guard<std::mutex> lock(rows_mutex);
-      new_rows[{run.scenario, run.config->name, run.seed}] = std::move(row);
+      made.push_back(std::move(r.row));
     }
-    fs::rename(pending, fs::path(spec.out_dir) / name);
     ++recorded;
     progress.done(sol.status == Status::Solved);
   };
@@ -696,13 +741,7 @@ BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop) 
   summary.solved = progress.solved();
   summary.invalid = invalid.load();
   for (const auto& [scenario, reason] : invalid_reasons) summary.invalid_reasons.push_back(reason);
-  for (const Run& r : mine) {
-    const RunKey key{r.scenario, r.config->name, r.seed};
-    if (const auto it = done.find(key); it != done.end())
-      summary.rows.push_back(it->second.fields);
-    else if (const auto made = new_rows.find(key); made != new_rows.end())
-      summary.rows.push_back(made->second);
-  }
+  summary.rows = shard_rows(plan, made);
   summary.interrupted = stop.should_stop() && summary.run + summary.skipped < summary.total;
   return summary;
 }

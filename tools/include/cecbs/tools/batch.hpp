@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,72 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs);
 
 // The CSV header (also the column order of every row).
 const std::vector<std::string>& batch_csv_columns();
+
+// One run of a batch as plain data, so that another thread, process or machine
+// can make it (the Python module's cecbs.batch sends these to an executor).
+struct BatchRun {
+  std::string scenario;  // the path as expand_inputs gives it
+  std::string config;    // its configuration's name
+  std::uint64_t seed = 0;
+  SettingOverrides overrides;  // every override in force: the batch's, the configuration's over them
+  std::string solution;        // its solution's file name in the output folder
+  std::string algorithm;       // its row's fields `algorithm` and `settings`
+  std::string settings;
+};
+
+// A batch checked and ready to run: every check run_batch makes before any run
+// has passed (names, outputs, the CSV's columns and recorded settings, no
+// overwrite), and recorded rows whose solution was still pending are in place.
+struct BatchPlan {
+  std::string out_dir;
+  std::string csv;
+  std::vector<BatchRun> todo;  // the runs not in the CSV yet, in the batch's order
+  std::size_t total = 0;       // runs in this shard
+  // Every run of this shard in the batch's order, each with its recorded CSV
+  // row, or with none for a run of `todo`.
+  std::vector<std::pair<BatchRun, std::vector<std::string>>> shard;
+};
+
+// Throws std::invalid_argument for everything run_batch refuses before any run.
+BatchPlan plan_batch(const BatchSpec& spec);
+
+struct BatchRowResult {
+  Solution solution;             // status Cancelled when `stop` fired first: nothing to record
+  std::vector<std::string> row;  // its CSV fields (batch_csv_columns); empty when cancelled
+};
+
+// Reads the scenario, resolves the run's settings (one thread) and solves it
+// with solve_checked (a plan called solved has passed the validator), its time
+// limit counted from before the reading; a scenario or setting that cannot be
+// read or resolved is a row `invalid_input` with the reason as its message.
+// Writes nothing.
+BatchRowResult run_batch_row(const BatchRun& run, const TerminationCondition& stop);
+
+// Records runs into a batch's output: the solution under a hidden pending name,
+// then its row appended to the CSV (one write(2) of a whole line on an O_APPEND
+// descriptor, then fsync; the header first into a new CSV), then the solution
+// renamed to its name, so a kill never leaves a solution without its row.
+// Thread-safe. Throws std::runtime_error when a file cannot be written.
+class BatchRecorder {
+ public:
+  BatchRecorder(std::string out_dir, const std::string& csv);
+  ~BatchRecorder();
+  BatchRecorder(const BatchRecorder&) = delete;
+  BatchRecorder& operator=(const BatchRecorder&) = delete;
+  void record(const std::string& solution_name, const std::string& solution_yaml,
+              const std::vector<std::string>& row);
+
+ private:
+  class Appender;
+  std::string out_dir_;
+  std::unique_ptr<Appender> csv_;
+};
+
+// The rows of plan.shard in its order: each recorded one, else the one of
+// `made` (rows of run_batch_row) for its (scenario, config, seed); a run with
+// neither is left out (not run: interrupted).
+std::vector<std::vector<std::string>> shard_rows(const BatchPlan& plan,
+                                                 const std::vector<std::vector<std::string>>& made);
 
 BatchSummary run_batch(const BatchSpec& spec, const TerminationCondition& stop);
 
