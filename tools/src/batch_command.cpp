@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "cecbs/tools/batch.hpp"
+#include "cecbs/tools/batch_merge.hpp"
 #include "cecbs/tools/batch_summary.hpp"
 #include "cecbs/tools/commands.hpp"
 #include "interrupt.hpp"
@@ -23,11 +24,31 @@ struct BatchOptions {
   bool quiet = false;
   std::vector<std::string> configs;  // NAME:FLAGS
   std::string summary_csv;           // --summary: print its summary, run nothing
+  std::string merge_csv;             // --merge: join the CSVs given as INPUTS into it, run nothing
   bool markdown = false;
   SettingOverrides overrides;
 };
 
+int run_merge(const BatchOptions& opt) {
+  if (opt.inputs.empty()) {
+    std::cerr << "error: batch --merge: give the CSVs to merge (INPUTS), e.g. batch --merge all.csv "
+                 "shard1.csv shard2.csv\n";
+    return 2;
+  }
+  try {
+    const std::size_t rows = merge_batch_csvs(opt.inputs, opt.merge_csv);
+    if (!opt.quiet)
+      std::cerr << "batch --merge: " << rows << " rows of " << opt.inputs.size() << " CSVs into '"
+                << opt.merge_csv << "'\n";
+  } catch (const std::exception& e) {
+    std::cerr << "error: batch --merge: " << e.what() << '\n';
+    return 2;
+  }
+  return 0;
+}
+
 int run_batch_command(BatchOptions& opt) {
+  if (!opt.merge_csv.empty()) return run_merge(opt);
   if (!opt.summary_csv.empty()) {
     try {
       std::cout << summary_table(summarize_csv(opt.summary_csv), opt.markdown);
@@ -104,6 +125,12 @@ Command add_batch_command(CLI::App& app) {
                   "runtime, median SoC/LB, failures by status) and run nothing")
       ->type_name("CSV")
       ->excludes(inputs);
+  sub->add_option("--merge", opt->merge_csv,
+                  "Join the CSVs given as INPUTS (a batch's shards) into this CSV, each run once, in the "
+                  "batch's order, and run nothing")
+      ->type_name("CSV")
+      ->excludes("--summary")
+      ->check(output_path_check());
   sub->add_flag("--markdown", opt->markdown, "Print the summary as a Markdown table");
   sub->add_flag("-q,--quiet", opt->quiet, "No progress lines");
   add_setting_overrides(*sub, opt->overrides, /*for_batch=*/true);
