@@ -17,10 +17,11 @@ jobs=${JOBS:-$(nproc)}
 
 # libyaml-dev: libyaml's event parser, private to cecbs_formats (reads solutions, checks YAML before yaml-cpp).
 # libcairo2-dev draws the frames of `--video`, ffmpeg encodes them (and its ffprobe checks them in the tests).
-# The third line is the Python module (tools/python) and its tests.
+# The third line is the Python module (tools/python) and its tests; python3-distributed (Dask) is
+# the cluster executor cecbs.batch's tests run a batch on (a LocalCluster of two worker processes).
 packages=(build-essential cmake git pkg-config libfcl-dev libccd-dev libeigen3-dev libyaml-cpp-dev libyaml-dev catch2
           libnanoflann-dev libcli11-dev libtinyxml2-dev libcairo2-dev ffmpeg
-          pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest)
+          pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest python3-distributed)
 read -r -a extra_packages <<<"${EXTRA_PACKAGES:-}"
 packages+=("${extra_packages[@]}")
 

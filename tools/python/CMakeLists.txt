@@ -8,7 +8,7 @@ set_property(GLOBAL PROPERTY CECBS_PYTHON_PATH ${PROJECT_BINARY_DIR}/python)
 
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # NO_EXTRAS: no link-time optimization: the libraries the module links are not built
-# for it, so it would only slow the link of five binding files.
+# for it, so it would only slow the link of the binding files.
 pybind11_add_module(_cecbs NO_EXTRAS ${binding_sources})
 target_link_libraries(_cecbs PRIVATE cecbs_tools)
 # The bindings check outputs as the commands do (tools/src/output_check.hpp).

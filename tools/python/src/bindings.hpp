@@ -5,10 +5,12 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "cecbs/core/geometry.hpp"
+#include "cecbs/core/termination.hpp"
 
 namespace cecbs::python {
 
@@ -17,6 +19,12 @@ namespace py = pybind11;
 void bind_scenario(py::module_& m);  // Scenario, load_scenario, generate, bound
 void bind_solution(py::module_& m);  // Solution, read_solution, write_solution, validate
 void bind_solve(py::module_& m);     // solve
+void bind_batch(py::module_& m);     // the parts of cecbs.batch: plan, one run, recorder, summary, merge
+
+// Runs work(stop) with the GIL released on another thread, while this one lets
+// Python handle signals: Ctrl-C fires `stop` and, once work has returned, raises
+// KeyboardInterrupt. Exceptions of work are rethrown here.
+void run_interruptible(const std::function<void(const TerminationCondition&)>& work);
 
 // A Python value as the YAML text of a `planner:` entry: booleans as true /
 // false, integers in decimal, floats in their shortest exact form (.inf, .nan),

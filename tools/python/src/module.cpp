@@ -22,4 +22,5 @@ PYBIND11_MODULE(_cecbs, m) {
   cecbs::python::bind_scenario(m);
   cecbs::python::bind_solution(m);
   cecbs::python::bind_solve(m);
+  cecbs::python::bind_batch(m);
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -38,17 +39,17 @@ SolverSettings settings_from(const Scenario& scenario, const py::kwargs& kwargs)
   return tools::resolve_settings(scenario, o);
 }
 
-// Runs the solve on a worker thread while this (the calling) thread, holding
+}  // namespace
+
+// The work runs on a worker thread while this (the calling) thread, holding
 // the GIL only for a moment every kSignalPoll, lets Python handle signals:
 // Python runs signal handlers in the main thread only, so a solve on this
 // thread with the GIL released could never see Ctrl-C. A handler that raises
 // (KeyboardInterrupt) sets the solver's cancel flag; the search stops at its
 // next check and the exception is raised once it has.
-Solution run(const Scenario& scenario, const SolverSettings& settings) {
-  const auto t0 = TerminationCondition::Clock::now();
+void run_interruptible(const std::function<void(const TerminationCondition&)>& work) {
   auto cancel = std::make_shared<std::atomic<bool>>(false);
   const TerminationCondition stop = TerminationCondition::cancel_flag(cancel);
-  tools::CheckedSolve out;
   std::exception_ptr failure;
   std::optional<py::error_already_set> interrupt;
   std::mutex mu;
@@ -58,7 +59,7 @@ Solution run(const Scenario& scenario, const SolverSettings& settings) {
     py::gil_scoped_release nogil;
     std::thread worker([&] {
       try {
-        out = tools::solve_checked(scenario, settings, stop, t0);
+        work(stop);
       } catch (...) {
         failure = std::current_exception();
       }
@@ -84,15 +85,22 @@ Solution run(const Scenario& scenario, const SolverSettings& settings) {
   }
   if (interrupt) throw *interrupt;
   if (failure) std::rethrow_exception(failure);
-  return std::move(out.result.solution);
 }
+
+namespace {
 
 Solution solve(const Scenario& scenario, const py::object& seed, const py::object& time_limit,
                const py::kwargs& settings) {
   py::kwargs all = settings;
   all["seed"] = seed;
   all["time_limit"] = time_limit;
-  return run(scenario, settings_from(scenario, all));
+  const auto t0 = TerminationCondition::Clock::now();
+  const SolverSettings resolved = settings_from(scenario, all);
+  Solution out;
+  run_interruptible([&](const TerminationCondition& stop) {
+    out = std::move(tools::solve_checked(scenario, resolved, stop, t0).result.solution);
+  });
+  return out;
 }
 
 }  // namespace
