@@ -16,7 +16,7 @@
 //    descriptor, then fsync), so killing the batch loses at most the runs in flight.
 //  - Sharding: run k (in the order: sorted scenarios, then configurations and
 //    seeds as given) belongs to shard (k mod N) + 1 of N, so shards are
-//    disjoint, cover everything, and their CSVs concatenate.
+//    disjoint, cover everything, and merge_batch_csvs (batch_merge.hpp) joins their CSVs.
 //  - Each run gets its own time limit; a run cancelled by Ctrl-C is not recorded.
 
 #include <cstdint>
