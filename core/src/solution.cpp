@@ -27,7 +27,7 @@ double slowdown_time(const Trajectory& trajectory, double speed) {
   double slow = 0.0;
   for (std::size_t k = 0; k + 1 < trajectory.size(); ++k)
     if (trajectory[k].p != trajectory[k + 1].p)
-      slow += trajectory[k + 1].t - trajectory[k].t - (trajectory[k + 1].p - trajectory[k].p).norm() / speed;
+      slow += trajectory[k + 1].t - trajectory[k].t - trajectory.segment_length(k) / speed;
   return slow;
 }
 

@@ -180,9 +180,10 @@ SolveResult solve_traced(const Scenario& scenario, const SolverSettings& setting
   // Cars (kinematics.hpp) are read, written and validated; no planner drives one yet.
   for (const Agent& a : scenario.agents)
     if (a.is_car())
-      throw std::invalid_argument("agent '" + a.name +
-                                  "' is a car (kinematics: {type: car}): cecbs reads, writes, validates and draws car "
-                                  "plans, but none of its planners plans cars yet");
+      throw std::invalid_argument(
+          "agent '" + a.name +
+          "' is a car (kinematics: {type: car}): cecbs reads, writes, validates and draws car "
+          "plans, but none of its planners plans cars yet");
   const std::unique_ptr<Solver> solver = entry_of(settings.algorithm).make(settings);
   solver->check(scenario, settings);
   return solver->run(scenario, settings, stop, t0, trace);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -117,4 +118,50 @@ TEST_CASE("validate and solve: a solution where the scenario belongs is named as
         "error: " + f.scenario +
             ":1:1: map: this is a scenario file, not a solution (a solution has 'status' or 'schedule'); "
             "validate and render take the scenario first, then the solution\n");
+}
+
+TEST_CASE("validate and render: a car's plan of arcs", "[validate][cli][car]") {
+  const fs::path dir = cecbs::test::scratch_dir("test_validate_command", "car");
+  const std::string scenario = (dir / "car.yaml").string();
+  std::ofstream(scenario)
+      << "map: {bounds: [[0, 0], [40, 40]]}\n"
+         "agents: [{name: c0, start: [10, 10, 0], goal: [20, 20, 90], radius: 0.5, speed: 1, "
+         "kinematics: {type: car, turning_radius: 10}}]\n";
+  // A quarter circle of radius 10: curvature 0.1, length 5 pi.
+  const std::string quarter =
+      "schedule:\n  c0:\n    - {x: 10, y: 10, t: 0, theta: 0, curvature: 0.1, gear: forward}\n"
+      "    - {x: 20, y: 20, t: 15.707963267948966, theta: 1.5707963267948966}\n";
+  const std::string good = (dir / "good.yaml").string();
+  std::ofstream(good) << quarter;
+  auto r = cecbs_run("validate " + scenario + " " + good);
+  CHECK(r.status == 0);
+  CHECK(r.out.find("valid: 1 agents, flowtime 15.708, sum_of_lengths 15.708") == 0);
+  // Faster than its speed along the arc (the chord alone would be slow enough).
+  const std::string fast = (dir / "fast.yaml").string();
+  std::ofstream(fast)
+      << "schedule:\n  c0:\n    - {x: 10, y: 10, t: 0, theta: 0, curvature: 0.1, gear: forward}\n"
+         "    - {x: 20, y: 20, t: 14.5, theta: 1.5707963267948966}\n";
+  r = cecbs_run("validate " + scenario + " " + fast);
+  CHECK(r.status == 1);
+  CHECK(r.out.find("drives 15.70796327 in 14.5") != std::string::npos);
+  // The straight schedule over the same points is no car's.
+  const std::string straight = (dir / "straight.yaml").string();
+  std::ofstream(straight) << "schedule:\n  c0:\n    - {x: 10, y: 10, t: 0, theta: 0}\n"
+                             "    - {x: 20, y: 20, t: 15.707963267948966, theta: 1.5707963267948966}\n";
+  r = cecbs_run("validate " + scenario + " " + straight);
+  CHECK(r.status == 1);
+  CHECK(r.out.find("is a car, but its schedule is straight segments") != std::string::npos);
+  // The picture draws the arc: many points, none off the circle about (10, 20).
+  const std::string svg = (dir / "car.svg").string();
+  r = cecbs_run("render " + scenario + " " + good + " -o " + svg);
+  CHECK(r.status == 0);
+  // The path's polyline has the arc's 32 chords (drawn_path), not the one chord.
+  const std::string text = cecbs::test::file_text(svg);
+  std::size_t most = 0;
+  for (std::size_t at = text.find("points=\""); at != std::string::npos;
+       at = text.find("points=\"", at + 1)) {
+    const std::string pts = text.substr(at + 8, text.find('"', at + 8) - at - 8);
+    most = std::max<std::size_t>(most, static_cast<std::size_t>(std::count(pts.begin(), pts.end(), ' ')) + 1);
+  }
+  CHECK(most == 33);
 }

@@ -85,15 +85,63 @@ Body body_from_shape(const py::dict& shape, const std::string& field) {
   throw std::invalid_argument(field + ".type: " + unknown_key_message(type, {"disk", "box", "polygon"}));
 }
 
+// {'type': 'car', 'turning_radius': R, 'reverse': bool} or {'type': 'holonomic'}, as in YAML.
+Kinematics kinematics_from_dict(const py::handle& value, const std::string& field) {
+  if (!py::isinstance<py::dict>(value))
+    throw std::invalid_argument(field + ": expected a dict such as {'type': 'car', 'turning_radius': 3}");
+  const py::dict d = py::reinterpret_borrow<py::dict>(value);
+  const std::string type = d.contains("type") ? std::string(py::str(d["type"])) : "";
+  if (type == "holonomic") {
+    check_keys(d, {"type"}, field);
+    return {};
+  }
+  if (type != "car")
+    throw std::invalid_argument(field + ".type: " + unknown_key_message(type, {"holonomic", "car"}));
+  check_keys(d, {"type", "turning_radius", "reverse"}, field);
+  const double r = number(required(d, "turning_radius", field), field + ".turning_radius");
+  if (!(r > 0.0)) throw std::invalid_argument(field + ".turning_radius: must be > 0");
+  bool reverse = false;
+  if (d.contains("reverse")) {
+    if (!py::isinstance<py::bool_>(d["reverse"]))
+      throw std::invalid_argument(field + ".reverse: expected True or False");
+    reverse = d["reverse"].cast<bool>();
+  }
+  return Kinematics::car(r, reverse);
+}
+
+// A car's start or goal: (x, y) or (x, y, heading in degrees).
+Vec2 car_end(const py::handle& value, const std::string& field, std::optional<double>& theta) {
+  if (!py::isinstance<py::str>(value) && py::hasattr(value, "__len__") && py::len(value) == 3) {
+    const py::sequence seq = py::reinterpret_borrow<py::sequence>(value);
+    theta = number(seq[2], field + "[2]") * std::numbers::pi / 180.0;  // degrees, as in YAML
+    return {number(seq[0], field + "[0]"), number(seq[1], field + "[1]")};
+  }
+  return to_point(value, field);
+}
+
 Agent agent_from_dict(const py::handle& item, std::size_t i) {
   const std::string field = "agents[" + std::to_string(i) + "]";
   if (!py::isinstance<py::dict>(item)) throw std::invalid_argument(field + ": expected a dict");
   const py::dict d = py::reinterpret_borrow<py::dict>(item);
-  check_keys(d, {"name", "start", "goal", "radius", "shape", "speed", "heading", "theta"}, field);
+  check_keys(d, {"name", "start", "goal", "radius", "shape", "speed", "heading", "theta", "kinematics"},
+             field);
   Agent a;
   a.name = d.contains("name") ? std::string(py::str(d["name"])) : default_agent_name(i);
-  a.start = to_point(required(d, "start", field), field + ".start");
-  a.goal = to_point(required(d, "goal", field), field + ".goal");
+  if (d.contains("kinematics")) a.kinematics = kinematics_from_dict(d["kinematics"], field + ".kinematics");
+  if (a.is_car()) {
+    std::optional<double> start_theta;
+    a.start = car_end(required(d, "start", field), field + ".start", start_theta);
+    a.goal = car_end(required(d, "goal", field), field + ".goal", a.goal_theta);
+    if (!start_theta)
+      throw std::invalid_argument(field + ".start: a car starts at a heading: (x, y, degrees)");
+    a.start_theta = *start_theta;
+    if (d.contains("heading") || d.contains("theta"))
+      throw std::invalid_argument(field +
+                                  ": a car takes no heading or theta (its heading is its path's tangent)");
+  } else {
+    a.start = to_point(required(d, "start", field), field + ".start");
+    a.goal = to_point(required(d, "goal", field), field + ".goal");
+  }
   if (d.contains("radius") == d.contains("shape"))
     throw std::invalid_argument(field + ": give exactly one of 'radius' and 'shape'");
   if (d.contains("radius"))
@@ -103,6 +151,7 @@ Agent agent_from_dict(const py::handle& item, std::size_t i) {
   else
     throw std::invalid_argument(field + ".shape: expected a dict such as {'type': 'box', 'size': [4, 2]}");
   if (d.contains("speed")) a.speed = number(d["speed"], field + ".speed");
+  if (a.is_car()) return a;
   if (a.body.is_disk() && (d.contains("heading") || d.contains("theta")))
     throw std::invalid_argument(field + ": a disk has no heading");
   const std::string heading = d.contains("heading") ? std::string(py::str(d["heading"])) : "tangent";
@@ -192,10 +241,19 @@ Scenario make_scenario(const py::handle& agents, const py::object& width, const 
 py::dict agent_dict(const Agent& a) {
   py::dict d;
   d["name"] = a.name;
-  d["start"] = py::make_tuple(a.start.x(), a.start.y());
-  d["goal"] = py::make_tuple(a.goal.x(), a.goal.y());
+  const double deg = 180.0 / std::numbers::pi;
+  d["start"] = a.is_car() ? py::make_tuple(a.start.x(), a.start.y(), a.start_theta * deg)
+                          : py::make_tuple(a.start.x(), a.start.y());
+  d["goal"] = a.is_car() && a.goal_theta ? py::make_tuple(a.goal.x(), a.goal.y(), *a.goal_theta * deg)
+                                         : py::make_tuple(a.goal.x(), a.goal.y());
+  if (a.is_car())
+    d["kinematics"] =
+        py::dict(py::arg("type") = "car", py::arg("turning_radius") = a.kinematics.turning_radius,
+                 py::arg("reverse") = a.kinematics.reverse);
   if (a.body.is_disk()) {
     d["radius"] = a.body.radius();
+  } else if (a.is_car()) {
+    d["shape"] = py::dict(py::arg("type") = "polygon", py::arg("vertices") = points_array(a.body.vertices()));
   } else {
     d["shape"] = py::dict(py::arg("type") = "polygon", py::arg("vertices") = points_array(a.body.vertices()));
     d["heading"] = a.heading == HeadingMode::Fixed ? "fixed" : "tangent";

@@ -190,3 +190,22 @@ def test_generate_draws_obstacles_of_the_shape_asked_for():
     assert {o["type"] for o in mixed.obstacles} == {"box", "circle", "polygon"}
     with pytest.raises(ValueError, match=r"generate: obstacle_shape: unknown key 'ellipse'"):
         cecbs.generate(obstacle_shape="ellipse")
+
+
+def test_car_agents_round_trip_and_are_refused_by_the_planners():
+    car = {"name": "c0", "start": (10, 10, 90), "goal": (40, 40), "radius": 1, "speed": 1,
+           "kinematics": {"type": "car", "turning_radius": 3, "reverse": True}}
+    scenario = cecbs.Scenario(width=50, height=50, agents=[car])
+    back = scenario.agents[0]
+    assert back["start"] == pytest.approx((10, 10, 90))
+    assert back["goal"] == pytest.approx((40, 40))
+    assert back["kinematics"] == {"type": "car", "turning_radius": 3, "reverse": True}
+    again = cecbs.Scenario(width=50, height=50, agents=[back])
+    assert again.agents[0] == back
+    with pytest.raises(ValueError, match=r"a car starts at a heading"):
+        cecbs.Scenario(width=50, height=50, agents=[dict(car, start=(10, 10))])
+    with pytest.raises(ValueError, match=r"agents\[0\].kinematics.reverse: expected True or False"):
+        cecbs.Scenario(width=50, height=50, agents=[dict(car, kinematics={"type": "car", "turning_radius": 3,
+                                                                          "reverse": "yes"})])
+    with pytest.raises(ValueError, match=r"none of its planners plans cars yet"):
+        cecbs.solve(scenario)
