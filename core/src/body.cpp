@@ -115,9 +115,33 @@ Body Body::inflated(double margin) const {
   return polygon(std::move(grown));
 }
 
+namespace {
+
+// cos and sin of theta, exactly 0 and +-1 where theta is a whole multiple of
+// pi / 2 as doubles compute it (0.5 * pi, pi, -0.5 * pi, ...): std::cos gives
+// 6e-17 there, which would tilt a body square to the axes and push a corner
+// that touches the bounds from inside just outside them.
+void cos_sin(double theta, double& c, double& s) {
+  const double quarter = 0.5 * std::numbers::pi;
+  const double k = std::round(theta / quarter);
+  if (std::abs(k) < 1e6 && theta == k * quarter) {
+    static constexpr double kCos[4] = {1.0, 0.0, -1.0, 0.0};
+    static constexpr double kSin[4] = {0.0, 1.0, 0.0, -1.0};
+    const int m = static_cast<int>(std::fmod(std::fmod(k, 4.0) + 4.0, 4.0));
+    c = kCos[m];
+    s = kSin[m];
+    return;
+  }
+  c = std::cos(theta);
+  s = std::sin(theta);
+}
+
+}  // namespace
+
 std::vector<Vec2> Body::outline(const Vec2& p, double theta) const {
-  const double c = std::cos(theta);
-  const double s = std::sin(theta);
+  double c = 1.0;
+  double s = 0.0;
+  cos_sin(theta, c, s);
   std::vector<Vec2> out;
   if (kind_ == Kind::Polygon) {
     out.reserve(vertices_.size());

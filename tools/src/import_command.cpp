@@ -20,6 +20,7 @@
 #include "cecbs/core/errors.hpp"
 #include "cecbs/core/number_text.hpp"
 #include "cecbs/formats/ccbs_reader.hpp"
+#include "cecbs/formats/clcbs_reader.hpp"
 #include "cecbs/formats/grid_instance.hpp"
 #include "cecbs/formats/movingai.hpp"
 #include "cecbs/formats/scenario_io.hpp"
@@ -134,6 +135,29 @@ void import_sirrt(const ImportOptions& opt, const std::string& text) {
               << scenario.agents.size() << " agents\n";
 }
 
+// A CL-CBS instance: cars with its program's size and turning radius
+// (clcbs_reader.hpp), so no grid option applies.
+void import_clcbs(const ImportOptions& opt, const std::string& text) {
+  if (!opt.scen.empty())
+    throw InputError({opt.scen, 0, 0}, "agents", "a CL-CBS instance holds its own agents; give it alone");
+  if (!opt.grid_options.empty())
+    throw std::invalid_argument(opt.grid_options.front() +
+                                " applies to grid instances; a CL-CBS instance is continuous, with the car "
+                                "its program fixes");
+  const Scenario scenario = parse_clcbs_instance(text, opt.map);
+  const std::string header =
+      "# cecbs import " + opt.map + "\n# CL-CBS instance: every agent CL-CBS's car (a " +
+      shortest_number(kClCbsCarWidth) + " wide box from " + shortest_number(kClCbsBack) + " behind to " +
+      shortest_number(kClCbsFront) + " ahead of the rear axle, turning radius " +
+      shortest_number(kClCbsTurningRadius) + ", reversing), point obstacles as circles of radius " +
+      shortest_number(kClCbsObstacleRadius) +
+      ", its clockwise yaw as the heading -yaw (yaws within 0.005 of a right angle read as it), speed 1\n";
+  write_scenario_file(opt.output, header + scenario_to_yaml(scenario));
+  if (!opt.quiet && opt.output != "-")
+    std::cout << "wrote " << opt.output << ": " << scenario.map.obstacles.size() << " obstacles, "
+              << scenario.agents.size() << " cars\n";
+}
+
 int run_import(const ImportOptions& opt) {
   try {
     std::vector<NamedPath> inputs{{"the map", opt.map}};
@@ -143,6 +167,10 @@ int run_import(const ImportOptions& opt) {
     const GridFormat format = detect_format(opt.map, map_text);
     if (format == GridFormat::Libmrp && looks_like_sirrt_instance(map_text)) {
       import_sirrt(opt, map_text);
+      return 0;
+    }
+    if (format == GridFormat::Libmrp && looks_like_clcbs_instance(map_text)) {
+      import_clcbs(opt, map_text);
       return 0;
     }
     GridMap grid;

@@ -10,6 +10,7 @@
 
 #include "cecbs/core/errors.hpp"
 #include "cecbs/formats/grid_instance.hpp"
+#include "map_agents_layout_internal.hpp"
 #include "yaml_util_internal.hpp"
 
 namespace cecbs {
@@ -18,10 +19,6 @@ namespace {
 
 using yaml_io::MapView;
 using yaml_io::YamlContext;
-
-const std::vector<std::string> kTopKeys{"map", "agents"};
-const std::vector<std::string> kMapKeys{"dimensions", "obstacles"};
-const std::vector<std::string> kAgentKeys{"name", "start", "goal"};
 
 // A whole number in [lo, hi] (a coordinate or a side of the grid).
 int read_int(const YamlContext& ctx, const YAML::Node& node, const std::string& field, int lo, long long hi,
@@ -98,7 +95,7 @@ void read_agents(const YamlContext& ctx, const MapView& top, GridInstance& out) 
     if (list[k].IsMap() && list[k]["potentialGoals"])
       ctx.fail(list[k]["potentialGoals"], field + ".potentialGoals",
                "task assignment (potentialGoals) is not supported: give each agent one goal");
-    const MapView agent(ctx, list[k], field, &kAgentKeys);
+    const MapView agent(ctx, list[k], field, &detail::kLayoutAgentKeys);
     const Cell s = read_free_cell(ctx, agent, "start", grid);
     const Cell g = read_free_cell(ctx, agent, "goal", grid);
     ScenEntry e;
@@ -149,8 +146,8 @@ GridInstance parse_libmrp_instance(const std::string& yaml_text, const std::stri
     ctx.fail(own->second, own->first,
              "this is a cecbs scenario already (libMultiRobotPlanning has no '" + own->first +
                  "'): give it to solve, validate or render as it is; import converts grid instances");
-  const MapView top(ctx, root, "", &kTopKeys);
-  const MapView map(ctx, top.require("map"), "map", &kMapKeys);
+  const MapView top(ctx, root, "", &detail::kLayoutTopKeys);
+  const MapView map(ctx, top.require("map"), "map", &detail::kLayoutMapKeys);
   GridInstance out;
   out.grid.source = source_name;
   out.tasks.source = source_name;
