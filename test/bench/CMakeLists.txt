@@ -7,8 +7,9 @@ foreach(src ${bench_sources})
   set(module ${CMAKE_MATCH_1})
   if(TARGET cecbs_${module})
     add_executable(${stem} ${src})
-    # Benchmarks read their scenes with the readers of cecbs_formats.
-    target_link_libraries(${stem} PRIVATE cecbs_${module} cecbs_formats)
+    # Benchmarks read their scenes with the readers of cecbs_formats, and may steer cars with the
+    # curves of cecbs_free_space.
+    target_link_libraries(${stem} PRIVATE cecbs_${module} cecbs_formats cecbs_free_space)
     # Like the white-box tests, a benchmark may include its module's private headers.
     target_include_directories(${stem} PRIVATE ${PROJECT_SOURCE_DIR}/${module}/src)
     target_compile_definitions(${stem} PRIVATE CECBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
