@@ -152,7 +152,8 @@ class Checker {
   // A car's schedule must be arcs, and only a car's: the same points mean
   // another path under the other kind.
   bool check_segment_kind(const Agent& ag, const Trajectory& tr) {
-    if (ag.is_car() == tr.follows_arcs()) return true;
+    // One point has no segment of either kind (a file cannot tell them apart).
+    if (ag.is_car() == tr.follows_arcs() || tr.size() < 2) return true;
     add(Violation::Kind::MalformedSchedule, ag.name, 0.0, ag.start,
         "agent '" + ag.name + "': " +
             (ag.is_car() ? "is a car, but its schedule is straight segments (a car's schedule gives each "

@@ -315,3 +315,18 @@ TEST_CASE("first_schedule_contact agrees with the exact disk conflict on straigh
   const Trajectory c = Trajectory::from_polyline({{0, 5}, {10, 5}}, 1.0);
   CHECK_FALSE(first_schedule_contact(d, a, d, c));
 }
+
+TEST_CASE("a car already at its goal has a schedule of one point, before and after a file", "[car]") {
+  const Scenario sc = parse_scenario(scene("  - {name: c0, start: [10, 10, 30], goal: [10, 10, 30], radius: "
+                                           "1, speed: 1, kinematics: {type: car, "
+                                           "turning_radius: 2}}\n"),
+                                     "s.yaml");
+  const Pose here{Vec2(10, 10), sc.agents[0].start_theta};
+  const Trajectory stay = car_trajectory(shortest_car_curve(here, here, 2.0, false), 1.0);
+  REQUIRE(stay.size() == 1);
+  const Solution sol = plan_of({{"c0", stay}});
+  CHECK(validate_plan(sc, sol).valid());
+  const Solution back = parse_solution(solution_to_yaml(sol), "sol.yaml");
+  CHECK_FALSE(back.agents[0].trajectory.follows_arcs());
+  CHECK(validate_plan(sc, back).valid());
+}
