@@ -133,3 +133,19 @@ TEST_CASE("batch --merge: bad input is refused, naming it, and nothing is writte
   CHECK(!fs::exists(out));
   fs::remove_all(dir);
 }
+
+TEST_CASE("batch --merge and --summary refuse a run's options rather than ignore them", "[batch][merge]") {
+  const auto err = [](const std::string& args) {
+    const test::CommandRun r = test::cecbs_run("batch " + args);
+    CHECK(r.status == 2);
+    return r.err;
+  };
+  CHECK(err("--summary results.csv --seeds 1..3") ==
+        "error: batch --summary: --seeds does not apply: --summary only reads CSVs and runs nothing\n");
+  CHECK(err("--merge all.csv a.csv b.csv --time-limit 5") ==
+        "error: batch --merge: --time-limit does not apply: --merge only reads CSVs and runs nothing\n");
+  CHECK(err("--merge all.csv a.csv --config pp:'--algorithm pp'") ==
+        "error: batch --merge: --config does not apply: --merge only reads CSVs and runs nothing\n");
+  CHECK(err("--merge all.csv a.csv --markdown") ==
+        "error: batch --merge: --markdown does not apply: --merge only reads CSVs and runs nothing\n");
+}

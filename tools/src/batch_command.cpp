@@ -47,7 +47,29 @@ int run_merge(const BatchOptions& opt) {
   return 0;
 }
 
-int run_batch_command(BatchOptions& opt) {
+// --summary and --merge run nothing, so a run's option beside them would be
+// ignored: the first such option given, or "" (--markdown belongs to --summary).
+std::string ignored_option(const CLI::App& sub, bool merge) {
+  for (const CLI::Option* o : sub.get_options()) {
+    if (o->count() == 0) continue;
+    const bool used = o->check_name("inputs") || o->check_name("--summary") || o->check_name("--merge") ||
+                      o->check_name("--quiet") || o->check_name("--help") ||
+                      (!merge && o->check_name("--markdown"));
+    if (!used) return o->get_name();
+  }
+  return "";
+}
+
+int run_batch_command(BatchOptions& opt, const CLI::App& sub) {
+  for (const auto& [mode, active] :
+       {std::pair{"--merge", !opt.merge_csv.empty()}, std::pair{"--summary", !opt.summary_csv.empty()}}) {
+    if (!active) continue;
+    const std::string extra = ignored_option(sub, std::string(mode) == "--merge");
+    if (extra.empty()) break;
+    std::cerr << "error: batch " << mode << ": " << extra << " does not apply: " << mode
+              << " only reads CSVs and runs nothing\n";
+    return 2;
+  }
   if (!opt.merge_csv.empty()) return run_merge(opt);
   if (!opt.summary_csv.empty()) {
     try {
@@ -134,7 +156,7 @@ Command add_batch_command(CLI::App& app) {
   sub->add_flag("--markdown", opt->markdown, "Print the summary as a Markdown table");
   sub->add_flag("-q,--quiet", opt->quiet, "No progress lines");
   add_setting_overrides(*sub, opt->overrides, /*for_batch=*/true);
-  return [sub, opt]() -> int { return sub->parsed() ? run_batch_command(*opt) : -1; };
+  return [sub, opt]() -> int { return sub->parsed() ? run_batch_command(*opt, *sub) : -1; };
 }
 
 }  // namespace cecbs::tools
