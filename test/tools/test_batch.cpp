@@ -672,3 +672,21 @@ TEST_CASE("batch --summary: a CSV it cannot summarize is refused, naming it", "[
   CHECK(r.err == "error: batch: give the scenarios to run (INPUTS), or --summary CSV to summarize a batch\n");
   fs::remove_all(dir);
 }
+
+TEST_CASE("batch: a flag its configuration's algorithm does not read is refused before any run", "[batch]") {
+  const fs::path dir = test::scratch_dir("test_batch", "unread_flag");
+  const std::string scene = std::string(CECBS_SOURCE_DIR) + "/data/star3.yaml";
+  const std::string out = (dir / "out").string();
+  test::CommandRun r =
+      test::cecbs_run("batch " + scene + " --seeds 1 -q --algorithm grid-cbs --eta-max 100 -o " + out);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: --eta-max applies only to --algorithm auto, cecbs and pp\n");
+  CHECK_FALSE(fs::exists(out));
+  r = test::cecbs_run("batch " + scene +
+                      " --seeds 1 -q --config p:'--algorithm pp' --config g:'--algorithm "
+                      "grid-cbs --eta-max 100' -o " +
+                      out);
+  CHECK(r.status == 2);
+  CHECK(r.err == "error: --config g: --eta-max applies only to --algorithm auto, cecbs and pp\n");
+  CHECK_FALSE(fs::exists(out));
+}

@@ -601,6 +601,8 @@ BatchPlan plan_batch(const BatchSpec& spec) {
   // Before anything is made: a value that is not one of its setting's is refused here.
   std::map<std::string, RowKind> kinds;
   for (const Config& c : configs) kinds[c.name] = {algorithm_text(c.overrides), overrides_text(c.overrides)};
+  // A flag the configuration's algorithm does not read fails every run alike: refused before any.
+  for (const Config& c : configs) check_overrides_apply(c.overrides);
   make_out_dir(spec.out_dir);
   BatchPlan plan;
   plan.out_dir = spec.out_dir;

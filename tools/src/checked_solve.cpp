@@ -104,6 +104,31 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& o, bool for_batch) {
       ->check(CLI::Validator(set_check, ""));
 }
 
+namespace {
+
+// The first override that `algorithm` does not read, refused as such.
+void refuse_unread(const std::string& algorithm, const SettingOverrides& overrides) {
+  const AlgorithmInfo& info = algorithm_info(algorithm);
+  for (const SettingOverride& o : overrides.entries()) {
+    const SettingInfo& setting = *find_setting(o.key);
+    if (!uses(info.parts, setting.part))
+      throw std::invalid_argument(o.origin + " applies only to --algorithm " + readers_of(setting.part));
+  }
+}
+
+}  // namespace
+
+void check_overrides_apply(const SettingOverrides& overrides) {
+  SolverSettings chosen;
+  bool given = false;
+  for (const SettingOverride& o : overrides.entries())
+    if (o.key == "algorithm") {
+      apply_setting(chosen, o.key, RawSetting{o.text, SourceMark{o.origin}});
+      given = true;
+    }
+  if (given) refuse_unread(chosen.algorithm, overrides);
+}
+
 SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides& overrides) {
   // The algorithm first (an override, the planner block, the default), so that
   // a setting it would ignore is refused as such, whatever its value.
@@ -112,12 +137,7 @@ SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides
     apply_setting(chosen, "algorithm", it->second);
   for (const SettingOverride& o : overrides.entries())
     if (o.key == "algorithm") apply_setting(chosen, o.key, RawSetting{o.text, SourceMark{o.origin}});
-  const AlgorithmInfo& info = algorithm_info(chosen.algorithm);
-  for (const SettingOverride& o : overrides.entries()) {
-    const SettingInfo& setting = *find_setting(o.key);
-    if (!uses(info.parts, setting.part))
-      throw std::invalid_argument(o.origin + " applies only to --algorithm " + readers_of(setting.part));
-  }
+  refuse_unread(chosen.algorithm, overrides);
   SolverSettings settings = settings_from_scenario(scenario, overrides.entries());
   check_algorithm(scenario, settings);
   return settings;

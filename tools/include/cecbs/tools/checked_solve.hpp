@@ -60,6 +60,13 @@ void add_setting_overrides(CLI::App& cmd, SettingOverrides& overrides, bool for_
 // with at_goal vanish, anytime or a body that is not a disk).
 SolverSettings resolve_settings(const Scenario& scenario, const SettingOverrides& overrides);
 
+// When the overrides choose the algorithm themselves, whether each of them is
+// one it reads: throws std::invalid_argument as resolve_settings would, for
+// every scenario alike (a batch checks its configurations so before any run).
+// Without an `algorithm` override nothing is checked: a scenario's planner
+// block may choose it.
+void check_overrides_apply(const SettingOverrides& overrides);
+
 struct CheckedSolve {
   SolveResult result;                 // result.solution.status is Error if validation failed
   std::vector<Violation> violations;  // what the validator found in a plan called solved
