@@ -19,11 +19,6 @@ HeadingProblem problem(const Agent& agent, const TimedPoint& q, const std::strin
   return {q.t, q.p, "agent '" + agent.name + "': " + what + " " + where(q)};
 }
 
-// |a - b| reduced to [0, pi].
-double angle_between(double a, double b) {
-  return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi));
-}
-
 std::string degrees(double rad) {
   std::ostringstream out;
   out.precision(6);

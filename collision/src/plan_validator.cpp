@@ -162,10 +162,6 @@ class Checker {
     return false;
   }
 
-  static double angle_gap(double a, double b) {
-    return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi));
-  }
-
   void car_problem(const Agent& ag, const TimedPoint& q, const std::string& what) {
     std::ostringstream m;
     m.precision(10);
@@ -177,14 +173,14 @@ class Checker {
   // each rule per agent; then its body along each arc against the obstacles.
   void check_car_segments(const Agent& ag, const Trajectory& tr) {
     const double deg = 180.0 / std::numbers::pi;
-    if (angle_gap(tr.front().theta, ag.start_theta) > tol_.car_heading) {
+    if (angle_between(tr.front().theta, ag.start_theta) > tol_.car_heading) {
       std::ostringstream w;
       w.precision(10);
       w << "starts at heading " << tr.front().theta * deg << " deg, not at its start heading "
         << ag.start_theta * deg << " deg";
       car_problem(ag, tr.front(), w.str());
     }
-    if (ag.goal_theta && angle_gap(tr.back().theta, *ag.goal_theta) > tol_.car_heading) {
+    if (ag.goal_theta && angle_between(tr.back().theta, *ag.goal_theta) > tol_.car_heading) {
       std::ostringstream w;
       w.precision(10);
       w << "ends at heading " << tr.back().theta * deg << " deg, not at its goal heading "
@@ -221,11 +217,12 @@ class Checker {
       }
       if (chord > min_chord) {
         const double travel = arc_start_direction(a.p, b.p, turn);
-        const bool forward = angle_gap(travel, a.theta) <= tol_.car_heading;
-        const bool backward = angle_gap(travel, a.theta + std::numbers::pi) <= tol_.car_heading;
+        const bool forward = angle_between(travel, a.theta) <= tol_.car_heading;
+        const bool backward = angle_between(travel, a.theta + std::numbers::pi) <= tol_.car_heading;
         if (!forward && !backward && !reported_side) {
           w << "moves "
-            << std::min(angle_gap(travel, a.theta), angle_gap(travel, a.theta + std::numbers::pi)) * deg
+            << std::min(angle_between(travel, a.theta), angle_between(travel, a.theta + std::numbers::pi)) *
+                   deg
             << " deg off its heading " << a.theta * deg
             << " deg (a kink or a sideways step: a car moves only along its heading)";
           car_problem(ag, a, w.str());

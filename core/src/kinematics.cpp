@@ -57,7 +57,7 @@ ArcPiece arc_piece(const Pose& a, const Pose& b) {
   if (a.p == b.p) return {};
   const double turn = b.theta - a.theta;
   const double travel = arc_start_direction(a.p, b.p, turn);
-  const double ahead = std::abs(std::remainder(travel - a.theta, 2.0 * std::numbers::pi));
+  const double ahead = angle_between(travel, a.theta);
   const Gear gear = ahead <= 0.5 * std::numbers::pi ? Gear::Forward : Gear::Reverse;
   const double k = turn / arc_length(a.p, b.p, turn);
   return {gear, gear == Gear::Forward ? k : -k};

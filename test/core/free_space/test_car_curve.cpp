@@ -14,10 +14,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-double angle_gap(double a, double b) {
-  return std::abs(std::remainder(a - b, 2.0 * kPi));
-}
-
 Pose random_pose(Rng& rng, double size) {
   const auto [x, y] = uniform_xy(rng, -size, size, -size, size);
   return {Vec2(x, y), uniform(rng, -kPi, kPi)};
@@ -49,7 +45,7 @@ TEST_CASE("car curves reach the end pose with curvature at most 1 / rho", "[car_
       const Pose end = c.end();
       INFO("reverse " << reverse << " trial " << trial);
       CHECK((end.p - b.p).norm() <= 1e-9 * (1.0 + b.p.norm() + c.length()));
-      CHECK(angle_gap(end.theta, b.theta) <= 1e-9);
+      CHECK(angle_between(end.theta, b.theta) <= 1e-9);
       for (const CurvePiece& piece : c.pieces) {
         CHECK(std::abs(piece.curvature) <= (1.0 + 1e-12) / rho);
         CHECK(piece.length > 0.0);
@@ -125,7 +121,7 @@ TEST_CASE("a car curve becomes a schedule of arcs that follows it", "[car_curve]
       const double s = c.length() * k / 50.0;
       const Vec2 p = tr.position_at(1.0 + s / 2.0);
       CHECK((p - c.at(s).p).norm() <= 1e-9 * (1.0 + c.length()));
-      CHECK(angle_gap(tr.heading_at(1.0 + s / 2.0), c.at(s).theta) <= 1e-9);
+      CHECK(angle_between(tr.heading_at(1.0 + s / 2.0), c.at(s).theta) <= 1e-9);
     }
     // Every segment is an arc tangent to the headings at its ends.
     for (std::size_t k = 0; k + 1 < tr.size(); ++k) {
@@ -133,7 +129,7 @@ TEST_CASE("a car curve becomes a schedule of arcs that follows it", "[car_curve]
       const TimedPoint& q = tr[k + 1];
       const double turn = q.theta - p.theta;
       const double start = arc_start_direction(p.p, q.p, turn);
-      CHECK(std::min(angle_gap(start, p.theta), angle_gap(start, p.theta + kPi)) <= 1e-7);
+      CHECK(std::min(angle_between(start, p.theta), angle_between(start, p.theta + kPi)) <= 1e-7);
       CHECK(std::abs(turn) < kPi / 2 + 1e-9);
     }
   }

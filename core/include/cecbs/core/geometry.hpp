@@ -32,6 +32,10 @@ struct Pose {
   double theta = 0.0;
 };
 
+// |a - b| for two angles [rad], reduced to [0, pi]: how far apart two
+// headings or directions are, whichever way round.
+double angle_between(double a, double b);
+
 // z component of the 3D cross product (u, 0) x (v, 0): > 0 when v lies
 // counter-clockwise of u.
 inline double cross(const Vec2& u, const Vec2& v) {
