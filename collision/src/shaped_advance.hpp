@@ -8,13 +8,29 @@
 
 #include "cecbs/collision/shaped_motion.hpp"
 #include "cecbs/core/body.hpp"
+#include "cecbs/core/kinematics.hpp"
 
 namespace cecbs::detail {
 
+// How far the turn from a to b moves any point of `body` about its reference
+// point (none of a disk).
+inline double turning_bound(const Body& body, const Pose& a, const Pose& b) {
+  return body.is_disk() ? 0.0 : std::abs(b.theta - a.theta) * body.bounding_radius();
+}
+
 // How far any point of `body` can move per unit of s on the motion a -> b.
 inline double motion_bound(const Body& body, const Pose& a, const Pose& b) {
-  const double turn = body.is_disk() ? 0.0 : std::abs(b.theta - a.theta) * body.bounding_radius();
-  return (b.p - a.p).norm() + turn;
+  return (b.p - a.p).norm() + turning_bound(body, a, b);
+}
+
+// The same along a car's arc a -> b (kinematics.hpp): its length, not its chord's.
+inline double arc_motion_bound(const Body& body, const Pose& a, const Pose& b) {
+  return arc_length(a.p, b.p, b.theta - a.theta) + turning_bound(body, a, b);
+}
+
+// How far a car's arc a -> b strays from its chord: at most chord / 2 * tan(|turn| / 4).
+inline double arc_bulge(const Pose& a, const Pose& b) {
+  return 0.5 * (b.p - a.p).norm() * std::tan(0.25 * std::min(std::abs(b.theta - a.theta), 3.2));
 }
 
 // The first s in [0, 1] at which distance(s) <= contact, stepping from s by

@@ -92,12 +92,12 @@ SchedulePiece schedule_piece(const Body& body, const Trajectory& tr, double t_mi
   const TimedPoint& a = tr[k];
   const TimedPoint& b = tr[k + 1];
   const double dt = b.t - a.t;
-  const double turn = std::abs(b.theta - a.theta);
-  const double turning = body.is_disk() ? 0.0 : turn * r;
-  out.speed_bound = dt > 0.0 ? (tr.segment_length(k) + turning) / dt : 0.0;
-  // An arc bulges from its chord by at most chord / 2 * tan(|turn| / 4).
-  const double bulge =
-      tr.follows_arcs() ? 0.5 * (b.p - a.p).norm() * std::tan(0.25 * std::min(turn, 3.2)) : 0.0;
+  const Pose pa{a.p, a.theta};
+  const Pose pb{b.p, b.theta};
+  const double bound =
+      tr.follows_arcs() ? detail::arc_motion_bound(body, pa, pb) : detail::motion_bound(body, pa, pb);
+  out.speed_bound = dt > 0.0 ? bound / dt : 0.0;
+  const double bulge = tr.follows_arcs() ? detail::arc_bulge(pa, pb) : 0.0;
   out.lo = a.p.cwiseMin(b.p).array() - (r + bulge);
   out.hi = a.p.cwiseMax(b.p).array() + (r + bulge);
   return out;

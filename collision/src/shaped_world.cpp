@@ -77,6 +77,16 @@ std::vector<Rounded> fixed_sets(const Map& map, const std::vector<int>& candidat
   return fixed;
 }
 
+// The exact distance of `body` at pose q to the nearest of `fixed` (a disk as
+// its centre, less its radius).
+double fixed_distance(const Body& body, const Pose& q, const std::vector<Rounded>& fixed) {
+  const std::vector<Vec2> outline = body.is_disk() ? std::vector<Vec2>{q.p} : body.outline(q.p, q.theta);
+  const double inflate = body.is_disk() ? body.radius() : 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (const Rounded& r : fixed) d = std::min(d, convex_distance(outline, r.polygon) - r.radius - inflate);
+  return d;
+}
+
 // phi lies on the arc that starts at phi0 and turns by dphi (either way).
 bool on_arc(double phi, double phi0, double dphi) {
   if (std::abs(dphi) >= kTwoPi) return true;
@@ -190,21 +200,12 @@ bool polygon_motion_clear(const Map& map, const std::vector<int>& candidates, co
   }
   // The exact distance to each obstacle; no point of the body moves faster
   // than motion_bound, so neither does the distance to a fixed set shrink.
-  const auto distance = [&](double s) {
-    const Pose q = interpolate(a, b, s);
-    const std::vector<Vec2> outline = body.outline(q.p, q.theta);
-    double d = std::numeric_limits<double>::infinity();
-    for (const Rounded& r : fixed) d = std::min(d, convex_distance(outline, r.polygon) - r.radius);
-    return d;
-  };
+  const auto distance = [&](double s) { return fixed_distance(body, interpolate(a, b, s), fixed); };
   return !advance(distance, motion_bound(body, a, b), eps, 2.0 * eps).has_value();
 }
 
 void arc_swept_box(const Body& body, const Pose& a, const Pose& b, Vec2& lo, Vec2& hi) {
-  // The arc bulges from its chord by at most chord / 2 * tan(|turn| / 4).
-  const double turn = std::abs(b.theta - a.theta);
-  const double grow =
-      0.5 * (b.p - a.p).norm() * std::tan(0.25 * std::min(turn, 3.2)) + body.bounding_radius();
+  const double grow = arc_bulge(a, b) + body.bounding_radius();
   lo = a.p.cwiseMin(b.p).array() - grow;
   hi = a.p.cwiseMax(b.p).array() + grow;
 }
@@ -237,18 +238,8 @@ bool arc_motion_clear(const Map& map, const std::vector<int>& candidates, const 
   // The exact distance to each obstacle at the pose on the arc. No point of
   // the body moves more than (arc length + |turn| R) per unit of s, so neither
   // does the distance to a fixed set shrink faster.
-  const auto distance = [&](double s) {
-    const Pose q = arc_pose(a, b, s);
-    const std::vector<Vec2> outline = body.is_disk() ? std::vector<Vec2>{q.p} : body.outline(q.p, q.theta);
-    const double inflate = body.is_disk() ? body.radius() : 0.0;
-    double d = std::numeric_limits<double>::infinity();
-    for (const Rounded& r : fixed) d = std::min(d, convex_distance(outline, r.polygon) - r.radius - inflate);
-    return d;
-  };
-  const double turn = std::abs(b.theta - a.theta);
-  const double bound =
-      arc_length(a.p, b.p, b.theta - a.theta) + (body.is_disk() ? 0.0 : turn * body.bounding_radius());
-  return !advance(distance, bound, eps, 2.0 * eps).has_value();
+  const auto distance = [&](double s) { return fixed_distance(body, arc_pose(a, b, s), fixed); };
+  return !advance(distance, arc_motion_bound(body, a, b), eps, 2.0 * eps).has_value();
 }
 
 }  // namespace cecbs::detail
