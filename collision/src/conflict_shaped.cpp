@@ -2,6 +2,7 @@
 // conflict.cpp with the bounding circles as the closed-form broadphase of each
 // piece and first_contact (shaped_motion.hpp) as its narrowphase.
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -81,6 +82,12 @@ std::optional<Conflict> first_conflict(const Trajectory& a, const Body& body_a, 
                                        const Body& body_b, AtGoal at_goal) {
   if (a.empty()) throw std::invalid_argument("first_conflict: trajectory a is empty");
   if (b.empty()) throw std::invalid_argument("first_conflict: trajectory b is empty");
+  if (a.follows_arcs() || b.follows_arcs()) {
+    const std::optional<double> t = first_schedule_contact(body_a, a, body_b, b, at_goal);
+    if (!t) return std::nullopt;
+    const double t_exit = at_goal == AtGoal::Park ? kInf : std::min(a.end_time(), b.end_time());
+    return Conflict{0, 1, *t, std::max(*t, t_exit), a.position_at(*t), b.position_at(*t)};
+  }
   if (body_a.is_disk() && body_b.is_disk())
     return first_conflict(a, body_a.radius(), b, body_b.radius(), at_goal);
   return detail::sweep_first_contact(a, body_a, b, body_b, at_goal, 0.0, kInf);

@@ -2,6 +2,7 @@
 // the planning frame, reachability, the algorithm's first plan, the polish and
 // anytime stages, the plans, counters and settings in force, and the log line.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -159,6 +160,28 @@ const AlgorithmInfo& algorithm_info(std::string_view name) {
                               ")");
 }
 
+bool has_cars(const Scenario& scenario) {
+  return std::any_of(scenario.agents.begin(), scenario.agents.end(),
+                     [](const Agent& a) { return a.is_car(); });
+}
+
+// Prioritized planning's low level checks a car's arcs against every other
+// body exactly, while the constraint tree's conflict detection and a
+// holonomic agent's checks follow straight segments only.
+void check_cars(const Scenario& scenario, const std::string& algorithm) {
+  const auto car =
+      std::find_if(scenario.agents.begin(), scenario.agents.end(), [](const Agent& a) { return a.is_car(); });
+  if (car == scenario.agents.end()) return;
+  for (const Agent& a : scenario.agents)
+    if (!a.is_car())
+      throw std::invalid_argument("agent '" + a.name + "' is not a car but agent '" + car->name +
+                                  "' is (kinematics: {type: car}): cecbs validates such mixed fleets, but "
+                                  "plans cars only in a fleet of cars");
+  if (algorithm != "pp" && algorithm != "auto")
+    throw std::invalid_argument("agent '" + car->name + "' is a car (kinematics: {type: car}): algorithm '" +
+                                algorithm + "' does not plan cars; use pp (or auto)");
+}
+
 SolveResult solve(const Scenario& scenario, const SolverSettings& settings, const TerminationCondition& stop,
                   std::optional<TerminationCondition::Clock::time_point> started) {
   return solve_traced(scenario, settings, stop, started, nullptr);
@@ -177,13 +200,7 @@ SolveResult solve_traced(const Scenario& scenario, const SolverSettings& setting
   const Clock::time_point t0 = started.value_or(Clock::now());
   settings.validate();
   check_scenario(scenario);
-  // Cars (kinematics.hpp) are read, written and validated; no planner drives one yet.
-  for (const Agent& a : scenario.agents)
-    if (a.is_car())
-      throw std::invalid_argument(
-          "agent '" + a.name +
-          "' is a car (kinematics: {type: car}): cecbs reads, writes, validates and draws car "
-          "plans, but none of its planners plans cars yet");
+  check_cars(scenario, settings.algorithm);
   const std::unique_ptr<Solver> solver = entry_of(settings.algorithm).make(settings);
   solver->check(scenario, settings);
   return solver->run(scenario, settings, stop, t0, trace);

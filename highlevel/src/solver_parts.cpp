@@ -20,9 +20,12 @@ std::string unreachable_message(const Scenario& scenario, const std::vector<int>
 
 std::string no_path_alone_message(const Agent& agent, const LowLevelSettings& low) {
   std::ostringstream msg;
-  msg << "agent '" << agent.name
-      << "' has no path on its own: the low level failed at eta_min = " << low.eta_min << " after "
-      << low.max_replans << " replans";
+  msg << "agent '" << agent.name << "' has no path on its own: ";
+  if (agent.is_car())
+    msg << "no search of the car's low level (RRT* in (x, y, heading), from eta_max = " << low.eta_max
+        << " nodes) found a way" << (agent.kinematics.reverse ? "" : " driving forward only");
+  else
+    msg << "the low level failed at eta_min = " << low.eta_min << " after " << low.max_replans << " replans";
   return msg.str();
 }
 

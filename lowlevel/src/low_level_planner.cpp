@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +13,7 @@
 #include "cecbs/smoothing/path_smoother.hpp"
 
 #include "angle_repair.hpp"
+#include "car_planner.hpp"
 #include "motion_validator.hpp"
 #include "path_shortcut.hpp"
 #include "rrt_star.hpp"
@@ -33,6 +36,11 @@ LowLevelStats& LowLevelStats::operator+=(const LowLevelStats& o) {
   smoothing_time_s += o.smoothing_time_s;
   return *this;
 }
+
+struct CarWorldCache {
+  std::once_flag once;
+  std::unique_ptr<car_detail::CarWorlds> worlds;
+};
 
 namespace {
 
@@ -400,7 +408,7 @@ Trajectory speed_kept(Trajectory trajectory, double speed) {
     shift = t - in[k].t;
     out[k].t = t;
   }
-  return Trajectory(std::move(out));
+  return Trajectory(std::move(out), trajectory.segments());
 }
 
 LowLevelPlanner::LowLevelPlanner(const CollisionWorld& world, LowLevelSettings settings,
@@ -409,7 +417,8 @@ LowLevelPlanner::LowLevelPlanner(const CollisionWorld& world, LowLevelSettings s
       settings_(std::move(settings)),
       smoothing_(std::move(smoothing)),
       at_goal_(at_goal),
-      guides_(std::make_shared<GuideCache>(world.map())) {
+      guides_(std::make_shared<GuideCache>(world.map())),
+      car_worlds_(std::make_shared<CarWorldCache>()) {
   settings_.validate();
   smoothing_.validate();
 }
@@ -438,6 +447,12 @@ LowLevelResult LowLevelPlanner::plan(const Agent& agent, const std::vector<Const
   // The lengths of this agent's scale (the `auto` settings).
   const double scale = agent.body.bounding_radius();
   const LowLevelSettings settings = settings_.resolved(scale);
+  if (agent.is_car()) {
+    std::call_once(car_worlds_->once,
+                   [&] { car_worlds_->worlds = std::make_unique<car_detail::CarWorlds>(*world_); });
+    return car_detail::plan_car(*car_worlds_->worlds, settings, at_goal_, agent, constraints, others, self,
+                                rng, stop);
+  }
   const SmoothingSettings smoothing = smoothing_.resolved(scale);
   const double margin = settings.margin();
   const double roomy_margin = margin + settings.clearance();

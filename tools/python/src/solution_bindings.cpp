@@ -9,6 +9,7 @@
 
 #include "bindings.hpp"
 #include "cecbs/collision/plan_validator.hpp"
+#include "cecbs/core/kinematics.hpp"
 #include "cecbs/core/scenario.hpp"
 #include "cecbs/core/solution.hpp"
 #include "cecbs/formats/solution_io.hpp"
@@ -174,6 +175,22 @@ void bind_solution(py::module_& m) {
             return per_agent(s, [](const AgentPlan& p) -> py::object { return schedule_array(p); });
           },
           "name -> (n, 3) array x, y, t ((n, 4) with theta [rad] for shaped bodies)")
+      .def_property_readonly(
+          "pieces",
+          [](const Solution& s) {
+            return per_agent(s, [](const AgentPlan& p) -> py::object {
+              const Trajectory& tr = p.trajectory;
+              if (!tr.follows_arcs() || tr.size() < 2) return py::none();
+              py::list out;
+              for (std::size_t k = 0; k + 1 < tr.size(); ++k) {
+                const ArcPiece piece = arc_piece({tr[k].p, tr[k].theta}, {tr[k + 1].p, tr[k + 1].theta});
+                out.append(py::make_tuple(piece.curvature, std::string(to_string(piece.gear))));
+              }
+              return out;
+            });
+          },
+          "name -> [(curvature, gear), ...] for cars: piece k runs from point k to k + 1 of its path "
+          "(signed curvature per signed distance; gear 'forward', 'reverse' or 'stop')")
       .def_property_readonly(
           "splines", [](const Solution& s) { return per_agent(s, spline_dict); },
           "name -> {'degree', 'knots', 'control_points'} for agents with a spline")

@@ -1,10 +1,12 @@
 """Scenarios, files, the validator, the bound, the generator and plot from Python."""
 
 import io
+import math
 import subprocess
 
 import matplotlib.pyplot as plt
 import numpy as np
+
 import pytest
 
 import cecbs
@@ -192,7 +194,7 @@ def test_generate_draws_obstacles_of_the_shape_asked_for():
         cecbs.generate(obstacle_shape="ellipse")
 
 
-def test_car_agents_round_trip_and_are_refused_by_the_planners():
+def test_car_agents_round_trip_and_are_planned():
     car = {"name": "c0", "start": (10, 10, 90), "goal": (40, 40), "radius": 1, "speed": 1,
            "kinematics": {"type": "car", "turning_radius": 3, "reverse": True}}
     scenario = cecbs.Scenario(width=50, height=50, agents=[car])
@@ -207,5 +209,14 @@ def test_car_agents_round_trip_and_are_refused_by_the_planners():
     with pytest.raises(ValueError, match=r"agents\[0\].kinematics.reverse: expected True or False"):
         cecbs.Scenario(width=50, height=50, agents=[dict(car, kinematics={"type": "car", "turning_radius": 3,
                                                                           "reverse": "yes"})])
-    with pytest.raises(ValueError, match=r"none of its planners plans cars yet"):
-        cecbs.solve(scenario)
+    solution = cecbs.solve(scenario, seed=1, time_limit=60)
+    assert solution.status == "solved", solution.message
+    assert cecbs.validate(scenario, solution).valid
+    xyt = solution.paths["c0"]
+    assert xyt.shape[1] == 4 and tuple(xyt[-1, :2]) == pytest.approx((40, 40))
+    assert xyt[0, 3] == pytest.approx(math.radians(90))
+    pieces = solution.pieces["c0"]
+    assert len(pieces) == xyt.shape[0] - 1
+    assert all(abs(k) <= 1 / 3 * (1 + 1e-9) and gear in ("forward", "reverse", "stop") for k, gear in pieces)
+    with pytest.raises(ValueError, match=r"algorithm 'cecbs' does not plan cars; use pp \(or auto\)"):
+        cecbs.solve(scenario, algorithm="cecbs")

@@ -52,6 +52,9 @@ std::optional<Conflict> first_conflict(const Trajectory& a, double r_a, const Tr
 // distance staying >= eps before it. t_exit is conservative: the end of the
 // overlap of the two bounding circles (radii grown by 2 eps) that contains
 // t_enter, not the end of the bodies' contact. pos_i / pos_j as above.
+// A car's schedule (either trajectory follows arcs, trajectory.hpp): t_enter
+// from first_schedule_contact (shaped_motion.hpp) along the arcs, and t_exit
+// the most conservative, +infinity (AtGoal::Park) or the earlier end time.
 // Throws std::invalid_argument for an empty trajectory.
 std::optional<Conflict> first_conflict(const Trajectory& a, const Body& body_a, const Trajectory& b,
                                        const Body& body_b, AtGoal at_goal = AtGoal::Park);

@@ -183,6 +183,9 @@ class LowLevelPlanner {
   // The agents' guides (guide.hpp), shared by copies of the planner and by
   // calls on two threads.
   std::shared_ptr<GuideCache> guides_;
+  // The map as a car's checks take it (lowlevel/src/car_planner.hpp), made
+  // when the first car is planned and shared like the guides.
+  std::shared_ptr<struct CarWorldCache> car_worlds_;
 };
 
 }  // namespace cecbs

@@ -1,0 +1,238 @@
+#include "car_timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "cecbs/collision/shaped_motion.hpp"
+#include "cecbs/core/kinematics.hpp"
+
+namespace cecbs::car_detail {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TimedPoint pose_at(const Trajectory& tr, double t) {
+  return {tr.position_at(t), t, tr.heading_at(t)};
+}
+
+// A box that holds the reference point's arc from a to b: the chord's box
+// grown by the arc's sagitta, (chord / 2) tan(|turn| / 4).
+void arc_box(const TimedPoint& a, const TimedPoint& b, Vec2& lo, Vec2& hi) {
+  const double chord = (b.p - a.p).norm();
+  const double sag = 0.5 * chord * std::tan(0.25 * std::abs(b.theta - a.theta));
+  lo = a.p.cwiseMin(b.p).array() - sag;
+  hi = a.p.cwiseMax(b.p).array() + sag;
+}
+
+}  // namespace
+
+double arrival(double t0, double len, double speed) {
+  double t = t0 + len / speed;
+  while (len > speed * (t - t0)) t = std::nextafter(t, kInf);
+  return t;
+}
+
+std::optional<Trajectory> slice(const Trajectory& tr, double t0, double t1, bool park) {
+  if (!park && t0 > tr.end_time()) return std::nullopt;
+  const double end = park ? t1 : std::min(t1, tr.end_time());
+  std::vector<TimedPoint> pts{pose_at(tr, t0)};
+  for (const TimedPoint& q : tr.points())
+    if (q.t > t0 && q.t < end) pts.push_back(q);
+  pts.push_back(pose_at(tr, std::max(t0, end)));
+  return Trajectory(std::move(pts), tr.segments());
+}
+
+CarObstacles::CarObstacles(const Body& body, const std::vector<Constraint>& constraints,
+                           const MovingBodies* others, int self, AtGoal at_goal)
+    : body_(body), constraints_(constraints), others_(others), self_(self), at_goal_(at_goal) {
+  if (others_) {
+    for (std::size_t j = 0; j < others_->size(); ++j) {
+      if (static_cast<int>(j) == self_ || !others_->trajectory(static_cast<int>(j))) continue;
+      ++others_count_;
+      quiet_after_ = std::max(quiet_after_, others_->trajectory(static_cast<int>(j))->end_time());
+    }
+  }
+  for (const Constraint& c : constraints_) {
+    quiet_after_ = std::max({quiet_after_, c.t_from, c.path.end_time()});
+    if (std::isfinite(c.t_to)) quiet_after_ = std::max(quiet_after_, c.t_to);
+  }
+}
+
+bool CarObstacles::others_clear(const Trajectory& mine, const Vec2& lo, const Vec2& hi, double t0,
+                                double t1) const {
+  if (others_count_ == 0) return true;
+  thread_local std::vector<std::uint32_t> near;
+  near.clear();
+  others_->near(lo, hi, body_.bounding_radius(), t0, t1, self_, near);
+  std::sort(near.begin(), near.end());
+  const bool park = at_goal_ == AtGoal::Park;
+  for (const std::uint32_t j : near) {
+    const auto& tj = others_->trajectory(static_cast<int>(j));
+    if (!tj) continue;
+    const std::optional<Trajectory> sj = slice(*tj, t0, t1, park);
+    if (!sj) continue;
+    if (first_schedule_contact(body_, mine, others_->body(static_cast<int>(j)), *sj, AtGoal::Vanish))
+      return false;
+  }
+  return true;
+}
+
+bool CarObstacles::constraints_clear(const Trajectory& mine, double t0, double t1) const {
+  for (const Constraint& c : constraints_) {
+    const double lo = std::max(t0, c.t_from);
+    const double hi = std::min(t1, c.t_to);
+    if (lo > hi) continue;
+    const std::optional<Trajectory> mw = slice(mine, lo, hi, true);
+    const std::optional<Trajectory> cw = slice(c.path, lo, hi, true);
+    if (c.body) {
+      if (first_schedule_contact(body_, *mw, *c.body, *cw, AtGoal::Vanish)) return false;
+    } else {
+      // The disk of c.radius about the other's centre against the car's reference point.
+      const Body point = Body::disk(1e-9 * std::max(1.0, c.radius));
+      if (first_schedule_contact(point, *mw, Body::disk(c.radius), *cw, AtGoal::Vanish)) return false;
+    }
+  }
+  return true;
+}
+
+bool CarObstacles::piece_clear(const TimedPoint& a, const TimedPoint& b) const {
+  const Trajectory mine({a, b}, Trajectory::Segments::Arcs);
+  Vec2 lo;
+  Vec2 hi;
+  arc_box(a, b, lo, hi);
+  return constraints_clear(mine, a.t, b.t) && others_clear(mine, lo, hi, a.t, b.t);
+}
+
+bool CarObstacles::parked_clear(const Pose& q, double t) const {
+  if (at_goal_ == AtGoal::Vanish) return true;
+  const double end = std::max(t, quiet_after_) + 1.0;
+  const TimedPoint a{q.p, t, q.theta};
+  const TimedPoint b{q.p, end, q.theta};
+  const Trajectory mine({a, b}, Trajectory::Segments::Arcs);
+  return constraints_clear(mine, t, end) && others_clear(mine, q.p, q.p, t, kInf);
+}
+
+bool CarObstacles::schedule_clear(const Trajectory& tr) const {
+  for (std::size_t k = 0; k + 1 < tr.size(); ++k)
+    if (!piece_clear(tr[k], tr[k + 1])) return false;
+  if (tr.front().t > 0.0 && !piece_clear({tr.front().p, 0.0, tr.front().theta}, tr.front())) return false;
+  return parked_clear({tr.back().p, tr.back().theta}, tr.back().t);
+}
+
+StaticBlock CarObstacles::parked_block() const {
+  if (at_goal_ != AtGoal::Park || others_count_ == 0) return {};
+  std::vector<std::pair<Body, Pose>> parked;
+  for (std::size_t j = 0; j < others_->size(); ++j) {
+    const auto& tj = others_->trajectory(static_cast<int>(j));
+    if (static_cast<int>(j) == self_ || !tj) continue;
+    parked.emplace_back(others_->body(static_cast<int>(j)), Pose{tj->back().p, tj->back().theta});
+  }
+  const Body* body = &body_;
+  return [parked = std::move(parked), body](const Pose& a, const Pose& b) {
+    const Trajectory mine({{a.p, 0.0, a.theta}, {b.p, 1.0, b.theta}}, Trajectory::Segments::Arcs);
+    Vec2 lo;
+    Vec2 hi;
+    arc_box({a.p, 0.0, a.theta}, {b.p, 1.0, b.theta}, lo, hi);
+    for (const auto& [bj, qj] : parked) {
+      const double reach = body->bounding_radius() + bj.bounding_radius();
+      if ((qj.p.array() < lo.array() - reach).any() || (qj.p.array() > hi.array() + reach).any()) continue;
+      const Trajectory there({{qj.p, 0.0, qj.theta}, {qj.p, 1.0, qj.theta}}, Trajectory::Segments::Arcs);
+      if (first_schedule_contact(*body, mine, bj, there, AtGoal::Vanish)) return true;
+    }
+    return false;
+  };
+}
+
+namespace {
+
+// The base schedule with every moving piece longer than `spacing` cut into
+// equal parts along its arc.
+Trajectory subdivided(const Trajectory& base, double spacing) {
+  std::vector<TimedPoint> pts{base.front()};
+  for (std::size_t k = 0; k + 1 < base.size(); ++k) {
+    const TimedPoint& a = base[k];
+    const TimedPoint& b = base[k + 1];
+    const double len = base.segment_length(k);
+    const double parts = std::max(1.0, std::ceil(len / spacing));
+    for (double i = 1.0; i < parts; i += 1.0) {
+      const double s = i / parts;
+      const Pose q = arc_pose({a.p, a.theta}, {b.p, b.theta}, s);
+      pts.push_back({q.p, a.t + s * (b.t - a.t), a.theta + s * (b.theta - a.theta)});
+    }
+    pts.push_back(b);
+  }
+  return Trajectory(std::move(pts), Trajectory::Segments::Arcs);
+}
+
+// The k-th wait tried at a point: 0, delta, ..., 8 delta, then growing by half.
+double wait_value(std::size_t k, double delta) {
+  if (k <= 8) return static_cast<double>(k) * delta;
+  return 8.0 * delta * std::pow(1.5, static_cast<double>(k - 8));
+}
+
+}  // namespace
+
+std::optional<Trajectory> time_schedule(const Trajectory& base, double speed, const CarObstacles& obstacles,
+                                        double delta, double wait_spacing, std::size_t max_checks,
+                                        const TerminationCondition& stop) {
+  const Trajectory path = subdivided(base, wait_spacing);
+  const std::size_t m = path.size() - 1;
+  std::vector<double> len(m);
+  for (std::size_t k = 0; k < m; ++k) len[k] = path.segment_length(k);
+  std::vector<std::size_t> choice(m + 1, 0);
+  std::vector<double> arrive(m + 1, 0.0);
+  std::vector<double> stood(m + 1, 0.0);  // standing at point k is clear up to this wait
+  std::size_t checks = 0;
+  std::size_t k = 0;
+  const auto at = [&](std::size_t i, double t) { return TimedPoint{path[i].p, t, path[i].theta}; };
+  bool done = false;
+  while (!done && checks < max_checks && !stop.should_stop()) {
+    if (k == m) {
+      ++checks;
+      done = obstacles.parked_clear({path[m].p, path[m].theta}, arrive[m]);
+      if (done) break;
+    } else {
+      const double w = wait_value(choice[k], delta);
+      const double horizon = std::max(0.0, obstacles.quiet_after() - arrive[k]) + delta;
+      if (w <= horizon) {
+        bool stand = true;
+        if (w > stood[k]) {
+          ++checks;
+          stand = obstacles.piece_clear(at(k, arrive[k] + stood[k]), at(k, arrive[k] + w));
+          if (stand) stood[k] = w;
+        }
+        if (stand) {
+          ++checks;
+          const double leave = arrive[k] + w;
+          const double reach = arrival(leave, len[k], speed);
+          if (obstacles.piece_clear(at(k, leave), at(k + 1, reach))) {
+            arrive[k + 1] = reach;
+            choice[k + 1] = 0;
+            stood[k + 1] = 0.0;
+            ++k;
+            continue;
+          }
+          ++choice[k];
+          continue;
+        }
+      }
+    }
+    // No wait works at k: wait longer at the point before.
+    if (k == 0) return std::nullopt;
+    --k;
+    ++choice[k];
+  }
+  if (!done) return std::nullopt;
+  std::vector<TimedPoint> out{at(0, 0.0)};
+  for (std::size_t i = 0; i < m; ++i) {
+    const double leave = arrive[i] + wait_value(choice[i], delta);
+    if (leave > arrive[i]) out.push_back(at(i, leave));
+    out.push_back(at(i + 1, arrive[i + 1]));
+  }
+  return Trajectory(std::move(out), Trajectory::Segments::Arcs);
+}
+
+}  // namespace cecbs::car_detail
