@@ -41,6 +41,9 @@ constexpr int kDelayUlps = 64;
 PlanningFrame::PlanningFrame(const Scenario& user, const SolverSettings& settings)
     : user_(&user), scenario_(user), settings_(settings) {
   if (user.agents.empty()) return;
+  // Cars plan in their own units (planning_frame.hpp).
+  for (const Agent& a : user.agents)
+    if (a.is_car()) return;
   double radius = 0.0;
   double speed = 0.0;
   for (const Agent& a : user.agents) {
@@ -88,9 +91,6 @@ PlanningFrame::PlanningFrame(const Scenario& user, const SolverSettings& setting
       // Rounded down a little further, so that no agent is faster in the
       // frame than it is.
       a.speed = rounded(u.speed / speed) * (1.0 - 0x1p-38);
-      // And a car's turns no tighter.
-      if (u.is_car())
-        a.kinematics.turning_radius = rounded(u.kinematics.turning_radius / length) * (1.0 + 0x1p-38);
     }
   } catch (const std::invalid_argument&) {
     return;  // a polygon the rounding made degenerate: plan in the user's units

@@ -23,6 +23,12 @@
 // one step, so that a plan inside them is inside the user's). Otherwise the
 // solvers plan in the scenario's own units (the identity frame).
 //
+// A scenario with a car plans in its own units: moving a car's first and last
+// point to its exact start and goal would bend its first and last arcs by the
+// rounding, and on a short arc that is a curvature beyond the validator's
+// tolerance. (Its sampling takes the same draws scaled, so a scaled fleet of
+// cars is still planned alike but for the last bits.)
+//
 // Plans come back scaled by L and T, their first and last points (and any
 // wait there) at the agent's exact start and goal, and their times delayed
 // where the rounding would make a segment faster than the agent's speed (by

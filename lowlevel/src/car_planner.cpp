@@ -21,8 +21,11 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// The waits tried step by this share of the body's covering radius crossed at speed.
+// The waits tried step by this share of the body's covering radius crossed at
+// speed, or by the time until nothing moves over kWaitSteps when that is longer
+// (so that waiting it all out stays within the timing's checks).
 constexpr double kWaitStepRadii = 0.25;
+constexpr double kWaitSteps = 400.0;
 
 double unwrapped_near(double theta, double ref) {
   return theta + kTwoPi * std::round((ref - theta) / kTwoPi);
@@ -41,9 +44,16 @@ Trajectory car_schedule(const Agent& agent, const std::vector<CarCurve>& curves)
     for (std::size_t k = 1; k < tr.size(); ++k)
       if ((tr[k].p - pts.back().p).norm() > tiny) pts.push_back({tr[k].p, 0.0, tr[k].theta + shift});
   }
+  // The goal exactly, and a final straight drive at the goal's heading exactly
+  // (a car parked square against the bounds touches them only then; a
+  // final turn keeps the heading it reaches the goal at, within rounding).
   if (pts.size() > 1) {
     pts.back().p = agent.goal;
-    if (agent.goal_theta) pts.back().theta = unwrapped_near(*agent.goal_theta, pts.back().theta);
+    if (agent.goal_theta) {
+      const double reached = pts.back().theta;
+      const double exact = unwrapped_near(*agent.goal_theta, reached);
+      for (std::size_t k = pts.size(); k-- > 0 && pts[k].theta == reached;) pts[k].theta = exact;
+    }
   }
   const Trajectory shape(pts, Trajectory::Segments::Arcs);
   for (std::size_t k = 0; k + 1 < pts.size(); ++k)
@@ -93,7 +103,7 @@ LowLevelResult plan_car(const CarWorlds& worlds, const LowLevelSettings& setting
     return worlds.clear(body, agent.body, a, b) && !(use_parked && parked(a, b));
   };
   const bool waits = settings.waiting == Waiting::Allowed && !obstacles.empty();
-  const double delta = kWaitStepRadii * r_self / agent.speed;
+  const double delta = std::max(kWaitStepRadii * r_self / agent.speed, obstacles.quiet_after() / kWaitSteps);
 
   LowLevelResult result;
   const auto finish = [&](Status status) {

@@ -46,9 +46,10 @@
 namespace cecbs::car_detail {
 
 // A map split for a car's static checks: its obstacles, checked with the body
-// inflated by the margin, and its bounds, checked with the body itself (a car
-// parked against the bounds touches them, which the validator allows, and an
-// inflated body there would stick out).
+// inflated by the margin, and its bounds, checked with the body itself on a
+// straight drive (exact: a car parked against the bounds touches them, which
+// the validator allows, and an inflated body there would stick out) and
+// inflated while it turns (checked to a tolerance).
 class CarWorlds {
  public:
   explicit CarWorlds(const CollisionWorld& world);
@@ -56,7 +57,8 @@ class CarWorlds {
   const Rect& region() const { return bounds_.map().bounds; }
   // The arc motion from a to b (CollisionWorld::arc_motion_clear) is clear.
   bool clear(const Body& inflated, const Body& body, const Pose& a, const Pose& b) const {
-    return obstacles_.arc_motion_clear(inflated, a, b) && bounds_.arc_motion_clear(body, a, b);
+    return obstacles_.arc_motion_clear(inflated, a, b) &&
+           bounds_.arc_motion_clear(a.theta == b.theta ? body : inflated, a, b);
   }
 
  private:

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <queue>
+#include <unordered_set>
 #include <utility>
 
 #include "cecbs/collision/shaped_motion.hpp"
@@ -167,12 +170,6 @@ Trajectory subdivided(const Trajectory& base, double spacing) {
   return Trajectory(std::move(pts), Trajectory::Segments::Arcs);
 }
 
-// The k-th wait tried at a point: 0, delta, ..., 8 delta, then growing by half.
-double wait_value(std::size_t k, double delta) {
-  if (k <= 8) return static_cast<double>(k) * delta;
-  return 8.0 * delta * std::pow(1.5, static_cast<double>(k - 8));
-}
-
 }  // namespace
 
 std::optional<Trajectory> time_schedule(const Trajectory& base, double speed, const CarObstacles& obstacles,
@@ -182,57 +179,58 @@ std::optional<Trajectory> time_schedule(const Trajectory& base, double speed, co
   const std::size_t m = path.size() - 1;
   std::vector<double> len(m);
   for (std::size_t k = 0; k < m; ++k) len[k] = path.segment_length(k);
-  std::vector<std::size_t> choice(m + 1, 0);
-  std::vector<double> arrive(m + 1, 0.0);
-  std::vector<double> stood(m + 1, 0.0);  // standing at point k is clear up to this wait
-  std::size_t checks = 0;
-  std::size_t k = 0;
   const auto at = [&](std::size_t i, double t) { return TimedPoint{path[i].p, t, path[i].theta}; };
-  bool done = false;
-  while (!done && checks < max_checks && !stop.should_stop()) {
-    if (k == m) {
-      ++checks;
-      done = obstacles.parked_clear({path[m].p, path[m].theta}, arrive[m]);
-      if (done) break;
-    } else {
-      const double w = wait_value(choice[k], delta);
-      const double horizon = std::max(0.0, obstacles.quiet_after() - arrive[k]) + delta;
-      if (w <= horizon) {
-        bool stand = true;
-        if (w > stood[k]) {
-          ++checks;
-          stand = obstacles.piece_clear(at(k, arrive[k] + stood[k]), at(k, arrive[k] + w));
-          if (stand) stood[k] = w;
-        }
-        if (stand) {
-          ++checks;
-          const double leave = arrive[k] + w;
-          const double reach = arrival(leave, len[k], speed);
-          if (obstacles.piece_clear(at(k, leave), at(k + 1, reach))) {
-            arrive[k + 1] = reach;
-            choice[k + 1] = 0;
-            stood[k + 1] = 0.0;
-            ++k;
-            continue;
-          }
-          ++choice[k];
-          continue;
-        }
+  // States (point, delay in steps of delta), found in order of delay, the
+  // deepest first among equal delays; each keeps its exact time.
+  struct State {
+    std::size_t k;
+    std::uint64_t n;
+    double t;
+    std::int64_t parent;
+  };
+  std::vector<State> states{{0, 0, 0.0, -1}};
+  const auto worse = [&](std::size_t a, std::size_t b) {
+    return states[a].n != states[b].n ? states[a].n > states[b].n : states[a].k < states[b].k;
+  };
+  std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(worse)> open(worse);
+  std::unordered_set<std::uint64_t> seen{0};
+  open.push(0);
+  const auto push = [&](std::size_t k, std::uint64_t n, double t, std::size_t parent) {
+    if (!seen.insert(n * (m + 1) + k).second) return;
+    states.push_back({k, n, t, static_cast<std::int64_t>(parent)});
+    open.push(states.size() - 1);
+  };
+  std::size_t checks = 0;
+  while (!open.empty() && checks < max_checks && !stop.should_stop()) {
+    const std::size_t id = open.top();
+    open.pop();
+    const State s = states[id];
+    ++checks;
+    if (s.k == m) {
+      if (!obstacles.parked_clear({path[m].p, path[m].theta}, s.t)) continue;
+      std::vector<TimedPoint> out;
+      for (std::int64_t i = static_cast<std::int64_t>(id); i >= 0;
+           i = states[static_cast<std::size_t>(i)].parent) {
+        const State& q = states[static_cast<std::size_t>(i)];
+        // A run of waits at one point keeps its first and last time only.
+        if (out.size() >= 2 && out.back().p == path[q.k].p && out[out.size() - 2].p == path[q.k].p)
+          out.back().t = q.t;
+        else
+          out.push_back(at(q.k, q.t));
       }
+      std::reverse(out.begin(), out.end());
+      return Trajectory(std::move(out), Trajectory::Segments::Arcs);
     }
-    // No wait works at k: wait longer at the point before.
-    if (k == 0) return std::nullopt;
-    --k;
-    ++choice[k];
+    const double reach = arrival(s.t, len[s.k], speed);
+    if (obstacles.piece_clear(at(s.k, s.t), at(s.k + 1, reach))) push(s.k + 1, s.n, reach, id);
+    // Waiting helps only while something still moves.
+    if (s.t <= obstacles.quiet_after()) {
+      ++checks;
+      const double later = s.t + delta;
+      if (obstacles.piece_clear(at(s.k, s.t), at(s.k, later))) push(s.k, s.n + 1, later, id);
+    }
   }
-  if (!done) return std::nullopt;
-  std::vector<TimedPoint> out{at(0, 0.0)};
-  for (std::size_t i = 0; i < m; ++i) {
-    const double leave = arrive[i] + wait_value(choice[i], delta);
-    if (leave > arrive[i]) out.push_back(at(i, leave));
-    out.push_back(at(i + 1, arrive[i + 1]));
-  }
-  return Trajectory(std::move(out), Trajectory::Segments::Arcs);
+  return std::nullopt;
 }
 
 }  // namespace cecbs::car_detail

@@ -16,12 +16,13 @@
 // by their windows.
 //
 // time_schedule times a path (a car's schedule at its speed, from t = 0)
-// with waits: at each point the car leaves as early as it can among waits
-// 0, delta, 2 delta, ... (growing by half beyond 8 delta), a wait being kept
-// only when standing through it is clear, and backtracks to wait longer at
-// an earlier point when no wait works; the last point's parking is checked
-// too. Long pieces are first cut in equal parts no longer than
-// `wait_spacing`, so that the car can also stop between the path's points.
+// with waits: a search over (point, delay) in order of delay, where the car
+// either drives on to the next point or stands still for `delta` more, each
+// step kept only when clear; the first state at the last point whose parking
+// is clear for ever ends it, so the arrival is the earliest with waits in
+// steps of delta at the path's points. Long pieces are first cut in equal
+// parts no longer than `wait_spacing`, so that the car can also stop between
+// the path's points; waits stop once nothing moves any more (quiet_after).
 // Every choice is checked exactly, so a schedule it returns is clear.
 
 #include <cstddef>

@@ -17,6 +17,7 @@
 #include "../support/bench_clock.hpp"
 #include "../support/low_level_bench_args.hpp"
 #include "../support/median.hpp"
+#include "../support/random_moving_disks.hpp"
 #include "cecbs/collision/collision_world.hpp"
 #include "cecbs/core/random.hpp"
 #include "cecbs/free_space/scenario_generator.hpp"
@@ -24,35 +25,9 @@
 
 using namespace cecbs;
 using test::median;
+using test::moving_disks;
 
 namespace {
-
-// N moving disks that keep clear of the agent's start at t = 0.
-std::vector<Constraint> moving_disks(int n, const Agent& agent, const CollisionWorld& world, Rng& rng,
-                                     bool shaped) {
-  std::vector<Constraint> out;
-  const Rect& b = world.map().bounds;
-  const Body other = Body::disk(5.0);
-  while (static_cast<int>(out.size()) < n) {
-    const Vec2 p0(uniform(rng, b.min.x() + 5, b.max.x() - 5), uniform(rng, b.min.y() + 5, b.max.y() - 5));
-    const Vec2 p1(uniform(rng, b.min.x() + 5, b.max.x() - 5), uniform(rng, b.min.y() + 5, b.max.y() - 5));
-    if (!world.point_clear(other, p0) || !world.point_clear(other, p1)) continue;
-    const double t0 = uniform(rng, 0.0, 600.0);
-    const double t1 = t0 + (p1 - p0).norm();
-    if (t1 > 800.0) continue;
-    Constraint c;
-    c.agent = 0;
-    c.other = static_cast<int>(out.size()) + 1;
-    c.path = Trajectory({{p0, t0}, {p1, t1}});
-    c.t_from = t0;
-    c.t_to = t1;
-    c.radius = agent.radius() + 5.0;
-    if (shaped) c.body = other;
-    if (constraint_overlap(c, agent.start, 0.0, agent.start, 0.0)) continue;
-    out.push_back(std::move(c));
-  }
-  return out;
-}
 
 struct Row {
   std::vector<double> ms, ratio;
@@ -64,10 +39,7 @@ struct Row {
 
 int main(int argc, char** argv) {
   const auto [maps, seeds, base] = test::low_level_bench_args(argc, argv, 5, 2, 5000);
-  GeneratorSettings gen;
-  gen.obstacles = 20;
-  gen.agents = 1;
-  gen.radius_min = gen.radius_max = 9.0;  // room for the box's bounding circle
+  const GeneratorSettings gen = test::one_agent_scene();
   std::printf("%d maps x %d seeds, eta_max %zu\n", maps, seeds, base.eta_max);
   std::printf("%5s %-14s %-8s %7s %12s %16s\n", "N", "body", "waiting", "solved", "median ms",
               "arrival/straight");

@@ -5,10 +5,12 @@
 
 #include "cecbs/free_space/lower_bound.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
 
+#include "cecbs/free_space/car_curve.hpp"
 #include "cecbs/free_space/disk_shortest_path.hpp"
 
 #include "disk_reachable_grid.hpp"
@@ -74,8 +76,14 @@ LowerBound lower_bound(const Scenario& scenario) {
   LowerBound out;
   for (const Agent& a : scenario.agents) {
     const ShortestPath p = cache.graph(a.body.inscribed_radius()).shortest_path(a.start, a.goal);
-    out.agents.push_back({p.length, std::isfinite(p.length)});
-    out.sum += p.length;
+    double length = p.length;
+    // A car's path is a curve of its kind, so no shorter than the free plane's
+    // shortest one (to a goal heading; with any heading the disk's path alone).
+    if (a.is_car() && a.goal_theta && std::isfinite(length))
+      length = std::max(length, car_distance({a.start, a.start_theta}, {a.goal, *a.goal_theta},
+                                             a.kinematics.turning_radius, a.kinematics.reverse));
+    out.agents.push_back({length, std::isfinite(length)});
+    out.sum += length;
   }
   return out;
 }

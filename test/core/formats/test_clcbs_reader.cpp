@@ -66,6 +66,17 @@ TEST_CASE("CL-CBS instances become car scenarios with its car and conventions", 
   CHECK(back.agents[1].start_theta == s.agents[1].start_theta);
 }
 
+TEST_CASE("CL-CBS's placeholder obstacle off an empty map is left out", "[clcbs]") {
+  std::string text = kInstance;
+  const std::string first = "    - [25.5, 25.25]\n";
+  text.replace(text.find(first), first.size(), "    - [-1, -1]\n    - [-0.5, 10]\n");
+  const Scenario s = parse_clcbs_instance(text, "cl.yaml");
+  // (-1, -1) with radius 0.8 lies wholly off the map; (-0.5, 10) reaches into it.
+  REQUIRE(s.map.obstacles.size() == 2);
+  CHECK(s.map.obstacles[0] == Obstacle::circle(Vec2(-0.5, 10), 0.8));
+  CHECK(s.map.obstacles[1] == Obstacle::circle(Vec2(2, 45), 0.8));
+}
+
 TEST_CASE("CL-CBS instances are told from libMultiRobotPlanning's by their poses", "[clcbs]") {
   CHECK(looks_like_clcbs_instance(kInstance));
   CHECK_FALSE(

@@ -5,7 +5,8 @@
 //
 //   map:
 //     dimensions: [100, 100]          # the workspace [0, W] x [0, H]
-//     obstacles: [[x, y], ...]        # points, each a circle of radius 0.8 (obsRadius)
+//     obstacles: [[x, y], ...]        # points, each a circle of radius 0.8 (obsRadius);
+//                                     # one wholly off the map (its empty maps' [-1, -1]) is left out
 //   agents:
 //     - {name: agent0, start: [x, y, yaw], goal: [x, y, yaw]}
 //

@@ -16,6 +16,10 @@
 // this free space, each no shorter than its bound. Boxes, circles and convex
 // polygons are all searched exactly.
 //
+// A car (kinematics.hpp) with a goal heading: the larger of that length and
+// its shortest Dubins / Reeds-Shepp curve in the open plane (car_curve.hpp),
+// which no curve of its turning radius beats.
+//
 // Cost: one tangent graph per distinct radius, which grows with the square of
 // the obstacles' corners, then one A* query per agent.
 
