@@ -129,6 +129,17 @@ struct ConflictDetector::Impl {
   }
 
   const Body* body(std::size_t k) const { return bodies.empty() ? nullptr : &bodies[k]; }
+  // A pair with a car's schedule (arcs): first_conflict's shaped overload on
+  // the whole schedules, which follows the arcs (the slabs' boxes are the
+  // chords').
+  std::optional<Conflict> arc_pair_conflict(std::size_t i, std::size_t j) const {
+    const auto shape = [&](std::size_t k) { return bodies.empty() ? Body::disk(radii[k]) : bodies[k]; };
+    return first_conflict(*trajectories[i], shape(i), *trajectories[j], shape(j), at_goal);
+  }
+  bool any_arcs() const {
+    return std::any_of(trajectories.begin(), trajectories.end(),
+                       [](const auto& tr) { return tr && tr->follows_arcs(); });
+  }
   bool widen_for(const Trajectory& tr);
   void rebuild_slabs();
   std::shared_ptr<const Row> compute_row(int k) const;
@@ -173,7 +184,9 @@ std::shared_ptr<const Row> ConflictDetector::Impl::compute_row(int k) const {
                                   at_goal,
                                   body(i_lo),
                                   body(i_hi)};
-    auto c = pair_conflict(check, *slabs[i_lo], *slabs[i_hi], grid);
+    auto c = trajectories[i_lo]->follows_arcs() || trajectories[i_hi]->follows_arcs()
+                 ? arc_pair_conflict(i_lo, i_hi)
+                 : pair_conflict(check, *slabs[i_lo], *slabs[i_hi], grid);
     if (!c) continue;
     c->agent_i = static_cast<int>(i_lo);
     c->agent_j = static_cast<int>(i_hi);
@@ -285,6 +298,14 @@ void ConflictDetector::set_trajectories(std::vector<std::shared_ptr<const Trajec
   im.trajectories = std::move(trajectories);
   for (const auto& tr : im.trajectories) im.widen_for(*tr);
   im.rebuild_slabs();
+  if (im.any_arcs()) {
+    // Row by row, as set_trajectory for k = 0, 1, ... (each pair read from the later row).
+    for (std::size_t k = 0; k < im.trajectories.size(); ++k) {
+      im.stamps[k] = ++im.clock;
+      im.rows[k] = im.compute_row(static_cast<int>(k));
+    }
+    return;
+  }
   std::vector<detail::BatchAgent> agents;
   for (std::size_t k = 0; k < im.trajectories.size(); ++k)
     agents.push_back({im.trajectories[k].get(), im.slabs[k].get(), im.radii[k], im.body(k)});

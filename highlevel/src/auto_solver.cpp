@@ -1,6 +1,5 @@
 // `auto` as an algorithm of the registry (solver.hpp): two whole solves of the
-// one driver, CE-CBS's and, when it runs out, prioritized planning's; for a
-// fleet of cars prioritized planning's alone.
+// one driver, CE-CBS's and, when it runs out, prioritized planning's.
 
 #include "cecbs/highlevel/auto_solver.hpp"
 
@@ -44,14 +43,6 @@ class AutoSolver final : public Solver {
     const double limit = settings.high.time_limit_s;
     const bool limited = std::isfinite(limit);
 
-    // Cars are planned by prioritized planning alone (solve_driver.cpp).
-    if (has_cars(scenario)) {
-      SolverSettings only = settings;
-      only.algorithm = "pp";
-      SolveResult pp = make_pp_solver(only)->run(scenario, only, limits, begun, trace);
-      relabel(pp.solution, "pp");
-      return pp;
-    }
     SolverSettings first = settings;
     first.algorithm = "cecbs";
     if (limited) first.high.time_limit_s = settings.automatic.cecbs_share * limit;

@@ -160,14 +160,9 @@ const AlgorithmInfo& algorithm_info(std::string_view name) {
                               ")");
 }
 
-bool has_cars(const Scenario& scenario) {
-  return std::any_of(scenario.agents.begin(), scenario.agents.end(),
-                     [](const Agent& a) { return a.is_car(); });
-}
-
-// Prioritized planning's low level checks a car's arcs against every other
-// body exactly, while the constraint tree's conflict detection and a
-// holonomic agent's checks follow straight segments only.
+// The car low level checks a car's arcs against every other body exactly,
+// and so does the conflict detection, while a holonomic agent's checks follow
+// straight segments only and grid CBS plans on a grid.
 void check_cars(const Scenario& scenario, const std::string& algorithm) {
   const auto car =
       std::find_if(scenario.agents.begin(), scenario.agents.end(), [](const Agent& a) { return a.is_car(); });
@@ -177,9 +172,11 @@ void check_cars(const Scenario& scenario, const std::string& algorithm) {
       throw std::invalid_argument("agent '" + a.name + "' is not a car but agent '" + car->name +
                                   "' is (kinematics: {type: car}): cecbs validates such mixed fleets, but "
                                   "plans cars only in a fleet of cars");
-  if (algorithm != "pp" && algorithm != "auto")
-    throw std::invalid_argument("agent '" + car->name + "' is a car (kinematics: {type: car}): algorithm '" +
-                                algorithm + "' does not plan cars; use pp (or auto)");
+  if (algorithm == "grid-cbs")
+    throw std::invalid_argument(
+        "agent '" + car->name +
+        "' is a car (kinematics: {type: car}): algorithm 'grid-cbs' does not plan cars; "
+        "use cecbs, pp or auto");
 }
 
 SolveResult solve(const Scenario& scenario, const SolverSettings& settings, const TerminationCondition& stop,

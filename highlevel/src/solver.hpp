@@ -133,10 +133,8 @@ SolveResult solve_traced(const Scenario& scenario, const SolverSettings& setting
                          const TerminationCondition& stop,
                          std::optional<TerminationCondition::Clock::time_point> started, SolveTrace* trace);
 
-// True if some agent is a car (kinematics.hpp).
-bool has_cars(const Scenario& scenario);
 // Throws std::invalid_argument unless the scenario's cars can be planned by
-// `algorithm`: a fleet with a car must be all cars, planned by pp or auto.
+// `algorithm`: a fleet with a car must be all cars, planned by cecbs, pp or auto.
 void check_cars(const Scenario& scenario, const std::string& algorithm);
 
 }  // namespace cecbs

@@ -3,7 +3,7 @@
 # fixtures, sorted into scenarios and solutions here at configure time, beside the small
 # curated seeds/<name>/ (MovingAI files, planner blocks); regressions/<name>/ holds inputs
 # that once were findings. run.sh fuzzes each target for a bounded time (CI).
-set(CECBS_FUZZ_TARGETS scenario solution movingai planner)
+set(CECBS_FUZZ_TARGETS scenario solution movingai planner instances)
 
 set(seed_root ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 file(REMOVE_RECURSE ${seed_root})

@@ -12,7 +12,7 @@ build=$(cd "${1:?usage: run.sh BUILD_DIR [SECONDS] [TARGET...]}" && pwd)
 seconds=${2:-45}
 shift $(( $# < 2 ? $# : 2 ))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario solution movingai planner)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario solution movingai planner instances)
 status=0
 for name in "${targets[@]}"; do
   out=$build/fuzz-run/$name

@@ -1,4 +1,4 @@
-// Cars (kinematics.hpp) planned by prioritized planning (the car low level,
+// Cars (kinematics.hpp) planned by prioritized planning and CE-CBS (the car low level,
 // lowlevel/src/car_planner.hpp): every plan passes the independent validator,
 // forward-only cars never reverse, the same seed gives the same plan on one
 // thread and two, a scaled scene is planned alike, the dead-end bay needs
@@ -125,11 +125,25 @@ TEST_CASE("cars: the dead-end bay is solved with reverse and has no plan forward
              Catch::Contains("agent 'a' has no path on its own") && Catch::Contains("driving forward only"));
 }
 
-TEST_CASE("cars: a mixed fleet and the constraint tree are refused with the reason", "[car]") {
+TEST_CASE("cars: CE-CBS plans them too, every plan valid", "[car]") {
+  for (const Scenario& sc :
+       {crossing_cars(1.0, true), load_scenario(std::string(CECBS_SOURCE_DIR) + "/data/cars_aisle.yaml")}) {
+    SolverSettings s = car_settings(2);
+    s.algorithm = "cecbs";
+    const SolveResult r = solve(sc, s);
+    REQUIRE(r.solution.status == Status::Solved);
+    CHECK(all_violations(sc, r.solution).empty());
+    const SolveResult again = solve(sc, s);
+    CHECK(test::same_plans(r.solution, again.solution));
+  }
+}
+
+TEST_CASE("cars: a mixed fleet and grid CBS are refused with the reason", "[car]") {
   Scenario sc = crossing_cars(1.0, true);
   SolverSettings s = car_settings(1);
-  s.algorithm = "cecbs";
-  CHECK_THROWS_WITH(solve(sc, s), Catch::Contains("algorithm 'cecbs' does not plan cars; use pp (or auto)"));
+  s.algorithm = "grid-cbs";
+  CHECK_THROWS_WITH(solve(sc, s),
+                    Catch::Contains("algorithm 'grid-cbs' does not plan cars; use cecbs, pp or auto"));
   sc.agents[2].kinematics = Kinematics{};
   sc.agents[2].heading = HeadingMode::Tangent;
   CHECK_THROWS_WITH(solve(sc, car_settings(1)),

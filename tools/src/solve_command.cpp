@@ -80,10 +80,7 @@ void print_summary(const Solution& sol, const HighLevelStats& st) {
     std::cerr << ", high-level expanded " << st.expanded;
   std::cerr << ", low-level calls " << st.low_level_calls;
   if (const std::string by = solved_by(sol); !by.empty() && has_plan(sol.status))
-    std::cerr << ", by "
-              << (by != "pp"                      ? "CE-CBS"
-                  : sol.counter("cecbs_expanded") ? "prioritized planning (CE-CBS ran out of its share)"
-                                                  : "prioritized planning (the planner of cars)");
+    std::cerr << ", by " << (by == "pp" ? "prioritized planning (CE-CBS ran out of its share)" : "CE-CBS");
   std::cerr << '\n';
   if (!sol.cost_curve.empty())
     std::cerr << "anytime: first sum_of_costs " << sol.cost_curve.front().sum_of_costs << " at "

@@ -218,5 +218,5 @@ def test_car_agents_round_trip_and_are_planned():
     pieces = solution.pieces["c0"]
     assert len(pieces) == xyt.shape[0] - 1
     assert all(abs(k) <= 1 / 3 * (1 + 1e-9) and gear in ("forward", "reverse", "stop") for k, gear in pieces)
-    with pytest.raises(ValueError, match=r"algorithm 'cecbs' does not plan cars; use pp \(or auto\)"):
-        cecbs.solve(scenario, algorithm="cecbs")
+    with pytest.raises(ValueError, match=r"algorithm 'grid-cbs' does not plan cars; use cecbs, pp or auto"):
+        cecbs.solve(scenario, algorithm="grid-cbs")

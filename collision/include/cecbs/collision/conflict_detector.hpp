@@ -11,6 +11,10 @@
 // exactly (first_conflict's own sweep) only inside runs of slabs where its boxes
 // overlap, so the reported t_enter is bit-identical to first_conflict's.
 //
+// A pair in which either trajectory is a car's schedule (arcs, trajectory.hpp)
+// skips the broadphase: first_conflict's shaped overload on the whole
+// schedules, which follows the arcs.
+//
 // Copies are cheap: trajectories, boxes and rows are immutable and shared
 // (shared_ptr); a copy costs O(N) pointer copies, and set_trajectory on a copy
 // never affects the original. Not thread-safe for concurrent mutation; const

@@ -80,6 +80,13 @@
 // plan, accept_raw_fallback does not apply to Tangent agents: their result is
 // always a smoothed curve (or a failure). A start == goal plan of one point has
 // heading 0 (Tangent) or Agent::theta (Fixed).
+//
+// Cars (Agent::is_car(), kinematics.hpp) have a low level of their own
+// (lowlevel/src/car_planner.hpp): RRT* in (x, y, heading) with Dubins /
+// Reeds-Shepp steering, its path timed with waits against the constraints and
+// moving bodies, every check along the arcs. Steps 0-5 above do not apply; its
+// result's trajectory is a car's schedule (Trajectory::Segments::Arcs), with
+// spline = nullopt.
 
 #include <cstdint>
 #include <memory>
