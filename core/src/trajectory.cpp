@@ -208,23 +208,52 @@ Trajectory thinned(const Trajectory& tr, double tolerance, double max_turn,
   return Trajectory(std::move(out));
 }
 
-Trajectory drawn_path(const Trajectory& tr, double max_turn) {
+namespace {
+
+// The arcs of a car's schedule cut into parts(a, b) equal chords each, the
+// extra points on the arcs at their times, as straight segments.
+template <class Parts>
+Trajectory cut_arcs(const Trajectory& tr, const Parts& parts) {
   if (!tr.follows_arcs() || tr.empty()) return Trajectory(tr.points());
   const std::vector<TimedPoint>& pts = tr.points();
   std::vector<TimedPoint> out{pts.front()};
   for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
     const TimedPoint& a = pts[k];
     const TimedPoint& b = pts[k + 1];
-    const double turn = std::abs(b.theta - a.theta);
-    const int parts = a.p == b.p ? 1 : std::max(1, static_cast<int>(std::ceil(turn / max_turn)));
-    for (int m = 1; m < parts; ++m) {
-      const double u = static_cast<double>(m) / parts;
+    const int n = a.p == b.p || a.theta == b.theta ? 1 : std::max(1, parts(a, b));
+    for (int m = 1; m < n; ++m) {
+      const double u = static_cast<double>(m) / n;
       const Pose q = arc_pose({a.p, a.theta}, {b.p, b.theta}, u);
       out.push_back({q.p, a.t + u * (b.t - a.t), q.theta});
     }
     out.push_back(b);
   }
   return Trajectory(std::move(out));
+}
+
+}  // namespace
+
+Trajectory drawn_path(const Trajectory& tr, double max_turn) {
+  return cut_arcs(tr, [max_turn](const TimedPoint& a, const TimedPoint& b) {
+    return static_cast<int>(std::ceil(std::abs(b.theta - a.theta) / max_turn));
+  });
+}
+
+Trajectory chorded(const Trajectory& tr, double tolerance) {
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+    std::ostringstream msg;
+    msg << "chorded: tolerance must be finite and > 0 (got " << tolerance << ")";
+    throw std::invalid_argument(msg.str());
+  }
+  return cut_arcs(tr, [tolerance](const TimedPoint& a, const TimedPoint& b) {
+    // An arc of radius rho turning by phi strays rho (1 - cos(phi / 2)) from
+    // its chord at most (at its middle, in time too).
+    const double turn = std::abs(b.theta - a.theta);
+    const double rho = (b.p - a.p).norm() / (2.0 * std::sin(0.5 * turn));
+    if (rho * (1.0 - std::cos(0.5 * turn)) <= tolerance) return 1;
+    const double part = 2.0 * std::acos(std::max(-1.0, 1.0 - tolerance / rho));
+    return static_cast<int>(std::ceil(turn / part));
+  });
 }
 
 }  // namespace cecbs

@@ -160,23 +160,15 @@ const AlgorithmInfo& algorithm_info(std::string_view name) {
                               ")");
 }
 
-// The car low level checks a car's arcs against every other body exactly,
-// and so does the conflict detection, while a holonomic agent's checks follow
-// straight segments only and grid CBS plans on a grid.
+// Grid CBS plans on a grid, with no car's turning radius.
 void check_cars(const Scenario& scenario, const std::string& algorithm) {
   const auto car =
       std::find_if(scenario.agents.begin(), scenario.agents.end(), [](const Agent& a) { return a.is_car(); });
-  if (car == scenario.agents.end()) return;
-  for (const Agent& a : scenario.agents)
-    if (!a.is_car())
-      throw std::invalid_argument("agent '" + a.name + "' is not a car but agent '" + car->name +
-                                  "' is (kinematics: {type: car}): cecbs validates such mixed fleets, but "
-                                  "plans cars only in a fleet of cars");
-  if (algorithm == "grid-cbs")
-    throw std::invalid_argument(
-        "agent '" + car->name +
-        "' is a car (kinematics: {type: car}): algorithm 'grid-cbs' does not plan cars; "
-        "use cecbs, pp or auto");
+  if (car == scenario.agents.end() || algorithm != "grid-cbs") return;
+  throw std::invalid_argument(
+      "agent '" + car->name +
+      "' is a car (kinematics: {type: car}): algorithm 'grid-cbs' does not plan cars; "
+      "use cecbs, pp or auto");
 }
 
 SolveResult solve(const Scenario& scenario, const SolverSettings& settings, const TerminationCondition& stop,

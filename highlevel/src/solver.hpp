@@ -133,8 +133,8 @@ SolveResult solve_traced(const Scenario& scenario, const SolverSettings& setting
                          const TerminationCondition& stop,
                          std::optional<TerminationCondition::Clock::time_point> started, SolveTrace* trace);
 
-// Throws std::invalid_argument unless the scenario's cars can be planned by
-// `algorithm`: a fleet with a car must be all cars, planned by cecbs, pp or auto.
+// Throws std::invalid_argument if the scenario has a car and `algorithm` is
+// grid CBS, which does not plan cars.
 void check_cars(const Scenario& scenario, const std::string& algorithm);
 
 }  // namespace cecbs

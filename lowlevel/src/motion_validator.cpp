@@ -72,6 +72,21 @@ bool keeps_clear(const Index& ci, const Vec2& lo, const Vec2& hi, const Point& a
   return !ci.violated(a, t_a, b, t_b);
 }
 
+// The constraints with a car's path (arcs) as the checks here take it:
+// chords within MovingBodies::kCarChordRadii of the other body's covering
+// radius (chorded), the body and the radius grown by as much.
+std::vector<Constraint> straightened(std::vector<Constraint> constraints) {
+  for (Constraint& c : constraints) {
+    if (!c.path.follows_arcs()) continue;
+    const double slack = MovingBodies::kCarChordRadii * (c.body ? c.body->bounding_radius() : c.radius);
+    if (!(slack > 0.0)) continue;
+    c.path = chorded(c.path, slack);
+    if (c.body) c.body = c.body->inflated(slack);
+    c.radius += slack;
+  }
+  return constraints;
+}
+
 }  // namespace
 
 MotionValidator::MotionValidator(const CollisionWorld& world, const Agent& agent,
@@ -80,7 +95,7 @@ MotionValidator::MotionValidator(const CollisionWorld& world, const Agent& agent
     : world_(&world),
       agent_(agent),
       body_(agent.body.inflated(checked_margin(margin))),
-      constraints_(std::move(constraints)),
+      constraints_(straightened(std::move(constraints))),
       margin_(margin),
       at_goal_(at_goal) {
   if (!std::isfinite(agent_.speed) || agent_.speed <= 0.0) {
@@ -127,7 +142,7 @@ MotionValidator::MotionValidator(const CollisionWorld& world, const Agent& agent
     others_count_ = others->count() - (self_in ? 1 : 0);
     others_shaped_ = !agent_.body.is_disk();
     for (std::size_t j = 0; j < others->size() && !others_shaped_; ++j)
-      others_shaped_ = !others->body(static_cast<int>(j)).is_disk();
+      others_shaped_ = !others->check_body(static_cast<int>(j)).is_disk();
     // The index grows each body by its own bounding radius; the query by this
     // one's, with the margin and the shaped checks' slack to spare.
     others_grow_ = std::max(agent_.body.bounding_radius() + margin_, body_.bounding_radius()) * (1.0 + 1e-5) +
@@ -142,11 +157,12 @@ MotionValidator::MotionValidator(MotionValidator&&) noexcept = default;
 
 const ConstraintIndex& MotionValidator::other_disk(std::uint32_t j) const {
   const int agent = static_cast<int>(j);
-  if (!agent_.body.is_disk() || !others_->body(agent).is_disk()) return other_shaped(j).bounding();
+  if (!agent_.body.is_disk() || !others_->check_body(agent).is_disk()) return other_shaped(j).bounding();
   std::unique_ptr<ConstraintIndex>& d = other_disks_[j];
   if (!d) {
     // trajectory_constraint's radius (the sum of the bounding radii) with the margin.
-    const double radius = agent_.body.bounding_radius() + others_->body(agent).bounding_radius() + margin_;
+    const double radius =
+        agent_.body.bounding_radius() + others_->check_body(agent).bounding_radius() + margin_;
     d = std::make_unique<ConstraintIndex>(others_->path(agent), radius);
   }
   return *d;
@@ -155,7 +171,8 @@ const ConstraintIndex& MotionValidator::other_disk(std::uint32_t j) const {
 const ShapedConstraintIndex& MotionValidator::other_shaped(std::uint32_t j) const {
   std::unique_ptr<ShapedConstraintIndex>& d = other_shaped_[j];
   const int agent = static_cast<int>(j);
-  if (!d) d = std::make_unique<ShapedConstraintIndex>(others_->path(agent), others_->body(agent), body_);
+  if (!d)
+    d = std::make_unique<ShapedConstraintIndex>(others_->path(agent), others_->check_body(agent), body_);
   return *d;
 }
 
@@ -165,7 +182,7 @@ bool MotionValidator::others_free(const Pose& a, double t_a, const Pose& b, doub
   const Vec2 hi = a.p.cwiseMax(b.p);
   for (const std::uint32_t j :
        near_ids(1, [&](auto& out) { others_->near(lo, hi, others_grow_, t_a, t_b, self_, out); })) {
-    const bool shaped = !agent_.body.is_disk() || !others_->body(static_cast<int>(j)).is_disk();
+    const bool shaped = !agent_.body.is_disk() || !others_->check_body(static_cast<int>(j)).is_disk();
     if (shaped ? !keeps_clear(other_shaped(j), lo, hi, a, t_a, b, t_b)
                : !keeps_clear(other_disk(j), lo, hi, a.p, t_a, b.p, t_b))
       return false;

@@ -13,6 +13,11 @@
 // "Is the goal" (polyline and trajectory tails) means within 1e-9 * max(1, |goal|)
 // of the agent's goal.
 //
+// A constraint whose path is a car's (arcs) is checked on chords of it within
+// MovingBodies::kCarChordRadii of the other body's covering radius, with that
+// body (or the disk's radius) grown by as much: the same way the moving bodies
+// hold cars (moving_bodies.hpp), conservative by that tolerance.
+//
 // Other agents' plans (MovingBodies) are checked as the constraints
 // trajectory_constraint would make of them, through their shared space-time
 // index: exactly the same answers as those constraints given in the list,

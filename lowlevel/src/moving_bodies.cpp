@@ -41,6 +41,7 @@ MovingBodies::MovingBodies(const std::vector<Agent>& agents, const Rect& region,
     : entries_(agents.size()), index_(make_index(agents, region)), at_goal_(at_goal) {
   bodies_.reserve(agents.size());
   for (const Agent& a : agents) bodies_.push_back(a.body);
+  check_bodies_ = bodies_;
 }
 
 MovingBodies::~MovingBodies() = default;
@@ -55,11 +56,14 @@ void MovingBodies::set(int agent, std::shared_ptr<const Trajectory> trajectory) 
   // ever (parked) or until the arrival (gone).
   const double t_from = std::max(0.0, trajectory->start_time());
   const double t_to = at_goal_ == AtGoal::Park ? kInf : std::max(t_from, trajectory->end_time());
-  e.path = std::make_shared<const ConstraintPath>(*trajectory, t_from, t_to, "MovingBodies::set");
+  const Body& body = bodies_[static_cast<std::size_t>(agent)];
+  const double slack = trajectory->follows_arcs() ? kCarChordRadii * body.bounding_radius() : 0.0;
+  e.path = std::make_shared<const ConstraintPath>(slack > 0.0 ? chorded(*trajectory, slack) : *trajectory,
+                                                  t_from, t_to, "MovingBodies::set");
   e.trajectory = std::move(trajectory);
+  check_bodies_[static_cast<std::size_t>(agent)] = slack > 0.0 ? body.inflated(slack) : body;
   const auto owner = static_cast<std::uint32_t>(agent);
-  index_->insert(owner, e.path->points(), t_from, t_to,
-                 bodies_[static_cast<std::size_t>(agent)].bounding_radius());
+  index_->insert(owner, e.path->points(), t_from, t_to, body.bounding_radius() + slack);
   ++count_;
 }
 
@@ -68,6 +72,7 @@ void MovingBodies::erase(int agent) {
   if (!e.trajectory) return;
   index_->remove(static_cast<std::uint32_t>(agent));
   e = Entry{};
+  check_bodies_[static_cast<std::size_t>(agent)] = bodies_[static_cast<std::size_t>(agent)];
   --count_;
 }
 

@@ -181,6 +181,20 @@ TEST_CASE("a car's trajectory follows the arc between its points", "[trajectory]
   CHECK(drawn.size() == 33);  // ceil((pi / 2) / 0.05) = 32 chords
   for (const TimedPoint& q : drawn.points()) CHECK((q.p - Vec2(0, 2)).norm() == Approx(2.0));
   CHECK(drawn_path(chord).points().size() == 2);
+  // Chords within each tolerance of the arc at every time, the headings as on the arc.
+  for (const double tol : {1e-3, 0.1, 5.0}) {
+    const Trajectory ch = chorded(arc, tol);
+    CHECK_FALSE(ch.follows_arcs());
+    for (int k = 0; k <= 800; ++k) {
+      const double t = 0.01 * k;
+      CHECK((ch.position_at(t) - arc.position_at(t)).norm() <= tol * (1 + 1e-9));
+      CHECK(ch.heading_at(t) == Approx(arc.heading_at(t)).margin(1e-12));
+    }
+    // Radius 2, a quarter turn: 2 (1 - cos(pi / 4)) = 0.586 from its one chord.
+    if (tol == 5.0) CHECK(ch.size() == 2);
+  }
+  CHECK(chorded(chord, 1e-3).points().size() == 2);
+  CHECK_THROWS_WITH(chorded(arc, 0.0), "chorded: tolerance must be finite and > 0 (got 0)");
   // Thinning keeps a car's points: they are its pieces' ends.
   CHECK(thinned(Trajectory({pts[0], {{std::sqrt(2.0), 2 - std::sqrt(2.0)}, 2.0, pi / 4}, pts[1]},
                            Trajectory::Segments::Arcs),

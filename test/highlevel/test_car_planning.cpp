@@ -2,7 +2,7 @@
 // lowlevel/src/car_planner.hpp): every plan passes the independent validator,
 // forward-only cars never reverse, the same seed gives the same plan on one
 // thread and two, a scaled scene is planned alike, the dead-end bay needs
-// reverse, and what is not planned yet is refused.
+// reverse, a mixed fleet is planned, and grid CBS refuses cars.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -138,15 +138,33 @@ TEST_CASE("cars: CE-CBS plans them too, every plan valid", "[car]") {
   }
 }
 
-TEST_CASE("cars: a mixed fleet and grid CBS are refused with the reason", "[car]") {
+TEST_CASE("cars: a mixed fleet of cars, disks and turning boxes is planned, every plan valid", "[car]") {
   Scenario sc = crossing_cars(1.0, true);
+  // c1 and c5 become holonomic boxes turning with their paths, c2 and c6 disks.
+  for (const int k : {1, 2, 5, 6}) {
+    Agent& a = sc.agents[static_cast<std::size_t>(k)];
+    a.kinematics = Kinematics{};
+    a.heading = HeadingMode::Tangent;
+    a.goal_theta.reset();
+    a.start_theta = 0.0;
+    if (k == 2 || k == 6) a.body = Body::disk(1.5);
+  }
+  for (const char* algorithm : {"pp", "cecbs"}) {
+    CAPTURE(algorithm);
+    SolverSettings s = car_settings(4);
+    s.algorithm = algorithm;
+    const SolveResult r = solve(sc, s);
+    REQUIRE(r.solution.status == Status::Solved);
+    CHECK(all_violations(sc, r.solution).empty());
+    for (std::size_t k = 0; k < sc.agents.size(); ++k)
+      CHECK(r.solution.agents[k].trajectory.follows_arcs() == sc.agents[k].is_car());
+  }
+}
+
+TEST_CASE("cars: grid CBS refuses them with the reason", "[car]") {
+  const Scenario sc = crossing_cars(1.0, true);
   SolverSettings s = car_settings(1);
   s.algorithm = "grid-cbs";
   CHECK_THROWS_WITH(solve(sc, s),
                     Catch::Contains("algorithm 'grid-cbs' does not plan cars; use cecbs, pp or auto"));
-  sc.agents[2].kinematics = Kinematics{};
-  sc.agents[2].heading = HeadingMode::Tangent;
-  CHECK_THROWS_WITH(solve(sc, car_settings(1)),
-                    Catch::Contains("agent 'c2' is not a car but agent 'c0' is") &&
-                        Catch::Contains("plans cars only in a fleet of cars"));
 }

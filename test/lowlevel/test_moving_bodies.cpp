@@ -7,11 +7,14 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
+#include <utility>
 #include <vector>
 
 #include "../support/disk_agent.hpp"
 #include "../support/moving_crowd.hpp"
 #include "cecbs/collision/collision_world.hpp"
+#include "cecbs/core/kinematics.hpp"
 #include "cecbs/lowlevel/low_level_planner.hpp"
 #include "cecbs/lowlevel/moving_bodies.hpp"
 
@@ -185,5 +188,44 @@ TEST_CASE("moving bodies: set and erase change one agent only", "[moving_bodies]
     CHECK(indexed.motion_constraint_free(m.a, m.t_a, m.b, m.t_b) ==
           listed.motion_constraint_free(m.a, m.t_a, m.b, m.t_b));
     CHECK(same_intervals(timing_indexed.safe_intervals(m.a), timing_listed.safe_intervals(m.a)));
+  }
+}
+
+// A car (disk of radius 0.5) drives the arc from (0, 0) heading 45 deg to
+// (10, 0) heading -45 deg, 2.07 above its chord at its middle (t = 10):
+//
+//   2.07 |        . - ~ - .          the arc
+//    1.5 |     .      x      .       x: a disk standing at (5, 1.5)
+//      0 +--o-------------------o--  the chord
+//        0                      10
+// A disk of radius 0.5 standing at (5, 1.5) is met by the arc (0.57 away at
+// t = 10), not by the chord (1.5): the checks follow the arc.
+TEST_CASE("moving bodies: a holonomic agent's checks meet a car on its arcs", "[moving_bodies][car]") {
+  const double pi = std::numbers::pi;
+  const CollisionWorld world(Map{Rect{Vec2(-20, -20), Vec2(30, 30)}, {}});
+  std::vector<Agent> agents{disk_agent("a0", {5, 1.5}, {5, 1.5}, 0.5),
+                            disk_agent("car", {0, 0}, {10, 0}, 0.5)};
+  agents[1].kinematics = Kinematics::car(5.0, false);
+  MovingBodies bodies(agents, world.map().bounds, AtGoal::Vanish);
+  const double len = arc_length(Vec2(0, 0), Vec2(10, 0), -pi / 2);
+  bodies.set(1, std::make_shared<const Trajectory>(
+                    std::vector<TimedPoint>{{{0, 0}, 0.0, pi / 4}, {{10, 0}, len, -pi / 4}},
+                    Trajectory::Segments::Arcs));
+  CHECK(bodies.check_body(1).bounding_radius() == Approx(0.5 * (1 + MovingBodies::kCarChordRadii)));
+  for (const auto& [where, met] : {std::pair{Vec2(5, 1.5), true}, std::pair{Vec2(5, -1.2), false}}) {
+    agents[0].start = agents[0].goal = where;
+    const MotionValidator v(world, agents[0], {}, 0.0, AtGoal::Vanish, ConstraintLookup::Auto, &bodies, 0);
+    CHECK(v.trajectory_valid(Trajectory({{where, 0.0}, {where, 2 * len}})) == !met);
+    // The same as a constraint (the constraint tree's way).
+    Constraint c;
+    c.agent = 0;
+    c.other = 1;
+    c.path = *bodies.trajectory(1);
+    c.t_from = 0.0;
+    c.t_to = len;
+    c.radius = 1.0;
+    c.body = Body::disk(0.5);
+    const MotionValidator w(world, agents[0], {c}, 0.0, AtGoal::Vanish);
+    CHECK(w.trajectory_valid(Trajectory({{where, 0.0}, {where, 2 * len}})) == !met);
   }
 }

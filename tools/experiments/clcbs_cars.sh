@@ -6,7 +6,7 @@
 #
 # Environment (common.sh): OUT (results folder), BUILD_DIR; CLCBS (the CL-CBS
 # binary, built from APRIL-ZJU/CL-CBS; unset: cecbs alone); LIMIT (seconds per
-# run, default 60). For each instance: `cecbs import` (CL-CBS's car and
+# run, default 60); ALGORITHM (cecbs's, default auto). For each instance: `cecbs import` (CL-CBS's car and
 # obstacles, README "cecbs import"), `cecbs solve --time-limit LIMIT` under
 # /usr/bin/time, `cecbs validate`; then CL-CBS under `timeout LIMIT` with its
 # defaults. Writes OUT/clcbs.tsv:
@@ -20,6 +20,7 @@ source "$(dirname "$0")/common.sh"
 [ -x "$cecbs" ] || BUILD_DIR="$build_dir" bash "$root/tools/setup.sh" build
 out=$(out_dir clcbs_cars)
 limit=${LIMIT:-60}
+algorithm=${ALGORITHM:-auto}
 tsv="$out/clcbs.tsv"
 mkdir -p "$out/runs"
 
@@ -37,15 +38,15 @@ for inst in "$@"; do
   run="$out/runs/$name"
   agents=$(grep -c '^ *- *start:\|^  - start:' "$inst" || true)
   if ! "$cecbs" import "$inst" -o "$run.scenario.yaml" -q 2> "$run.import.log"; then
-    printf '%s\t%s\tcecbs\trefused\t\t\t\t\t\n' "$name" "$agents" >> "$tsv"
+    printf '%s\t%s\tcecbs %s\trefused\t\t\t\t\t\n' "$name" "$agents" "$algorithm" >> "$tsv"
   else
     agents=$(grep -c '^  - {name:' "$run.scenario.yaml")
-    /usr/bin/time -v -o "$run.cecbs.time" "$cecbs" solve "$run.scenario.yaml" --time-limit "$limit" \
+    /usr/bin/time -v -o "$run.cecbs.time" "$cecbs" solve "$run.scenario.yaml" --algorithm "$algorithm" --time-limit "$limit" \
       -o "$run.cecbs.yaml" > "$run.cecbs.log" 2>&1 || true
     status=$(sed -n 's/^status: //p' "$run.cecbs.yaml" 2> /dev/null | head -1)
     valid=no
     "$cecbs" validate "$run.scenario.yaml" "$run.cecbs.yaml" > /dev/null 2>&1 && valid=yes
-    printf '%s\t%s\tcecbs\t%s\t%s\t%s\t%s\t%s\n' "$name" "$agents" "${status:-error}" \
+    printf '%s\t%s\tcecbs %s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$agents" "$algorithm" "${status:-error}" \
       "$(timed "$run.cecbs.time")" "$(field "$run.cecbs.yaml" flowtime)" \
       "$(field "$run.cecbs.yaml" sum_of_lengths)" "$valid" >> "$tsv"
   fi

@@ -110,4 +110,12 @@ Trajectory thinned(const Trajectory& tr, double tolerance,
 // trajectory of straight segments comes back unchanged.
 Trajectory drawn_path(const Trajectory& tr, double max_turn = 0.05);
 
+// For the checks that follow straight segments only (a holonomic agent's,
+// against a car): a car's arcs cut into chords the same way, so many that each
+// stays within `tolerance` of its arc at every time, so that a body on the
+// arcs is always inside the same body on the chords grown by `tolerance`. A
+// trajectory of straight segments comes back unchanged. Throws
+// std::invalid_argument unless tolerance is finite and > 0.
+Trajectory chorded(const Trajectory& tr, double tolerance);
+
 }  // namespace cecbs

@@ -36,6 +36,11 @@ class SpaceTimeIndex;
 
 class MovingBodies {
  public:
+  // The chords' tolerance against a car's arcs, in covering radii (set):
+  // small against any clearance the planners keep, and few chords per arc
+  // (about 20 per quarter turn at a turning radius of 1.3 covering radii).
+  static constexpr double kCarChordRadii = 1e-3;
+
   // No agent has a trajectory yet. The index's cells are about four of the
   // largest covering radii wide over `region` (the map's bounds) and its time
   // slabs the time that agent needs to cross one at the fastest speed. Throws
@@ -49,9 +54,19 @@ class MovingBodies {
   std::size_t size() const { return bodies_.size(); }
   AtGoal at_goal() const { return at_goal_; }
   const Body& body(int agent) const { return bodies_.at(static_cast<std::size_t>(agent)); }
+  // The body that the straight-segment checks take with path(agent): body(agent),
+  // grown by kCarChordRadii of its covering radius while a car's trajectory is set
+  // (see set).
+  const Body& check_body(int agent) const { return check_bodies_.at(static_cast<std::size_t>(agent)); }
 
   // Agent `agent` moves along `trajectory` (not null, well formed), replacing
-  // any it had. Costs the old and the new trajectory's pieces. Throws
+  // any it had. Costs the old and the new trajectory's pieces. A car's
+  // trajectory (arcs) is kept as it is (trajectory()), and for the checks that
+  // follow straight segments (path(), check_body(): a holonomic agent's) cut
+  // into chords within kCarChordRadii of the body's covering radius of its
+  // arcs (trajectory.hpp chorded), the body grown by as much: a body on the
+  // arcs lies inside the grown one on the chords. The index holds the chords
+  // with the grown radius, so near() finds the arcs too. Throws
   // std::out_of_range for an unknown agent and std::invalid_argument on a
   // null or ill-formed trajectory.
   void set(int agent, std::shared_ptr<const Trajectory> trajectory);
@@ -81,6 +96,7 @@ class MovingBodies {
     std::shared_ptr<const ConstraintPath> path;
   };
   std::vector<Body> bodies_;
+  std::vector<Body> check_bodies_;
   std::vector<Entry> entries_;
   std::unique_ptr<SpaceTimeIndex> index_;
   AtGoal at_goal_;
