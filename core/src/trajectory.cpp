@@ -208,6 +208,20 @@ Trajectory thinned(const Trajectory& tr, double tolerance, double max_turn,
   return Trajectory(std::move(out));
 }
 
+Trajectory between(const Trajectory& tr, double t0, double t1) {
+  if (tr.empty()) throw std::invalid_argument("between: empty trajectory");
+  if (std::isnan(t0) || std::isnan(t1) || t0 > t1) {
+    std::ostringstream msg;
+    msg << "between: bad window [" << t0 << ", " << t1 << "]";
+    throw std::invalid_argument(msg.str());
+  }
+  std::vector<TimedPoint> pts{{tr.position_at(t0), t0, tr.heading_at(t0)}};
+  for (const TimedPoint& q : tr.points())
+    if (q.t > t0 && q.t < t1) pts.push_back(q);
+  pts.push_back({tr.position_at(t1), t1, tr.heading_at(t1)});
+  return Trajectory(std::move(pts), tr.segments());
+}
+
 namespace {
 
 // The arcs of a car's schedule cut into parts(a, b) equal chords each, the

@@ -26,12 +26,7 @@ Trajectory trajectory_piece(const Trajectory& trajectory, double t_from, double 
         {{trajectory.position_at(at), std::max(t_from, trajectory.start_time()), trajectory.heading_at(at)}},
         trajectory.segments());
   }
-  std::vector<TimedPoint> pts;
-  pts.push_back({trajectory.position_at(lo), lo, trajectory.heading_at(lo)});
-  for (const TimedPoint& q : trajectory.points())
-    if (q.t > lo && q.t < hi) pts.push_back(q);
-  pts.push_back({trajectory.position_at(hi), hi, trajectory.heading_at(hi)});
-  return Trajectory(std::move(pts), trajectory.segments());
+  return between(trajectory, lo, hi);
 }
 
 Constraint constraint_for(int agent, double r_agent, int other, double r_other, const Trajectory& other_traj,

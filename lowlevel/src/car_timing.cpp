@@ -17,10 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-TimedPoint pose_at(const Trajectory& tr, double t) {
-  return {tr.position_at(t), t, tr.heading_at(t)};
-}
-
 // A box that holds the reference point's arc from a to b: the chord's box
 // grown by the arc's sagitta, (chord / 2) tan(|turn| / 4).
 void arc_box(const TimedPoint& a, const TimedPoint& b, Vec2& lo, Vec2& hi) {
@@ -40,12 +36,7 @@ double arrival(double t0, double len, double speed) {
 
 std::optional<Trajectory> slice(const Trajectory& tr, double t0, double t1, bool park) {
   if (!park && t0 > tr.end_time()) return std::nullopt;
-  const double end = park ? t1 : std::min(t1, tr.end_time());
-  std::vector<TimedPoint> pts{pose_at(tr, t0)};
-  for (const TimedPoint& q : tr.points())
-    if (q.t > t0 && q.t < end) pts.push_back(q);
-  pts.push_back(pose_at(tr, std::max(t0, end)));
-  return Trajectory(std::move(pts), tr.segments());
+  return between(tr, t0, park ? t1 : std::max(t0, std::min(t1, tr.end_time())));
 }
 
 CarObstacles::CarObstacles(const Body& body, const std::vector<Constraint>& constraints,

@@ -194,6 +194,13 @@ TEST_CASE("a car's trajectory follows the arc between its points", "[trajectory]
     if (tol == 5.0) CHECK(ch.size() == 2);
   }
   CHECK(chorded(chord, 1e-3).points().size() == 2);
+  // Its motion over [1, 3]: the arc's poses at both ends, still an arc.
+  const Trajectory mid = between(arc, 1.0, 3.0);
+  REQUIRE(mid.size() == 2);
+  CHECK(mid.follows_arcs());
+  for (const double t : {1.0, 2.0, 3.0}) CHECK((mid.position_at(t) - arc.position_at(t)).norm() < 1e-12);
+  CHECK(between(arc, -2.0, -1.0).front().p == Vec2(0, 0));
+  CHECK_THROWS_WITH(between(arc, 3.0, 1.0), "between: bad window [3, 1]");
   CHECK_THROWS_WITH(chorded(arc, 0.0), "chorded: tolerance must be finite and > 0 (got 0)");
   // Thinning keeps a car's points: they are its pieces' ends.
   CHECK(thinned(Trajectory({pts[0], {{std::sqrt(2.0), 2 - std::sqrt(2.0)}, 2.0, pi / 4}, pts[1]},

@@ -87,6 +87,13 @@ class Trajectory {
   Segments segments_ = Segments::Straight;
 };
 
+// The motion of `tr` over [t0, t1] (t0 <= t1) as a trajectory of the same
+// kind: its pose at t0, its points strictly between, its pose at t1 (the poses
+// of position_at and heading_at: its first point before its start, its last
+// after its end). Throws std::invalid_argument on an empty trajectory, a NaN
+// bound or t0 > t1.
+Trajectory between(const Trajectory& tr, double t0, double t1);
+
 // The same plan with fewer points: straight stretches become one segment and
 // curves keep the points where they turn. Within each run of motion between
 // two waits (consecutive points at one position), interior points are dropped
