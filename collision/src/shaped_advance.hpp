@@ -28,11 +28,6 @@ inline double arc_motion_bound(const Body& body, const Pose& a, const Pose& b) {
   return arc_length(a.p, b.p, b.theta - a.theta) + turning_bound(body, a, b);
 }
 
-// How far a car's arc a -> b strays from its chord: at most chord / 2 * tan(|turn| / 4).
-inline double arc_bulge(const Pose& a, const Pose& b) {
-  return 0.5 * (b.p - a.p).norm() * std::tan(0.25 * std::min(std::abs(b.theta - a.theta), 3.2));
-}
-
 // The first s in [0, 1] at which distance(s) <= contact, stepping from s by
 // (distance(s) - keep) / lipschitz, or nullopt: then distance >= keep on all
 // of [0, 1]. Requires 0 <= keep < contact. After max_steps steps the current

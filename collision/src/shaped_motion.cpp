@@ -97,7 +97,7 @@ SchedulePiece schedule_piece(const Body& body, const Trajectory& tr, double t_mi
   const double bound =
       tr.follows_arcs() ? detail::arc_motion_bound(body, pa, pb) : detail::motion_bound(body, pa, pb);
   out.speed_bound = dt > 0.0 ? bound / dt : 0.0;
-  const double bulge = tr.follows_arcs() ? detail::arc_bulge(pa, pb) : 0.0;
+  const double bulge = tr.follows_arcs() ? arc_bulge(pa, pb) : 0.0;
   out.lo = a.p.cwiseMin(b.p).array() - (r + bulge);
   out.hi = a.p.cwiseMax(b.p).array() + (r + bulge);
   return out;

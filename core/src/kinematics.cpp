@@ -1,5 +1,6 @@
 #include "cecbs/core/kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -43,6 +44,10 @@ Pose arc_pose(const Pose& a, const Pose& b, double s) {
 
 double arc_length(const Vec2& a, const Vec2& b, double turn) {
   return (b - a).norm() * inverse_sinc(0.5 * turn);
+}
+
+double arc_bulge(const Pose& a, const Pose& b) {
+  return 0.5 * (b.p - a.p).norm() * std::tan(0.25 * std::min(std::abs(b.theta - a.theta), 3.2));
 }
 
 double arc_start_direction(const Vec2& a, const Vec2& b, double turn) {

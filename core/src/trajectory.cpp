@@ -260,11 +260,11 @@ Trajectory chorded(const Trajectory& tr, double tolerance) {
     throw std::invalid_argument(msg.str());
   }
   return cut_arcs(tr, [tolerance](const TimedPoint& a, const TimedPoint& b) {
-    // An arc of radius rho turning by phi strays rho (1 - cos(phi / 2)) from
-    // its chord at most (at its middle, in time too).
+    // An arc strays from its chord at most by its bulge (at its middle, in
+    // time too): rho (1 - cos(phi / 2)) at radius rho and turn phi.
+    if (arc_bulge({a.p, a.theta}, {b.p, b.theta}) <= tolerance) return 1;
     const double turn = std::abs(b.theta - a.theta);
     const double rho = (b.p - a.p).norm() / (2.0 * std::sin(0.5 * turn));
-    if (rho * (1.0 - std::cos(0.5 * turn)) <= tolerance) return 1;
     const double part = 2.0 * std::acos(std::max(-1.0, 1.0 - tolerance / rho));
     return static_cast<int>(std::ceil(turn / part));
   });

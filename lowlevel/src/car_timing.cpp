@@ -18,12 +18,11 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A box that holds the reference point's arc from a to b: the chord's box
-// grown by the arc's sagitta, (chord / 2) tan(|turn| / 4).
+// grown by the arc's bulge.
 void arc_box(const TimedPoint& a, const TimedPoint& b, Vec2& lo, Vec2& hi) {
-  const double chord = (b.p - a.p).norm();
-  const double sag = 0.5 * chord * std::tan(0.25 * std::abs(b.theta - a.theta));
-  lo = a.p.cwiseMin(b.p).array() - sag;
-  hi = a.p.cwiseMax(b.p).array() + sag;
+  const double bulge = arc_bulge({a.p, a.theta}, {b.p, b.theta});
+  lo = a.p.cwiseMin(b.p).array() - bulge;
+  hi = a.p.cwiseMax(b.p).array() + bulge;
 }
 
 }  // namespace

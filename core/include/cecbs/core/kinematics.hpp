@@ -41,6 +41,11 @@ Pose arc_pose(const Pose& a, const Pose& b, double s);
 // (|turn| < pi): the chord length times (turn / 2) / sin(turn / 2).
 double arc_length(const Vec2& a, const Vec2& b, double turn);
 
+// How far the arc from a to b strays from its chord at most, at its middle:
+// chord / 2 * tan(|turn| / 4) (the turn taken below 3.2, so near pi it stays
+// finite and above the true bulge of a turn < pi).
+double arc_bulge(const Pose& a, const Pose& b);
+
 // The direction of travel [rad] at the start and at the end of that arc: the
 // chord's direction minus, and plus, turn / 2. For a car, the start direction
 // equals a.theta driving forward and a.theta + pi in reverse (modulo 2 pi), and
