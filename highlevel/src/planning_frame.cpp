@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "cecbs/core/kinematics.hpp"
 #include "cecbs/formats/scenario_io.hpp"
 #include "cecbs/lowlevel/low_level_settings.hpp"
 #include "solver_parts.hpp"
@@ -122,10 +121,8 @@ Trajectory PlanningFrame::restored(const Trajectory& trajectory, int agent) cons
   const Agent& user = user_->agents[static_cast<std::size_t>(agent)];
   const Agent& own = scenario_.agents[static_cast<std::size_t>(agent)];
   const double v = user.speed;
-  const bool arcs = trajectory.follows_arcs();
-  auto too_fast = [v, arcs](const TimedPoint& a, const TimedPoint& b, double t) {
-    const double len = arcs ? arc_length(a.p, b.p, b.theta - a.theta) : (b.p - a.p).norm();
-    return len > v * (t - a.t);
+  auto too_fast = [v](const TimedPoint& a, const Vec2& p, double t) {
+    return (p - a.p).norm() > v * (t - a.t);
   };
   std::vector<TimedPoint> out;
   out.reserve(trajectory.size());
@@ -137,17 +134,14 @@ Trajectory PlanningFrame::restored(const Trajectory& trajectory, int agent) cons
     if (!out.empty()) {
       const TimedPoint& last = out.back();
       const double t0 = p.t;
-      if (too_fast(last, p, p.t)) {
-        const double len = arcs ? arc_length(last.p, p.p, p.theta - last.theta) : (p.p - last.p).norm();
-        p.t = std::max(p.t, last.t + len / v);
-      }
-      for (int k = 0; k < kDelayUlps && too_fast(last, p, p.t); ++k)
+      if (too_fast(last, p.p, p.t)) p.t = std::max(p.t, last.t + (p.p - last.p).norm() / v);
+      for (int k = 0; k < kDelayUlps && too_fast(last, p.p, p.t); ++k)
         p.t = std::nextafter(p.t, std::numeric_limits<double>::infinity());
       delay += p.t - t0;
     }
     out.push_back(p);
   }
-  return Trajectory(std::move(out), trajectory.segments());
+  return Trajectory(std::move(out));
 }
 
 void PlanningFrame::restore(SolveResult& result) const {
