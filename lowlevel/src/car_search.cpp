@@ -241,13 +241,13 @@ class Search {
 
   // Adds `delta` (< 0) to the cost of node m and of its subtree.
   void lower_costs(int m, double delta) {
-    std::vector<int> todo{m};
-    while (!todo.empty()) {
-      const int k = todo.back();
-      todo.pop_back();
+    std::vector<int> subtree{m};
+    while (!subtree.empty()) {
+      const int k = subtree.back();
+      subtree.pop_back();
       Node& n = nodes_[static_cast<std::size_t>(k)];
       n.cost += delta;
-      todo.insert(todo.end(), n.children.begin(), n.children.end());
+      subtree.insert(subtree.end(), n.children.begin(), n.children.end());
     }
   }
 

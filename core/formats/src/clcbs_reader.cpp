@@ -84,8 +84,8 @@ Scenario parse_clcbs_instance(const std::string& yaml_text, const std::string& s
   if (const YAML::Node* list = map.find("obstacles"); list && !list->IsNull())
     for (const Vec2& c :
          yaml_io::read_point_list(ctx, *list, "map.obstacles", limits::kMaxObstacles, "obstacles"))
-      // Its obstacle-free maps hold a placeholder point off the map, (-1, -1):
-      // a circle wholly outside the workspace can block nothing and is left out.
+      // Its obstacle-free maps list one point off the map, (-1, -1): a circle
+      // wholly outside the workspace can block nothing and is left out.
       if (c.x() + kClCbsObstacleRadius > 0.0 && c.y() + kClCbsObstacleRadius > 0.0 &&
           c.x() - kClCbsObstacleRadius < size.x() && c.y() - kClCbsObstacleRadius < size.y())
         out.map.obstacles.push_back(Obstacle::circle(c, kClCbsObstacleRadius));

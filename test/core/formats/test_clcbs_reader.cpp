@@ -66,7 +66,7 @@ TEST_CASE("CL-CBS instances become car scenarios with its car and conventions", 
   CHECK(back.agents[1].start_theta == s.agents[1].start_theta);
 }
 
-TEST_CASE("CL-CBS's placeholder obstacle off an empty map is left out", "[clcbs]") {
+TEST_CASE("CL-CBS's obstacle point off an empty map is left out", "[clcbs]") {
   std::string text = kInstance;
   const std::string first = "    - [25.5, 25.25]\n";
   text.replace(text.find(first), first.size(), "    - [-1, -1]\n    - [-0.5, 10]\n");
